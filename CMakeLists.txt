@@ -1,0 +1,31 @@
+# suffosion: coupled LBM-DEM simulation of cover-collapse sinkholes (see README.md).
+cmake_minimum_required(VERSION 3.25)
+project(suffosion VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SUFFOSION_NATIVE "Compile for this machine's CPU (-march=native); binaries then run only on CPUs like it" OFF)
+option(SUFFOSION_WERROR "Treat warnings as errors (CI)" OFF)
+option(SUFFOSION_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(SUFFOSION_TESTS "Build the Catch2 tests" ON)
+option(SUFFOSION_BENCH "Build the benchmarks in bench/" ON)
+
+include(cmake/dependencies.cmake)
+include(cmake/warnings.cmake)
+include(cmake/sanitizers.cmake)
+include(cmake/version.cmake)
+
+add_subdirectory(solver)
+add_subdirectory(app)
+if(SUFFOSION_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SUFFOSION_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

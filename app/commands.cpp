@@ -1,0 +1,101 @@
+#include "commands.hpp"
+
+#include <cstdio>
+#include <iostream>
+
+#include "scene/fluid_scene.hpp"
+#include "sim/fluid_run.hpp"
+#include "verify/lbm_cases.hpp"
+
+namespace suffosion::app {
+
+namespace {
+
+int run_and_report(scene::FluidScene scene, const std::string& out_dir) {
+  std::cout << "scene " << scene.name << " (" << scene.source << ") -> " << out_dir << "\n";
+  sim::FluidRunOptions opt;
+  opt.out_dir = out_dir;
+  opt.progress = true;
+  const sim::FluidRunResult r = sim::run_fluid_scene(std::move(scene), opt, std::cout);
+  if (r.status != "finished") {
+    std::cerr << "error: " << r.message << "\n";
+    return 4;
+  }
+  std::printf("finished: %lld steps (%.4g s simulated) in %.3g s wall, %.1f MFLUPS\n", (long long)r.steps,
+              r.simulated_si, r.wall_s, r.mflups);
+  std::printf("max speed %.4g m/s, grain Reynolds number %.3g, fluid mass drift %.2e\n", r.max_speed_si, r.reynolds,
+              r.mass_drift);
+  for (const auto& f : r.fluxes) std::printf("flux in through %s: %.5g m^2/s per m\n", f.side.c_str(), f.flux_si);
+  std::printf("summary: %s/summary.md, fields: %s/fluid.pvd\n", out_dir.c_str(), out_dir.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_demo(const std::string& out_dir) {
+  return run_and_report(scene::read_fluid_scene(scene::demo_fluid_scene_text(), "embedded:demo_fluid"), out_dir);
+}
+
+int run_scene(const std::string& scene_path, const std::string& out_dir) {
+  scene::FluidScene s = scene::read_fluid_scene_file(scene_path);
+  return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
+}
+
+int print_units(const std::string& scene_path, bool raise_speed) {
+  scene::FluidScene s = scene::read_fluid_scene_file(scene_path);
+  s.raise_speed = s.raise_speed || raise_speed;
+  std::string note;
+  // Print the report before checking, so that a refused scene still shows its numbers.
+  std::cout << units::UnitSystem(s.units).report(s.limits);
+  const units::UnitSystem u = scene::resolve_units(s, note);
+  if (!note.empty()) std::cout << "note: " << note << "\n" << u.report(s.limits);
+  std::cout << "units: ok\n";
+  return 0;
+}
+
+int verify_lbm(bool long_form) {
+  using verify::Precision;
+  std::printf("Taylor-Green vortex (periodic, diffusive scaling, tau = 0.8, Lambda = 3/16), to half amplitude\n");
+  std::printf("%8s %8s %12s %10s %10s %10s\n", "n", "storage", "L2 error", "steps", "wall s", "MFLUPS");
+  for (Precision p : {Precision::dual, Precision::single}) {
+    std::vector<double> ns, errs;
+    std::vector<int> sizes = {16, 32, 64, 128};
+    if (long_form) sizes.push_back(256);
+    for (int n : sizes) {
+      const auto r = verify::taylor_green(n, p);
+      std::printf("%8d %8s %12.4e %10lld %10.3f %10.1f\n", n, p == Precision::dual ? "double" : "float", r.l2_error,
+                  r.cost.steps, r.cost.wall_s, r.cost.mflups);
+      ns.push_back(n);
+      errs.push_back(r.l2_error);
+    }
+    std::printf("   observed order: %.3f\n", verify::observed_order(ns, errs));
+  }
+  std::printf("\nPlane Poiseuille flow between half-way bounce-back walls (Lambda = 3/16)\n");
+  std::printf("%10s %6s %8s %12s %12s %10s\n", "driving", "h", "storage", "max error", "L2 error", "wall s");
+  for (int h : {8, 16, 32}) {
+    for (Precision p : {Precision::dual, Precision::single}) {
+      const auto f = verify::poiseuille_force(h, p);
+      std::printf("%10s %6d %8s %12.3e %12.3e %10.3f\n", "force", h, p == Precision::dual ? "double" : "float",
+                  f.max_error, f.l2_error, f.cost.wall_s);
+    }
+    const auto pr = verify::poiseuille_pressure(h, Precision::dual);
+    std::printf("%10s %6d %8s %12.3e %12.3e %10.3f\n", "pressure", h, "double", pr.max_error, pr.l2_error,
+                pr.cost.wall_s);
+  }
+  std::printf("\nSquare array of cylinders, permeability against Sangani & Acrivos (1982): exact drag table\n"
+              "and low-concentration formula (the formula is itself 1.5 %% high at c = 0.2, 14 %% at c = 0.3)\n");
+  std::printf("%6s %8s %10s %10s %9s %10s %9s %10s %10s\n", "c", "d nodes", "K/a^2", "exact", "err %", "formula",
+              "err %", "wall s", "MFLUPS");
+  std::vector<double> diameters = {10, 20, 40};
+  if (long_form) diameters.push_back(80);
+  for (double c : {0.1, 0.2, 0.3})
+    for (double d : diameters) {
+      const auto r = verify::cylinder_array(d, c, Precision::dual);
+      std::printf("%6.3f %8.2f %10.5f %10.5f %9.3f %10.5f %9.3f %10.3f %10.1f\n", r.solid_fraction, r.diameter_nodes,
+                  r.k_over_a2, r.exact, 100 * r.error_exact, r.formula, 100 * r.error_formula, r.cost.wall_s,
+                  r.cost.mflups);
+    }
+  return 0;
+}
+
+}  // namespace suffosion::app

@@ -1,0 +1,48 @@
+// suffosion: hydro-mechanical simulation of cover-collapse sinkholes (coupled LBM-DEM).
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"suffosion: simulate and assess cover-collapse sinkholes (lattice Boltzmann + discrete elements)"};
+  app.set_version_flag("--version", SUFFOSION_VERSION);
+  app.require_subcommand(1);
+
+  std::string out_dir = "out/demo";
+  auto* demo = app.add_subcommand("demo", "Run the embedded demo fluid scene (the README's main job)");
+  demo->add_option("--out", out_dir, "Output folder")->capture_default_str();
+
+  std::string scene_path, run_out;
+  auto* run = app.add_subcommand("run", "Run a scene file");
+  run->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--out", run_out, "Output folder (default: out/<scene name>)");
+
+  bool raise = false;
+  auto* units = app.add_subcommand("units", "Print the lattice units of a scene and check their limits");
+  units->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  units->add_flag("--raise-speed", raise, "Raise the lattice speed to the smallest value that passes");
+
+  auto* verify = app.add_subcommand("verify", "Error against run time of the solver's validation cases");
+  verify->require_subcommand(1);
+  bool long_form = false;
+  auto* verify_lbm = verify->add_subcommand("lbm", "Taylor-Green convergence, Poiseuille, cylinder-array permeability");
+  verify_lbm->add_flag("--long", long_form, "Add the finer resolutions (minutes)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*demo) return suffosion::app::run_demo(out_dir);
+    if (*run) return suffosion::app::run_scene(scene_path, run_out);
+    if (*units) return suffosion::app::print_units(scene_path, raise);
+    if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
+  } catch (const suffosion::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

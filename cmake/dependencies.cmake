@@ -1,0 +1,10 @@
+# Every third-party library comes from Debian's packages (setup.sh installs them).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(tomlplusplus REQUIRED)   # libtomlplusplus-dev: scene files
+find_package(CLI11 REQUIRED)          # libcli11-dev: the command line
+find_package(PNG REQUIRED)            # libpng-dev: pictures
+find_package(Threads REQUIRED)
+if(SUFFOSION_TESTS)
+  find_package(Catch2 2 REQUIRED)     # catch2 (v2): tests
+  include(Catch)
+endif()

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# suffosion's one entry point on a fresh Debian 12 machine: installs the Debian packages that are missing
+# (apt-get, non-interactive; nothing when all are there), configures and builds, then does what it is asked.
+#
+#   ./setup.sh run     build, then the main job: the embedded demo scene, written to out/demo
+#   ./setup.sh test    build, then the tests: unit, regression and the short validation (CTest)
+#   ./setup.sh long    build, then the long validation cases (minutes)
+#   ./setup.sh bench   build, then the benchmarks of bench/ (JSON in build/bench/)
+#   ./setup.sh build   install and build only
+#
+# Environment: SUFFOSION_BUILD_DIR (default build), SUFFOSION_NATIVE=ON|OFF (-march=native, default OFF),
+# SUFFOSION_WERROR=ON|OFF (warnings as errors; CI sets ON), SUFFOSION_JOBS (default: all cores).
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")"
+
+action="${1:-run}"
+case "$action" in run|test|long|bench|build) ;; *)
+  echo "usage: $0 run|test|long|bench|build" >&2; exit 2 ;;
+esac
+
+build_packages=(g++ cmake ninja-build pkg-config git
+  libeigen3-dev libgsl-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libfccp-dev
+  catch2 libtomlplusplus-dev libcli11-dev libpng-dev)
+# ParaView's pvpython reads back the VTK files in the tests.
+test_packages=(paraview)
+
+wanted=("${build_packages[@]}")
+if [ "$action" = test ] || [ "$action" = long ]; then wanted+=("${test_packages[@]}"); fi
+
+missing=()
+for p in "${wanted[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ "${#missing[@]}" -gt 0 ]; then
+  echo "setup: installing missing Debian packages: ${missing[*]}"
+  if [ "$(id -u)" -eq 0 ]; then sudo_cmd=(); elif command -v sudo >/dev/null; then sudo_cmd=(sudo); else
+    echo "setup: these packages are missing and this is not root: ${missing[*]}" >&2
+    echo "setup: run as root, or install them with apt-get" >&2; exit 1
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+build_dir="${SUFFOSION_BUILD_DIR:-build}"
+jobs="${SUFFOSION_JOBS:-$(nproc)}"
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-OFF}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+
+case "$action" in
+  run)   "$build_dir/app/suffosion" demo --out out/demo ;;
+  test)  ctest --test-dir "$build_dir" -L 'unit|regression|validation' -LE long --output-on-failure -j "$jobs" ;;
+  long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
+  bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json) ;;
+  build) ;;
+esac

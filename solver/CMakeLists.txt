@@ -1,0 +1,27 @@
+# The solver library: lattice units, lattice Boltzmann, scenes, outputs. It knows nothing of SQLite,
+# NLopt or reports (architecture.md).
+add_library(suffosion_solver STATIC
+  core/error.cpp
+  units/unit_system.cpp
+  lbm/lattice.cpp
+  lbm/reference_kernel.cpp
+  scene/toml_reader.cpp
+  scene/fluid_scene.cpp
+  io/vtk_writer.cpp
+  io/png_writer.cpp
+  io/colormap.cpp
+  sim/fluid_run.cpp
+  verify/lbm_cases.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp
+)
+target_include_directories(suffosion_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(suffosion_solver
+  PUBLIC OpenMP::OpenMP_CXX suffosion_codegen
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE suffosion_warnings PNG::PNG)
+target_compile_definitions(suffosion_solver PRIVATE SUFFOSION_VERSION="${SUFFOSION_GIT_VERSION}")
+
+# The demo scene is compiled in, so that the main job runs on embedded defaults.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/data/scenes/demo_fluid.toml)
+file(READ ${PROJECT_SOURCE_DIR}/data/scenes/demo_fluid.toml DEMO_FLUID_TOML)
+configure_file(scene/embedded_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp @ONLY)

@@ -1,0 +1,461 @@
+#include "lbm/lattice.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <new>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace suffosion::lbm {
+
+using d2q9::cx;
+using d2q9::cy;
+using d2q9::opposite;
+
+namespace {
+
+template <class T>
+T* allocate_aligned(std::size_t count) {
+  // 64-byte alignment: each direction's array starts on a cache line (n_ is a multiple of 16).
+  void* p = std::aligned_alloc(64, ((count * sizeof(T) + 63) / 64) * 64);
+  if (!p) throw std::bad_alloc();
+  return static_cast<T*>(p);
+}
+
+template <class T>
+void free_aligned(T* p) {
+  std::free(p);
+}
+
+// Inward normal and tangent of each side, indexed by Side.
+constexpr int normal_x[4] = {1, -1, 0, 0};
+constexpr int normal_y[4] = {0, 0, 1, -1};
+
+}  // namespace
+
+template <class T>
+Lattice<T>::Lattice(const LatticeConfig& config)
+    : config_(config),
+      nx_(config.nx),
+      ny_(config.ny),
+      sx_(config.nx + 2),
+      sy_(config.ny + 2),
+      n_(0),
+      f_(nullptr, free_aligned<T>) {
+  if (nx_ < 1 || ny_ < 1)
+    throw SceneError("domain", "the lattice needs at least 1 x 1 nodes, got " + std::to_string(nx_) + " x " +
+                                   std::to_string(ny_),
+                     "make the domain larger than one lattice spacing in each direction");
+  if (!(config.omega_plus > 0.0 && config.omega_plus < 2.0) || !(config.omega_minus > 0.0 && config.omega_minus < 2.0))
+    throw UnitsError("lattice", "relaxation rates must lie in (0, 2); got omega+ = " + std::to_string(config.omega_plus) +
+                                    ", omega- = " + std::to_string(config.omega_minus),
+                     "check the viscosity and the magic parameter (tau must exceed 1/2)");
+  for (int a = 0; a < 2; ++a) {
+    const auto& s0 = config.sides[2 * a];
+    const auto& s1 = config.sides[2 * a + 1];
+    if ((s0.type == SideType::periodic) != (s1.type == SideType::periodic))
+      throw SceneError(a == 0 ? "boundary.west/east" : "boundary.south/north",
+                       "a periodic side needs its opposite side periodic too",
+                       "make both sides periodic or neither");
+  }
+  const bool x_pressure = config.sides[0].type == SideType::pressure || config.sides[1].type == SideType::pressure;
+  const bool y_pressure = config.sides[2].type == SideType::pressure || config.sides[3].type == SideType::pressure;
+  if (x_pressure && y_pressure)
+    throw SceneError("boundary", "pressure sides on two adjacent sides meet in a corner the Zou-He scheme cannot close",
+                     "hold the pressure on one side or on two opposite sides, and make the others walls");
+  const std::size_t frame = std::size_t(sx_) * std::size_t(sy_);
+  if (frame > std::size_t(INT32_MAX) / 9)
+    throw SceneError("domain", "the lattice of " + std::to_string(frame) + " nodes is too large for 32-bit links",
+                     "coarsen the resolution");
+  n_ = (frame + 15) / 16 * 16;
+  for (int i = 0; i < 9; ++i) offset_[i] = cx[i] + std::ptrdiff_t(cy[i]) * sx_;
+  rates_ = {T(config.omega_plus), T(config.omega_minus)};
+  f_.reset(allocate_aligned<T>(9 * n_));
+  for (std::size_t k = 0; k < 9 * n_; ++k) f_[k] = T(0);
+  flags_.assign(n_, ghost_flag);
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) flags_[node(x, y)] = fluid_flag;
+}
+
+template <class T>
+std::size_t Lattice<T>::incoming_slot(std::size_t nd, int i, bool odd) const {
+  if (odd) return std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]);
+  return std::size_t(i) * n_ + nd;
+}
+
+template <class T>
+void Lattice<T>::set_solid(int x, int y, bool solid) {
+  const std::size_t nd = node(x, y);
+  const std::uint8_t want = solid ? solid_flag : fluid_flag;
+  if (flags_[nd] == want) return;
+  if (!solid) turned_fluid_.push_back(nd);
+  flags_[nd] = want;
+  dirty_ = true;
+}
+
+template <class T>
+void Lattice<T>::initialise(double rho, double ux, double uy) {
+  initialise_with([&](int, int, double& r, double& u, double& v) {
+    r = rho;
+    u = ux;
+    v = uy;
+  });
+}
+
+template <class T>
+void Lattice<T>::refill(std::size_t nd, bool odd) {
+  // Equilibrium at the mean density of the fluid neighbours, at rest [Krueger et al. 2017, sec. 11.4.2].
+  double rho_sum = 0.0;
+  int count = 0;
+  for (int i = 1; i < 9; ++i) {
+    const std::size_t nb = std::size_t(std::ptrdiff_t(nd) + offset_[i]);
+    if (flags_[nb] != fluid_flag) continue;  // solid, ghost, or uncovered itself (refill_flag)
+    double rho = 1.0;
+    for (int k = 0; k < 9; ++k) rho += double(f_[incoming_slot(nb, k, odd)]);
+    rho_sum += rho;
+    ++count;
+  }
+  const T rho = T(count > 0 ? rho_sum / count : 1.0);
+  for (int i = 0; i < 9; ++i) f_[incoming_slot(nd, i, odd)] = equilibrium_shifted<T>(i, rho, T(0), T(0));
+}
+
+template <class T>
+void Lattice<T>::update_topology() {
+  if (!dirty_) return;
+  const bool odd = next_odd();
+  // Uncovered nodes are flagged apart while they are refilled, so that none takes its density from another.
+  for (std::size_t nd : turned_fluid_)
+    if (flags_[nd] == fluid_flag) flags_[nd] = refill_flag;
+  for (std::size_t nd : turned_fluid_)
+    if (flags_[nd] == refill_flag) refill(nd, odd);
+  for (std::size_t nd : turned_fluid_)
+    if (flags_[nd] == refill_flag) flags_[nd] = fluid_flag;
+  turned_fluid_.clear();
+
+  // Fluid spans, row by row.
+  spans_.clear();
+  row_span_begin_.assign(std::size_t(ny_) + 1, 0);
+  fluid_count_ = 0;
+  for (int y = 0; y < ny_; ++y) {
+    row_span_begin_[std::size_t(y)] = std::int32_t(spans_.size());
+    int x = 0;
+    while (x < nx_) {
+      while (x < nx_ && flags_[node(x, y)] != fluid_flag) ++x;
+      const int begin = x;
+      while (x < nx_ && flags_[node(x, y)] == fluid_flag) ++x;
+      if (x > begin) {
+        spans_.push_back({std::int32_t(node(begin, y)), std::int32_t(node(x - 1, y) + 1)});
+        fluid_count_ += std::size_t(x - begin);
+      }
+    }
+  }
+  row_span_begin_[std::size_t(ny_)] = std::int32_t(spans_.size());
+
+  // Where does the link into fluid node (x, y) along c_i come from?  Periodic sides wrap first; a source
+  // still outside the box belongs to a side: a pressure side where one is involved (its corners too), else
+  // a wall side (the y side at a corner of two walls).
+  auto wrap = [](int v, int n, bool periodic) { return periodic ? (v % n + n) % n : v; };
+  const bool px = config_.sides[0].type == SideType::periodic;
+  const bool py = config_.sides[2].type == SideType::periodic;
+  auto outside_side = [&](int x, int y) -> int {
+    const int sxi = x < 0 ? 0 : (x >= nx_ ? 1 : -1);
+    const int syi = y < 0 ? 2 : (y >= ny_ ? 3 : -1);
+    if (sxi >= 0 && config_.sides[std::size_t(sxi)].type == SideType::pressure) return sxi;
+    if (syi >= 0 && config_.sides[std::size_t(syi)].type == SideType::pressure) return syi;
+    return syi >= 0 ? syi : sxi;
+  };
+
+  bounce_.clear();
+  pressure_.clear();
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const std::size_t nd = node(x, y);
+      if (flags_[nd] != fluid_flag) continue;
+      int pressure_side = -1;
+      for (int i = 1; i < 9; ++i) {
+        const int sxn = wrap(x - cx[i], nx_, px), syn = wrap(y - cy[i], ny_, py);
+        const bool inside = sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_;
+        if (inside) {
+          if (flags_[node(sxn, syn)] == solid_flag) bounce_.push_back({std::int32_t(nd), std::int8_t(i), T(0)});
+          continue;
+        }
+        const int side = outside_side(sxn, syn);
+        const SideCondition& sc = config_.sides[std::size_t(side)];
+        if (sc.type == SideType::pressure) {
+          pressure_side = side;
+        } else {
+          const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
+          bounce_.push_back({std::int32_t(nd), std::int8_t(i), T(6.0 * d2q9::w[i] * cu)});
+        }
+      }
+      if (pressure_side >= 0) pressure_.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
+    }
+
+  // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
+  // node g - c_j), paired with the same slot of the wrapped ghost position.
+  periodic_.clear();
+  if (px || py) {
+    for (int gy = -1; gy <= ny_; ++gy)
+      for (int gx = -1; gx <= nx_; ++gx) {
+        if (gx >= 0 && gx < nx_ && gy >= 0 && gy < ny_) continue;
+        const int wx = wrap(gx, nx_, px), wy = wrap(gy, ny_, py);
+        if (wx < 0 || wx >= nx_ || wy < 0 || wy >= ny_) continue;  // outside through a non-periodic side
+        for (int j = 1; j < 9; ++j) {
+          const int ox = gx - cx[j], oy = gy - cy[j];
+          if (ox < 0 || ox >= nx_ || oy < 0 || oy >= ny_) continue;
+          periodic_.push_back({std::int32_t(std::size_t(j) * n_ + node(gx, gy)),
+                               std::int32_t(std::size_t(j) * n_ + node(wx, wy))});
+        }
+      }
+  }
+  dirty_ = false;
+  apply_boundaries(odd);
+}
+
+template <class T>
+void Lattice<T>::apply_boundaries(bool odd) {
+  T* f = f_.get();
+  // Half-way bounce-back: the incoming f_i at node x is the f_opp(i)* that x sent towards the wall in the
+  // previous step (plus the moving-wall term). After an even sweep it sits in slot(i, x) and the odd sweep
+  // reads slot(opp(i), x - c_i); after an odd sweep it sits in slot(opp(i), x - c_i) and the even sweep
+  // reads slot(i, x).
+  // Periodic images first: a bounce-back or Zou-He link may read or write a ghost slot.
+  if (odd)
+    for (const PeriodicPair& p : periodic_) f[p.ghost_slot] = f[p.interior_slot];
+  const std::ptrdiff_t n = std::ptrdiff_t(n_);
+  const std::size_t count = bounce_.size();
+#pragma omp parallel for schedule(static) if (count > 20000)
+  for (std::size_t k = 0; k < count; ++k) {
+    const BounceLink& b = bounce_[k];
+    const int i = b.dir;
+    const std::ptrdiff_t here = i * n + b.node;
+    const std::ptrdiff_t there = opposite[i] * n + b.node - offset_[i];
+    if (odd)
+      f[there] = f[here] + b.wall_term;
+    else
+      f[here] = f[there] + b.wall_term;
+  }
+  for (const PressureNode& p : pressure_) zou_he(p, odd);
+}
+
+template <class T>
+void Lattice<T>::copy_back_periodic() {
+  T* f = f_.get();
+  for (const PeriodicPair& p : periodic_) f[p.interior_slot] = f[p.ghost_slot];
+}
+
+template <class T>
+void Lattice<T>::zou_he(const PressureNode& p, bool odd) {
+  // Zou & He 1997 with inward normal n and tangent t, tangential velocity 0, density rho held:
+  //   u_n = 1 - (sum_{c.n=0} f + 2 sum_{c.n<0} f) / rho
+  //   f_i = f_opp(i) + 2/3 rho u_n                                   (c_i = n)
+  //   f_i = f_opp(i) - 1/2 (c_i.t)(f_t - f_-t) + 1/6 rho u_n         (diagonal c_i, c_i.n = 1)
+  // The differences are the same for shifted populations g = f - w (w_i = w_opp(i)); rho = 1 + sum g.
+  T* f = f_.get();
+  const int side = p.side;
+  const int nxs = normal_x[side], nys = normal_y[side];
+  const int tx = -nys, ty = nxs;  // tangent: n rotated by +90 degrees
+  std::size_t slot[9];
+  double g[9];
+  for (int i = 0; i < 9; ++i) {
+    slot[i] = incoming_slot(std::size_t(p.node), i, odd);
+    g[i] = double(f[slot[i]]);
+  }
+  const double rho = config_.sides[std::size_t(side)].density;
+  double known = 0.0;
+  int dir_n = 0, dir_t = 0, dir_mt = 0;
+  for (int i = 0; i < 9; ++i) {
+    const int cn = cx[i] * nxs + cy[i] * nys;
+    const double fi = g[i] + d2q9::w[i];
+    if (cn == 0) known += fi;
+    if (cn < 0) known += 2.0 * fi;
+    if (cn == 1 && cx[i] * tx + cy[i] * ty == 0) dir_n = i;
+    if (cx[i] == tx && cy[i] == ty) dir_t = i;
+    if (cx[i] == -tx && cy[i] == -ty) dir_mt = i;
+  }
+  const double rho_un = rho - known;  // rho u_n
+  const double dt = g[dir_t] - g[dir_mt];
+  for (int i = 1; i < 9; ++i) {
+    const int cn = cx[i] * nxs + cy[i] * nys;
+    if (cn != 1) continue;
+    const int ct = cx[i] * tx + cy[i] * ty;
+    double gi = g[opposite[i]];
+    gi += (i == dir_n) ? (2.0 / 3.0) * rho_un : (-0.5 * ct * dt + rho_un / 6.0);
+    f[slot[i]] = T(gi);
+  }
+}
+
+template <class T>
+template <bool Odd, bool Force>
+std::int64_t Lattice<T>::sweep() {
+  T* __restrict f = f_.get();
+  const std::ptrdiff_t n = std::ptrdiff_t(n_);
+  std::ptrdiff_t off[9];
+  for (int i = 0; i < 9; ++i) off[i] = offset_[i];
+  const TrtRates<T> r = rates_;
+  const T fx = T(config_.force_x), fy = T(config_.force_y);
+  const T u2_max = T(config_.max_lattice_velocity * config_.max_lattice_velocity);
+  const Span* spans = spans_.data();
+  const std::int32_t* row_begin = row_span_begin_.data();
+  const int rows = ny_;
+  std::int64_t bad = 0;
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+  for (int y = 0; y < rows; ++y) {
+    for (std::int32_t s = row_begin[y]; s < row_begin[y + 1]; ++s) {
+      const std::ptrdiff_t b = spans[s].begin, e = spans[s].end;
+#pragma omp simd reduction(+ : bad)
+      for (std::ptrdiff_t nd = b; nd < e; ++nd) {
+        T g[9];
+        if constexpr (Odd) {
+          g[0] = f[nd];
+          g[1] = f[3 * n + nd - off[1]];
+          g[2] = f[4 * n + nd - off[2]];
+          g[3] = f[1 * n + nd - off[3]];
+          g[4] = f[2 * n + nd - off[4]];
+          g[5] = f[7 * n + nd - off[5]];
+          g[6] = f[8 * n + nd - off[6]];
+          g[7] = f[5 * n + nd - off[7]];
+          g[8] = f[6 * n + nd - off[8]];
+        } else {
+          for (int i = 0; i < 9; ++i) g[i] = f[i * n + nd];
+        }
+        T ux, uy;
+        const T rho = collide_trt<T, Force>(g, r, fx, fy, ux, uy);
+        bad += !(rho > T(0) && ux * ux + uy * uy < u2_max);
+        if constexpr (Odd) {
+          f[nd] = g[0];
+          for (int i = 1; i < 9; ++i) f[i * n + nd + off[i]] = g[i];
+        } else {
+          f[nd] = g[0];
+          f[3 * n + nd] = g[1];
+          f[4 * n + nd] = g[2];
+          f[1 * n + nd] = g[3];
+          f[2 * n + nd] = g[4];
+          f[7 * n + nd] = g[5];
+          f[8 * n + nd] = g[6];
+          f[5 * n + nd] = g[7];
+          f[6 * n + nd] = g[8];
+        }
+      }
+    }
+  }
+  return bad;
+}
+
+template <class T>
+void Lattice<T>::step() {
+  update_topology();
+  const bool odd = next_odd();
+  const bool force = config_.force_x != 0.0 || config_.force_y != 0.0;
+  std::int64_t bad;
+  if (odd)
+    bad = force ? sweep<true, true>() : sweep<true, false>();
+  else
+    bad = force ? sweep<false, true>() : sweep<false, false>();
+  if (odd) copy_back_periodic();
+  if (bad > 0) report_instability();
+  ++steps_;
+  apply_boundaries(next_odd());
+}
+
+template <class T>
+void Lattice<T>::report_instability() const {
+  // The sweep has written post-collision values; find the first node whose post-collision moments are bad
+  // (moments are conserved by the collision, so they are the ones the sweep tested).
+  const bool odd = next_odd();
+  const double u_max = config_.max_lattice_velocity;
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const std::size_t nd = node(x, y);
+      if (flags_[nd] != fluid_flag) continue;
+      double g[9];
+      for (int i = 0; i < 9; ++i) {
+        // Post-collision f_i* lies where the sweep wrote it: slot(opp(i), x) after an even sweep,
+        // slot(i, x + c_i) after an odd one.
+        const std::size_t s = odd ? std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(nd) + offset_[i])
+                                  : std::size_t(opposite[i]) * n_ + nd;
+        g[i] = double(f_[s]);
+      }
+      double rho = 1.0, jx = 0.0, jy = 0.0;
+      for (int i = 0; i < 9; ++i) {
+        rho += g[i];
+        jx += cx[i] * g[i];
+        jy += cy[i] * g[i];
+      }
+      const double ux = (jx + 0.5 * config_.force_x) / rho, uy = (jy + 0.5 * config_.force_y) / rho;
+      const double speed = std::sqrt(ux * ux + uy * uy);
+      if (rho > 0.0 && speed < u_max) continue;
+      std::ostringstream what;
+      what.precision(6);
+      if (!std::isfinite(rho) || !std::isfinite(speed))
+        what << "the fluid state became NaN or infinite";
+      else if (!(rho > 0.0))
+        what << "the fluid density became non-positive (rho = " << rho << ")";
+      else
+        what << "the lattice velocity |u| = " << speed << " exceeded the hard limit " << u_max;
+      throw InstabilityError(steps_, "lattice node (" + std::to_string(x) + ", " + std::to_string(y) + ")",
+                             what.str(),
+                             "raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), "
+                             "use the magic parameter 1/4, or lower the driving pressure or force");
+    }
+  throw InstabilityError(steps_, "lattice", "the sweep flagged an unstable node that could not be located",
+                         "rerun with double precision");
+}
+
+template <class T>
+Moments Lattice<T>::moments(int x, int y) const {
+  const std::size_t nd = node(x, y);
+  if (flags_[nd] != fluid_flag) return {1.0, 0.0, 0.0};
+  const bool odd = next_odd();
+  double rho = 1.0, jx = 0.0, jy = 0.0;
+  for (int i = 0; i < 9; ++i) {
+    const double g = double(f_[incoming_slot(nd, i, odd)]);
+    rho += g;
+    jx += cx[i] * g;
+    jy += cy[i] * g;
+  }
+  return {rho, (jx + 0.5 * config_.force_x) / rho, (jy + 0.5 * config_.force_y) / rho};
+}
+
+template <class T>
+double Lattice<T>::population(int x, int y, int i) const {
+  return double(f_[incoming_slot(node(x, y), i, next_odd())]) + d2q9::w[i];
+}
+
+template <class T>
+void Lattice<T>::set_population(int x, int y, int i, double value) {
+  f_[incoming_slot(node(x, y), i, next_odd())] = T(value - d2q9::w[i]);
+}
+
+template <class T>
+double Lattice<T>::total_mass() const {
+  double m = 0.0;
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x)
+      if (!is_solid(x, y)) m += moments(x, y).rho;
+  return m;
+}
+
+template <class T>
+std::array<double, 2> Lattice<T>::total_momentum() const {
+  const bool odd = next_odd();
+  std::array<double, 2> j{0.0, 0.0};
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const std::size_t nd = node(x, y);
+      if (flags_[nd] != fluid_flag) continue;
+      for (int i = 0; i < 9; ++i) {
+        const double g = double(f_[incoming_slot(nd, i, odd)]);
+        j[0] += cx[i] * g;
+        j[1] += cy[i] * g;
+      }
+    }
+  return j;
+}
+
+template class Lattice<float>;
+template class Lattice<double>;
+
+}  // namespace suffosion::lbm

@@ -1,0 +1,159 @@
+#pragma once
+// D2Q9 TRT lattice-Boltzmann fluid on a rectangle of nx x ny nodes, in lattice units.
+//
+// Layout (architecture.md rule 2): populations as structure of arrays, slot(i, node) = i * n + node, over a
+// frame padded by one ghost node on each side (node = (y + 1) * sx + (x + 1), sx = nx + 2). The frame lets
+// the sweep read neighbours without bounds tests; ghost nodes hold periodic copies and boundary values.
+//
+// Streaming: the AA pattern (Bailey et al. 2009), in place, one copy of the populations:
+//   even step: node x reads f_i from slot(i, x), collides, writes f_i* to slot(opp(i), x);
+//   odd step:  node x reads f_i from slot(opp(i), x - c_i), collides, writes f_i* to slot(i, x + c_i).
+// Each slot is read and written by exactly one node per step, so the sweep is race-free. The sweep runs
+// only over runs of consecutive fluid nodes ("spans") and holds no flag test; boundary links are handled
+// apart, before each sweep, from link lists rebuilt only when the solid mask changes:
+//   - half-way bounce-back (Ladd 1994) from solid nodes and wall sides, with the moving-wall term
+//     f_i = f_opp(i)* + 6 w_i (c_i . u_wall);
+//   - Zou & He (1997) density (pressure) sides, zero tangential velocity;
+//   - periodic sides by ghost copies.
+// A node that turns from solid to fluid is refilled with the equilibrium at the mean density of its fluid
+// neighbours and zero velocity.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "lbm/trt.hpp"
+
+namespace suffosion::lbm {
+
+enum class Side { west = 0, east = 1, south = 2, north = 3 };
+enum class SideType { periodic, wall, pressure };
+
+struct SideCondition {
+  SideType type = SideType::wall;
+  double density = 1.0;  // lattice density held on a pressure side (rho = 1 + 3 dP / (rho_f c^2))
+  double wall_ux = 0.0;  // tangential and normal velocity of a wall side (lattice units)
+  double wall_uy = 0.0;
+};
+
+struct LatticeConfig {
+  int nx = 0, ny = 0;
+  double omega_plus = 1.0;
+  double omega_minus = 1.0;
+  double force_x = 0.0, force_y = 0.0;     // uniform body force density (Guo), lattice units
+  std::array<SideCondition, 4> sides{};    // indexed by Side
+  double max_lattice_velocity = 0.4;       // |u| above this is reported as an instability
+};
+
+struct Moments {
+  double rho, ux, uy;
+};
+
+template <class T>
+class Lattice {
+ public:
+  explicit Lattice(const LatticeConfig& config);
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  std::int64_t steps() const { return steps_; }
+  const LatticeConfig& config() const { return config_; }
+
+  // Solid mask. Changes take effect at the next step() or update_topology().
+  void set_solid(int x, int y, bool solid);
+  bool is_solid(int x, int y) const { return flags_[node(x, y)] == solid_flag; }
+  std::size_t fluid_nodes() const { return fluid_count_; }
+  void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
+
+  // Every fluid node at equilibrium with the given density and velocity.
+  void initialise(double rho, double ux, double uy);
+  // Per-node initial state: fn(x, y, rho, ux, uy) fills the three values.
+  template <class Fn>
+  void initialise_with(Fn&& fn);
+
+  // One time step. Throws InstabilityError (step, node, values) on NaN, non-positive density or a
+  // velocity above max_lattice_velocity, detected in the sweep itself.
+  void step();
+
+  // Macroscopic fields at a node (force-corrected velocity). Solid nodes give rho = 1, u = 0.
+  Moments moments(int x, int y) const;
+  // Incoming (post-streaming) population f_i at a fluid node, unshifted; for tests and probes.
+  double population(int x, int y, int i) const;
+  void set_population(int x, int y, int i, double f);
+
+  double total_mass() const;                        // sum of rho over fluid nodes
+  std::array<double, 2> total_momentum() const;     // sum of rho u (without the F/2 correction)
+
+  // Bytes moved from and to memory per fluid-node update by the sweep (AA pattern: 2 * 9 * sizeof(T)).
+  static constexpr std::size_t bytes_per_update() { return 2 * 9 * sizeof(T); }
+
+ private:
+  static constexpr std::uint8_t fluid_flag = 0, solid_flag = 1, ghost_flag = 2, refill_flag = 3;
+
+  struct Span {
+    std::int32_t begin, end;  // node indices, end exclusive
+  };
+  struct BounceLink {
+    std::int32_t node;   // fluid node
+    std::int8_t dir;     // incoming direction i (from the wall into the node)
+    T wall_term;         // 6 w_i (c_i . u_wall)
+  };
+  struct PressureNode {
+    std::int32_t node;
+    std::int8_t side;
+  };
+  struct PeriodicPair {
+    std::int32_t ghost_slot, interior_slot;
+  };
+
+  std::size_t node(int x, int y) const { return std::size_t(y + 1) * std::size_t(sx_) + std::size_t(x + 1); }
+  // Slot holding the incoming f_i of `nd` before a step of the given parity.
+  std::size_t incoming_slot(std::size_t nd, int i, bool odd) const;
+  bool next_odd() const { return (steps_ & 1) != 0; }
+
+  template <bool Odd, bool Force>
+  std::int64_t sweep();
+  void apply_boundaries(bool odd);  // periodic fills, bounce-back, then Zou-He, for the next sweep
+  void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
+  void zou_he(const PressureNode& p, bool odd);
+  [[noreturn]] void report_instability() const;
+  void refill(std::size_t nd, bool odd);
+
+  LatticeConfig config_;
+  int nx_, ny_, sx_, sy_;
+  std::size_t n_;  // slots per direction (padded frame size, rounded up for alignment)
+  std::ptrdiff_t offset_[9];
+  TrtRates<T> rates_;
+  std::unique_ptr<T[], void (*)(T*)> f_;
+  std::vector<std::uint8_t> flags_;
+  std::vector<std::size_t> turned_fluid_;
+  std::vector<Span> spans_;
+  std::vector<std::int32_t> row_span_begin_;  // spans of row y: [row_span_begin_[y], row_span_begin_[y+1])
+  std::vector<BounceLink> bounce_;
+  std::vector<PressureNode> pressure_;
+  std::vector<PeriodicPair> periodic_;
+  std::size_t fluid_count_ = 0;
+  std::int64_t steps_ = 0;
+  bool dirty_ = true;
+};
+
+template <class T>
+template <class Fn>
+void Lattice<T>::initialise_with(Fn&& fn) {
+  update_topology();
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      double rho = 1.0, ux = 0.0, uy = 0.0;
+      fn(x, y, rho, ux, uy);
+      const std::size_t nd = node(x, y);
+      for (int i = 0; i < 9; ++i)
+        f_[incoming_slot(nd, i, next_odd())] = equilibrium_shifted<T>(i, T(rho), T(ux), T(uy));
+    }
+  apply_boundaries(next_odd());
+}
+
+extern template class Lattice<float>;
+extern template class Lattice<double>;
+
+}  // namespace suffosion::lbm

@@ -1,0 +1,200 @@
+#include "scene/toml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace suffosion::scene {
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+namespace {
+std::string where(const std::string& source, const toml::node& node, const std::string& key) {
+  const auto& src = node.source();
+  std::string at = source;
+  if (src.begin.line > 0) at += ":" + std::to_string(src.begin.line);
+  return at + ": " + key;
+}
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+TableReader::TableReader(const toml::table* table, std::string path, std::string source)
+    : table_(table), path_(std::move(path)), source_(std::move(source)) {}
+
+bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+const toml::node* TableReader::get(const std::string& key) {
+  read_.insert(key);
+  if (!table_) return nullptr;
+  return table_->get(key);
+}
+
+double TableReader::number(const std::string& key, double min, double max) {
+  if (!has(key))
+    throw SceneError(source_ + ": " + key_path(key), "required value is missing",
+                     "add " + key + " = <number> to the [" + path_ + "] table");
+  return number(key, 0.0, min, max);
+}
+
+double TableReader::number(const std::string& key, double fallback, double min, double max) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  std::optional<double> v = node->value<double>();  // integers convert too
+  if (!v || !node->is_number())
+    throw SceneError(where(source_, *node, key_path(key)), "expected a number",
+                     "write a number, e.g. " + key + " = " + show(fallback));
+  if (!std::isfinite(*v) || *v < min || *v > max)
+    throw SceneError(where(source_, *node, key_path(key)),
+                     "value " + show(*v) + " is out of range [" + show(min) + ", " + show(max) + "]",
+                     "choose a value in that range");
+  return *v;
+}
+
+std::int64_t TableReader::integer(const std::string& key, std::int64_t fallback, std::int64_t min,
+                                  std::int64_t max) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  if (!node->is_integer())
+    throw SceneError(where(source_, *node, key_path(key)), "expected an integer",
+                     "write a whole number, e.g. " + key + " = " + std::to_string(fallback));
+  const std::int64_t v = *node->value<std::int64_t>();
+  if (v < min || v > max)
+    throw SceneError(where(source_, *node, key_path(key)),
+                     "value " + std::to_string(v) + " is out of range [" + std::to_string(min) + ", " +
+                         std::to_string(max) + "]",
+                     "choose a value in that range");
+  return v;
+}
+
+bool TableReader::boolean(const std::string& key, bool fallback) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  if (!node->is_boolean())
+    throw SceneError(where(source_, *node, key_path(key)), "expected true or false",
+                     "write " + key + " = " + (fallback ? "true" : "false"));
+  return *node->value<bool>();
+}
+
+std::string TableReader::text(const std::string& key, const std::string& fallback,
+                              const std::vector<std::string>& allowed) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  if (!node->is_string())
+    throw SceneError(where(source_, *node, key_path(key)), "expected a quoted string",
+                     "write " + key + " = \"" + fallback + "\"");
+  std::string v = *node->value<std::string>();
+  if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "\"" : ", \"") + a + "\"";
+    throw SceneError(where(source_, *node, key_path(key)), "\"" + v + "\" is not one of " + list,
+                     "use one of the listed values");
+  }
+  return v;
+}
+
+std::array<double, 2> TableReader::pair(const std::string& key, std::array<double, 2> fallback) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  const toml::array* arr = node->as_array();
+  if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
+    throw SceneError(where(source_, *node, key_path(key)), "expected a pair of numbers [x, y]",
+                     "write " + key + " = [" + show(fallback[0]) + ", " + show(fallback[1]) + "]");
+  return {*(*arr)[0].value<double>(), *(*arr)[1].value<double>()};
+}
+
+std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key) {
+  std::vector<std::array<double, 2>> out;
+  const toml::node* node = get(key);
+  if (!node) return out;
+  const toml::array* arr = node->as_array();
+  if (!arr)
+    throw SceneError(where(source_, *node, key_path(key)), "expected a list of [x, y] pairs",
+                     "write " + key + " = [[x1, y1], [x2, y2]]");
+  for (const auto& item : *arr) {
+    const toml::array* p = item.as_array();
+    if (!p || p->size() != 2 || !(*p)[0].is_number() || !(*p)[1].is_number())
+      throw SceneError(where(source_, item, key_path(key)), "expected a pair of numbers [x, y]",
+                       "write each entry as [x, y] in metres");
+    out.push_back({*(*p)[0].value<double>(), *(*p)[1].value<double>()});
+  }
+  return out;
+}
+
+TableReader TableReader::table(const std::string& key) {
+  const toml::node* node = get(key);
+  if (node && !node->is_table())
+    throw SceneError(where(source_, *node, key_path(key)), "expected a table",
+                     "write it as a [" + key_path(key) + "] section");
+  return TableReader(node ? node->as_table() : nullptr, key_path(key), source_);
+}
+
+std::vector<TableReader> TableReader::array_of_tables(const std::string& key) {
+  std::vector<TableReader> out;
+  const toml::node* node = get(key);
+  if (!node) return out;
+  const toml::array* arr = node->as_array();
+  if (!arr || !arr->is_array_of_tables())
+    throw SceneError(where(source_, *node, key_path(key)), "expected an array of tables",
+                     "write each entry as a [[" + key_path(key) + "]] section");
+  for (std::size_t k = 0; k < arr->size(); ++k)
+    out.emplace_back((*arr)[k].as_table(), key_path(key) + "[" + std::to_string(k) + "]", source_);
+  return out;
+}
+
+void TableReader::finish() const {
+  if (!table_) return;
+  for (const auto& [k, v] : *table_) {
+    const std::string key(k.str());
+    if (read_.count(key)) continue;
+    std::string nearest;
+    std::size_t best = 4;  // suggest only close matches
+    for (const auto& known : read_) {
+      const std::size_t d = edit_distance(key, known);
+      if (d < best) best = d, nearest = known;
+    }
+    throw SceneError(where(source_, v, key_path(key)), "unknown key",
+                     nearest.empty() ? "remove it (see the README for the keys of this table)"
+                                     : "did you mean " + key_path(nearest) + "?");
+  }
+}
+
+Document::Document() = default;
+Document::~Document() = default;
+Document::Document(Document&&) noexcept = default;
+
+Document Document::from_text(const std::string& text, const std::string& source_name) {
+  Document d;
+  d.source_ = source_name;
+  try {
+    d.table_ = std::make_unique<toml::table>(toml::parse(text, source_name));
+  } catch (const toml::parse_error& e) {
+    const auto& b = e.source().begin;
+    throw SceneError(source_name + ":" + std::to_string(b.line) + ":" + std::to_string(b.column),
+                     "not valid TOML: " + std::string(e.description()), "fix the syntax at that line");
+  }
+  return d;
+}
+
+TableReader Document::root() { return TableReader(table_.get(), "", source_); }
+
+}  // namespace suffosion::scene

@@ -1,0 +1,63 @@
+#pragma once
+// Reading scene values from TOML with the checks every scene key gets: type, range, unknown keys.
+// Errors carry the key path ("fluid.viscosity") and, for unknown keys, the nearest known key.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace suffosion::scene {
+
+// A view of one table of a scene file that remembers which keys were read, so that finish() can refuse
+// the keys nobody asked for (a typo must not be silently ignored).
+class TableReader {
+ public:
+  TableReader(const toml::table* table, std::string path, std::string source);
+
+  bool has(const std::string& key) const;
+  double number(const std::string& key, double fallback, double min, double max);
+  double number(const std::string& key, double min, double max);  // required
+  std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max);
+  bool boolean(const std::string& key, bool fallback);
+  std::string text(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  std::array<double, 2> pair(const std::string& key, std::array<double, 2> fallback);
+  std::vector<std::array<double, 2>> pairs(const std::string& key);
+  TableReader table(const std::string& key);  // a missing table reads as empty
+  std::vector<TableReader> array_of_tables(const std::string& key);
+
+  // Throws SceneError for the first key of this table that was never read.
+  void finish() const;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string key_path(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  const toml::node* get(const std::string& key);
+
+  const toml::table* table_;
+  std::string path_, source_;
+  std::set<std::string> read_;
+};
+
+// A whole scene document, parsed from text (a file's contents or embedded defaults).
+class Document {
+ public:
+  static Document from_text(const std::string& text, const std::string& source_name);
+  ~Document();
+  Document(Document&&) noexcept;
+  TableReader root();
+  const std::string& source() const { return source_; }
+
+ private:
+  Document();
+  std::unique_ptr<toml::table> table_;
+  std::string source_;
+};
+
+// Levenshtein distance, for "did you mean" hints.
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
+}  // namespace suffosion::scene

@@ -1,0 +1,27 @@
+# Three tiers (architecture.md rule 10), one executable each, labelled for CTest:
+#   unit, regression, validation (short form); validation_long runs on demand (ctest -L long).
+function(suffosion_test_tier name label)
+  add_executable(${name} ${ARGN} main.cpp)
+  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_warnings Catch2::Catch2)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SUFFOSION_BINARY="$<TARGET_FILE:suffosion>")
+  add_dependencies(${name} suffosion)
+endfunction()
+
+suffosion_test_tier(tests_unit unit
+  unit/test_units.cpp
+  unit/test_toml_reader.cpp
+  unit/test_lattice.cpp
+  unit/test_io.cpp)
+catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+
+suffosion_test_tier(tests_regression regression
+  regression/test_extreme_cases.cpp
+  regression/test_fluid_run.cpp)
+catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABELS regression)
+
+suffosion_test_tier(tests_validation validation
+  validation/test_lbm_validation.cpp)
+catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " PROPERTIES LABELS validation)
+catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " PROPERTIES LABELS long)

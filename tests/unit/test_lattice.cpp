@@ -1,0 +1,198 @@
+// Lattice invariants and the equivalence of the optimised AA-pattern lattice with the plain reference.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "core/error.hpp"
+#include "lbm/lattice.hpp"
+#include "lbm/reference_kernel.hpp"
+
+using namespace suffosion::lbm;
+
+namespace {
+
+LatticeConfig config(int nx, int ny, double tau, double magic = 3.0 / 16.0) {
+  LatticeConfig c;
+  c.nx = nx;
+  c.ny = ny;
+  c.omega_plus = 1.0 / tau;
+  c.omega_minus = omega_minus_from_magic(c.omega_plus, magic);
+  return c;
+}
+
+// Equilibrium at a random density and velocity, plus a random non-equilibrium part, at every node.
+template <class L>
+void randomise(L& lat, int nx, int ny, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      const double rho = 1 + 0.01 * d(rng), ux = 0.03 * d(rng), uy = 0.03 * d(rng);
+      for (int i = 0; i < 9; ++i) {
+        const double cu = d2q9::cx[i] * ux + d2q9::cy[i] * uy;
+        const double feq = d2q9::w[i] * rho * (1 + 3 * cu + 4.5 * cu * cu - 1.5 * (ux * ux + uy * uy));
+        lat.set_population(x, y, i, feq * (1 + 0.01 * d(rng)));
+      }
+    }
+}
+
+template <class T>
+double max_difference(const Lattice<T>& a, const ReferenceLattice& b, int nx, int ny) {
+  double worst = 0;
+  for (int y = 0; y < ny; ++y)
+    for (int x = 0; x < nx; ++x) {
+      if (a.is_solid(x, y)) continue;
+      for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.population(x, y, i) - b.population(x, y, i)));
+    }
+  return worst;
+}
+
+// Runs the optimised and the reference lattice side by side from the same random state on a random
+// solid mask (about 30 % solid) and returns the largest population difference after `steps` steps.
+template <class T>
+double compare_with_reference(LatticeConfig c, int steps, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Lattice<T> fast(c);
+  ReferenceLattice ref(c);
+  std::bernoulli_distribution solid(0.3);
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (solid(rng)) fast.set_solid(x, y, true), ref.set_solid(x, y, true);
+  fast.initialise(1.0, 0.0, 0.0);
+  ref.initialise(1.0, 0.0, 0.0);
+  std::mt19937_64 a(seed + 1), b(seed + 1);
+  randomise(fast, c.nx, c.ny, a);
+  randomise(ref, c.nx, c.ny, b);
+  fast.update_topology();
+  for (int s = 0; s < steps; ++s) {
+    fast.step();
+    ref.step();
+  }
+  return max_difference(fast, ref, c.nx, c.ny);
+}
+
+}  // namespace
+
+TEST_CASE("collide and stream conserve mass and momentum on a periodic box", "[unit][lbm]") {
+  LatticeConfig c = config(37, 23, 0.7);
+  for (auto& s : c.sides) s.type = SideType::periodic;
+  Lattice<double> lat(c);
+  lat.initialise(1.0, 0.0, 0.0);
+  std::mt19937_64 rng(3);
+  randomise(lat, c.nx, c.ny, rng);
+  const double m0 = lat.total_mass();
+  const auto j0 = lat.total_momentum();
+  for (int s = 0; s < 101; ++s) lat.step();  // odd count: ends on the other parity
+  CHECK(std::abs(lat.total_mass() - m0) < 1e-12 * m0);
+  const auto j1 = lat.total_momentum();
+  CHECK(std::abs(j1[0] - j0[0]) < 1e-13 * m0);
+  CHECK(std::abs(j1[1] - j0[1]) < 1e-13 * m0);
+}
+
+TEST_CASE("a body force adds exactly F per node and step to the momentum of a periodic box", "[unit][lbm]") {
+  LatticeConfig c = config(16, 12, 0.9);
+  for (auto& s : c.sides) s.type = SideType::periodic;
+  c.force_x = 1e-5;
+  c.force_y = -2e-6;
+  Lattice<double> lat(c);
+  lat.initialise(1.0, 0.0, 0.0);
+  const auto j0 = lat.total_momentum();
+  for (int s = 0; s < 50; ++s) lat.step();
+  const auto j1 = lat.total_momentum();
+  CHECK(j1[0] - j0[0] == Approx(50 * 16 * 12 * 1e-5).epsilon(1e-10));
+  CHECK(j1[1] - j0[1] == Approx(50 * 16 * 12 * -2e-6).epsilon(1e-10));
+}
+
+TEST_CASE("bounce-back conserves mass on a random solid mask in a closed box", "[unit][lbm]") {
+  LatticeConfig c = config(30, 20, 0.6, 0.25);
+  Lattice<double> lat(c);  // four resting walls
+  std::mt19937_64 rng(5);
+  std::bernoulli_distribution solid(0.3);
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (solid(rng)) lat.set_solid(x, y, true);
+  lat.initialise(1.0, 0.0, 0.0);
+  randomise(lat, c.nx, c.ny, rng);
+  lat.update_topology();
+  const double m0 = lat.total_mass();
+  for (int s = 0; s < 200; ++s) lat.step();
+  CHECK(std::abs(lat.total_mass() - m0) < 1e-12 * m0);
+}
+
+TEST_CASE("the AA-pattern lattice equals the plain reference on a random solid mask", "[unit][lbm]") {
+  SECTION("periodic box with a body force, double: to round-off") {
+    LatticeConfig c = config(24, 18, 0.62);
+    for (auto& s : c.sides) s.type = SideType::periodic;
+    c.force_x = 2e-5;
+    c.force_y = 1e-5;
+    CHECK(compare_with_reference<double>(c, 40, 11) < 1e-14);
+  }
+  SECTION("moving walls west/east, periodic south/north, double") {
+    LatticeConfig c = config(20, 21, 0.8, 0.25);
+    c.sides[0].wall_uy = 0.02;
+    c.sides[1].wall_uy = -0.01;
+    c.sides[2].type = c.sides[3].type = SideType::periodic;
+    CHECK(compare_with_reference<double>(c, 41, 12) < 1e-14);
+  }
+  SECTION("Zou-He pressure north/south, walls west/east (the sinkhole layout), double") {
+    LatticeConfig c = config(22, 30, 0.54);
+    c.sides[3].type = SideType::pressure;
+    c.sides[3].density = 1.01;
+    c.sides[2].type = SideType::pressure;
+    c.sides[2].density = 0.995;
+    c.sides[0].wall_ux = 0.0;
+    CHECK(compare_with_reference<double>(c, 40, 13) < 1e-13);
+  }
+  SECTION("Zou-He west/east with periodic south/north, float storage: to float round-off") {
+    LatticeConfig c = config(26, 14, 0.7);
+    c.sides[0].type = c.sides[1].type = SideType::pressure;
+    c.sides[0].density = 1.005;
+    c.sides[1].density = 1.0;
+    c.sides[2].type = c.sides[3].type = SideType::periodic;
+    CHECK(compare_with_reference<float>(c, 30, 14) < 2e-6);
+  }
+}
+
+TEST_CASE("nodes that turn fluid are refilled at their neighbours' density and at rest", "[unit][lbm]") {
+  LatticeConfig c = config(12, 12, 0.8);
+  for (auto& s : c.sides) s.type = SideType::periodic;
+  Lattice<double> lat(c);
+  lat.set_solid(5, 5, true);
+  lat.initialise(1.02, 0.0, 0.0);
+  lat.step();
+  lat.set_solid(5, 5, false);
+  lat.update_topology();
+  const Moments m = lat.moments(5, 5);
+  CHECK(m.rho == Approx(1.02).epsilon(1e-12));
+  CHECK(std::abs(m.ux) < 1e-15);
+  CHECK(lat.fluid_nodes() == 144);
+  for (int s = 0; s < 10; ++s) lat.step();
+  CHECK(lat.total_mass() == Approx(144 * 1.02).epsilon(1e-12));
+}
+
+TEST_CASE("an unstable run stops at the step it goes wrong and says where", "[unit][lbm]") {
+  LatticeConfig c = config(16, 16, 0.51);
+  for (auto& s : c.sides) s.type = SideType::periodic;
+  c.force_x = 2e-3;  // accelerates the fluid by 0.002 per step: |u| passes the limit 0.4 at step 200
+  Lattice<float> lat(c);
+  lat.initialise(1.0, 0.0, 0.0);
+  try {
+    for (int s = 0; s < 1000; ++s) lat.step();
+    FAIL("the run did not stop");
+  } catch (const suffosion::InstabilityError& e) {
+    CHECK(e.step() >= 190);
+    CHECK(e.step() <= 200);
+    CHECK_THAT(e.what(), Catch::Contains("lattice node") && Catch::Contains("exceeded the hard limit"));
+    CHECK_THAT(e.fix(), Catch::Contains("lattice speed"));
+  }
+}
+
+TEST_CASE("adjacent pressure sides and bad rates are refused", "[unit][lbm]") {
+  LatticeConfig c = config(8, 8, 0.8);
+  c.sides[0].type = SideType::pressure;
+  c.sides[3].type = SideType::pressure;
+  CHECK_THROWS_AS(Lattice<double>(c), suffosion::SceneError);
+  LatticeConfig bad = config(8, 8, 0.8);
+  bad.omega_plus = 2.0;  // tau = 1/2
+  CHECK_THROWS_AS(Lattice<double>(bad), suffosion::UnitsError);
+}

@@ -8,7 +8,7 @@
 #   ./setup.sh bench   build, then the benchmarks of bench/ (JSON in build/bench/)
 #   ./setup.sh build   install and build only
 #
-# Environment: SUFFOSION_BUILD_DIR (default build), SUFFOSION_NATIVE=ON|OFF (-march=native, default OFF),
+# Environment: SUFFOSION_BUILD_DIR (default build), SUFFOSION_NATIVE=ON|OFF (-march=native, default ON: this machine builds for itself),
 # SUFFOSION_WERROR=ON|OFF (warnings as errors; CI sets ON), SUFFOSION_JOBS (default: all cores).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
@@ -45,7 +45,7 @@ fi
 build_dir="${SUFFOSION_BUILD_DIR:-build}"
 jobs="${SUFFOSION_JOBS:-$(nproc)}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-OFF}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
+  -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 
 case "$action" in

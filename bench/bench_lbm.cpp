@@ -55,6 +55,7 @@ struct Figure {
   double mlups_domain;  // all nodes of the domain per second / 1e6 (the step rate x domain size)
   double roofline_mflups;
   double fraction;
+  std::size_t links;  // bounce-back links handled apart from the sweep
 };
 
 template <class T>
@@ -88,6 +89,7 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
   f.mlups_domain = double(nx) * ny / best / 1e6;
   f.roofline_mflups = in_place_gb_s * 1e9 / double(lbm::Lattice<T>::bytes_per_update()) / 1e6;
   f.fraction = f.mflups / f.roofline_mflups;
+  f.links = lat.boundary_links();
   return f;
 }
 
@@ -112,11 +114,11 @@ int main(int argc, char** argv) {
     figures.push_back(measure<float>(threads, nullptr, bw.in_place_gb_s));
     figures.push_back(measure<float>(threads, &mask, bw.in_place_gb_s));
   }
-  std::printf("\n%8s %8s %8s %10s %14s %12s %10s\n", "storage", "mask", "threads", "MFLUPS", "domain MLUPS",
-              "roofline", "fraction");
+  std::printf("\n%8s %8s %8s %10s %14s %12s %10s %10s\n", "storage", "mask", "threads", "MFLUPS", "domain MLUPS",
+              "roofline", "fraction", "links");
   for (const auto& f : figures)
-    std::printf("%8s %8s %8d %10.1f %14.1f %12.1f %9.1f%%\n", f.precision.c_str(), f.mask.c_str(), f.threads, f.mflups,
-                f.mlups_domain, f.roofline_mflups, 100 * f.fraction);
+    std::printf("%8s %8s %8d %10.1f %14.1f %12.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(), f.threads,
+                f.mflups, f.mlups_domain, f.roofline_mflups, 100 * f.fraction, f.links);
   std::ofstream js(json_path);
   js << "{\n  \"domain\": [" << nx << ", " << ny << "],\n  \"packing_solid_fraction\": " << solid_fraction
      << ",\n  \"bandwidth\": [";
@@ -128,7 +130,8 @@ int main(int argc, char** argv) {
     const auto& f = figures[k];
     js << "    {\"precision\": \"" << f.precision << "\", \"mask\": \"" << f.mask << "\", \"threads\": " << f.threads
        << ", \"mflups\": " << f.mflups << ", \"domain_mlups\": " << f.mlups_domain
-       << ", \"roofline_mflups\": " << f.roofline_mflups << ", \"fraction\": " << f.fraction << "}"
+       << ", \"roofline_mflups\": " << f.roofline_mflups << ", \"fraction\": " << f.fraction
+       << ", \"bounce_back_links\": " << f.links << "}"
        << (k + 1 < figures.size() ? ",\n" : "\n");
   }
   js << "  ]\n}\n";

@@ -1,5 +1,7 @@
 #include "lbm/lattice.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -134,21 +136,30 @@ void Lattice<T>::update_topology() {
     if (flags_[nd] == refill_flag) flags_[nd] = fluid_flag;
   turned_fluid_.clear();
 
-  // Fluid spans, row by row.
+  // Sweep spans, row by row: runs of fluid nodes, where runs separated by a solid gap of at most
+  // merge_gap nodes are joined across it. Skipping a gap shorter than a couple of cache lines saves almost
+  // no memory traffic, while short spans cost the vector loop its efficiency (disks of 8 nodes in a packing
+  // leave fluid runs of 3-6 nodes). Solid nodes swept this way only rewrite slots that no fluid node reads
+  // before the boundary pass overwrites them (each slot is owned by one node per step), so they are
+  // harmless; their values are never reported (see check_stability).
+  constexpr int merge_gap = int(128 / sizeof(T));
   spans_.clear();
   row_span_begin_.assign(std::size_t(ny_) + 1, 0);
   fluid_count_ = 0;
   for (int y = 0; y < ny_; ++y) {
     row_span_begin_[std::size_t(y)] = std::int32_t(spans_.size());
-    int x = 0;
+    int x = 0, open_end = -1;  // open_end: end (exclusive) of the last span of this row, -1 when none
     while (x < nx_) {
       while (x < nx_ && flags_[node(x, y)] != fluid_flag) ++x;
       const int begin = x;
       while (x < nx_ && flags_[node(x, y)] == fluid_flag) ++x;
-      if (x > begin) {
+      if (x == begin) break;
+      fluid_count_ += std::size_t(x - begin);
+      if (open_end >= 0 && begin - open_end <= merge_gap)
+        spans_.back().end = std::int32_t(node(x - 1, y) + 1);
+      else
         spans_.push_back({std::int32_t(node(begin, y)), std::int32_t(node(x - 1, y) + 1)});
-        fluid_count_ += std::size_t(x - begin);
-      }
+      open_end = x;
     }
   }
   row_span_begin_[std::size_t(ny_)] = std::int32_t(spans_.size());
@@ -167,18 +178,27 @@ void Lattice<T>::update_topology() {
     return syi >= 0 ? syi : sxi;
   };
 
-  bounce_.clear();
+  links_.clear();
+  edge_links_.clear();
   pressure_.clear();
-  for (int y = 0; y < ny_; ++y)
+  row_link_begin_.assign(std::size_t(ny_) + 1, 0);
+  for (int y = 0; y < ny_; ++y) {
+    row_link_begin_[std::size_t(y)] = std::int32_t(links_.size());
     for (int x = 0; x < nx_; ++x) {
       const std::size_t nd = node(x, y);
       if (flags_[nd] != fluid_flag) continue;
       int pressure_side = -1;
       for (int i = 1; i < 9; ++i) {
-        const int sxn = wrap(x - cx[i], nx_, px), syn = wrap(y - cy[i], ny_, py);
-        const bool inside = sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_;
-        if (inside) {
-          if (flags_[node(sxn, syn)] == solid_flag) bounce_.push_back({std::int32_t(nd), std::int8_t(i), T(0)});
+        const auto here = std::uint32_t(std::size_t(i) * n_ + nd);
+        const auto there = std::uint32_t(std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]));
+        const int ux = x - cx[i], uy = y - cy[i];
+        if (ux >= 0 && ux < nx_ && uy >= 0 && uy < ny_) {
+          if (flags_[node(ux, uy)] == solid_flag) links_.push_back({here, there});
+          continue;
+        }
+        const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
+        if (sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_) {  // periodic image
+          if (flags_[node(sxn, syn)] == solid_flag) edge_links_.push_back({here, there, T(0)});
           continue;
         }
         const int side = outside_side(sxn, syn);
@@ -187,11 +207,14 @@ void Lattice<T>::update_topology() {
           pressure_side = side;
         } else {
           const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
-          bounce_.push_back({std::int32_t(nd), std::int8_t(i), T(6.0 * d2q9::w[i] * cu)});
+          edge_links_.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
         }
       }
       if (pressure_side >= 0) pressure_.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
     }
+  }
+  row_link_begin_[std::size_t(ny_)] = std::int32_t(links_.size());
+  block_begin_.clear();
 
   // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
   // node g - c_j), paired with the same slot of the wrapped ghost position.
@@ -214,30 +237,62 @@ void Lattice<T>::update_topology() {
   apply_boundaries(odd);
 }
 
+// Half-way bounce-back: the incoming f_i at node x is the f_opp(i)* that x sent towards the wall in the
+// previous step (plus the moving-wall term). After an even sweep it sits in `here` = slot(i, x) and the
+// odd sweep reads `there` = slot(opp(i), x - c_i); after an odd sweep it sits in `there` and the even
+// sweep reads `here`.
 template <class T>
-void Lattice<T>::apply_boundaries(bool odd) {
+void Lattice<T>::bounce_rows(int y0, int y1, bool next_odd) {
   T* f = f_.get();
-  // Half-way bounce-back: the incoming f_i at node x is the f_opp(i)* that x sent towards the wall in the
-  // previous step (plus the moving-wall term). After an even sweep it sits in slot(i, x) and the odd sweep
-  // reads slot(opp(i), x - c_i); after an odd sweep it sits in slot(opp(i), x - c_i) and the even sweep
-  // reads slot(i, x).
-  // Periodic images first: a bounce-back or Zou-He link may read or write a ghost slot.
+  const Link* l = links_.data();
+  const std::int32_t b = row_link_begin_[std::size_t(y0)], e = row_link_begin_[std::size_t(y1)];
+  if (next_odd)
+    for (std::int32_t k = b; k < e; ++k) f[l[k].there] = f[l[k].here];
+  else
+    for (std::int32_t k = b; k < e; ++k) f[l[k].here] = f[l[k].there];
+}
+
+template <class T>
+void Lattice<T>::apply_edges(bool odd) {
+  T* f = f_.get();
+  // Periodic images first: an edge link or a Zou-He node may read or write a ghost slot.
   if (odd)
     for (const PeriodicPair& p : periodic_) f[p.ghost_slot] = f[p.interior_slot];
-  const std::ptrdiff_t n = std::ptrdiff_t(n_);
-  const std::size_t count = bounce_.size();
-#pragma omp parallel for schedule(static) if (count > 20000)
-  for (std::size_t k = 0; k < count; ++k) {
-    const BounceLink& b = bounce_[k];
-    const int i = b.dir;
-    const std::ptrdiff_t here = i * n + b.node;
-    const std::ptrdiff_t there = opposite[i] * n + b.node - offset_[i];
+  for (const EdgeLink& b : edge_links_) {
     if (odd)
-      f[there] = f[here] + b.wall_term;
+      f[b.there] = f[b.here] + b.wall_term;
     else
-      f[here] = f[there] + b.wall_term;
+      f[b.here] = f[b.there] + b.wall_term;
   }
   for (const PressureNode& p : pressure_) zou_he(p, odd);
+}
+
+template <class T>
+void Lattice<T>::apply_boundaries(bool odd) {
+  bounce_rows(0, ny_, odd);
+  apply_edges(odd);
+}
+
+template <class T>
+void Lattice<T>::partition_rows(int threads) {
+  // Work of a row: the nodes its spans sweep, plus the bounce-back links it fixes (each moves one value
+  // between two scattered slots: counted as half a node update).
+  std::vector<double> work(std::size_t(ny_) + 1, 0.0);
+  for (int y = 0; y < ny_; ++y) {
+    double w = 8.0;  // per-row overhead
+    for (std::int32_t s = row_span_begin_[std::size_t(y)]; s < row_span_begin_[std::size_t(y) + 1]; ++s)
+      w += double(spans_[std::size_t(s)].end - spans_[std::size_t(s)].begin);
+    w += 0.5 * double(row_link_begin_[std::size_t(y) + 1] - row_link_begin_[std::size_t(y)]);
+    work[std::size_t(y) + 1] = work[std::size_t(y)] + w;
+  }
+  block_begin_.assign(std::size_t(threads) + 1, ny_);
+  block_begin_[0] = 0;
+  int y = 0;
+  for (int t = 1; t < threads; ++t) {
+    const double target = work[std::size_t(ny_)] * t / threads;
+    while (y < ny_ && work[std::size_t(y)] < target) ++y;
+    block_begin_[std::size_t(t)] = y;
+  }
 }
 
 template <class T>
@@ -289,7 +344,7 @@ void Lattice<T>::zou_he(const PressureNode& p, bool odd) {
 
 template <class T>
 template <bool Odd, bool Force>
-std::int64_t Lattice<T>::sweep() {
+bool Lattice<T>::sweep() {
   T* __restrict f = f_.get();
   const std::ptrdiff_t n = std::ptrdiff_t(n_);
   std::ptrdiff_t off[9];
@@ -299,49 +354,64 @@ std::int64_t Lattice<T>::sweep() {
   const T u2_max = T(config_.max_lattice_velocity * config_.max_lattice_velocity);
   const Span* spans = spans_.data();
   const std::int32_t* row_begin = row_span_begin_.data();
-  const int rows = ny_;
-  std::int64_t bad = 0;
-#pragma omp parallel for schedule(static) reduction(+ : bad)
-  for (int y = 0; y < rows; ++y) {
-    for (std::int32_t s = row_begin[y]; s < row_begin[y + 1]; ++s) {
-      const std::ptrdiff_t b = spans[s].begin, e = spans[s].end;
-#pragma omp simd reduction(+ : bad)
-      for (std::ptrdiff_t nd = b; nd < e; ++nd) {
-        T g[9];
-        if constexpr (Odd) {
-          g[0] = f[nd];
-          g[1] = f[3 * n + nd - off[1]];
-          g[2] = f[4 * n + nd - off[2]];
-          g[3] = f[1 * n + nd - off[3]];
-          g[4] = f[2 * n + nd - off[4]];
-          g[5] = f[7 * n + nd - off[5]];
-          g[6] = f[8 * n + nd - off[6]];
-          g[7] = f[5 * n + nd - off[7]];
-          g[8] = f[6 * n + nd - off[8]];
-        } else {
-          for (int i = 0; i < 9; ++i) g[i] = f[i * n + nd];
-        }
-        T ux, uy;
-        const T rho = collide_trt<T, Force>(g, r, fx, fy, ux, uy);
-        bad += !(rho > T(0) && ux * ux + uy * uy < u2_max);
-        if constexpr (Odd) {
-          f[nd] = g[0];
-          for (int i = 1; i < 9; ++i) f[i * n + nd + off[i]] = g[i];
-        } else {
-          f[nd] = g[0];
-          f[3 * n + nd] = g[1];
-          f[4 * n + nd] = g[2];
-          f[1 * n + nd] = g[3];
-          f[2 * n + nd] = g[4];
-          f[7 * n + nd] = g[5];
-          f[8 * n + nd] = g[6];
-          f[5 * n + nd] = g[7];
-          f[6 * n + nd] = g[8];
+  const int threads = omp_get_max_threads();
+  if (int(block_begin_.size()) != threads + 1) partition_rows(threads);
+  const int* block = block_begin_.data();
+  T bad = 0;
+  // Each thread sweeps a block of rows and, one row behind, fixes the bounce-back links of the rows whose
+  // neighbours it has swept (a link writes slots of its solid neighbour, which a merged span may sweep).
+  // The first and last row of each block wait for the neighbouring blocks (barrier).
+#pragma omp parallel num_threads(threads) reduction(+ : bad)
+  {
+    const int t = omp_get_thread_num();
+    const int y0 = block[t], y1 = block[t + 1];
+    for (int y = y0; y < y1; ++y) {
+      for (std::int32_t s = row_begin[y]; s < row_begin[y + 1]; ++s) {
+        const std::ptrdiff_t b = spans[s].begin, e = spans[s].end;
+#pragma GCC ivdep
+        for (std::ptrdiff_t nd = b; nd < e; ++nd) {
+          T g[9];
+          if constexpr (Odd) {
+            g[0] = f[nd];
+            g[1] = f[3 * n + nd - off[1]];
+            g[2] = f[4 * n + nd - off[2]];
+            g[3] = f[1 * n + nd - off[3]];
+            g[4] = f[2 * n + nd - off[4]];
+            g[5] = f[7 * n + nd - off[5]];
+            g[6] = f[8 * n + nd - off[6]];
+            g[7] = f[5 * n + nd - off[7]];
+            g[8] = f[6 * n + nd - off[8]];
+          } else {
+            for (int i = 0; i < 9; ++i) g[i] = f[i * n + nd];
+          }
+          T ux, uy;
+          const T rho = collide_trt<T, Force>(g, r, fx, fy, ux, uy);
+          // Counted in T with selects (a short-circuit &&, a bool or an integer counter stops GCC's
+          // vectorisation); NaN fails both comparisons. A float count saturates at 2^24 but never returns to 0.
+          bad += (rho > T(0) ? T(0) : T(1)) + (ux * ux + uy * uy < u2_max ? T(0) : T(1));
+          if constexpr (Odd) {
+            f[nd] = g[0];
+            for (int i = 1; i < 9; ++i) f[i * n + nd + off[i]] = g[i];
+          } else {
+            f[nd] = g[0];
+            f[3 * n + nd] = g[1];
+            f[4 * n + nd] = g[2];
+            f[1 * n + nd] = g[3];
+            f[2 * n + nd] = g[4];
+            f[7 * n + nd] = g[5];
+            f[8 * n + nd] = g[6];
+            f[5 * n + nd] = g[7];
+            f[6 * n + nd] = g[8];
+          }
         }
       }
+      if (y >= y0 + 2) bounce_rows(y - 1, y, !Odd);
     }
+#pragma omp barrier
+    if (y1 > y0) bounce_rows(y0, y0 + 1, !Odd);
+    if (y1 - 1 > y0) bounce_rows(y1 - 1, y1, !Odd);
   }
-  return bad;
+  return bad > T(0);
 }
 
 template <class T>
@@ -349,40 +419,43 @@ void Lattice<T>::step() {
   update_topology();
   const bool odd = next_odd();
   const bool force = config_.force_x != 0.0 || config_.force_y != 0.0;
-  std::int64_t bad;
+  bool bad;
   if (odd)
     bad = force ? sweep<true, true>() : sweep<true, false>();
   else
     bad = force ? sweep<false, true>() : sweep<false, false>();
   if (odd) copy_back_periodic();
-  if (bad > 0) report_instability();
+  if (bad) {
+    check_stability();         // throws for a fluid node; else it cleared the slots of swept solid nodes
+    bounce_rows(0, ny_, !odd);  // and the inner links are set again
+  }
   ++steps_;
-  apply_boundaries(next_odd());
+  apply_edges(next_odd());
 }
 
 template <class T>
-void Lattice<T>::report_instability() const {
-  // The sweep has written post-collision values; find the first node whose post-collision moments are bad
-  // (moments are conserved by the collision, so they are the ones the sweep tested).
-  const bool odd = next_odd();
+void Lattice<T>::check_stability() {
+  // The sweep flagged a node. Find the first fluid node whose post-collision moments are bad (moments are
+  // conserved by the collision, so they are the ones the sweep tested) and throw. A flag raised only by a
+  // solid node swept inside a merged span is not an instability of the fluid: the solid-owned slots are
+  // reset to rest and the run goes on.
+  const bool odd = next_odd();  // the parity of the sweep just done (steps_ is not yet incremented)
   const double u_max = config_.max_lattice_velocity;
+  auto post_slot = [&](std::size_t nd, int i) {
+    // Where the sweep wrote f_i*: slot(opp(i), x) after an even sweep, slot(i, x + c_i) after an odd one.
+    return odd ? std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(nd) + offset_[i])
+               : std::size_t(opposite[i]) * n_ + nd;
+  };
   for (int y = 0; y < ny_; ++y)
     for (int x = 0; x < nx_; ++x) {
       const std::size_t nd = node(x, y);
       if (flags_[nd] != fluid_flag) continue;
-      double g[9];
-      for (int i = 0; i < 9; ++i) {
-        // Post-collision f_i* lies where the sweep wrote it: slot(opp(i), x) after an even sweep,
-        // slot(i, x + c_i) after an odd one.
-        const std::size_t s = odd ? std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(nd) + offset_[i])
-                                  : std::size_t(opposite[i]) * n_ + nd;
-        g[i] = double(f_[s]);
-      }
       double rho = 1.0, jx = 0.0, jy = 0.0;
       for (int i = 0; i < 9; ++i) {
-        rho += g[i];
-        jx += cx[i] * g[i];
-        jy += cy[i] * g[i];
+        const double g = double(f_[post_slot(nd, i)]);
+        rho += g;
+        jx += cx[i] * g;
+        jy += cy[i] * g;
       }
       const double ux = (jx + 0.5 * config_.force_x) / rho, uy = (jy + 0.5 * config_.force_y) / rho;
       const double speed = std::sqrt(ux * ux + uy * uy);
@@ -400,8 +473,9 @@ void Lattice<T>::report_instability() const {
                              "raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), "
                              "use the magic parameter 1/4, or lower the driving pressure or force");
     }
-  throw InstabilityError(steps_, "lattice", "the sweep flagged an unstable node that could not be located",
-                         "rerun with double precision");
+  for (std::size_t nd = 0; nd < flags_.size(); ++nd)
+    if (flags_[nd] == solid_flag)
+      for (int i = 0; i < 9; ++i) f_[post_slot(nd, i)] = T(0);
 }
 
 template <class T>

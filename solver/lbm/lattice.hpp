@@ -9,8 +9,8 @@
 //   even step: node x reads f_i from slot(i, x), collides, writes f_i* to slot(opp(i), x);
 //   odd step:  node x reads f_i from slot(opp(i), x - c_i), collides, writes f_i* to slot(i, x + c_i).
 // Each slot is read and written by exactly one node per step, so the sweep is race-free. The sweep runs
-// only over runs of consecutive fluid nodes ("spans") and holds no flag test; boundary links are handled
-// apart, before each sweep, from link lists rebuilt only when the solid mask changes:
+// over runs of consecutive fluid nodes ("spans", joined across short solid gaps) and holds no flag test;
+// boundary links are handled apart, before each sweep, from link lists rebuilt only when the mask changes:
 //   - half-way bounce-back (Ladd 1994) from solid nodes and wall sides, with the moving-wall term
 //     f_i = f_opp(i)* + 6 w_i (c_i . u_wall);
 //   - Zou & He (1997) density (pressure) sides, zero tangential velocity;
@@ -64,6 +64,7 @@ class Lattice {
   void set_solid(int x, int y, bool solid);
   bool is_solid(int x, int y) const { return flags_[node(x, y)] == solid_flag; }
   std::size_t fluid_nodes() const { return fluid_count_; }
+  std::size_t boundary_links() const { return links_.size() + edge_links_.size(); }
   void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
 
   // Every fluid node at equilibrium with the given density and velocity.
@@ -94,10 +95,14 @@ class Lattice {
   struct Span {
     std::int32_t begin, end;  // node indices, end exclusive
   };
-  struct BounceLink {
-    std::int32_t node;   // fluid node
-    std::int8_t dir;     // incoming direction i (from the wall into the node)
-    T wall_term;         // 6 w_i (c_i . u_wall)
+  // A bounce-back link into fluid node x along c_i from a solid source s = x - c_i: `here` = slot(i, x),
+  // `there` = slot(opp(i), s). The incoming f_i of x is the f_opp(i)* that x sent towards the wall.
+  struct Link {
+    std::uint32_t here, there;
+  };
+  struct EdgeLink {  // a link from outside the box: a wall side (with its velocity) or a solid periodic image
+    std::uint32_t here, there;
+    T wall_term;  // 6 w_i (c_i . u_wall)
   };
   struct PressureNode {
     std::int32_t node;
@@ -113,11 +118,14 @@ class Lattice {
   bool next_odd() const { return (steps_ & 1) != 0; }
 
   template <bool Odd, bool Force>
-  std::int64_t sweep();
-  void apply_boundaries(bool odd);  // periodic fills, bounce-back, then Zou-He, for the next sweep
+  bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
+  void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
+  void partition_rows(int threads);                 // row blocks of equal work, one per thread
+  void apply_edges(bool odd);        // periodic fills, edge links, then Zou-He, for the next sweep
+  void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
   void zou_he(const PressureNode& p, bool odd);
-  [[noreturn]] void report_instability() const;
+  void check_stability();  // after a flagged sweep: throws for a fluid node, else clears solid slots
   void refill(std::size_t nd, bool odd);
 
   LatticeConfig config_;
@@ -130,7 +138,10 @@ class Lattice {
   std::vector<std::size_t> turned_fluid_;
   std::vector<Span> spans_;
   std::vector<std::int32_t> row_span_begin_;  // spans of row y: [row_span_begin_[y], row_span_begin_[y+1])
-  std::vector<BounceLink> bounce_;
+  std::vector<Link> links_;                   // inner links, in row order
+  std::vector<std::int32_t> row_link_begin_;  // links of row y: [row_link_begin_[y], row_link_begin_[y+1])
+  std::vector<EdgeLink> edge_links_;
+  std::vector<int> block_begin_;              // rows of thread t: [block_begin_[t], block_begin_[t+1])
   std::vector<PressureNode> pressure_;
   std::vector<PeriodicPair> periodic_;
   std::size_t fluid_count_ = 0;

@@ -46,7 +46,9 @@ build_dir="${SUFFOSION_BUILD_DIR:-build}"
 jobs="${SUFFOSION_JOBS:-$(nproc)}"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
+targets=()
+[ "$action" = run ] && targets=(--target suffosion)   # the main job needs only the program
+cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 
 case "$action" in
   run)   "$build_dir/app/suffosion" demo --out out/demo ;;

@@ -18,6 +18,18 @@ lbm::LatticeConfig base_config(int nx, int ny, double tau, double magic) {
   return c;
 }
 
+// Runs `steps` steps and returns their cost; MFLUPS counts the lattice's fluid nodes.
+template <class T>
+CaseCost run_steps(lbm::Lattice<T>& lat, long long steps) {
+  Stopwatch clock;
+  for (long long s = 0; s < steps; ++s) lat.step();
+  CaseCost cost;
+  cost.wall_s = clock.seconds();
+  cost.steps = steps;
+  cost.mflups = double(lat.fluid_nodes()) * double(steps) / cost.wall_s / 1e6;
+  return cost;
+}
+
 template <class T>
 TaylorGreenResult taylor_green_impl(int n, double magic, double tau) {
   lbm::LatticeConfig c = base_config(n, n, tau, magic);
@@ -31,13 +43,9 @@ TaylorGreenResult taylor_green_impl(int n, double magic, double tau) {
     rho = 1.0 - 3.0 * u0 * u0 / 4.0 * (std::cos(2 * k * x) + std::cos(2 * k * y));
   });
   const auto steps = (long long)std::llround(std::log(2.0) / (2.0 * nu * k * k));
-  Stopwatch clock;
-  for (long long s = 0; s < steps; ++s) lat.step();
   TaylorGreenResult r;
   r.n = n;
-  r.cost.wall_s = clock.seconds();
-  r.cost.steps = steps;
-  r.cost.mflups = double(n) * n * double(steps) / r.cost.wall_s / 1e6;
+  r.cost = run_steps(lat, steps);
   const double decay = std::exp(-2.0 * nu * k * k * double(steps));
   double num = 0, den = 0;
   for (int y = 0; y < n; ++y)
@@ -72,13 +80,9 @@ PoiseuilleResult poiseuille_impl(int h, bool pressure, double magic, double tau,
   lbm::Lattice<T> lat(c);
   lat.initialise(1.0, 0.0, 0.0);
   const auto steps = (long long)std::llround(12.0 * double(h) * h / nu) + (pressure ? 40LL * nx : 0LL);
-  Stopwatch clock;
-  for (long long s = 0; s < steps; ++s) lat.step();
   PoiseuilleResult r;
   r.h = h;
-  r.cost.wall_s = clock.seconds();
-  r.cost.steps = steps;
-  r.cost.mflups = double(nx) * h * double(steps) / r.cost.wall_s / 1e6;
+  r.cost = run_steps(lat, steps);
   const int x = nx / 2;
   // Pressure-driven: compare with the local gradient, read off the density (compressibility makes it vary).
   double g_local = G, rho_local = 1.0;

@@ -28,6 +28,20 @@ Outcome run(const std::string& args) {
 }
 
 std::string scene_path() { return std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_fluid.toml"; }
+
+// The demo scene file with one piece of text replaced, written to a temporary file; returns its path.
+std::string edited_scene(const std::string& from, const std::string& to, const std::string& name) {
+  std::ifstream in(scene_path());
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  s.replace(at, from.size(), to);
+  const fs::path out = fs::temp_directory_path() / name;
+  std::ofstream(out) << s;
+  return out.string();
+}
 }  // namespace
 
 TEST_CASE("suffosion --help lists the subcommands, each with its own help", "[regression][cli]") {
@@ -47,31 +61,18 @@ TEST_CASE("suffosion units prints the lattice numbers of a scene", "[regression]
 }
 
 TEST_CASE("a scene with a typo exits 2 with the file, line, key and fix", "[regression][cli]") {
-  std::ifstream in(scene_path());
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  s.replace(s.find("lattice_speed = 10.0"), 20, "latice_speed = 10.0");
-  const fs::path bad = fs::temp_directory_path() / "suffosion_test_typo.toml";
-  std::ofstream(bad) << s;
-  const Outcome u = run("units " + bad.string());
+  const Outcome u = run("units " + edited_scene("lattice_speed = 10.0", "latice_speed = 10.0", "suffosion_test_typo.toml"));
   CHECK(u.code == 2);
   CHECK_THAT(u.output, Catch::Contains("suffosion_test_typo.toml:") && Catch::Contains("lattice.latice_speed") &&
                            Catch::Contains("did you mean lattice.lattice_speed?"));
 }
 
 TEST_CASE("a refused scene shows its numbers, then exits 2 with the speed that passes", "[regression][cli]") {
-  std::ifstream in(scene_path());
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string s = text.str();
-  s.replace(s.find("pressure = 200.0"), 16, "pressure = 34000.0");
-  const fs::path bad = fs::temp_directory_path() / "suffosion_test_34kpa.toml";
-  std::ofstream(bad) << s;
-  const Outcome refused = run("units " + bad.string());
+  const std::string bad = edited_scene("pressure = 200.0", "pressure = 34000.0", "suffosion_test_34kpa.toml");
+  const Outcome refused = run("units " + bad);
   CHECK(refused.code == 2);
   CHECK_THAT(refused.output, Catch::Contains("102 %") && Catch::Contains("at least 45.17 m/s"));
-  const Outcome raised = run("units --raise-speed " + bad.string());
+  const Outcome raised = run("units --raise-speed " + bad);
   CHECK(raised.code == 0);
   CHECK_THAT(raised.output, Catch::Contains("raised from 10 to 45.17"));
 }

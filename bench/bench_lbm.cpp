@@ -1,6 +1,8 @@
 // LBM throughput on the paper's full domain (40 cm x 25 cm at dx = 0.3 mm: 1333 x 833 nodes), at 1 and 2
 // threads, float and double, (a) without solid and (b) with the solid mask of a grain packing over the
 // sample's height; each figure against its roofline = in-place bandwidth / bytes per fluid-node update.
+// MFLUPS counts fluid nodes, the work the physics needs; "domain MLUPS" counts every node of the domain
+// (the step rate times its size), the figure plain kernels that sweep solid nodes too are quoted in.
 // Prints a table and writes the figures as JSON (--json FILE, default bench_lbm.json).
 #include <omp.h>
 
@@ -54,7 +56,8 @@ struct Figure {
   double mflups;        // fluid-node updates per second / 1e6
   double mlups_domain;  // all nodes of the domain per second / 1e6 (the step rate x domain size)
   double roofline_mflups;
-  double fraction;
+  double fraction;          // fluid-node updates against the roofline (the honest measure)
+  double domain_fraction;   // all domain nodes per second against the roofline
   std::size_t links;  // bounce-back links handled apart from the sweep
 };
 
@@ -76,7 +79,7 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
   for (int s = 0; s < 20; ++s) lat.step();  // warm-up
   double best = 1e30;
   const int steps = 50;
-  for (int rep = 0; rep < 5; ++rep) {
+  for (int rep = 0; rep < 12; ++rep) {  // best of 12: this machine is shared, its timings move
     Stopwatch t;
     for (int s = 0; s < steps; ++s) lat.step();
     best = std::min(best, t.seconds() / steps);
@@ -89,6 +92,7 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
   f.mlups_domain = double(nx) * ny / best / 1e6;
   f.roofline_mflups = in_place_gb_s * 1e9 / double(lbm::Lattice<T>::bytes_per_update()) / 1e6;
   f.fraction = f.mflups / f.roofline_mflups;
+  f.domain_fraction = f.mlups_domain / f.roofline_mflups;
   f.links = lat.boundary_links();
   return f;
 }
@@ -114,11 +118,12 @@ int main(int argc, char** argv) {
     figures.push_back(measure<float>(threads, nullptr, bw.in_place_gb_s));
     figures.push_back(measure<float>(threads, &mask, bw.in_place_gb_s));
   }
-  std::printf("\n%8s %8s %8s %10s %14s %12s %10s %10s\n", "storage", "mask", "threads", "MFLUPS", "domain MLUPS",
-              "roofline", "fraction", "links");
+  std::printf("\n%8s %8s %8s %10s %12s %10s %14s %10s %10s\n", "storage", "mask", "threads", "MFLUPS", "roofline",
+              "fraction", "domain MLUPS", "fraction", "links");
   for (const auto& f : figures)
-    std::printf("%8s %8s %8d %10.1f %14.1f %12.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(), f.threads,
-                f.mflups, f.mlups_domain, f.roofline_mflups, 100 * f.fraction, f.links);
+    std::printf("%8s %8s %8d %10.1f %12.1f %9.1f%% %14.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(),
+                f.threads, f.mflups, f.roofline_mflups, 100 * f.fraction, f.mlups_domain, 100 * f.domain_fraction,
+                f.links);
   std::ofstream js(json_path);
   js << "{\n  \"domain\": [" << nx << ", " << ny << "],\n  \"packing_solid_fraction\": " << solid_fraction
      << ",\n  \"bandwidth\": [";
@@ -131,6 +136,7 @@ int main(int argc, char** argv) {
     js << "    {\"precision\": \"" << f.precision << "\", \"mask\": \"" << f.mask << "\", \"threads\": " << f.threads
        << ", \"mflups\": " << f.mflups << ", \"domain_mlups\": " << f.mlups_domain
        << ", \"roofline_mflups\": " << f.roofline_mflups << ", \"fraction\": " << f.fraction
+       << ", \"domain_fraction\": " << f.domain_fraction
        << ", \"bounce_back_links\": " << f.links << "}"
        << (k + 1 < figures.size() ? ",\n" : "\n");
   }

@@ -9,11 +9,12 @@
 //   even step: node x reads f_i from slot(i, x), collides, writes f_i* to slot(opp(i), x);
 //   odd step:  node x reads f_i from slot(opp(i), x - c_i), collides, writes f_i* to slot(i, x + c_i).
 // Each slot is read and written by exactly one node per step, so the sweep is race-free. The sweep runs
-// over runs of consecutive fluid nodes ("spans", joined across short solid gaps) and holds no flag test;
-// boundary links are handled apart, before each sweep, from link lists rebuilt only when the mask changes:
-//   - half-way bounce-back (Ladd 1994) from solid nodes and wall sides, with the moving-wall term
-//     f_i = f_opp(i)* + 6 w_i (c_i . u_wall);
-//   - Zou & He (1997) density (pressure) sides, zero tangential velocity;
+// over runs of consecutive fluid nodes ("spans", joined across short solid gaps) and holds no flag test.
+// Boundary links are handled apart, from link lists rebuilt only when the mask changes:
+//   - half-way bounce-back (Ladd 1994) from solid nodes, fixed inside the sweep one row behind it while
+//     the rows are in cache, and from wall sides, with the moving-wall term f_i = f_opp(i)* + 6 w_i
+//     (c_i . u_wall), after it;
+//   - Zou & He (1997) density (pressure) sides, zero tangential velocity, after the sweep;
 //   - periodic sides by ghost copies.
 // A node that turns from solid to fluid is refilled with the equilibrium at the mean density of its fluid
 // neighbours and zero velocity.

@@ -5,8 +5,11 @@ add_library(suffosion_solver STATIC
   units/unit_system.cpp
   lbm/lattice.cpp
   lbm/reference_kernel.cpp
+  dem/neighbours.cpp
+  dem/system.cpp
   scene/toml_reader.cpp
   scene/fluid_scene.cpp
+  scene/packing.cpp
   io/vtk_writer.cpp
   io/png_writer.cpp
   io/colormap.cpp

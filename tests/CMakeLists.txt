@@ -13,7 +13,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_units.cpp
   unit/test_toml_reader.cpp
   unit/test_lattice.cpp
-  unit/test_io.cpp)
+  unit/test_io.cpp
+  unit/test_dem_laws.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

@@ -1,0 +1,55 @@
+#include "dem/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace suffosion::dem {
+
+PairList build_pairs(const Grains& g, double skin) {
+  PairList out;
+  const std::size_t n = g.size();
+  if (n < 2) return out;
+  const auto [xmin, xmax] = std::minmax_element(g.x.begin(), g.x.end());
+  const auto [ymin, ymax] = std::minmax_element(g.y.begin(), g.y.end());
+  const double r_max = *std::max_element(g.r.begin(), g.r.end());
+  const double cell = 2.0 * r_max + skin;
+  const double x0 = *xmin, y0 = *ymin;
+  const auto cx = std::size_t((*xmax - x0) / cell) + 1, cy = std::size_t((*ymax - y0) / cell) + 1;
+  // Counting sort of the grains into cells (cell-major order).
+  std::vector<std::uint32_t> cell_of(n), start(cx * cy + 1, 0), order(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto ix = std::size_t((g.x[k] - x0) / cell), iy = std::size_t((g.y[k] - y0) / cell);
+    cell_of[k] = std::uint32_t(std::min(iy, cy - 1) * cx + std::min(ix, cx - 1));
+    ++start[cell_of[k] + 1];
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < n; ++k) order[fill[cell_of[k]]++] = std::uint32_t(k);
+
+  std::vector<std::uint64_t> keys;
+  keys.reserve(4 * n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t c = cell_of[k], ix = c % cx, iy = c / cx;
+    for (std::size_t jy = iy == 0 ? 0 : iy - 1; jy <= std::min(cy - 1, iy + 1); ++jy)
+      for (std::size_t jx = ix == 0 ? 0 : ix - 1; jx <= std::min(cx - 1, ix + 1); ++jx) {
+        const std::size_t cc = jy * cx + jx;
+        for (std::uint32_t s = start[cc]; s < start[cc + 1]; ++s) {
+          const std::uint32_t m = order[s];
+          if (m <= k) continue;
+          const double dx = g.x[m] - g.x[k], dy = g.y[m] - g.y[k], reach = g.r[k] + g.r[m] + skin;
+          if (dx * dx + dy * dy < reach * reach) keys.push_back((std::uint64_t(k) << 32) | m);
+        }
+      }
+  }
+  std::sort(keys.begin(), keys.end());
+  out.i.resize(keys.size());
+  out.j.resize(keys.size());
+  for (std::size_t p = 0; p < keys.size(); ++p) {
+    out.i[p] = std::int32_t(keys[p] >> 32);
+    out.j[p] = std::int32_t(keys[p] & 0xffffffffu);
+  }
+  return out;
+}
+
+}  // namespace suffosion::dem

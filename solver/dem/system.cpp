@@ -1,0 +1,446 @@
+#include "dem/system.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace suffosion::dem {
+
+namespace {
+
+std::string show(double v) {
+  std::ostringstream s;
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
+std::uint64_t pair_key(std::int32_t a, std::int32_t b) { return (std::uint64_t(a) << 32) | std::uint32_t(b); }
+
+// Relative kinematics of the contact point of j seen from i.
+struct Kinematics {
+  double nx, ny, dist;  // unit normal i -> j, centre distance
+  double vn, vt;        // separating normal and tangential relative velocity
+};
+
+Kinematics kinematics(const Grains& g, std::int32_t i, std::int32_t j) {
+  Kinematics k;
+  const double dx = g.x[std::size_t(j)] - g.x[std::size_t(i)], dy = g.y[std::size_t(j)] - g.y[std::size_t(i)];
+  k.dist = std::sqrt(dx * dx + dy * dy);
+  k.nx = dx / k.dist;
+  k.ny = dy / k.dist;
+  const double tx = -k.ny, ty = k.nx;
+  const double dvx = g.vx[std::size_t(j)] - g.vx[std::size_t(i)], dvy = g.vy[std::size_t(j)] - g.vy[std::size_t(i)];
+  k.vn = dvx * k.nx + dvy * k.ny;
+  // omega z x (r n) = omega r t at i; at j the contact point is at -r_j n.
+  k.vt = dvx * tx + dvy * ty - g.omega[std::size_t(i)] * g.r[std::size_t(i)] - g.omega[std::size_t(j)] * g.r[std::size_t(j)];
+  return k;
+}
+
+}  // namespace
+
+double DemSystem::max_time_step(const Grains& g, const DemConfig& c, bool bonded) {
+  if (g.size() == 0) return 1e300;
+  const double m_min = *std::min_element(g.mass.begin(), g.mass.end());
+  const double k_max = bonded ? std::max(c.contact.kn, c.bond.kn) : c.contact.kn;
+  return c.safety * 2.0 * std::sqrt(m_min / k_max);
+}
+
+DemSystem::DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& config)
+    : config_(config), g_(std::move(grains)), walls_(std::move(walls)) {
+  if (!(config_.time_step > 0.0))
+    throw SceneError("dem.time_step", "the time step must be positive", "set a positive time step");
+  if (!(config_.contact.kn > 0.0))
+    throw SceneError("dem.normal_stiffness", "the normal stiffness must be positive", "set a positive stiffness");
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    if (!(g_.r[k] > 0.0) || !std::isfinite(g_.x[k]) || !std::isfinite(g_.y[k]))
+      throw SceneError("grains", "grain " + std::to_string(k) + " has a non-positive radius or a non-finite position",
+                       "check the sample");
+  const double dt_max = max_time_step(g_, config_, false);
+  if (config_.time_step > dt_max) {
+    const double m_min = *std::min_element(g_.mass.begin(), g_.mass.end());
+    const double k_allowed = m_min * std::pow(2.0 * config_.safety / config_.time_step, 2);
+    throw SceneError("dem.time_step",
+                     "time step " + show(config_.time_step) + " s exceeds " + show(config_.safety) +
+                         " x the critical step 2 sqrt(m_min/k_n) of the stiffest contact (" + show(dt_max) + " s allowed)",
+                     "use a time step of at most " + show(dt_max) + " s, or lower the normal stiffness to at most " +
+                         show(k_allowed) + " N/m");
+  }
+  double r_min = g_.size() ? *std::min_element(g_.r.begin(), g_.r.end()) : 1.0;
+  skin_ = config_.skin > 0.0 ? config_.skin : 0.2 * r_min;
+  wall_xi_.assign(g_.size() * walls_.size(), 0.0);
+  rebuild_neighbours();
+  compute_forces();
+}
+
+double DemSystem::effective_gravity_factor() const {
+  // Submerged weight (rho_s - rho_f) g when immersed, full weight when dry.
+  return config_.fluid_density > 0.0 ? 1.0 - config_.fluid_density / config_.solid_density : 1.0;
+}
+
+std::size_t DemSystem::bond_contacts(double gap_fraction) {
+  std::size_t made = 0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const std::int32_t i = pairs_.i[p], j = pairs_.j[p];
+    if (pair_bond_[p] >= 0) continue;
+    const Kinematics k = kinematics(g_, i, j);
+    const double gap = k.dist - g_.r[std::size_t(i)] - g_.r[std::size_t(j)];
+    if (gap <= gap_fraction * std::min(g_.r[std::size_t(i)], g_.r[std::size_t(j)])) {
+      bonds_.add(i, j, k.dist);
+      ++made;
+    }
+  }
+  if (made > 0) {
+    const double dt_max = max_time_step(g_, config_, true);
+    if (config_.time_step > dt_max)
+      throw SceneError("dem.bond_normal_stiffness",
+                       "the bond stiffness makes the critical step " + show(dt_max) + " s, below the time step " +
+                           show(config_.time_step) + " s",
+                       "lower the bond normal stiffness or use a time step of at most " + show(dt_max) + " s");
+    bond_order_.resize(bonds_.size());
+    bond_keys_.resize(bonds_.size());
+    std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(bonds_.size());
+    for (std::size_t b = 0; b < bonds_.size(); ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
+    std::sort(keyed.begin(), keyed.end());
+    for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
+    rebuild_neighbours();
+    compute_forces();
+  }
+  return made;
+}
+
+void DemSystem::rebuild_neighbours() {
+  PairList fresh = build_pairs(g_, skin_);
+  // Carry the tangential history of pairs that stay in the list (both lists are sorted by (i, j)).
+  std::vector<double> xi(fresh.size(), 0.0);
+  std::size_t o = 0;
+  for (std::size_t p = 0; p < fresh.size(); ++p) {
+    const std::uint64_t key = pair_key(fresh.i[p], fresh.j[p]);
+    while (o < pairs_.size() && pair_key(pairs_.i[o], pairs_.j[o]) < key) ++o;
+    if (o < pairs_.size() && pair_key(pairs_.i[o], pairs_.j[o]) == key) xi[p] = pair_xi_[o];
+  }
+  pairs_ = std::move(fresh);
+  pair_xi_ = std::move(xi);
+  pair_bond_.assign(pairs_.size(), -1);
+  if (!bond_keys_.empty())
+    for (std::size_t p = 0; p < pairs_.size(); ++p) {
+      const std::uint64_t key = pair_key(pairs_.i[p], pairs_.j[p]);
+      const auto it = std::lower_bound(bond_keys_.begin(), bond_keys_.end(), key);
+      if (it != bond_keys_.end() && *it == key) pair_bond_[p] = bond_order_[std::size_t(it - bond_keys_.begin())];
+    }
+  const std::size_t np = pairs_.size();
+  pair_fx_.assign(np, 0.0), pair_fy_.assign(np, 0.0), pair_ti_.assign(np, 0.0), pair_tj_.assign(np, 0.0);
+  pair_fn_.assign(np, 0.0);
+  x_at_build_ = g_.x;
+  y_at_build_ = g_.y;
+  build_incidence();
+  ++rebuilds_;
+}
+
+void DemSystem::build_incidence() {
+  const std::size_t n = g_.size();
+  auto build = [n](const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b,
+                   std::vector<std::int32_t>& begin, std::vector<std::int32_t>& inc) {
+    begin.assign(n + 1, 0);
+    for (std::size_t p = 0; p < a.size(); ++p) ++begin[std::size_t(a[p]) + 1], ++begin[std::size_t(b[p]) + 1];
+    for (std::size_t k = 0; k < n; ++k) begin[k + 1] += begin[k];
+    inc.assign(2 * a.size(), 0);
+    std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
+    for (std::size_t p = 0; p < a.size(); ++p) {  // in pair order: a fixed summation order
+      inc[std::size_t(fill[std::size_t(a[p])]++)] = -std::int32_t(p) - 1;
+      inc[std::size_t(fill[std::size_t(b[p])]++)] = std::int32_t(p);
+    }
+  };
+  build(pairs_.i, pairs_.j, inc_begin_, inc_);
+  if (bonds_.size()) {
+    build(bonds_.i, bonds_.j, bond_inc_begin_, bond_inc_);
+    const std::size_t nb = bonds_.size();
+    bond_fx_.assign(nb, 0.0), bond_fy_.assign(nb, 0.0), bond_ti_.assign(nb, 0.0), bond_tj_.assign(nb, 0.0);
+  }
+}
+
+void DemSystem::compute_forces() {
+  const ContactLaw& c = config_.contact;
+  const BondLaw& bl = config_.bond;
+  const double dt = config_.time_step;
+  const auto np = std::ptrdiff_t(pairs_.size()), nb = std::ptrdiff_t(bonds_.size()), n = std::ptrdiff_t(g_.size());
+  const auto nw = std::ptrdiff_t(walls_.size());
+  const double gfac = effective_gravity_factor();
+  // Force of each grain on each wall, summed in grain order afterwards: deterministic at any thread count.
+  wall_load_.assign(2 * g_.size() * walls_.size(), 0.0);
+#pragma omp parallel
+  {
+    // Pass 1a: contacts. Bonded pairs interact through their bond only.
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t p = 0; p < np; ++p) {
+      const auto up = std::size_t(p);
+      pair_fx_[up] = pair_fy_[up] = pair_ti_[up] = pair_tj_[up] = pair_fn_[up] = 0.0;
+      const std::int32_t b = pair_bond_[up];
+      if (b >= 0 && !bonds_.broken[std::size_t(b)]) continue;
+      const std::int32_t i = pairs_.i[up], j = pairs_.j[up];
+      const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
+      const double dx = g_.x[std::size_t(j)] - g_.x[std::size_t(i)], dy = g_.y[std::size_t(j)] - g_.y[std::size_t(i)];
+      const double reach = ri + rj;
+      if (dx * dx + dy * dy >= reach * reach) {
+        pair_xi_[up] = 0.0;  // out of contact: the tangential spring is released
+        continue;
+      }
+      const Kinematics k = kinematics(g_, i, j);
+      const double mi = g_.mass[std::size_t(i)], mj = g_.mass[std::size_t(j)];
+      const double m_star = mi * mj / (mi + mj);
+      const double fn = normal_force(c, reach - k.dist, k.vn, m_star);
+      const double ft = tangential_force(c, fn, k.vt, dt, pair_xi_[up]);
+      pair_fx_[up] = fn * k.nx - ft * k.ny;  // force on j: fn n + ft t, t = (-n_y, n_x)
+      pair_fy_[up] = fn * k.ny + ft * k.nx;
+      pair_ti_[up] = -ri * ft;
+      pair_tj_[up] = -rj * ft;
+      pair_fn_[up] = fn;
+    }
+    // Pass 1b: bonds.
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t b = 0; b < nb; ++b) {
+      const auto ub = std::size_t(b);
+      bond_fx_[ub] = bond_fy_[ub] = bond_ti_[ub] = bond_tj_[ub] = 0.0;
+      if (bonds_.broken[ub]) continue;
+      const std::int32_t i = bonds_.i[ub], j = bonds_.j[ub];
+      const Kinematics k = kinematics(g_, i, j);
+      const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
+      const double mi = g_.mass[std::size_t(i)], mj = g_.mass[std::size_t(j)];
+      const double Ii = g_.inertia[std::size_t(i)], Ij = g_.inertia[std::size_t(j)];
+      const double m_star = mi * mj / (mi + mj), I_star = Ii * Ij / (Ii + Ij);
+      const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * ri * rj;  // default: a bond as wide as the grains
+      // Normal: tension positive, T = kn (d - d0) + gamma v_n.
+      const double tension = bl.kn * (k.dist - bonds_.rest_length[ub]) + 2.0 * bl.zeta * std::sqrt(m_star * bl.kn) * k.vn;
+      // Tangential spring and rotation, each with its dashpot.
+      bonds_.xi[ub] += k.vt * dt;
+      const double ft = -(bl.kt * bonds_.xi[ub] + 2.0 * bl.zeta * std::sqrt(m_star * bl.kt) * k.vt);
+      const double w_rel = g_.omega[std::size_t(j)] - g_.omega[std::size_t(i)];
+      bonds_.theta[ub] += w_rel * dt;
+      const double moment = -(kr * bonds_.theta[ub] + 2.0 * bl.zeta * std::sqrt(I_star * kr) * w_rel);
+      bonds_.fn[ub] = tension;
+      bonds_.ft[ub] = ft;
+      bonds_.moment[ub] = moment;
+      if (bl.damage_rate > 0.0)
+        bonds_.damage[ub] = std::min(1.0, bonds_.damage[ub] + dt * damage_rate(bl, tension, ft, moment));
+      if (bond_yield(bl, tension, ft, moment, bonds_.damage[ub]) >= 0.0 || bonds_.damage[ub] >= 1.0) {
+        bonds_.broken[ub] = 1;  // irreversible: from the next evaluation on, a frictional contact
+        continue;
+      }
+      bond_fx_[ub] = -tension * k.nx - ft * k.ny;  // force on j
+      bond_fy_[ub] = -tension * k.ny + ft * k.nx;
+      bond_ti_[ub] = -ri * ft - moment;
+      bond_tj_[ub] = -rj * ft + moment;
+    }
+    // Pass 2: each grain sums its interactions in a fixed order, then walls and weight.
+#pragma omp for schedule(static)
+    for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
+      const auto k = std::size_t(kk);
+      double fx = 0.0, fy = 0.0, tq = 0.0;
+      for (std::int32_t e = inc_begin_[k]; e < inc_begin_[k + 1]; ++e) {
+        const std::int32_t id = inc_[std::size_t(e)];
+        if (id >= 0) {
+          fx += pair_fx_[std::size_t(id)], fy += pair_fy_[std::size_t(id)], tq += pair_tj_[std::size_t(id)];
+        } else {
+          const auto p = std::size_t(-id - 1);
+          fx -= pair_fx_[p], fy -= pair_fy_[p], tq += pair_ti_[p];
+        }
+      }
+      if (nb > 0)
+        for (std::int32_t e = bond_inc_begin_[k]; e < bond_inc_begin_[k + 1]; ++e) {
+          const std::int32_t id = bond_inc_[std::size_t(e)];
+          if (id >= 0) {
+            fx += bond_fx_[std::size_t(id)], fy += bond_fy_[std::size_t(id)], tq += bond_tj_[std::size_t(id)];
+          } else {
+            const auto b = std::size_t(-id - 1);
+            fx -= bond_fx_[b], fy -= bond_fy_[b], tq += bond_ti_[b];
+          }
+        }
+      // Walls: the grain (as j) against the nearest point of each segment (as a fixed, infinitely heavy i).
+      for (std::ptrdiff_t w = 0; w < nw; ++w) {
+        const Wall& wl = walls_[std::size_t(w)];
+        const double ex = wl.x1 - wl.x0, ey = wl.y1 - wl.y0, len2 = ex * ex + ey * ey;
+        double s = len2 > 0 ? ((g_.x[k] - wl.x0) * ex + (g_.y[k] - wl.y0) * ey) / len2 : 0.0;
+        s = std::clamp(s, 0.0, 1.0);
+        const double px = wl.x0 + s * ex, py = wl.y0 + s * ey;
+        const double dx = g_.x[k] - px, dy = g_.y[k] - py, d2 = dx * dx + dy * dy;
+        double& xi = wall_xi_[k * std::size_t(nw) + std::size_t(w)];
+        if (d2 >= g_.r[k] * g_.r[k] || d2 == 0.0) {
+          xi = 0.0;
+          continue;
+        }
+        const double d = std::sqrt(d2), nxw = dx / d, nyw = dy / d, txw = -nyw, tyw = nxw;
+        const double dvx = g_.vx[k] - wl.vx, dvy = g_.vy[k] - wl.vy;
+        const double vn = dvx * nxw + dvy * nyw;
+        const double vt = dvx * txw + dvy * tyw - g_.omega[k] * g_.r[k];
+        const double fn = normal_force(c, g_.r[k] - d, vn, g_.mass[k]);
+        const double ft = tangential_force(c, fn, vt, dt, xi);
+        const double gx = fn * nxw + ft * txw, gy = fn * nyw + ft * tyw;
+        fx += gx, fy += gy, tq += -g_.r[k] * ft;
+        wall_load_[2 * (k * std::size_t(nw) + std::size_t(w))] = -gx;
+        wall_load_[2 * (k * std::size_t(nw) + std::size_t(w)) + 1] = -gy;
+      }
+      g_.fx[k] = fx + g_.mass[k] * gfac * config_.gravity[0];
+      g_.fy[k] = fy + g_.mass[k] * gfac * config_.gravity[1];
+      g_.torque[k] = tq;
+    }
+  }
+  for (auto& wl : walls_) wl.fx = wl.fy = 0.0;
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+      walls_[w].fx += wall_load_[2 * (k * walls_.size() + w)];
+      walls_[w].fy += wall_load_[2 * (k * walls_.size() + w) + 1];
+    }
+}
+
+void DemSystem::step() {
+  const double dt = config_.time_step, half = 0.5 * dt;
+  const auto n = std::ptrdiff_t(g_.size());
+  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
+  double moved2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : moved2)
+  for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
+    const auto k = std::size_t(kk);
+    if (!g_.driven[k]) {
+      g_.vx[k] += half * g_.fx[k] / g_.mass[k];
+      g_.vy[k] += half * g_.fy[k] / g_.mass[k];
+      g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+    }
+    g_.x[k] += dt * g_.vx[k];
+    g_.y[k] += dt * g_.vy[k];
+    const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
+    moved2 = std::max(moved2, dx * dx + dy * dy);
+  }
+  for (auto& w : walls_) {
+    w.x0 += dt * w.vx, w.x1 += dt * w.vx;
+    w.y0 += dt * w.vy, w.y1 += dt * w.vy;
+  }
+  if (moved2 > limit) rebuild_neighbours();
+  compute_forces();
+#pragma omp parallel for schedule(static)
+  for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
+    const auto k = std::size_t(kk);
+    if (g_.driven[k]) continue;
+    g_.vx[k] += half * g_.fx[k] / g_.mass[k];
+    g_.vy[k] += half * g_.fy[k] / g_.mass[k];
+    g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+  }
+  ++steps_;
+}
+
+std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
+  const std::size_t n = g_.size();
+  std::vector<std::int32_t> new_index(n, -1);
+  std::int32_t next = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) new_index[k] = next++;
+  const std::size_t removed = n - std::size_t(next);
+  if (removed == 0) return 0;
+  std::vector<double> wall_xi;
+  wall_xi.reserve(std::size_t(next) * walls_.size());
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k])
+      for (std::size_t w = 0; w < walls_.size(); ++w) wall_xi.push_back(wall_xi_[k * walls_.size() + w]);
+  wall_xi_ = std::move(wall_xi);
+  g_.keep(keep);
+  Bonds kept;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    const std::int32_t i = new_index[std::size_t(bonds_.i[b])], j = new_index[std::size_t(bonds_.j[b])];
+    if (i < 0 || j < 0) continue;
+    kept.add(i, j, bonds_.rest_length[b]);
+    const std::size_t nb = kept.size() - 1;
+    kept.xi[nb] = bonds_.xi[b], kept.theta[nb] = bonds_.theta[b], kept.damage[nb] = bonds_.damage[b];
+    kept.broken[nb] = bonds_.broken[b];
+  }
+  bonds_ = std::move(kept);
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(bonds_.size());
+  for (std::size_t b = 0; b < bonds_.size(); ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
+  std::sort(keyed.begin(), keyed.end());
+  bond_keys_.resize(keyed.size());
+  bond_order_.resize(keyed.size());
+  for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
+  pairs_ = {};
+  pair_xi_.clear();
+  rebuild_neighbours();
+  compute_forces();
+  return removed;
+}
+
+double DemSystem::kinetic_energy() const {
+  double e = 0.0;
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    e += 0.5 * g_.mass[k] * (g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k]) + 0.5 * g_.inertia[k] * g_.omega[k] * g_.omega[k];
+  return e;
+}
+
+double DemSystem::elastic_energy() const {
+  const ContactLaw& c = config_.contact;
+  double e = 0.0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const std::int32_t b = pair_bond_[p];
+    if (b >= 0 && !bonds_.broken[std::size_t(b)]) continue;
+    const std::size_t i = std::size_t(pairs_.i[p]), j = std::size_t(pairs_.j[p]);
+    const double d = std::hypot(g_.x[j] - g_.x[i], g_.y[j] - g_.y[i]), overlap = g_.r[i] + g_.r[j] - d;
+    if (overlap > 0) e += 0.5 * c.kn * overlap * overlap + 0.5 * c.kt * pair_xi_[p] * pair_xi_[p];
+  }
+  const BondLaw& bl = config_.bond;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (bonds_.broken[b]) continue;
+    const std::size_t i = std::size_t(bonds_.i[b]), j = std::size_t(bonds_.j[b]);
+    const double ext = std::hypot(g_.x[j] - g_.x[i], g_.y[j] - g_.y[i]) - bonds_.rest_length[b];
+    const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * g_.r[i] * g_.r[j];
+    e += 0.5 * bl.kn * ext * ext + 0.5 * bl.kt * bonds_.xi[b] * bonds_.xi[b] + 0.5 * kr * bonds_.theta[b] * bonds_.theta[b];
+  }
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    for (const Wall& wl : walls_) {
+      const double ex = wl.x1 - wl.x0, ey = wl.y1 - wl.y0, len2 = ex * ex + ey * ey;
+      const double s = std::clamp(len2 > 0 ? ((g_.x[k] - wl.x0) * ex + (g_.y[k] - wl.y0) * ey) / len2 : 0.0, 0.0, 1.0);
+      const double d = std::hypot(g_.x[k] - wl.x0 - s * ex, g_.y[k] - wl.y0 - s * ey), overlap = g_.r[k] - d;
+      if (overlap > 0) e += 0.5 * c.kn * overlap * overlap;
+    }
+  return e;
+}
+
+double DemSystem::gravity_energy() const {
+  const double gfac = effective_gravity_factor();
+  double e = 0.0;
+  for (std::size_t k = 0; k < g_.size(); ++k)
+    e -= g_.mass[k] * gfac * (config_.gravity[0] * g_.x[k] + config_.gravity[1] * g_.y[k]);
+  return e;
+}
+
+std::size_t DemSystem::intact_bonds() const {
+  return std::size_t(std::count(bonds_.broken.begin(), bonds_.broken.end(), std::uint8_t(0)));
+}
+
+std::size_t DemSystem::contacts() const {
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) count += pair_fn_[p] != 0.0;
+  return count;
+}
+
+std::vector<DemSystem::Interaction> DemSystem::interactions() const {
+  std::vector<Interaction> out;
+  for (std::size_t p = 0; p < pairs_.size(); ++p)
+    if (pair_fn_[p] != 0.0)
+      out.push_back({pairs_.i[p], pairs_.j[p], pair_fx_[p], pair_fy_[p], pair_fn_[p], false});
+  for (std::size_t b = 0; b < bonds_.size(); ++b)
+    if (!bonds_.broken[b]) out.push_back({bonds_.i[b], bonds_.j[b], bond_fx_[b], bond_fy_[b], -bonds_.fn[b], true});
+  return out;
+}
+
+void Grains::keep(const std::vector<std::uint8_t>& flag) {
+  std::size_t out = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (!flag[k]) continue;
+    x[out] = x[k], y[out] = y[k], vx[out] = vx[k], vy[out] = vy[k], omega[out] = omega[k];
+    r[out] = r[k], mass[out] = mass[k], inertia[out] = inertia[k];
+    fx[out] = fx[k], fy[out] = fy[k], torque[out] = torque[k], driven[out] = driven[k];
+    ++out;
+  }
+  for (auto* v : {&x, &y, &vx, &vy, &omega, &r, &mass, &inertia, &fx, &fy, &torque}) v->resize(out);
+  driven.resize(out);
+}
+
+}  // namespace suffosion::dem

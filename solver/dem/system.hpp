@@ -1,0 +1,109 @@
+#pragma once
+// A system of cohesive disks: grains, walls and bonds, advanced by velocity Verlet. SI, per unit thickness.
+//
+// Step (velocity Verlet, Allen & Tildesley 2017, sec. 3.2.1):
+//   v += F/m dt/2, omega += T/I dt/2;  x += v dt;  (rebuild neighbours if needed);  F = F(x, v);
+//   v += F/m dt/2, omega += T/I dt/2.
+// The dashpots see the half-step velocity; that keeps the scheme explicit and second order for the
+// conservative part (`suffosion verify dem` measures it).
+//
+// Forces are computed in two passes, race-free and independent of the thread count (bit-identical
+// results at any number of threads): each pair and bond writes its force into its own slot, then each grain
+// sums its slots in a fixed order from an incidence list. Only what the system holds is computed: a system
+// without bonds keeps no bond arrays, damage off costs one test per bond.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dem/contact_law.hpp"
+#include "dem/grains.hpp"
+#include "dem/neighbours.hpp"
+
+namespace suffosion::dem {
+
+struct DemConfig {
+  ContactLaw contact;                       // grain-grain and grain-wall contacts
+  BondLaw bond;                             // used only when bonds are made
+  std::array<double, 2> gravity{0.0, -9.81};  // m/s^2
+  double solid_density = 2500.0;            // kg/m^3
+  double fluid_density = 0.0;               // kg/m^3; > 0: immersed, grains feel (rho_s - rho_f) g
+  double time_step = 1.5e-5;                // s
+  double safety = 0.15;                     // dt <= safety * 2 sqrt(m_min / k_max)
+  double skin = 0.0;                        // m, neighbour-list skin; 0: 0.2 r_min
+};
+
+class DemSystem {
+ public:
+  // Checks the time step against the critical step of the stiffest contact and throws SceneError
+  // (key dem.time_step) with the largest allowed step when it is exceeded.
+  DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& config);
+
+  // safety * 2 sqrt(m_min / k_max), k_max the stiffest normal spring (contacts, and bonds when `bonded`).
+  static double max_time_step(const Grains& g, const DemConfig& c, bool bonded);
+
+  // Bonds every pair whose gap d - (r_i + r_j) is at most gap_fraction * min(r_i, r_j); returns the count.
+  // Re-checks the time step with the bond stiffness.
+  std::size_t bond_contacts(double gap_fraction);
+
+  void step();
+  void run(std::int64_t steps) {
+    for (std::int64_t s = 0; s < steps; ++s) step();
+  }
+  // Removes the grains whose flag is 0, with their bonds; returns how many were removed.
+  std::size_t remove_grains(const std::vector<std::uint8_t>& keep);
+
+  const Grains& grains() const { return g_; }
+  Grains& grains() { return g_; }  // positions or velocities changed from outside: call moved()
+  void moved() { rebuild_neighbours(); }
+  const Bonds& bonds() const { return bonds_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const DemConfig& config() const { return config_; }
+  double time() const { return double(steps_) * config_.time_step; }
+  std::int64_t steps() const { return steps_; }
+
+  double kinetic_energy() const;     // J/m, translation + rotation
+  double elastic_energy() const;     // J/m, in contact and bond springs
+  double gravity_energy() const;     // J/m, of the effective weight, zero at y = 0
+  std::size_t intact_bonds() const;
+  std::size_t neighbour_rebuilds() const { return rebuilds_; }
+  std::size_t contacts() const;      // pairs in contact (overlap > 0) at the last evaluation, bonded ones excluded
+
+  // Forces of the last evaluation, pair by pair (for stress and pictures): force on j, branch i -> j.
+  struct Interaction {
+    std::int32_t i, j;
+    double fx, fy;       // force exerted on j by i, N/m
+    double normal;       // normal component, compression positive
+    bool bond;
+  };
+  std::vector<Interaction> interactions() const;
+
+ private:
+  void rebuild_neighbours();
+  void build_incidence();
+  void compute_forces();
+  double effective_gravity_factor() const;
+
+  DemConfig config_;
+  Grains g_;
+  std::vector<Wall> walls_;
+  Bonds bonds_;
+  std::vector<std::uint64_t> bond_keys_;    // (i << 32 | j) of each bond, sorted, with bond_order_
+  std::vector<std::int32_t> bond_order_;
+  double skin_ = 0.0;
+
+  PairList pairs_;
+  std::vector<double> pair_xi_;             // tangential history per pair
+  std::vector<std::int32_t> pair_bond_;     // bond of the pair, or -1
+  std::vector<double> pair_fx_, pair_fy_, pair_ti_, pair_tj_, pair_fn_;
+  std::vector<double> bond_fx_, bond_fy_, bond_ti_, bond_tj_;
+  std::vector<double> wall_xi_;             // tangential history per (grain, wall)
+  std::vector<double> wall_load_;           // force of grain k on wall w: [2 (k W + w)], [.. + 1]
+  // Incidence: interactions of grain k are inc_[inc_begin_[k] .. inc_begin_[k+1]); an entry e >= 0 is
+  // pair e with k = j, e < 0 is pair -e-1 with k = i; bonds follow in bond_inc_ the same way.
+  std::vector<std::int32_t> inc_begin_, inc_, bond_inc_begin_, bond_inc_;
+  std::vector<double> x_at_build_, y_at_build_;
+  std::int64_t steps_ = 0;
+  std::size_t rebuilds_ = 0;
+};
+
+}  // namespace suffosion::dem

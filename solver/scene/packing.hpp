@@ -1,0 +1,40 @@
+#pragma once
+// Sample making (physics.md section 4): polydisperse disks deposited under gravity in a box, left to come
+// to rest (kinetic-energy criterion), trimmed to the height H, then bonded at every contact. Seeded and
+// reproducible; no fluid (dry deposition).
+#include <cstdint>
+#include <string>
+
+#include "dem/system.hpp"
+
+namespace suffosion::scene {
+
+struct PackingSpec {
+  double length = 0.40;          // m, box width L
+  double height = 0.135;         // m, sample height H after trimming
+  double mean_radius = 1.5e-3;   // m
+  double radius_spread = 0.2;    // radii uniform in [(1 - s) r, (1 + s) r] (s = 0.2: r_max/r_min = 1.5)
+  std::uint64_t seed = 1;
+  dem::DemConfig dem;            // laws and time step used to deposit (dry: its fluid density is ignored)
+  double deposition_friction = 0.1;  // friction while depositing (low friction: denser packings)
+  double rest_energy = 1e-7;     // at rest when kinetic energy < rest_energy * N m g r_mean
+  double max_time = 5.0;         // s of simulated deposition before giving up
+  double bond_gap = 0.05;        // bond pairs whose gap is at most this fraction of the smaller radius
+  bool bond = true;
+};
+
+struct PackingReport {
+  std::size_t grains = 0, bonds = 0;
+  double solid_fraction = 0.0;   // grain area / (L H)
+  double settle_time = 0.0;      // s simulated
+  std::int64_t steps = 0;
+  double wall_s = 0.0;
+};
+
+// Walls of the box: bottom (y = 0) and the two sides (x = 0, x = L), up to the given height.
+std::vector<dem::Wall> box_walls(double length, double height);
+
+// Throws SceneError when the grains do not come to rest within max_time (with the energy reached).
+dem::DemSystem make_packing(const PackingSpec& spec, PackingReport* report = nullptr);
+
+}  // namespace suffosion::scene

@@ -20,7 +20,8 @@ catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 suffosion_test_tier(tests_regression regression
   regression/test_extreme_cases.cpp
   regression/test_fluid_run.cpp
-  regression/test_cli.cpp)
+  regression/test_cli.cpp
+  regression/test_dem_system.cpp)
 catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABELS regression)
 
 suffosion_test_tier(tests_validation validation

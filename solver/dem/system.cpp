@@ -72,6 +72,19 @@ DemSystem::DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& co
   skin_ = config_.skin > 0.0 ? config_.skin : 0.2 * r_min;
   wall_xi_.assign(g_.size() * walls_.size(), 0.0);
   rebuild_neighbours();
+  std::size_t overlapping = 0;
+  double worst = 0.0;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto i = std::size_t(pairs_.i[p]), j = std::size_t(pairs_.j[p]);
+    const double overlap = (g_.r[i] + g_.r[j] - std::hypot(g_.x[j] - g_.x[i], g_.y[j] - g_.y[i])) / std::min(g_.r[i], g_.r[j]);
+    if (overlap > config_.max_initial_overlap) ++overlapping, worst = std::max(worst, overlap);
+  }
+  if (overlapping > 0)
+    throw SceneError("grains", std::to_string(overlapping) + " pairs of grains overlap at start by up to " +
+                                   show(100 * worst) + " % of the smaller radius (limit " +
+                                   show(100 * config_.max_initial_overlap) + " %)",
+                     "separate the grains (make the sample by deposition), or raise max_initial_overlap if the "
+                     "overlap is intended");
   compute_forces();
 }
 
@@ -88,7 +101,9 @@ std::size_t DemSystem::bond_contacts(double gap_fraction) {
     const Kinematics k = kinematics(g_, i, j);
     const double gap = k.dist - g_.r[std::size_t(i)] - g_.r[std::size_t(j)];
     if (gap <= gap_fraction * std::min(g_.r[std::size_t(i)], g_.r[std::size_t(j)])) {
-      bonds_.add(i, j, k.dist);
+      // Rest length: the contact distance for overlapping grains, so that the bond takes over the load the
+      // contact carried (the packing stays in equilibrium); the actual distance across a small gap.
+      bonds_.add(i, j, std::max(k.dist, g_.r[std::size_t(i)] + g_.r[std::size_t(j)]));
       ++made;
     }
   }

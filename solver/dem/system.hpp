@@ -30,18 +30,21 @@ struct DemConfig {
   double time_step = 1.5e-5;                // s
   double safety = 0.15;                     // dt <= safety * 2 sqrt(m_min / k_max)
   double skin = 0.0;                        // m, neighbour-list skin; 0: 0.2 r_min
+  double max_initial_overlap = 0.1;         // refuse grains overlapping by more than this fraction of r_min
 };
 
 class DemSystem {
  public:
   // Checks the time step against the critical step of the stiffest contact and throws SceneError
-  // (key dem.time_step) with the largest allowed step when it is exceeded.
+  // (key dem.time_step) with the largest allowed step when it is exceeded; refuses grains that overlap
+  // at start by more than max_initial_overlap (their repulsion would fling them apart).
   DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& config);
 
   // safety * 2 sqrt(m_min / k_max), k_max the stiffest normal spring (contacts, and bonds when `bonded`).
   static double max_time_step(const Grains& g, const DemConfig& c, bool bonded);
 
-  // Bonds every pair whose gap d - (r_i + r_j) is at most gap_fraction * min(r_i, r_j); returns the count.
+  // Bonds every pair whose gap d - (r_i + r_j) is at most gap_fraction * min(r_i, r_j), at rest length
+  // max(d, r_i + r_j); returns the count.
   // Re-checks the time step with the bond stiffness.
   std::size_t bond_contacts(double gap_fraction);
 

@@ -1,0 +1,169 @@
+// The DEM system as a whole: invariants, reproducibility, deposition, and the extreme cases of issue 3.
+#include <catch2/catch.hpp>
+
+#include <omp.h>
+
+#include <cmath>
+#include <random>
+
+#include "core/error.hpp"
+#include "dem/system.hpp"
+#include "scene/packing.hpp"
+
+using namespace suffosion;
+using namespace suffosion::dem;
+
+namespace {
+
+constexpr double r0 = 1.5e-3;
+
+DemConfig laws() {
+  DemConfig c;
+  c.contact.kn = 4e6;
+  c.contact.kt = 1e6;
+  c.contact.zeta_n = damping_ratio_from_restitution(0.3);
+  c.contact.mu = 0.5;
+  c.bond.kn = 4e6;
+  c.bond.kt = 1e6;
+  c.bond.strength = 10.0;
+  c.bond.moment_arm = r0;
+  c.time_step = 1.5e-5;
+  return c;
+}
+
+// Grains on a jittered square grid of spacing `spacing` (in mean diameters), with polydisperse radii.
+Grains grid(int nx, int ny, double spacing, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Grains g;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const double r = r0 * (0.8 + 0.4 * u(rng));
+      g.add((i + 0.5) * spacing * 2 * r0 + 0.02 * r0 * u(rng), (j + 0.5) * spacing * 2 * r0, r, 2500.0);
+    }
+  return g;
+}
+
+scene::PackingSpec small_sample(std::uint64_t seed) {
+  scene::PackingSpec s;
+  s.length = 0.06;
+  s.height = 0.03;
+  s.seed = seed;
+  s.dem = laws();
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("Newton's third law: the internal forces of a packing sum to zero", "[regression][dem]") {
+  DemConfig c = laws();
+  c.gravity = {0.0, 0.0};
+  c.max_initial_overlap = 0.5;       // compressed on purpose: many overlaps
+  Grains g = grid(20, 20, 0.96, 5);
+  std::mt19937_64 rng(6);
+  std::uniform_real_distribution<double> v(-0.05, 0.05);
+  for (std::size_t k = 0; k < g.size(); ++k) g.vx[k] = v(rng), g.vy[k] = v(rng), g.omega[k] = 20 * v(rng);
+  DemSystem s(g, {}, c);
+  s.bond_contacts(0.02);
+  s.run(20);
+  double fx = 0, fy = 0, scale = 0;
+  for (std::size_t k = 0; k < s.grains().size(); ++k)
+    fx += s.grains().fx[k], fy += s.grains().fy[k], scale += std::abs(s.grains().fx[k]) + std::abs(s.grains().fy[k]);
+  REQUIRE(scale > 0);
+  CHECK(std::abs(fx) < 1e-12 * scale);
+  CHECK(std::abs(fy) < 1e-12 * scale);
+}
+
+TEST_CASE("a damped packing never gains energy", "[regression][dem]") {
+  DemConfig c = laws();
+  c.gravity = {0.0, 0.0};
+  c.max_initial_overlap = 0.5;       // compressed on purpose: it relaxes
+  Grains g = grid(15, 15, 0.97, 8);
+  DemSystem s(g, scene::box_walls(15 * 0.97 * 2 * r0, 15 * 0.97 * 2 * r0), c);
+  double previous = s.kinetic_energy() + s.elastic_energy();
+  REQUIRE(previous > 0);
+  for (int k = 0; k < 200; ++k) {
+    s.run(10);
+    const double e = s.kinetic_energy() + s.elastic_energy();
+    CHECK(e <= previous * (1 + 1e-9));
+    previous = e;
+  }
+}
+
+TEST_CASE("a settled bonded packing stays at rest", "[regression][dem]") {
+  DemSystem s = scene::make_packing(small_sample(3));
+  const std::vector<double> x0 = s.grains().x, y0 = s.grains().y;
+  s.run(std::int64_t(0.2 / s.config().time_step));
+  double worst = 0;
+  for (std::size_t k = 0; k < x0.size(); ++k)
+    worst = std::max(worst, std::hypot(s.grains().x[k] - x0[k], s.grains().y[k] - y0[k]));
+  INFO("largest displacement " << worst << " m");
+  CHECK(worst < 1e-3 * r0);
+  CHECK(s.intact_bonds() == s.bonds().size());
+}
+
+TEST_CASE("same seed, same sample; and the same result at 1 and 2 threads, to the bit", "[regression][dem]") {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  DemSystem a = scene::make_packing(small_sample(11));
+  a.run(500);
+  omp_set_num_threads(2);
+  DemSystem b = scene::make_packing(small_sample(11));
+  b.run(500);
+  omp_set_num_threads(threads);
+  REQUIRE(a.grains().size() == b.grains().size());
+  CHECK(a.grains().x == b.grains().x);
+  CHECK(a.grains().vy == b.grains().vy);
+  CHECK(a.bonds().size() == b.bonds().size());
+  DemSystem other = scene::make_packing(small_sample(12));
+  CHECK(other.grains().x != a.grains().x);
+}
+
+TEST_CASE("deposition gives a dense 2D polydisperse packing", "[regression][dem]") {
+  scene::PackingReport r;
+  DemSystem s = scene::make_packing(small_sample(3), &r);
+  INFO("solid fraction " << r.solid_fraction << ", " << r.grains << " grains, " << r.bonds << " bonds");
+  // 2D random packings of polydisperse disks settle near 0.80-0.84 (dense random packing of disks).
+  CHECK(r.solid_fraction > 0.78);
+  CHECK(r.solid_fraction < 0.86);
+  CHECK(double(r.bonds) / double(r.grains) > 1.5);  // coordination above 3
+  for (std::size_t k = 0; k < s.grains().size(); ++k) CHECK(s.grains().y[k] <= 0.03);
+}
+
+TEST_CASE("extreme cases: one grain, 50 000 grains, overlaps at start, zero and huge bond strength",
+          "[regression][dem][extreme]") {
+  SECTION("a single grain falls on the floor and rests there") {
+    Grains g;
+    g.add(0.01, 0.01, r0, 2500.0);
+    DemSystem s(g, scene::box_walls(0.02, 0.02), laws());
+    s.run(40000);
+    CHECK(s.grains().y[0] == Approx(r0).epsilon(1e-3));
+  }
+  SECTION("50 000 grains step") {
+    Grains g = grid(250, 200, 1.25, 1);
+    DemSystem s(g, scene::box_walls(250 * 1.25 * 2 * r0, 200 * 1.25 * 2 * r0), laws());
+    s.run(20);
+    CHECK(s.grains().size() == 50000);
+    CHECK(std::isfinite(s.kinetic_energy()));
+  }
+  SECTION("grains overlapping by half a radius are refused with the count and the fix") {
+    Grains g;
+    g.add(0.0, 0.0, r0, 2500.0);
+    g.add(1.5 * r0, 0.0, r0, 2500.0);
+    CHECK_THROWS_WITH(DemSystem(g, {}, laws()), Catch::Contains("1 pairs of grains overlap") &&
+                                                    Catch::Contains("50 %") && Catch::Contains("deposition"));
+  }
+  SECTION("zero bond strength: every bond breaks at once; a huge one: none breaks") {
+    scene::PackingSpec weak = small_sample(3);
+    weak.dem.bond.strength = 0.0;
+    DemSystem s = scene::make_packing(weak);
+    s.run(10);
+    CHECK(s.intact_bonds() == 0);
+    scene::PackingSpec strong = small_sample(3);
+    strong.dem.bond.strength = 1e12;
+    DemSystem t = scene::make_packing(strong);
+    t.grains().vy[0] = -1.0;  // a kick
+    t.run(2000);
+    CHECK(t.intact_bonds() == t.bonds().size());
+  }
+}

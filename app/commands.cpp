@@ -5,6 +5,8 @@
 
 #include "scene/fluid_scene.hpp"
 #include "sim/fluid_run.hpp"
+#include "core/error.hpp"
+#include "verify/dem_cases.hpp"
 #include "verify/lbm_cases.hpp"
 
 namespace suffosion::app {
@@ -95,6 +97,40 @@ int verify_lbm(bool long_form) {
                   r.k_over_a2, r.exact, 100 * r.error_exact, r.formula, 100 * r.error_formula, r.cost.wall_s,
                   r.cost.mflups);
     }
+  return 0;
+}
+
+int verify_dem(bool long_form) {
+  std::vector<double> fractions = {0.2, 0.1, 0.05, 0.02, 0.01};
+  if (long_form) fractions.push_back(0.005);
+  std::printf("Two-disk impact (k_n = 4e6 N/m, e = 0.5): errors against e and t_c, dt as a fraction of t_c\n");
+  std::printf("%10s %16s %16s %10s\n", "dt / t_c", "restitution err", "duration err", "wall s");
+  for (double f : fractions) {
+    const auto r = verify::impact(0.5, f);
+    std::printf("%10.3f %16.3e %16.3e %10.4f\n", f, r.restitution_error, r.duration_error, r.cost.wall_s);
+  }
+  std::printf("\nUndamped disk between two walls, 100 impacts: relative kinetic-energy change\n");
+  for (double f : {0.1, 0.05, 0.02}) std::printf("  dt / t_c = %5.3f: %10.3e\n", f, verify::bouncing_energy_error(100, f));
+  std::printf("\nBonded 8 x 8 hexagonal patch, free vibration to 1 ms, against a 16x finer step\n");
+  std::printf("%14s %16s %12s %10s\n", "dt / dt_crit", "position err", "steps", "wall s");
+  std::vector<double> dts, errors;
+  for (double f : {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125}) {
+    try {
+      const auto r = verify::lattice_vibration(f);
+      std::printf("%14.3f %16.3e %12lld %10.4f\n", f, r.position_error, r.cost.steps, r.cost.wall_s);
+      if (f <= 0.1) dts.push_back(f), errors.push_back(r.position_error);
+    } catch (const InstabilityError& e) {
+      std::printf("%14.3f %16s   (%s)\n", f, "unstable", e.problem().c_str());
+    }
+  }
+  std::printf("   observed order (dt / dt_crit <= 0.1): %.3f\n", -verify::observed_order(dts, errors));
+  std::printf("\nIdeal bonded hexagonal lattice, C = 10 N/m, r = 1.5 mm: peak tensile stress\n");
+  std::printf("%14s %14s %14s %10s %10s\n", "direction", "sigma_t Pa", "formula Pa", "error %", "wall s");
+  for (bool along : {true, false}) {
+    const auto r = verify::hexagonal_strength(along);
+    std::printf("%14s %14.2f %14.2f %10.3f %10.3f\n", along ? "along a row" : "across rows", r.peak_stress, r.reference,
+                100 * r.relative_error, r.cost.wall_s);
+  }
   return 0;
 }
 

@@ -30,6 +30,8 @@ int main(int argc, char** argv) {
   bool long_form = false;
   auto* verify_lbm = verify->add_subcommand("lbm", "Taylor-Green convergence, Poiseuille, cylinder-array permeability");
   verify_lbm->add_flag("--long", long_form, "Add the finer resolutions (minutes)");
+  auto* verify_dem = verify->add_subcommand("dem", "Impact, energy, integrator order and hexagonal-lattice strength");
+  verify_dem->add_flag("--long", long_form, "Add the smaller time steps");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -37,6 +39,7 @@ int main(int argc, char** argv) {
     if (*run) return suffosion::app::run_scene(scene_path, run_out);
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
+    if (*verify_dem) return suffosion::app::verify_dem(long_form);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

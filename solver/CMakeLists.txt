@@ -15,6 +15,7 @@ add_library(suffosion_solver STATIC
   io/colormap.cpp
   sim/fluid_run.cpp
   verify/lbm_cases.cpp
+  verify/dem_cases.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp
 )
 target_include_directories(suffosion_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

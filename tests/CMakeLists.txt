@@ -25,6 +25,7 @@ suffosion_test_tier(tests_regression regression
 catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABELS regression)
 
 suffosion_test_tier(tests_validation validation
-  validation/test_lbm_validation.cpp)
+  validation/test_lbm_validation.cpp
+  validation/test_dem_validation.cpp)
 catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " PROPERTIES LABELS validation)
 catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " PROPERTIES LABELS long)

@@ -8,11 +8,14 @@
 
 namespace suffosion::dem {
 
+// What of a grain's motion is prescribed (a grip, a platen row): its velocity component is held.
+inline constexpr std::uint8_t drive_x = 1, drive_y = 2, drive_rotation = 4, drive_all = 7;
+
 struct Grains {
   std::vector<double> x, y, vx, vy, omega;  // m, m/s, rad/s
   std::vector<double> r, mass, inertia;     // m, kg/m, kg m
   std::vector<double> fx, fy, torque;       // N/m, N: total load of the last force evaluation
-  std::vector<std::uint8_t> driven;         // 1: velocity prescribed (a gripped row), not integrated
+  std::vector<std::uint8_t> driven;         // bits of drive_x, drive_y, drive_rotation: prescribed, not integrated
 
   std::size_t size() const { return x.size(); }
   void add(double px, double py, double radius, double density) {

@@ -13,7 +13,10 @@ PairList build_pairs(const Grains& g, double skin) {
   const auto [xmin, xmax] = std::minmax_element(g.x.begin(), g.x.end());
   const auto [ymin, ymax] = std::minmax_element(g.y.begin(), g.y.end());
   const double r_max = *std::max_element(g.r.begin(), g.r.end());
-  const double cell = 2.0 * r_max + skin;
+  // Cells of 2 r_max + skin, enlarged when grains spread far apart so that there are at most about 4
+  // cells per grain (a few grains far away must not cost a huge grid).
+  const double span_x = *xmax - *xmin, span_y = *ymax - *ymin;
+  const double cell = std::max(2.0 * r_max + skin, std::sqrt(span_x * span_y / (4.0 * double(n))));
   const double x0 = *xmin, y0 = *ymin;
   const auto cx = std::size_t((*xmax - x0) / cell) + 1, cy = std::size_t((*ymax - y0) / cell) + 1;
   // Counting sort of the grains into cells (cell-major order).

@@ -19,6 +19,9 @@ std::string show(double v) {
 
 std::uint64_t pair_key(std::int32_t a, std::int32_t b) { return (std::uint64_t(a) << 32) | std::uint32_t(b); }
 
+// Below this many grains a step is shorter than the cost of starting threads: run it on one.
+constexpr std::ptrdiff_t parallel_grains = 1000;
+
 // Relative kinematics of the contact point of j seen from i.
 struct Kinematics {
   double nx, ny, dist;  // unit normal i -> j, centre distance
@@ -68,8 +71,8 @@ DemSystem::DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& co
                      "use a time step of at most " + show(dt_max) + " s, or lower the normal stiffness to at most " +
                          show(k_allowed) + " N/m");
   }
-  double r_min = g_.size() ? *std::min_element(g_.r.begin(), g_.r.end()) : 1.0;
-  skin_ = config_.skin > 0.0 ? config_.skin : 0.2 * r_min;
+  min_radius_ = g_.size() ? *std::min_element(g_.r.begin(), g_.r.end()) : 1.0;
+  skin_ = config_.skin > 0.0 ? config_.skin : 0.2 * min_radius_;
   wall_xi_.assign(g_.size() * walls_.size(), 0.0);
   rebuild_neighbours();
   std::size_t overlapping = 0;
@@ -85,7 +88,7 @@ DemSystem::DemSystem(Grains grains, std::vector<Wall> walls, const DemConfig& co
                                    show(100 * config_.max_initial_overlap) + " %)",
                      "separate the grains (make the sample by deposition), or raise max_initial_overlap if the "
                      "overlap is intended");
-  compute_forces();
+  compute_forces(0.0);
 }
 
 double DemSystem::effective_gravity_factor() const {
@@ -121,7 +124,7 @@ std::size_t DemSystem::bond_contacts(double gap_fraction) {
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
     rebuild_neighbours();
-    compute_forces();
+    compute_forces(0.0);
   }
   return made;
 }
@@ -176,16 +179,15 @@ void DemSystem::build_incidence() {
   }
 }
 
-void DemSystem::compute_forces() {
+void DemSystem::compute_forces(double dt) {
   const ContactLaw& c = config_.contact;
   const BondLaw& bl = config_.bond;
-  const double dt = config_.time_step;
   const auto np = std::ptrdiff_t(pairs_.size()), nb = std::ptrdiff_t(bonds_.size()), n = std::ptrdiff_t(g_.size());
   const auto nw = std::ptrdiff_t(walls_.size());
   const double gfac = effective_gravity_factor();
   // Force of each grain on each wall, summed in grain order afterwards: deterministic at any thread count.
   wall_load_.assign(2 * g_.size() * walls_.size(), 0.0);
-#pragma omp parallel
+#pragma omp parallel if (n >= parallel_grains)
   {
     // Pass 1a: contacts. Bonded pairs interact through their bond only.
 #pragma omp for schedule(static)
@@ -314,14 +316,13 @@ void DemSystem::step() {
   const auto n = std::ptrdiff_t(g_.size());
   const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
   double moved2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : moved2)
+#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= parallel_grains)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const auto k = std::size_t(kk);
-    if (!g_.driven[k]) {
-      g_.vx[k] += half * g_.fx[k] / g_.mass[k];
-      g_.vy[k] += half * g_.fy[k] / g_.mass[k];
-      g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
-    }
+    const std::uint8_t d = g_.driven[k];
+    if (!(d & drive_x)) g_.vx[k] += half * g_.fx[k] / g_.mass[k];
+    if (!(d & drive_y)) g_.vy[k] += half * g_.fy[k] / g_.mass[k];
+    if (!(d & drive_rotation)) g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
     g_.x[k] += dt * g_.vx[k];
     g_.y[k] += dt * g_.vy[k];
     const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
@@ -332,16 +333,27 @@ void DemSystem::step() {
     w.y0 += dt * w.vy, w.y1 += dt * w.vy;
   }
   if (moved2 > limit) rebuild_neighbours();
-  compute_forces();
-#pragma omp parallel for schedule(static)
+  compute_forces(dt);
+  double speed2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_grains)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const auto k = std::size_t(kk);
-    if (g_.driven[k]) continue;
-    g_.vx[k] += half * g_.fx[k] / g_.mass[k];
-    g_.vy[k] += half * g_.fy[k] / g_.mass[k];
-    g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+    const std::uint8_t d = g_.driven[k];
+    if (!(d & drive_x)) g_.vx[k] += half * g_.fx[k] / g_.mass[k];
+    if (!(d & drive_y)) g_.vy[k] += half * g_.fy[k] / g_.mass[k];
+    if (!(d & drive_rotation)) g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+    speed2 = std::max(speed2, g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k]);
   }
   ++steps_;
+  // A grain that crosses a quarter of the smallest radius in one step has left the model's validity
+  // (contacts would be missed or met at huge overlaps): this is how an unstable step shows first.
+  if (!(std::sqrt(speed2) * dt < 0.25 * min_radius_))
+    throw InstabilityError(steps_, "grains",
+                           "a grain moves " + show(std::sqrt(speed2) * dt) + " m in one step, more than a quarter of the "
+                           "smallest radius",
+                           "lower dem.time_step (the critical step is " +
+                               show(max_time_step(g_, config_, bonds_.size() > 0)) + " s at the safety factor " +
+                               show(config_.safety) + "), or the stiffness, or the driving velocities");
 }
 
 std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
@@ -378,7 +390,7 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   pairs_ = {};
   pair_xi_.clear();
   rebuild_neighbours();
-  compute_forces();
+  compute_forces(0.0);
   return removed;
 }
 

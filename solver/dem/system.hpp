@@ -48,6 +48,8 @@ class DemSystem {
   // Re-checks the time step with the bond stiffness.
   std::size_t bond_contacts(double gap_fraction);
 
+  // Throws InstabilityError when a grain moves more than a quarter of the smallest radius in one step
+  // (how a step above the critical one shows first).
   void step();
   void run(std::int64_t steps) {
     for (std::int64_t s = 0; s < steps; ++s) step();
@@ -57,7 +59,10 @@ class DemSystem {
 
   const Grains& grains() const { return g_; }
   Grains& grains() { return g_; }  // positions or velocities changed from outside: call moved()
-  void moved() { rebuild_neighbours(); }
+  void moved() {
+    rebuild_neighbours();
+    compute_forces(0.0);
+  }
   const Bonds& bonds() const { return bonds_; }
   std::vector<Wall>& walls() { return walls_; }
   const DemConfig& config() const { return config_; }
@@ -83,7 +88,9 @@ class DemSystem {
  private:
   void rebuild_neighbours();
   void build_incidence();
-  void compute_forces();
+  // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the
+  // forces are only re-evaluated, as after a change made from outside).
+  void compute_forces(double dt);
   double effective_gravity_factor() const;
 
   DemConfig config_;
@@ -93,6 +100,7 @@ class DemSystem {
   std::vector<std::uint64_t> bond_keys_;    // (i << 32 | j) of each bond, sorted, with bond_order_
   std::vector<std::int32_t> bond_order_;
   double skin_ = 0.0;
+  double min_radius_ = 1.0;
 
   PairList pairs_;
   std::vector<double> pair_xi_;             // tangential history per pair

@@ -39,7 +39,7 @@ Grains pair_at(double d) {
 // Two touching disks, bonded, both driven (velocities prescribed); returns the system.
 DemSystem bonded_pair(const DemConfig& c) {
   Grains g = pair_at(2 * r0);
-  g.driven = {1, 1};
+  g.driven = {drive_all, drive_all};
   DemSystem s(g, {}, c);
   REQUIRE(s.bond_contacts(0.01) == 1);
   return s;

@@ -3,7 +3,14 @@
 #include <cstdio>
 #include <iostream>
 
+#include <filesystem>
+#include <sstream>
+
+#include "dem/stress.hpp"
+#include "io/grain_output.hpp"
+#include "io/vtk_writer.hpp"
 #include "scene/fluid_scene.hpp"
+#include "scene/packing.hpp"
 #include "sim/fluid_run.hpp"
 #include "core/error.hpp"
 #include "verify/dem_cases.hpp"
@@ -131,6 +138,54 @@ int verify_dem(bool long_form) {
     std::printf("%14s %14.2f %14.2f %10.3f %10.3f\n", along ? "along a row" : "across rows", r.peak_stress, r.reference,
                 100 * r.relative_error, r.cost.wall_s);
   }
+  return 0;
+}
+
+int make_sample(const SampleOptions& o) {
+  // Laws of the paper's cover soil (physics.md section 2; the paper gives no stiffness, friction or damping):
+  // k_n = 4e6 N/m keeps dt = 1.5e-5 s (2 DEM steps per LBM step at c = 10 m/s) under 0.15 of the critical
+  // step of the lightest grain; k_t = k_n / 4; restitution 0.3; friction 0.5; bond stiffness as contacts.
+  scene::PackingSpec spec;
+  spec.length = o.length;
+  spec.height = o.height;
+  spec.mean_radius = o.radius;
+  spec.seed = o.seed;
+  spec.dem.contact.kn = 4e6;
+  spec.dem.contact.kt = 1e6;
+  spec.dem.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
+  spec.dem.contact.mu = 0.5;
+  spec.dem.bond.kn = 4e6;
+  spec.dem.bond.kt = 1e6;
+  spec.dem.bond.strength = o.strength;
+  spec.dem.bond.moment_arm = o.radius;
+  spec.dem.time_step = 1.5e-5;
+  std::printf("depositing a %.3g m x %.3g m sample of grains r = %.3g m (seed %llu)\n", o.length, o.height, o.radius,
+              (unsigned long long)o.seed);
+  scene::PackingReport r;
+  const dem::DemSystem s = scene::make_packing(spec, &r);
+  std::filesystem::create_directories(o.out_dir);
+  const dem::GrainStress stress = dem::grain_stress(s);
+  const std::string dir = o.out_dir + "/";
+  io::write_vtp(dir + "grains.vtp", s, stress);
+  const io::View view = io::view_of(s, std::min(4000.0, 1600.0 / o.length));
+  io::write_force_network_png(dir + "force_network.png", s, view);
+  io::write_stress_png(dir + "stress_determinant.png", s, stress, view);
+  const double weight = 1500.0 * 9.81 * M_PI * o.radius * o.radius;  // (rho_s - rho_f) g S, immersed
+  std::ostringstream md;
+  md.precision(5);
+  md << "# Sample\n\n| quantity | value |\n|---|---|\n"
+     << "| size | " << o.length << " m x " << o.height << " m |\n"
+     << "| grains | " << r.grains << " |\n| bonds | " << r.bonds << " (" << 2.0 * double(r.bonds) / double(r.grains)
+     << " per grain) |\n| solid fraction | " << r.solid_fraction << " |\n"
+     << "| bond strength C | " << o.strength << " N/m (cohesion number Coh = C / ((rho_s - rho_f) g pi r^2) = "
+     << o.strength / weight << ") |\n"
+     << "| deposition | " << r.settle_time << " s simulated, " << r.steps << " steps, " << r.wall_s << " s wall |\n"
+     << "\nFiles: `grains.vtp` (ParaView: Glyph filter, scale by radius_m), `force_network.png` (compression "
+        "blue, tension red), `stress_determinant.png`.\n";
+  io::write_file_atomic(dir + "sample.md", md.str());
+  std::printf("%zu grains, %zu bonds, solid fraction %.4f, settled in %.3g s simulated (%.3g s wall)\n", r.grains,
+              r.bonds, r.solid_fraction, r.settle_time, r.wall_s);
+  std::printf("written: %ssample.md, grains.vtp, force_network.png, stress_determinant.png\n", dir.c_str());
   return 0;
 }
 

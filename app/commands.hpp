@@ -1,5 +1,6 @@
 #pragma once
 // Subcommands of the suffosion program; each returns the process exit code.
+#include <cstdint>
 #include <string>
 
 namespace suffosion::app {
@@ -9,5 +10,12 @@ int run_scene(const std::string& scene_path, const std::string& out_dir);
 int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);
+
+struct SampleOptions {
+  double length = 0.40, height = 0.135, radius = 1.5e-3, strength = 10.0;
+  std::uint64_t seed = 1;
+  std::string out_dir = "out/sample";
+};
+int make_sample(const SampleOptions& options);
 
 }  // namespace suffosion::app

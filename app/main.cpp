@@ -33,6 +33,15 @@ int main(int argc, char** argv) {
   auto* verify_dem = verify->add_subcommand("dem", "Impact, energy, integrator order and hexagonal-lattice strength");
   verify_dem->add_flag("--long", long_form, "Add the smaller time steps");
 
+  suffosion::app::SampleOptions sample_opt;
+  auto* sample = app.add_subcommand("sample", "Deposit, trim and bond a cover-soil sample (DEM only: no fluid)");
+  sample->add_option("--length", sample_opt.length, "Sample length L (m)")->capture_default_str()->check(CLI::PositiveNumber);
+  sample->add_option("--height", sample_opt.height, "Sample height H (m)")->capture_default_str()->check(CLI::PositiveNumber);
+  sample->add_option("--radius", sample_opt.radius, "Mean grain radius (m)")->capture_default_str()->check(CLI::PositiveNumber);
+  sample->add_option("--strength", sample_opt.strength, "Bond strength C (N/m)")->capture_default_str()->check(CLI::NonNegativeNumber);
+  sample->add_option("--seed", sample_opt.seed, "Random seed")->capture_default_str();
+  sample->add_option("--out", sample_opt.out_dir, "Output folder")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir);
@@ -40,6 +49,7 @@ int main(int argc, char** argv) {
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);
+    if (*sample) return suffosion::app::make_sample(sample_opt);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -7,12 +7,14 @@ add_library(suffosion_solver STATIC
   lbm/reference_kernel.cpp
   dem/neighbours.cpp
   dem/system.cpp
+  dem/stress.cpp
   scene/toml_reader.cpp
   scene/fluid_scene.cpp
   scene/packing.cpp
   io/vtk_writer.cpp
   io/png_writer.cpp
   io/colormap.cpp
+  io/grain_output.cpp
   sim/fluid_run.cpp
   verify/lbm_cases.cpp
   verify/dem_cases.cpp

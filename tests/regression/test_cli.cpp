@@ -47,7 +47,7 @@ std::string edited_scene(const std::string& from, const std::string& to, const s
 TEST_CASE("suffosion --help lists the subcommands, each with its own help", "[regression][cli]") {
   const Outcome help = run("--help");
   CHECK(help.code == 0);
-  for (const char* sub : {"demo", "run", "units", "verify"}) CHECK_THAT(help.output, Catch::Contains(sub));
+  for (const char* sub : {"demo", "run", "units", "verify", "sample"}) CHECK_THAT(help.output, Catch::Contains(sub));
   const Outcome run_help = run("run --help");
   CHECK(run_help.code == 0);
   CHECK_THAT(run_help.output, Catch::Contains("--out"));
@@ -75,4 +75,16 @@ TEST_CASE("a refused scene shows its numbers, then exits 2 with the speed that p
   const Outcome raised = run("units --raise-speed " + bad);
   CHECK(raised.code == 0);
   CHECK_THAT(raised.output, Catch::Contains("raised from 10 to 45.17"));
+}
+
+TEST_CASE("suffosion sample deposits, bonds and writes its pictures and report", "[regression][cli]") {
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_sample";
+  fs::remove_all(out);
+  const Outcome r = run("sample --length 0.05 --height 0.03 --out " + out.string());
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("grains") && Catch::Contains("bonds"));
+  for (const char* f : {"sample.md", "grains.vtp", "force_network.png", "stress_determinant.png"})
+    CHECK(fs::exists(out / f));
+  const Outcome bad = run("sample --length -1");
+  CHECK(bad.code != 0);
 }

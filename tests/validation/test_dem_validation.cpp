@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"
+#include "scene/packing.hpp"
 #include "verify/dem_cases.hpp"
 
 using namespace suffosion::verify;
@@ -42,4 +43,24 @@ TEST_CASE("an ideal bonded hexagonal lattice fails at the lattice formulas", "[v
                 << across.reference);
   CHECK(std::abs(along.relative_error) < 5e-3);
   CHECK(std::abs(across.relative_error) < 5e-3);
+}
+
+TEST_CASE("the paper's 40 cm x 13.5 cm sample (long form)", "[validation][dem][long]") {
+  // Deposition of r uniform in [1.2, 1.8] mm into L = 0.40 m, trimmed to H = 0.135 m. The paper reports
+  // about 7000 grains; a dense random packing (fraction 0.80-0.86) of these radii holds N = phi L H / <pi r^2>,
+  // 6100-6550 grains: the test checks that count and fraction agree with each other and with that range.
+  suffosion::scene::PackingSpec s;
+  s.dem.contact.kn = 4e6;
+  s.dem.contact.kt = 1e6;
+  s.dem.contact.zeta_n = suffosion::dem::damping_ratio_from_restitution(0.3);
+  s.dem.bond.kn = 4e6;
+  s.dem.bond.kt = 1e6;
+  s.dem.time_step = 1.5e-5;
+  suffosion::scene::PackingReport r;
+  suffosion::scene::make_packing(s, &r);
+  INFO(r.grains << " grains, solid fraction " << r.solid_fraction);
+  const double mean_area = M_PI * 1.5e-3 * 1.5e-3 * (1 + 0.04 / 3);
+  CHECK(double(r.grains) == Approx(r.solid_fraction * 0.40 * 0.135 / mean_area).epsilon(0.03));
+  CHECK(r.solid_fraction > 0.80);
+  CHECK(r.solid_fraction < 0.86);
 }

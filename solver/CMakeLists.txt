@@ -8,6 +8,7 @@ add_library(suffosion_solver STATIC
   dem/neighbours.cpp
   dem/system.cpp
   dem/stress.cpp
+  coupling/coupler.cpp
   scene/toml_reader.cpp
   scene/fluid_scene.cpp
   scene/packing.cpp

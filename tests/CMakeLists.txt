@@ -27,6 +27,7 @@ catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABE
 
 suffosion_test_tier(tests_validation validation
   validation/test_lbm_validation.cpp
-  validation/test_dem_validation.cpp)
+  validation/test_dem_validation.cpp
+  validation/test_coupling_validation.cpp)
 catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " PROPERTIES LABELS validation)
 catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " PROPERTIES LABELS long)

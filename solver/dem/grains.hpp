@@ -16,6 +16,9 @@ struct Grains {
   std::vector<double> r, mass, inertia;     // m, kg/m, kg m
   std::vector<double> fx, fy, torque;       // N/m, N: total load of the last force evaluation
   std::vector<std::uint8_t> driven;         // bits of drive_x, drive_y, drive_rotation: prescribed, not integrated
+  // Loads held from outside (the fluid of the coupling), added at every force evaluation; empty when the
+  // grains are dry, and then they cost nothing.
+  std::vector<double> ext_fx, ext_fy, ext_torque;
 
   std::size_t size() const { return x.size(); }
   void add(double px, double py, double radius, double density) {
@@ -32,6 +35,7 @@ struct Grains {
     fy.push_back(0.0);
     torque.push_back(0.0);
     driven.push_back(0);
+    if (!ext_fx.empty()) ext_fx.push_back(0.0), ext_fy.push_back(0.0), ext_torque.push_back(0.0);
   }
   // Keeps the grains whose flag is set, in order.
   void keep(const std::vector<std::uint8_t>& flag);

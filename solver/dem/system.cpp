@@ -185,6 +185,7 @@ void DemSystem::compute_forces(double dt) {
   const auto np = std::ptrdiff_t(pairs_.size()), nb = std::ptrdiff_t(bonds_.size()), n = std::ptrdiff_t(g_.size());
   const auto nw = std::ptrdiff_t(walls_.size());
   const double gfac = effective_gravity_factor();
+  const bool has_external = !g_.ext_fx.empty();
   // Force of each grain on each wall, summed in grain order afterwards: deterministic at any thread count.
   wall_load_.assign(2 * g_.size() * walls_.size(), 0.0);
 #pragma omp parallel if (n >= parallel_grains)
@@ -298,6 +299,7 @@ void DemSystem::compute_forces(double dt) {
         wall_load_[2 * (k * std::size_t(nw) + std::size_t(w))] = -gx;
         wall_load_[2 * (k * std::size_t(nw) + std::size_t(w)) + 1] = -gy;
       }
+      if (has_external) fx += g_.ext_fx[k], fy += g_.ext_fy[k], tq += g_.ext_torque[k];
       g_.fx[k] = fx + g_.mass[k] * gfac * config_.gravity[0];
       g_.fy[k] = fy + g_.mass[k] * gfac * config_.gravity[1];
       g_.torque[k] = tq;
@@ -464,9 +466,11 @@ void Grains::keep(const std::vector<std::uint8_t>& flag) {
     x[out] = x[k], y[out] = y[k], vx[out] = vx[k], vy[out] = vy[k], omega[out] = omega[k];
     r[out] = r[k], mass[out] = mass[k], inertia[out] = inertia[k];
     fx[out] = fx[k], fy[out] = fy[k], torque[out] = torque[k], driven[out] = driven[k];
+    if (!ext_fx.empty()) ext_fx[out] = ext_fx[k], ext_fy[out] = ext_fy[k], ext_torque[out] = ext_torque[k];
     ++out;
   }
   for (auto* v : {&x, &y, &vx, &vy, &omega, &r, &mass, &inertia, &fx, &fy, &torque}) v->resize(out);
+  if (!ext_fx.empty()) ext_fx.resize(out), ext_fy.resize(out), ext_torque.resize(out);
   driven.resize(out);
 }
 

@@ -93,7 +93,40 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
   const std::uint8_t want = solid ? solid_flag : fluid_flag;
   if (flags_[nd] == want) return;
   if (!solid) turned_fluid_.push_back(nd);
+  else turned_solid_.push_back(nd);
   flags_[nd] = want;
+  dirty_ = true;
+}
+
+template <class T>
+void Lattice<T>::add_mapping_momentum(std::size_t nd, double sign, bool odd) {
+  // Momentum of node nd's fluid (incoming populations), handed to (sign +1) or taken from (sign -1) the
+  // body that covers or uncovers it, with its torque about the body centre.
+  if (owner_.empty() || owner_[nd] < 0 || std::size_t(owner_[nd]) >= bodies_.size()) return;
+  double jx = 0.0, jy = 0.0;
+  for (int i = 0; i < 9; ++i) {
+    const double g = double(f_[incoming_slot(nd, i, odd)]);
+    jx += cx[i] * g;
+    jy += cy[i] * g;
+  }
+  const Body& b = bodies_[std::size_t(owner_[nd])];
+  const double px = double(nd % std::size_t(sx_)) - 1.0, py = double(nd / std::size_t(sx_)) - 1.0;
+  if (pending_.size() < bodies_.size()) pending_.resize(bodies_.size());
+  BodyLoad& p = pending_[std::size_t(owner_[nd])];
+  p.fx += sign * jx;
+  p.fy += sign * jy;
+  p.torque += sign * ((px - b.x) * jy - (py - b.y) * jx);
+}
+
+template <class T>
+void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
+  if (owner_.empty()) {
+    if (body < 0) return;
+    owner_.assign(n_, -1);
+  }
+  const std::size_t nd = node(x, y);
+  if (owner_[nd] == body) return;
+  owner_[nd] = body;
   dirty_ = true;
 }
 
@@ -120,13 +153,28 @@ void Lattice<T>::refill(std::size_t nd, bool odd) {
     ++count;
   }
   const T rho = T(count > 0 ? rho_sum / count : 1.0);
-  for (int i = 0; i < 9; ++i) f_[incoming_slot(nd, i, odd)] = equilibrium_shifted<T>(i, rho, T(0), T(0));
+  // The velocity of the body that uncovered the node, at the node: U + omega z x (x - X).
+  double ux = 0.0, uy = 0.0;
+  if (!owner_.empty() && owner_[nd] >= 0 && std::size_t(owner_[nd]) < bodies_.size()) {
+    const Body& b = bodies_[std::size_t(owner_[nd])];
+    const double px = double(nd % std::size_t(sx_)) - 1.0, py = double(nd / std::size_t(sx_)) - 1.0;
+    ux = b.ux - b.omega * (py - b.y);
+    uy = b.uy + b.omega * (px - b.x);
+  }
+  for (int i = 0; i < 9; ++i) f_[incoming_slot(nd, i, odd)] = equilibrium_shifted<T>(i, rho, T(ux), T(uy));
+  add_mapping_momentum(nd, -1.0, odd);
+  if (!owner_.empty()) owner_[nd] = -1;
 }
 
 template <class T>
 void Lattice<T>::update_topology() {
   if (!dirty_) return;
   const bool odd = next_odd();
+  // Momentum exchanged by the mapping (Ladd 1994; Wen et al. 2014): the fluid of a node a body covers goes
+  // to the body, the fluid a body uncovers comes from it, so that fluid plus bodies keep their momentum.
+  for (std::size_t nd : turned_solid_)
+    if (flags_[nd] == solid_flag) add_mapping_momentum(nd, +1.0, odd);
+  turned_solid_.clear();
   // Uncovered nodes are flagged apart while they are refilled, so that none takes its density from another.
   for (std::size_t nd : turned_fluid_)
     if (flags_[nd] == fluid_flag) flags_[nd] = refill_flag;
@@ -180,6 +228,7 @@ void Lattice<T>::update_topology() {
 
   links_.clear();
   edge_links_.clear();
+  moving_links_.clear();
   pressure_.clear();
   row_link_begin_.assign(std::size_t(ny_) + 1, 0);
   for (int y = 0; y < ny_; ++y) {
@@ -193,7 +242,12 @@ void Lattice<T>::update_topology() {
         const auto there = std::uint32_t(std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]));
         const int ux = x - cx[i], uy = y - cy[i];
         if (ux >= 0 && ux < nx_ && uy >= 0 && uy < ny_) {
-          if (flags_[node(ux, uy)] == solid_flag) links_.push_back({here, there});
+          const std::size_t src = node(ux, uy);
+          if (flags_[src] != solid_flag) continue;
+          if (!owner_.empty() && owner_[src] >= 0)
+            moving_links_.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
+          else
+            links_.push_back({here, there});
           continue;
         }
         const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
@@ -214,6 +268,8 @@ void Lattice<T>::update_topology() {
     }
   }
   row_link_begin_[std::size_t(ny_)] = std::int32_t(links_.size());
+  link_fx_.assign(moving_links_.size(), 0.0);
+  link_fy_.assign(moving_links_.size(), 0.0);
   block_begin_.clear();
 
   // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
@@ -264,7 +320,45 @@ void Lattice<T>::apply_edges(bool odd) {
     else
       f[b.here] = f[b.there] + b.wall_term;
   }
+  if (!moving_links_.empty()) apply_moving_links(odd);
   for (const PressureNode& p : pressure_) zou_he(p, odd);
+}
+
+template <class T>
+void Lattice<T>::apply_moving_links(bool odd) {
+  T* f = f_.get();
+  const auto count = std::ptrdiff_t(moving_links_.size());
+  const Body* bodies = bodies_.data();
+  const auto nbodies = std::int32_t(bodies_.size());
+#pragma omp parallel for schedule(static) if (count > 20000)
+  for (std::ptrdiff_t k = 0; k < count; ++k) {
+    const MovingLink& l = moving_links_[std::size_t(k)];
+    const int i = l.dir;
+    double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
+    if (l.body < nbodies) {
+      const Body& b = bodies[l.body];
+      wx = b.ux - b.omega * (double(l.by) - b.y);
+      wy = b.uy + b.omega * (double(l.bx) - b.x);
+    }
+    const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
+    const std::uint32_t from = odd ? l.here : l.there, to = odd ? l.there : l.here;
+    const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
+    f[to] = T(double(f[from]) + term);
+    // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
+    link_fx_[std::size_t(k)] = -cx[i] * (2.0 * out + term) + wx * term;
+    link_fy_[std::size_t(k)] = -cy[i] * (2.0 * out + term) + wy * term;
+  }
+  // Loads per body, summed in link order (deterministic at any thread count).
+  loads_.assign(bodies_.size(), BodyLoad{});
+  for (std::size_t k = 0; k < moving_links_.size(); ++k) {
+    const MovingLink& l = moving_links_[k];
+    if (l.body >= nbodies) continue;
+    BodyLoad& load = loads_[std::size_t(l.body)];
+    const Body& b = bodies_[std::size_t(l.body)];
+    load.fx += link_fx_[k];
+    load.fy += link_fy_[k];
+    load.torque += (double(l.bx) - b.x) * link_fy_[k] - (double(l.by) - b.y) * link_fx_[k];
+  }
 }
 
 template <class T>
@@ -431,6 +525,13 @@ void Lattice<T>::step() {
   }
   ++steps_;
   apply_edges(next_odd());
+  if (!pending_.empty()) {  // the mapping's momentum of this step joins the link exchange
+    loads_.resize(std::max(loads_.size(), pending_.size()));
+    for (std::size_t b = 0; b < pending_.size(); ++b) {
+      loads_[b].fx += pending_[b].fx, loads_[b].fy += pending_[b].fy, loads_[b].torque += pending_[b].torque;
+    }
+    pending_.clear();
+  }
 }
 
 template <class T>

@@ -17,7 +17,14 @@
 //   - Zou & He (1997) density (pressure) sides, zero tangential velocity, after the sweep;
 //   - periodic sides by ghost copies.
 // A node that turns from solid to fluid is refilled with the equilibrium at the mean density of its fluid
-// neighbours and zero velocity.
+// neighbours and the velocity of the body it belonged to (zero for a fixed solid).
+//
+// Moving solids (the grains of the coupling): a solid node may belong to a body. Links from fluid into a
+// body bounce back with the body's surface velocity at the link's midpoint x_b, u_w = U + omega z x (x_b - X),
+// and the momentum each link exchanges is summed per body, in the Galilean-invariant form of Wen et al.
+// (2014): F = (c_o - u_w) f_o* - (c_i - u_w) f_i, with o the direction into the body, f_o* the population
+// sent towards it and f_i = f_o* + 6 w_i (c_i . u_w) the one it returns. The momentum of the fluid a body
+// covers is handed to it, and that of the fluid it uncovers (refilled) taken from it.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -51,6 +58,17 @@ struct Moments {
   double rho, ux, uy;
 };
 
+// A moving body in lattice units: centre in node coordinates (node (x, y) sits at (x, y)), velocity in
+// nodes per step, angular velocity in radians per step.
+struct Body {
+  double x = 0, y = 0, ux = 0, uy = 0, omega = 0;
+};
+
+// Force (lattice momentum per step) and torque (about the body centre) exerted by the fluid on a body.
+struct BodyLoad {
+  double fx = 0, fy = 0, torque = 0;
+};
+
 template <class T>
 class Lattice {
  public:
@@ -67,6 +85,17 @@ class Lattice {
   std::size_t fluid_nodes() const { return fluid_count_; }
   std::size_t boundary_links() const { return links_.size() + edge_links_.size(); }
   void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
+
+  // Moving bodies. set_owner marks a solid node as part of body `body` (-1: a fixed solid); ownership
+  // changes take effect with the mask. bodies() must hold the state of every body before each step.
+  void set_owner(int x, int y, std::int32_t body);
+  std::int32_t owner(int x, int y) const { return owner_.empty() ? -1 : owner_[node(x, y)]; }
+  std::vector<Body>& bodies() { return bodies_; }
+  // Loads of the last step, one per body (bodies().size() entries).
+  const std::vector<BodyLoad>& body_loads() const { return loads_; }
+  // Drops the momentum the mapping has handed over since the last step: for the first mapping of bodies
+  // into a fluid at set-up, which is not a physical exchange.
+  void forget_mapping_momentum() { pending_.clear(); }
 
   // Every fluid node at equilibrium with the given density and velocity.
   void initialise(double rho, double ux, double uy);
@@ -105,6 +134,12 @@ class Lattice {
     std::uint32_t here, there;
     T wall_term;  // 6 w_i (c_i . u_wall)
   };
+  struct MovingLink {  // a link into a body: the slots, the body, the direction and the midpoint
+    std::uint32_t here, there;
+    std::int32_t body;
+    std::int8_t dir;
+    float bx, by;  // midpoint x - c_i / 2, node coordinates
+  };
   struct PressureNode {
     std::int32_t node;
     std::int8_t side;
@@ -122,12 +157,14 @@ class Lattice {
   bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
   void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
   void partition_rows(int threads);                 // row blocks of equal work, one per thread
-  void apply_edges(bool odd);        // periodic fills, edge links, then Zou-He, for the next sweep
+  void apply_edges(bool odd);        // periodic fills, edge and moving links, then Zou-He, for the next sweep
+  void apply_moving_links(bool odd);  // bounce-back from bodies, and the loads on them
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
   void zou_he(const PressureNode& p, bool odd);
   void check_stability();  // after a flagged sweep: throws for a fluid node, else clears solid slots
   void refill(std::size_t nd, bool odd);
+  void add_mapping_momentum(std::size_t nd, double sign, bool odd);
 
   LatticeConfig config_;
   int nx_, ny_, sx_, sy_;
@@ -136,12 +173,18 @@ class Lattice {
   TrtRates<T> rates_;
   std::unique_ptr<T[], void (*)(T*)> f_;
   std::vector<std::uint8_t> flags_;
-  std::vector<std::size_t> turned_fluid_;
+  std::vector<std::size_t> turned_fluid_, turned_solid_;
   std::vector<Span> spans_;
   std::vector<std::int32_t> row_span_begin_;  // spans of row y: [row_span_begin_[y], row_span_begin_[y+1])
   std::vector<Link> links_;                   // inner links, in row order
   std::vector<std::int32_t> row_link_begin_;  // links of row y: [row_link_begin_[y], row_link_begin_[y+1])
   std::vector<EdgeLink> edge_links_;
+  std::vector<std::int32_t> owner_;           // body of each node (-1 none); empty until set_owner is used
+  std::vector<MovingLink> moving_links_;
+  std::vector<double> link_fx_, link_fy_;     // momentum exchanged by each moving link in the last step
+  std::vector<Body> bodies_;
+  std::vector<BodyLoad> loads_;
+  std::vector<BodyLoad> pending_;             // momentum handed over by the mapping since the last step
   std::vector<int> block_begin_;              // rows of thread t: [block_begin_[t], block_begin_[t+1])
   std::vector<PressureNode> pressure_;
   std::vector<PeriodicPair> periodic_;

@@ -1,0 +1,115 @@
+#include "coupling/coupler.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+
+namespace suffosion::coupling {
+
+template <class T>
+Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config)
+    : lattice_(lattice), dem_(dem), config_(config) {
+  const double dem_dt = dem_.config().time_step * config_.dem_substeps;
+  if (config_.dem_substeps < 1 || std::abs(dem_dt - config_.dt_si) > 1e-9 * config_.dt_si)
+    throw SceneError("coupling.dem_substeps",
+                     "the DEM step x sub-steps (" + std::to_string(dem_dt) + " s) differs from the LBM step (" +
+                         std::to_string(config_.dt_si) + " s)",
+                     "set the DEM time step to the LBM step divided by the number of sub-steps");
+  cover_.assign(std::size_t(lattice_.nx()) * std::size_t(lattice_.ny()), -1);
+  dem::Grains& g = dem_.grains();
+  g.ext_fx.assign(g.size(), 0.0);
+  g.ext_fy.assign(g.size(), 0.0);
+  g.ext_torque.assign(g.size(), 0.0);
+  map_grains();
+  lattice_.update_topology();
+  lattice_.forget_mapping_momentum();  // placing the grains into the fluid is set-up, not an exchange
+}
+
+template <class T>
+void Coupler<T>::map_grains() {
+  const dem::Grains& g = dem_.grains();
+  const int nx = lattice_.nx(), ny = lattice_.ny();
+  const double dx = config_.dx_si, ox = config_.origin_x_si, oy = config_.origin_y_si;
+  // Body states in lattice units, for the moving bounce-back and the refill.
+  std::vector<lbm::Body>& bodies = lattice_.bodies();
+  bodies.resize(g.size());
+  const double to_lattice_velocity = config_.dt_si / dx;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    bodies[k] = {(g.x[k] - ox) / dx, (g.y[k] - oy) / dx, g.vx[k] * to_lattice_velocity, g.vy[k] * to_lattice_velocity,
+                 g.omega[k] * config_.dt_si};
+  // Previous cover tagged as -2 - grain; then the new cover written over it, grain by grain (the first
+  // grain keeps a node where hydraulic disks overlap); what stays tagged is uncovered.
+  for (std::int32_t idx : covered_nodes_) cover_[std::size_t(idx)] = -2 - cover_[std::size_t(idx)];
+  std::vector<std::int32_t> fresh;
+  fresh.reserve(covered_nodes_.size() + 64);
+  const auto& sides = lattice_.config().sides;
+  const bool periodic_x = sides[0].type == lbm::SideType::periodic, periodic_y = sides[2].type == lbm::SideType::periodic;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const double cx = bodies[k].x, cy = bodies[k].y, rh = config_.hydraulic_ratio * g.r[k] / dx;
+    // A grain cut by a periodic side would see the fluid on one side only: the unbalanced pressure would
+    // fling it. Periodic images of grains are not mapped (yet): stop with the reason.
+    if ((periodic_x && (cx - rh < 0.0 || cx + rh > nx - 1)) || (periodic_y && (cy - rh < 0.0 || cy + rh > ny - 1)))
+      throw InstabilityError(lattice_.steps(), "grain " + std::to_string(k),
+                             "the grain reached a periodic side of the lattice; periodic images of grains are not "
+                             "mapped",
+                             "enlarge the domain or keep the grains away from periodic sides (walls are fine)");
+    const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
+    const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > rh * rh) continue;
+        const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
+        const std::int32_t before = cover_[idx];
+        if (before >= 0) continue;                                 // taken by another grain this step
+        if (before == -1 && lattice_.is_solid(x, y)) continue;     // a fixed solid of the scene
+        if (before == -1) lattice_.set_solid(x, y, true);
+        lattice_.set_owner(x, y, std::int32_t(k));                 // no change when it was k's already
+        cover_[idx] = std::int32_t(k);
+        fresh.push_back(std::int32_t(idx));
+      }
+  }
+  for (std::int32_t idx : covered_nodes_) {
+    if (cover_[std::size_t(idx)] > -2) continue;  // covered again
+    cover_[std::size_t(idx)] = -1;
+    lattice_.set_solid(int(std::size_t(idx) % std::size_t(nx)), int(std::size_t(idx) / std::size_t(nx)), false);
+  }
+  covered_nodes_ = std::move(fresh);
+}
+
+template <class T>
+void Coupler<T>::apply_fluid_loads() {
+  dem::Grains& g = dem_.grains();
+  const auto& loads = lattice_.body_loads();
+  const double fs = force_scale(), ts = fs * config_.dx_si;
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    const bool has = k < loads.size();
+    g.ext_fx[k] = has ? loads[k].fx * fs : 0.0;
+    g.ext_fy[k] = has ? loads[k].fy * fs : 0.0;
+    g.ext_torque[k] = has ? loads[k].torque * ts : 0.0;
+  }
+}
+
+template <class T>
+void Coupler<T>::step() {
+  Stopwatch clock;
+  map_grains();
+  lattice_.update_topology();
+  timing_.mapping += clock.seconds();
+  clock.restart();
+  lattice_.step();
+  timing_.fluid += clock.seconds();
+  clock.restart();
+  apply_fluid_loads();
+  timing_.forces += clock.seconds();
+  clock.restart();
+  dem_.run(config_.dem_substeps);
+  timing_.grains += clock.seconds();
+}
+
+template class Coupler<float>;
+template class Coupler<double>;
+
+}  // namespace suffosion::coupling

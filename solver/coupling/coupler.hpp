@@ -1,0 +1,59 @@
+#pragma once
+// The LBM-DEM coupling (physics.md section 5), one step:
+//   map the grains onto the lattice (a node is solid inside a grain's hydraulic disk, hydraulic_ratio x r;
+//   uncovered nodes are refilled) -> LBM collide and stream, links into grains bouncing back with the grain's
+//   surface velocity -> force and torque on each grain by momentum exchange -> dem_substeps DEM steps with
+//   those loads held.
+// Units: the lattice works in lattice units, the DEM in SI; this class converts at the boundary:
+//   lengths x / dx, velocities u dt / dx, angular velocity omega dt; forces per unit thickness
+//   F_si = F_lb rho_f dx^3 / dt^2, torques T_si = T_lb rho_f dx^4 / dt^2.
+// Node (i, j) of the lattice sits at origin + (i, j) dx.
+#include <cstdint>
+#include <vector>
+
+#include "dem/system.hpp"
+#include "lbm/lattice.hpp"
+
+namespace suffosion::coupling {
+
+struct CouplingConfig {
+  double dx_si = 3e-4;            // m
+  double dt_si = 3e-5;            // s, the LBM step
+  double fluid_density_si = 1000.0;
+  double origin_x_si = 0.0, origin_y_si = 0.0;  // m, position of node (0, 0)
+  double hydraulic_ratio = 0.8;   // the fluid sees disks of this fraction of the grain radius
+  int dem_substeps = 2;           // DEM steps per LBM step; dem time step x substeps must equal dt_si
+};
+
+// Wall-clock seconds spent in each part of the step, summed over the steps done.
+struct CouplingTiming {
+  double mapping = 0, fluid = 0, forces = 0, grains = 0;
+};
+
+template <class T>
+class Coupler {
+ public:
+  // Throws SceneError when the DEM step times the sub-steps differ from the LBM step.
+  Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config);
+
+  void step();
+  const CouplingTiming& timing() const { return timing_; }
+  double force_scale() const { return config_.fluid_density_si * config_.dx_si * config_.dx_si * config_.dx_si /
+                                       (config_.dt_si * config_.dt_si); }
+
+ private:
+  void map_grains();
+  void apply_fluid_loads();
+
+  lbm::Lattice<T>& lattice_;
+  dem::DemSystem& dem_;
+  CouplingConfig config_;
+  std::vector<std::int32_t> cover_;          // grain covering each interior node (y * nx + x), or -1
+  std::vector<std::int32_t> covered_nodes_;  // the nodes with cover_ >= 0
+  CouplingTiming timing_;
+};
+
+extern template class Coupler<float>;
+extern template class Coupler<double>;
+
+}  // namespace suffosion::coupling

@@ -13,6 +13,7 @@
 #include "scene/packing.hpp"
 #include "sim/fluid_run.hpp"
 #include "core/error.hpp"
+#include "verify/coupling_cases.hpp"
 #include "verify/dem_cases.hpp"
 #include "verify/lbm_cases.hpp"
 
@@ -186,6 +187,20 @@ int make_sample(const SampleOptions& o) {
   std::printf("%zu grains, %zu bonds, solid fraction %.4f, settled in %.3g s simulated (%.3g s wall)\n", r.grains,
               r.bonds, r.solid_fraction, r.settle_time, r.wall_s);
   std::printf("written: %ssample.md, grains.vtp, force_network.png, stress_determinant.png\n", dir.c_str());
+  return 0;
+}
+
+int verify_coupling(bool long_form) {
+  std::printf("Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s\n");
+  std::printf("%12s %14s %10s %8s %10s %10s %10s\n", "nodes/diam", "velocity m/s", "Re", "C_D", "DEM sub", "steps",
+              "wall s");
+  std::vector<double> sizes = {8, 10, 16, 20};
+  if (long_form) sizes.push_back(32);
+  for (double n : sizes) {
+    const auto r = verify::settling_grain(n);
+    std::printf("%12.0f %14.5f %10.2f %8.3f %10d %10lld %10.2f\n", n, r.velocity, r.reynolds, r.drag_coefficient,
+                r.dem_substeps, r.cost.steps, r.cost.wall_s);
+  }
   return 0;
 }
 

@@ -10,6 +10,7 @@ int run_scene(const std::string& scene_path, const std::string& out_dir);
 int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);
+int verify_coupling(bool long_form);
 
 struct SampleOptions {
   double length = 0.40, height = 0.135, radius = 1.5e-3, strength = 10.0;

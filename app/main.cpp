@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
   verify_lbm->add_flag("--long", long_form, "Add the finer resolutions (minutes)");
   auto* verify_dem = verify->add_subcommand("dem", "Impact, energy, integrator order and hexagonal-lattice strength");
   verify_dem->add_flag("--long", long_form, "Add the smaller time steps");
+  auto* verify_coupling = verify->add_subcommand("coupling", "Settling grain: terminal velocity against resolution");
+  verify_coupling->add_flag("--long", long_form, "Add 32 nodes per diameter (minutes)");
 
   suffosion::app::SampleOptions sample_opt;
   auto* sample = app.add_subcommand("sample", "Deposit, trim and bond a cover-soil sample (DEM only: no fluid)");
@@ -49,6 +51,7 @@ int main(int argc, char** argv) {
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);
+    if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -19,6 +19,7 @@ add_library(suffosion_solver STATIC
   sim/fluid_run.cpp
   verify/lbm_cases.cpp
   verify/dem_cases.cpp
+  verify/coupling_cases.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp
 )
 target_include_directories(suffosion_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

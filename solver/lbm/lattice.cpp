@@ -161,7 +161,15 @@ void Lattice<T>::refill(std::size_t nd, bool odd) {
     ux = b.ux - b.omega * (py - b.y);
     uy = b.uy + b.omega * (px - b.x);
   }
-  for (int i = 0; i < 9; ++i) f_[incoming_slot(nd, i, odd)] = equilibrium_shifted<T>(i, rho, T(ux), T(uy));
+  // Both what the node receives next and what it emits: the slots where its post-collision populations of
+  // the last sweep would lie (read by its neighbours and by the bounce-back of links into solids next to
+  // it) get the same equilibrium. A solid node's own slots hold stale or, inside a merged span, swept values.
+  for (int i = 0; i < 9; ++i) {
+    const T feq = equilibrium_shifted<T>(i, rho, T(ux), T(uy));
+    f_[incoming_slot(nd, i, odd)] = feq;
+    // After an even sweep f_i* sits in slot(opp(i), x); after an odd one in slot(i, x + c_i).
+    f_[odd ? std::size_t(opposite[i]) * n_ + nd : std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(nd) + offset_[i])] = feq;
+  }
   add_mapping_momentum(nd, -1.0, odd);
   if (!owner_.empty()) owner_[nd] = -1;
 }

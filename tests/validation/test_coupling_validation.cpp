@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "coupling/coupler.hpp"
+#include "verify/coupling_cases.hpp"
 #include "verify/lbm_cases.hpp"
 
 using namespace suffosion;
@@ -135,4 +136,16 @@ TEST_CASE("fluid and a free grain keep their total momentum in a closed periodic
   CHECK(std::abs(total - total0) < 0.01 * grain);
   // Left to run on, it reaches the periodic side, which stops the run with the reason.
   CHECK_THROWS_WITH([&] { for (int s = 0; s < 2000; ++s) cp.step(); }(), Catch::Contains("periodic side"));
+}
+
+TEST_CASE("a settling grain reaches a velocity that converges with resolution", "[validation][coupling]") {
+  // Reference: the drag of a cylinder at Re = 10, C_D = 2.9 unconfined (Tritton 1959), higher in a box
+  // 12.5 hydraulic diameters wide: C_D must lie in [2.8, 4.0]; the velocities at 10 and 16 nodes per
+  // diameter within 3 % of each other (measured 0.1665 and 0.1647 m/s).
+  const auto coarse = verify::settling_grain(10), fine = verify::settling_grain(16);
+  INFO("velocity " << coarse.velocity << " / " << fine.velocity << " m/s, C_D " << coarse.drag_coefficient << " / "
+                   << fine.drag_coefficient << ", Re " << fine.reynolds);
+  CHECK(std::abs(coarse.velocity / fine.velocity - 1.0) < 0.03);
+  CHECK(fine.drag_coefficient > 2.8);
+  CHECK(fine.drag_coefficient < 4.0);
 }

@@ -1,0 +1,108 @@
+// Coupled LBM-DEM throughput on the paper's full scene: 40 cm x 25 cm at dx = 0.3 mm (1333 x 833 nodes),
+// a bonded sample of about 6300 grains (40 cm x 13.5 cm, r = 1.2-1.8 mm) on a bottom wall with a 4.5 cm
+// orifice above a 6 cm conduit, 1 kPa at the top and 0 at the conduit's bottom. Prints LBM steps per second,
+// the split between mapping, fluid, forces and grains, and the ratio to the pure-fluid step with the same
+// (frozen) solid mask; JSON with --json FILE (default bench_coupled.json).
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+
+#include "core/timer.hpp"
+#include "coupling/coupler.hpp"
+#include "scene/packing.hpp"
+#include "units/unit_system.hpp"
+
+using namespace suffosion;
+
+int main(int argc, char** argv) {
+  std::string json_path = "bench_coupled.json";
+  for (int i = 1; i + 1 < argc; ++i)
+    if (std::strcmp(argv[i], "--json") == 0) json_path = argv[i + 1];
+  units::UnitInputs in;  // the paper's: d = 3 mm at 10 nodes, c = 10 m/s, nu = 4e-5 m^2/s
+  in.pressure_scale_si = 1000.0;
+  in.velocity_scale_si = 0.5;
+  const units::UnitSystem u(in);
+  u.check();
+  const double L = 0.40, conduit = 0.06, wall = 0.003, H = 0.135, orifice = 0.045;
+  const double floor_y = conduit + wall;
+  scene::PackingSpec spec;
+  spec.length = L;
+  spec.height = H;
+  spec.dem.contact.kn = 4e6;
+  spec.dem.contact.kt = 1e6;
+  spec.dem.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
+  spec.dem.bond.kn = 4e6;
+  spec.dem.bond.kt = 1e6;
+  spec.dem.bond.strength = 10.0;
+  spec.dem.bond.moment_arm = 1.5e-3;
+  spec.dem.time_step = u.dt_si() / 2;
+  scene::PackingReport report;
+  const dem::DemSystem sample = scene::make_packing(spec, &report);
+  dem::Grains g = sample.grains();
+  for (double& y : g.y) y += floor_y;
+  dem::DemConfig cfg = spec.dem;
+  cfg.fluid_density = 1000.0;
+  std::vector<dem::Wall> walls = {{0.0, floor_y, 0.5 * (L - orifice), floor_y},
+                                  {0.5 * (L + orifice), floor_y, L, floor_y},
+                                  {0.0, floor_y, 0.0, 0.25},
+                                  {L, floor_y, L, 0.25}};
+  dem::DemSystem dem(g, walls, cfg);
+  const std::size_t bonds = dem.bond_contacts(0.05);
+
+  lbm::LatticeConfig lc;
+  lc.nx = 1333;
+  lc.ny = 833;
+  lc.omega_plus = u.omega_plus();
+  lc.omega_minus = u.omega_minus();
+  lc.sides[3].type = lbm::SideType::pressure;
+  lc.sides[3].density = 1.0 + u.pressure_to_density(1000.0);
+  lc.sides[2].type = lbm::SideType::pressure;
+  lc.sides[2].density = 1.0;
+  lbm::Lattice<double> lattice(lc);
+  const int wall_row0 = int(conduit / u.dx_si()), wall_row1 = int(floor_y / u.dx_si());
+  for (int y = wall_row0; y < wall_row1; ++y)
+    for (int x = 0; x < lc.nx; ++x) {
+      const double px = (x + 0.5) * u.dx_si();
+      if (std::abs(px - 0.5 * L) > 0.5 * orifice) lattice.set_solid(x, y, true);
+    }
+  lattice.initialise(1.0, 0.0, 0.0);
+  coupling::CouplingConfig cc;
+  cc.dx_si = u.dx_si();
+  cc.dt_si = u.dt_si();
+  cc.origin_x_si = cc.origin_y_si = 0.5 * u.dx_si();
+  coupling::Coupler<double> coupler(lattice, dem, cc);
+  for (int s = 0; s < 20; ++s) coupler.step();  // warm-up
+  const coupling::CouplingTiming before = coupler.timing();
+  const int steps = 100;
+  Stopwatch clock;
+  for (int s = 0; s < steps; ++s) coupler.step();
+  const double coupled = clock.seconds() / steps;
+  coupling::CouplingTiming t = coupler.timing();
+  t.mapping -= before.mapping, t.fluid -= before.fluid, t.forces -= before.forces, t.grains -= before.grains;
+  // The pure-fluid step with the same mask, frozen.
+  clock.restart();
+  for (int s = 0; s < steps; ++s) lattice.step();
+  const double fluid_only = clock.seconds() / steps;
+  const double per_second = 1.0 / u.dt_si();
+  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads\n", lc.nx, lc.ny,
+              dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads());
+  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, fluid %.3f, forces %.3f, grains %.3f ms\n",
+              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.fluid / steps, 1e3 * t.forces / steps,
+              1e3 * t.grains / steps);
+  std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
+              coupled / fluid_only);
+  std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
+              per_second * coupled);
+  std::ofstream js(json_path);
+  js << "{\n  \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
+     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only
+     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"fluid_s\": " << t.fluid / steps
+     << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
+     << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
+  std::printf("JSON: %s\n", json_path.c_str());
+  return 0;
+}

@@ -77,6 +77,8 @@ Lattice<T>::Lattice(const LatticeConfig& config)
   f_.reset(allocate_aligned<T>(9 * n_));
   for (std::size_t k = 0; k < 9 * n_; ++k) f_[k] = T(0);
   flags_.assign(n_, ghost_flag);
+  rows_.resize(std::size_t(ny_));
+  row_dirty_.assign(std::size_t(ny_), 1);
   for (int y = 0; y < ny_; ++y)
     for (int x = 0; x < nx_; ++x) flags_[node(x, y)] = fluid_flag;
 }
@@ -96,6 +98,7 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
   else turned_solid_.push_back(nd);
   flags_[nd] = want;
   dirty_ = true;
+  mark_rows(y);
 }
 
 template <class T>
@@ -128,6 +131,7 @@ void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
   if (owner_[nd] == body) return;
   owner_[nd] = body;
   dirty_ = true;
+  mark_rows(y);
 }
 
 template <class T>
@@ -192,98 +196,21 @@ void Lattice<T>::update_topology() {
     if (flags_[nd] == refill_flag) flags_[nd] = fluid_flag;
   turned_fluid_.clear();
 
-  // Sweep spans, row by row: runs of fluid nodes, where runs separated by a solid gap of at most
-  // merge_gap nodes are joined across it. Skipping a gap shorter than a couple of cache lines saves almost
-  // no memory traffic, while short spans cost the vector loop its efficiency (disks of 8 nodes in a packing
-  // leave fluid runs of 3-6 nodes). Solid nodes swept this way only rewrite slots that no fluid node reads
-  // before the boundary pass overwrites them (each slot is owned by one node per step), so they are
-  // harmless; their values are never reported (see check_stability).
-  constexpr int merge_gap = int(128 / sizeof(T));
-  spans_.clear();
-  row_span_begin_.assign(std::size_t(ny_) + 1, 0);
+  // Rows whose spans or links may have changed are rebuilt; the others keep theirs.
+  for (int y = 0; y < ny_; ++y)
+    if (all_dirty_ || row_dirty_[std::size_t(y)]) rebuild_row(y);
+  std::fill(row_dirty_.begin(), row_dirty_.end(), std::uint8_t(0));
   fluid_count_ = 0;
-  for (int y = 0; y < ny_; ++y) {
-    row_span_begin_[std::size_t(y)] = std::int32_t(spans_.size());
-    int x = 0, open_end = -1;  // open_end: end (exclusive) of the last span of this row, -1 when none
-    while (x < nx_) {
-      while (x < nx_ && flags_[node(x, y)] != fluid_flag) ++x;
-      const int begin = x;
-      while (x < nx_ && flags_[node(x, y)] == fluid_flag) ++x;
-      if (x == begin) break;
-      fluid_count_ += std::size_t(x - begin);
-      if (open_end >= 0 && begin - open_end <= merge_gap)
-        spans_.back().end = std::int32_t(node(x - 1, y) + 1);
-      else
-        spans_.push_back({std::int32_t(node(begin, y)), std::int32_t(node(x - 1, y) + 1)});
-      open_end = x;
-    }
-  }
-  row_span_begin_[std::size_t(ny_)] = std::int32_t(spans_.size());
-
-  // Where does the link into fluid node (x, y) along c_i come from?  Periodic sides wrap first; a source
-  // still outside the box belongs to a side: a pressure side where one is involved (its corners too), else
-  // a wall side (the y side at a corner of two walls).
-  auto wrap = [](int v, int n, bool periodic) { return periodic ? (v % n + n) % n : v; };
-  const bool px = config_.sides[0].type == SideType::periodic;
-  const bool py = config_.sides[2].type == SideType::periodic;
-  auto outside_side = [&](int x, int y) -> int {
-    const int sxi = x < 0 ? 0 : (x >= nx_ ? 1 : -1);
-    const int syi = y < 0 ? 2 : (y >= ny_ ? 3 : -1);
-    if (sxi >= 0 && config_.sides[std::size_t(sxi)].type == SideType::pressure) return sxi;
-    if (syi >= 0 && config_.sides[std::size_t(syi)].type == SideType::pressure) return syi;
-    return syi >= 0 ? syi : sxi;
-  };
-
-  links_.clear();
-  edge_links_.clear();
-  moving_links_.clear();
-  pressure_.clear();
-  row_link_begin_.assign(std::size_t(ny_) + 1, 0);
-  for (int y = 0; y < ny_; ++y) {
-    row_link_begin_[std::size_t(y)] = std::int32_t(links_.size());
-    for (int x = 0; x < nx_; ++x) {
-      const std::size_t nd = node(x, y);
-      if (flags_[nd] != fluid_flag) continue;
-      int pressure_side = -1;
-      for (int i = 1; i < 9; ++i) {
-        const auto here = std::uint32_t(std::size_t(i) * n_ + nd);
-        const auto there = std::uint32_t(std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]));
-        const int ux = x - cx[i], uy = y - cy[i];
-        if (ux >= 0 && ux < nx_ && uy >= 0 && uy < ny_) {
-          const std::size_t src = node(ux, uy);
-          if (flags_[src] != solid_flag) continue;
-          if (!owner_.empty() && owner_[src] >= 0)
-            moving_links_.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
-          else
-            links_.push_back({here, there});
-          continue;
-        }
-        const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
-        if (sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_) {  // periodic image
-          if (flags_[node(sxn, syn)] == solid_flag) edge_links_.push_back({here, there, T(0)});
-          continue;
-        }
-        const int side = outside_side(sxn, syn);
-        const SideCondition& sc = config_.sides[std::size_t(side)];
-        if (sc.type == SideType::pressure) {
-          pressure_side = side;
-        } else {
-          const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
-          edge_links_.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
-        }
-      }
-      if (pressure_side >= 0) pressure_.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
-    }
-  }
-  row_link_begin_[std::size_t(ny_)] = std::int32_t(links_.size());
-  link_fx_.assign(moving_links_.size(), 0.0);
-  link_fy_.assign(moving_links_.size(), 0.0);
+  for (const Row& r : rows_) fluid_count_ += r.fluid;
   block_begin_.clear();
 
   // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
   // node g - c_j), paired with the same slot of the wrapped ghost position.
-  periodic_.clear();
-  if (px || py) {
+  const bool px = config_.sides[0].type == SideType::periodic;
+  const bool py = config_.sides[2].type == SideType::periodic;
+  auto wrap = [](int v, int n, bool periodic) { return periodic ? (v % n + n) % n : v; };
+  if (all_dirty_) periodic_.clear();
+  if (all_dirty_ && (px || py)) {
     for (int gy = -1; gy <= ny_; ++gy)
       for (int gx = -1; gx <= nx_; ++gx) {
         if (gx >= 0 && gx < nx_ && gy >= 0 && gy < ny_) continue;
@@ -297,8 +224,99 @@ void Lattice<T>::update_topology() {
         }
       }
   }
+  all_dirty_ = false;
   dirty_ = false;
   apply_boundaries(odd);
+}
+
+template <class T>
+void Lattice<T>::rebuild_row(int y) {
+  Row& row = rows_[std::size_t(y)];
+  // Sweep spans: runs of fluid nodes, where runs separated by a solid gap of at most merge_gap nodes are
+  // joined across it. Skipping a gap shorter than a couple of cache lines saves almost no memory traffic,
+  // while short spans cost the vector loop its efficiency (disks of 8 nodes in a packing leave fluid runs
+  // of 3-6 nodes). Solid nodes swept this way only rewrite slots that no fluid node reads before the
+  // boundary pass or a refill overwrites them (each slot is owned by one node per step), so they are
+  // harmless; their values are never reported (see check_stability).
+  constexpr int merge_gap = int(128 / sizeof(T));
+  row.spans.clear();
+  row.fluid = 0;
+  int x = 0, open_end = -1;  // open_end: end (exclusive) of the last span of this row, -1 when none
+  while (x < nx_) {
+    while (x < nx_ && flags_[node(x, y)] != fluid_flag) ++x;
+    const int begin = x;
+    while (x < nx_ && flags_[node(x, y)] == fluid_flag) ++x;
+    if (x == begin) break;
+    row.fluid += std::uint32_t(x - begin);
+    if (open_end >= 0 && begin - open_end <= merge_gap)
+      row.spans.back().end = std::int32_t(node(x - 1, y) + 1);
+    else
+      row.spans.push_back({std::int32_t(node(begin, y)), std::int32_t(node(x - 1, y) + 1)});
+    open_end = x;
+  }
+
+  // Where does the link into fluid node (x, y) along c_i come from?  Periodic sides wrap first; a source
+  // still outside the box belongs to a side: a pressure side where one is involved (its corners too), else
+  // a wall side (the y side at a corner of two walls).
+  auto wrap = [](int v, int n, bool periodic) { return periodic ? (v % n + n) % n : v; };
+  const bool px = config_.sides[0].type == SideType::periodic;
+  const bool py = config_.sides[2].type == SideType::periodic;
+  auto outside_side = [&](int ox, int oy) -> int {
+    const int sxi = ox < 0 ? 0 : (ox >= nx_ ? 1 : -1);
+    const int syi = oy < 0 ? 2 : (oy >= ny_ ? 3 : -1);
+    if (sxi >= 0 && config_.sides[std::size_t(sxi)].type == SideType::pressure) return sxi;
+    if (syi >= 0 && config_.sides[std::size_t(syi)].type == SideType::pressure) return syi;
+    return syi >= 0 ? syi : sxi;
+  };
+  row.links.clear();
+  row.edges.clear();
+  row.moving.clear();
+  row.pressure.clear();
+  for (x = 0; x < nx_; ++x) {
+    const std::size_t nd = node(x, y);
+    if (flags_[nd] != fluid_flag) continue;
+    int pressure_side = -1;
+    for (int i = 1; i < 9; ++i) {
+      const auto here = std::uint32_t(std::size_t(i) * n_ + nd);
+      const auto there = std::uint32_t(std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]));
+      const int ux = x - cx[i], uy = y - cy[i];
+      if (ux >= 0 && ux < nx_ && uy >= 0 && uy < ny_) {
+        const std::size_t src = node(ux, uy);
+        if (flags_[src] != solid_flag) continue;
+        if (!owner_.empty() && owner_[src] >= 0)
+          row.moving.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
+        else
+          row.links.push_back({here, there});
+        continue;
+      }
+      const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
+      if (sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_) {  // periodic image
+        if (flags_[node(sxn, syn)] == solid_flag) row.edges.push_back({here, there, T(0)});
+        continue;
+      }
+      const int side = outside_side(sxn, syn);
+      const SideCondition& sc = config_.sides[std::size_t(side)];
+      if (sc.type == SideType::pressure) {
+        pressure_side = side;
+      } else {
+        const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
+        row.edges.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
+      }
+    }
+    if (pressure_side >= 0) row.pressure.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
+  }
+  row.moving_fx.assign(row.moving.size(), 0.0);
+  row.moving_fy.assign(row.moving.size(), 0.0);
+}
+
+template <class T>
+void Lattice<T>::mark_rows(int y) {
+  // A node's change alters the links of the rows around it (periodic wrap included) and its own spans.
+  for (int d = -1; d <= 1; ++d) {
+    int r = y + d;
+    if (config_.sides[2].type == SideType::periodic) r = (r % ny_ + ny_) % ny_;
+    if (r >= 0 && r < ny_) row_dirty_[std::size_t(r)] = 1;
+  }
 }
 
 // Half-way bounce-back: the incoming f_i at node x is the f_opp(i)* that x sent towards the wall in the
@@ -308,12 +326,15 @@ void Lattice<T>::update_topology() {
 template <class T>
 void Lattice<T>::bounce_rows(int y0, int y1, bool next_odd) {
   T* f = f_.get();
-  const Link* l = links_.data();
-  const std::int32_t b = row_link_begin_[std::size_t(y0)], e = row_link_begin_[std::size_t(y1)];
-  if (next_odd)
-    for (std::int32_t k = b; k < e; ++k) f[l[k].there] = f[l[k].here];
-  else
-    for (std::int32_t k = b; k < e; ++k) f[l[k].here] = f[l[k].there];
+  for (int y = y0; y < y1; ++y) {
+    const std::vector<Link>& links = rows_[std::size_t(y)].links;
+    const Link* l = links.data();
+    const std::size_t e = links.size();
+    if (next_odd)
+      for (std::size_t k = 0; k < e; ++k) f[l[k].there] = f[l[k].here];
+    else
+      for (std::size_t k = 0; k < e; ++k) f[l[k].here] = f[l[k].there];
+  }
 }
 
 template <class T>
@@ -322,51 +343,65 @@ void Lattice<T>::apply_edges(bool odd) {
   // Periodic images first: an edge link or a Zou-He node may read or write a ghost slot.
   if (odd)
     for (const PeriodicPair& p : periodic_) f[p.ghost_slot] = f[p.interior_slot];
-  for (const EdgeLink& b : edge_links_) {
-    if (odd)
-      f[b.there] = f[b.here] + b.wall_term;
-    else
-      f[b.here] = f[b.there] + b.wall_term;
-  }
-  if (!moving_links_.empty()) apply_moving_links(odd);
-  for (const PressureNode& p : pressure_) zou_he(p, odd);
+  for (const Row& row : rows_)
+    for (const EdgeLink& b : row.edges) {
+      if (odd)
+        f[b.there] = f[b.here] + b.wall_term;
+      else
+        f[b.here] = f[b.there] + b.wall_term;
+    }
+  if (has_moving_links()) apply_moving_links(odd);
+  for (const Row& row : rows_)
+    for (const PressureNode& p : row.pressure) zou_he(p, odd);
+}
+
+template <class T>
+bool Lattice<T>::has_moving_links() const {
+  if (owner_.empty()) return false;
+  for (const Row& row : rows_)
+    if (!row.moving.empty()) return true;
+  return false;
 }
 
 template <class T>
 void Lattice<T>::apply_moving_links(bool odd) {
   T* f = f_.get();
-  const auto count = std::ptrdiff_t(moving_links_.size());
   const Body* bodies = bodies_.data();
   const auto nbodies = std::int32_t(bodies_.size());
-#pragma omp parallel for schedule(static) if (count > 20000)
-  for (std::ptrdiff_t k = 0; k < count; ++k) {
-    const MovingLink& l = moving_links_[std::size_t(k)];
-    const int i = l.dir;
-    double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
-    if (l.body < nbodies) {
-      const Body& b = bodies[l.body];
-      wx = b.ux - b.omega * (double(l.by) - b.y);
-      wy = b.uy + b.omega * (double(l.bx) - b.x);
+  const int rows = ny_;
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int y = 0; y < rows; ++y) {
+    Row& row = rows_[std::size_t(y)];
+    for (std::size_t k = 0; k < row.moving.size(); ++k) {
+      const MovingLink& l = row.moving[k];
+      const int i = l.dir;
+      double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
+      if (l.body < nbodies) {
+        const Body& b = bodies[l.body];
+        wx = b.ux - b.omega * (double(l.by) - b.y);
+        wy = b.uy + b.omega * (double(l.bx) - b.x);
+      }
+      const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
+      const std::uint32_t from = odd ? l.here : l.there, to = odd ? l.there : l.here;
+      const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
+      f[to] = T(double(f[from]) + term);
+      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
+      row.moving_fx[k] = -cx[i] * (2.0 * out + term) + wx * term;
+      row.moving_fy[k] = -cy[i] * (2.0 * out + term) + wy * term;
     }
-    const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
-    const std::uint32_t from = odd ? l.here : l.there, to = odd ? l.there : l.here;
-    const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
-    f[to] = T(double(f[from]) + term);
-    // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
-    link_fx_[std::size_t(k)] = -cx[i] * (2.0 * out + term) + wx * term;
-    link_fy_[std::size_t(k)] = -cy[i] * (2.0 * out + term) + wy * term;
   }
-  // Loads per body, summed in link order (deterministic at any thread count).
+  // Loads per body, summed in row and link order (deterministic at any thread count).
   loads_.assign(bodies_.size(), BodyLoad{});
-  for (std::size_t k = 0; k < moving_links_.size(); ++k) {
-    const MovingLink& l = moving_links_[k];
-    if (l.body >= nbodies) continue;
-    BodyLoad& load = loads_[std::size_t(l.body)];
-    const Body& b = bodies_[std::size_t(l.body)];
-    load.fx += link_fx_[k];
-    load.fy += link_fy_[k];
-    load.torque += (double(l.bx) - b.x) * link_fy_[k] - (double(l.by) - b.y) * link_fx_[k];
-  }
+  for (const Row& row : rows_)
+    for (std::size_t k = 0; k < row.moving.size(); ++k) {
+      const MovingLink& l = row.moving[k];
+      if (l.body >= nbodies) continue;
+      BodyLoad& load = loads_[std::size_t(l.body)];
+      const Body& b = bodies_[std::size_t(l.body)];
+      load.fx += row.moving_fx[k];
+      load.fy += row.moving_fy[k];
+      load.torque += (double(l.bx) - b.x) * row.moving_fy[k] - (double(l.by) - b.y) * row.moving_fx[k];
+    }
 }
 
 template <class T>
@@ -381,10 +416,10 @@ void Lattice<T>::partition_rows(int threads) {
   // between two scattered slots: counted as half a node update).
   std::vector<double> work(std::size_t(ny_) + 1, 0.0);
   for (int y = 0; y < ny_; ++y) {
+    const Row& row = rows_[std::size_t(y)];
     double w = 8.0;  // per-row overhead
-    for (std::int32_t s = row_span_begin_[std::size_t(y)]; s < row_span_begin_[std::size_t(y) + 1]; ++s)
-      w += double(spans_[std::size_t(s)].end - spans_[std::size_t(s)].begin);
-    w += 0.5 * double(row_link_begin_[std::size_t(y) + 1] - row_link_begin_[std::size_t(y)]);
+    for (const Span& sp : row.spans) w += double(sp.end - sp.begin);
+    w += 0.5 * double(row.links.size());
     work[std::size_t(y) + 1] = work[std::size_t(y)] + w;
   }
   block_begin_.assign(std::size_t(threads) + 1, ny_);
@@ -454,8 +489,7 @@ bool Lattice<T>::sweep() {
   const TrtRates<T> r = rates_;
   const T fx = T(config_.force_x), fy = T(config_.force_y);
   const T u2_max = T(config_.max_lattice_velocity * config_.max_lattice_velocity);
-  const Span* spans = spans_.data();
-  const std::int32_t* row_begin = row_span_begin_.data();
+  const Row* rows = rows_.data();
   const int threads = omp_get_max_threads();
   if (int(block_begin_.size()) != threads + 1) partition_rows(threads);
   const int* block = block_begin_.data();
@@ -468,8 +502,8 @@ bool Lattice<T>::sweep() {
     const int t = omp_get_thread_num();
     const int y0 = block[t], y1 = block[t + 1];
     for (int y = y0; y < y1; ++y) {
-      for (std::int32_t s = row_begin[y]; s < row_begin[y + 1]; ++s) {
-        const std::ptrdiff_t b = spans[s].begin, e = spans[s].end;
+      for (const Span& span : rows[y].spans) {
+        const std::ptrdiff_t b = span.begin, e = span.end;
 #pragma GCC ivdep
         for (std::ptrdiff_t nd = b; nd < e; ++nd) {
           T g[9];

@@ -83,7 +83,11 @@ class Lattice {
   void set_solid(int x, int y, bool solid);
   bool is_solid(int x, int y) const { return flags_[node(x, y)] == solid_flag; }
   std::size_t fluid_nodes() const { return fluid_count_; }
-  std::size_t boundary_links() const { return links_.size() + edge_links_.size(); }
+  std::size_t boundary_links() const {
+    std::size_t n = 0;
+    for (const Row& r : rows_) n += r.links.size() + r.edges.size() + r.moving.size();
+    return n;
+  }
   void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
 
   // Moving bodies. set_owner marks a solid node as part of body `body` (-1: a fixed solid); ownership
@@ -159,6 +163,9 @@ class Lattice {
   void partition_rows(int threads);                 // row blocks of equal work, one per thread
   void apply_edges(bool odd);        // periodic fills, edge and moving links, then Zou-He, for the next sweep
   void apply_moving_links(bool odd);  // bounce-back from bodies, and the loads on them
+  bool has_moving_links() const;
+  void rebuild_row(int y);            // spans, links and pressure nodes of row y
+  void mark_rows(int y);              // a node of row y changed: rows y-1 .. y+1 need rebuilding
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
   void zou_he(const PressureNode& p, bool odd);
@@ -174,19 +181,24 @@ class Lattice {
   std::unique_ptr<T[], void (*)(T*)> f_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::size_t> turned_fluid_, turned_solid_;
-  std::vector<Span> spans_;
-  std::vector<std::int32_t> row_span_begin_;  // spans of row y: [row_span_begin_[y], row_span_begin_[y+1])
-  std::vector<Link> links_;                   // inner links, in row order
-  std::vector<std::int32_t> row_link_begin_;  // links of row y: [row_link_begin_[y], row_link_begin_[y+1])
-  std::vector<EdgeLink> edge_links_;
+  // What the sweep and the boundary passes need, row by row, rebuilt only for rows whose nodes changed.
+  struct Row {
+    std::vector<Span> spans;
+    std::vector<Link> links;          // fixed solids inside the box, fixed within the sweep
+    std::vector<EdgeLink> edges;
+    std::vector<MovingLink> moving;
+    std::vector<double> moving_fx, moving_fy;  // momentum exchanged by each moving link in the last step
+    std::vector<PressureNode> pressure;
+    std::uint32_t fluid = 0;
+  };
+  std::vector<Row> rows_;
+  std::vector<std::uint8_t> row_dirty_;
+  bool all_dirty_ = true;
   std::vector<std::int32_t> owner_;           // body of each node (-1 none); empty until set_owner is used
-  std::vector<MovingLink> moving_links_;
-  std::vector<double> link_fx_, link_fy_;     // momentum exchanged by each moving link in the last step
   std::vector<Body> bodies_;
   std::vector<BodyLoad> loads_;
   std::vector<BodyLoad> pending_;             // momentum handed over by the mapping since the last step
   std::vector<int> block_begin_;              // rows of thread t: [block_begin_[t], block_begin_[t+1])
-  std::vector<PressureNode> pressure_;
   std::vector<PeriodicPair> periodic_;
   std::size_t fluid_count_ = 0;
   std::int64_t steps_ = 0;

@@ -82,7 +82,8 @@ int main(int argc, char** argv) {
   for (int s = 0; s < steps; ++s) coupler.step();
   const double coupled = clock.seconds() / steps;
   coupling::CouplingTiming t = coupler.timing();
-  t.mapping -= before.mapping, t.fluid -= before.fluid, t.forces -= before.forces, t.grains -= before.grains;
+  t.mapping -= before.mapping, t.topology -= before.topology, t.fluid -= before.fluid;
+  t.forces -= before.forces, t.grains -= before.grains;
   // The pure-fluid step with the same mask, frozen.
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();
@@ -90,9 +91,10 @@ int main(int argc, char** argv) {
   const double per_second = 1.0 / u.dt_si();
   std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads\n", lc.nx, lc.ny,
               dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads());
-  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, fluid %.3f, forces %.3f, grains %.3f ms\n",
-              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.fluid / steps, 1e3 * t.forces / steps,
-              1e3 * t.grains / steps);
+  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
+              "grains %.3f ms\n",
+              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
+              1e3 * t.forces / steps, 1e3 * t.grains / steps);
   std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
               coupled / fluid_only);
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
@@ -100,7 +102,8 @@ int main(int argc, char** argv) {
   std::ofstream js(json_path);
   js << "{\n  \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
      << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only
-     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"fluid_s\": " << t.fluid / steps
+     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
+     << ", \"fluid_s\": " << t.fluid / steps
      << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
      << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
   std::printf("JSON: %s\n", json_path.c_str());

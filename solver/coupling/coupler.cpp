@@ -64,9 +64,11 @@ void Coupler<T>::map_grains() {
         const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
         const std::int32_t before = cover_[idx];
         if (before >= 0) continue;                                 // taken by another grain this step
-        if (before == -1 && lattice_.is_solid(x, y)) continue;     // a fixed solid of the scene
-        if (before == -1) lattice_.set_solid(x, y, true);
-        lattice_.set_owner(x, y, std::int32_t(k));                 // no change when it was k's already
+        if (before != -2 - std::int32_t(k)) {                      // the lattice changes only where the cover does
+          if (before == -1 && lattice_.is_solid(x, y)) continue;   // a fixed solid of the scene
+          if (before == -1) lattice_.set_solid(x, y, true);
+          lattice_.set_owner(x, y, std::int32_t(k));
+        }
         cover_[idx] = std::int32_t(k);
         fresh.push_back(std::int32_t(idx));
       }
@@ -96,8 +98,10 @@ template <class T>
 void Coupler<T>::step() {
   Stopwatch clock;
   map_grains();
-  lattice_.update_topology();
   timing_.mapping += clock.seconds();
+  clock.restart();
+  lattice_.update_topology();
+  timing_.topology += clock.seconds();
   clock.restart();
   lattice_.step();
   timing_.fluid += clock.seconds();

@@ -27,7 +27,9 @@ struct CouplingConfig {
 
 // Wall-clock seconds spent in each part of the step, summed over the steps done.
 struct CouplingTiming {
-  double mapping = 0, fluid = 0, forces = 0, grains = 0;
+  double mapping = 0;   // grains onto nodes
+  double topology = 0;  // the lattice's spans and links of changed rows, refill
+  double fluid = 0, forces = 0, grains = 0;
 };
 
 template <class T>

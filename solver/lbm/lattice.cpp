@@ -197,11 +197,17 @@ void Lattice<T>::update_topology() {
   turned_fluid_.clear();
 
   // Rows whose spans or links may have changed are rebuilt; the others keep theirs.
+  const bool everything = all_dirty_;
+  std::vector<int> rebuilt;
   for (int y = 0; y < ny_; ++y)
-    if (all_dirty_ || row_dirty_[std::size_t(y)]) rebuild_row(y);
+    if (everything || row_dirty_[std::size_t(y)]) rebuilt.push_back(y);
+  const auto count = std::ptrdiff_t(rebuilt.size());
+#pragma omp parallel for schedule(dynamic, 8) if (count > 16)
+  for (std::ptrdiff_t k = 0; k < count; ++k) rebuild_row(rebuilt[std::size_t(k)]);  // rows are independent
   std::fill(row_dirty_.begin(), row_dirty_.end(), std::uint8_t(0));
   fluid_count_ = 0;
-  for (const Row& r : rows_) fluid_count_ += r.fluid;
+  moving_count_ = 0;
+  for (const Row& r : rows_) fluid_count_ += r.fluid, moving_count_ += r.moving.size();
   block_begin_.clear();
 
   // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
@@ -226,7 +232,17 @@ void Lattice<T>::update_topology() {
   }
   all_dirty_ = false;
   dirty_ = false;
-  apply_boundaries(odd);
+  if (everything) {
+    apply_boundaries(odd);
+    return;
+  }
+  // Links of unchanged rows were set at the end of the last step; only the rebuilt rows' need setting
+  // (copying from the fluid side again is idempotent), then the cheap edge passes.
+  for (int y : rebuilt) {
+    bounce_rows(y, y + 1, odd);
+    moving_rows(y, y + 1, odd, nullptr);
+  }
+  apply_edges(odd);
 }
 
 template <class T>
@@ -350,63 +366,47 @@ void Lattice<T>::apply_edges(bool odd) {
       else
         f[b.here] = f[b.there] + b.wall_term;
     }
-  if (has_moving_links()) apply_moving_links(odd);
   for (const Row& row : rows_)
     for (const PressureNode& p : row.pressure) zou_he(p, odd);
 }
 
 template <class T>
-bool Lattice<T>::has_moving_links() const {
-  if (owner_.empty()) return false;
-  for (const Row& row : rows_)
-    if (!row.moving.empty()) return true;
-  return false;
+void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc) {
+  T* f = f_.get();
+  const auto nbodies = std::int32_t(bodies_.size());
+  for (int y = y0; y < y1; ++y)
+    for (const MovingLink& l : rows_[std::size_t(y)].moving) {
+      const int i = l.dir;
+      double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
+      const Body* b = l.body < nbodies ? &bodies_[std::size_t(l.body)] : nullptr;
+      if (b) {
+        wx = b->ux - b->omega * (double(l.by) - b->y);
+        wy = b->uy + b->omega * (double(l.bx) - b->x);
+      }
+      const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
+      const std::uint32_t from = next_odd ? l.here : l.there, to = next_odd ? l.there : l.here;
+      const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
+      f[to] = T(double(f[from]) + term);
+      if (!acc || !b) continue;
+      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
+      const double fx = -cx[i] * (2.0 * out + term) + wx * term, fy = -cy[i] * (2.0 * out + term) + wy * term;
+      BodyLoad& load = acc[l.body];
+      load.fx += fx;
+      load.fy += fy;
+      load.torque += (double(l.bx) - b->x) * fy - (double(l.by) - b->y) * fx;
+    }
 }
 
 template <class T>
 void Lattice<T>::apply_moving_links(bool odd) {
-  T* f = f_.get();
-  const Body* bodies = bodies_.data();
-  const auto nbodies = std::int32_t(bodies_.size());
-  const int rows = ny_;
-#pragma omp parallel for schedule(dynamic, 16)
-  for (int y = 0; y < rows; ++y) {
-    Row& row = rows_[std::size_t(y)];
-    for (std::size_t k = 0; k < row.moving.size(); ++k) {
-      const MovingLink& l = row.moving[k];
-      const int i = l.dir;
-      double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
-      if (l.body < nbodies) {
-        const Body& b = bodies[l.body];
-        wx = b.ux - b.omega * (double(l.by) - b.y);
-        wy = b.uy + b.omega * (double(l.bx) - b.x);
-      }
-      const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
-      const std::uint32_t from = odd ? l.here : l.there, to = odd ? l.there : l.here;
-      const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
-      f[to] = T(double(f[from]) + term);
-      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
-      row.moving_fx[k] = -cx[i] * (2.0 * out + term) + wx * term;
-      row.moving_fy[k] = -cy[i] * (2.0 * out + term) + wy * term;
-    }
-  }
-  // Loads per body, summed in row and link order (deterministic at any thread count).
   loads_.assign(bodies_.size(), BodyLoad{});
-  for (const Row& row : rows_)
-    for (std::size_t k = 0; k < row.moving.size(); ++k) {
-      const MovingLink& l = row.moving[k];
-      if (l.body >= nbodies) continue;
-      BodyLoad& load = loads_[std::size_t(l.body)];
-      const Body& b = bodies_[std::size_t(l.body)];
-      load.fx += row.moving_fx[k];
-      load.fy += row.moving_fy[k];
-      load.torque += (double(l.bx) - b.x) * row.moving_fy[k] - (double(l.by) - b.y) * row.moving_fx[k];
-    }
+  moving_rows(0, ny_, odd, loads_.data());
 }
 
 template <class T>
 void Lattice<T>::apply_boundaries(bool odd) {
   bounce_rows(0, ny_, odd);
+  if (moving_count_ > 0) apply_moving_links(odd);
   apply_edges(odd);
 }
 
@@ -493,6 +493,11 @@ bool Lattice<T>::sweep() {
   const int threads = omp_get_max_threads();
   if (int(block_begin_.size()) != threads + 1) partition_rows(threads);
   const int* block = block_begin_.data();
+  const bool moving = moving_count_ > 0;
+  if (moving) {
+    thread_loads_.resize(std::size_t(threads));
+    for (auto& acc : thread_loads_) acc.assign(bodies_.size(), BodyLoad{});
+  }
   T bad = 0;
   // Each thread sweeps a block of rows and, one row behind, fixes the bounce-back links of the rows whose
   // neighbours it has swept (a link writes slots of its solid neighbour, which a merged span may sweep).
@@ -541,11 +546,24 @@ bool Lattice<T>::sweep() {
           }
         }
       }
-      if (y >= y0 + 2) bounce_rows(y - 1, y, !Odd);
+      if (y >= y0 + 2) {
+        bounce_rows(y - 1, y, !Odd);
+        if (moving) moving_rows(y - 1, y, !Odd, thread_loads_[std::size_t(t)].data());
+      }
     }
 #pragma omp barrier
-    if (y1 > y0) bounce_rows(y0, y0 + 1, !Odd);
-    if (y1 - 1 > y0) bounce_rows(y1 - 1, y1, !Odd);
+    auto fix_row = [&](int yr) {
+      bounce_rows(yr, yr + 1, !Odd);
+      if (moving) moving_rows(yr, yr + 1, !Odd, thread_loads_[std::size_t(t)].data());
+    };
+    if (y1 > y0) fix_row(y0);
+    if (y1 - 1 > y0) fix_row(y1 - 1);
+  }
+  if (moving) {  // loads summed over the threads in order: deterministic at a fixed thread count
+    loads_.assign(bodies_.size(), BodyLoad{});
+    for (const auto& acc : thread_loads_)
+      for (std::size_t b = 0; b < acc.size(); ++b)
+        loads_[b].fx += acc[b].fx, loads_[b].fy += acc[b].fy, loads_[b].torque += acc[b].torque;
   }
   return bad > T(0);
 }
@@ -564,6 +582,7 @@ void Lattice<T>::step() {
   if (bad) {
     check_stability();         // throws for a fluid node; else it cleared the slots of swept solid nodes
     bounce_rows(0, ny_, !odd);  // and the inner links are set again
+    if (moving_count_ > 0) apply_moving_links(!odd);
   }
   ++steps_;
   apply_edges(next_odd());

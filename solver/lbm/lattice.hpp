@@ -161,9 +161,11 @@ class Lattice {
   bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
   void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
   void partition_rows(int threads);                 // row blocks of equal work, one per thread
-  void apply_edges(bool odd);        // periodic fills, edge and moving links, then Zou-He, for the next sweep
-  void apply_moving_links(bool odd);  // bounce-back from bodies, and the loads on them
-  bool has_moving_links() const;
+  void apply_edges(bool odd);        // periodic fills, edge links, then Zou-He, for the next sweep
+  void apply_moving_links(bool odd);  // bounce-back from bodies in every row, and the loads on them
+  // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and (acc non-null) the
+  // momentum exchanged, added to acc[body].
+  void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc);
   void rebuild_row(int y);            // spans, links and pressure nodes of row y
   void mark_rows(int y);              // a node of row y changed: rows y-1 .. y+1 need rebuilding
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
@@ -198,6 +200,8 @@ class Lattice {
   std::vector<Body> bodies_;
   std::vector<BodyLoad> loads_;
   std::vector<BodyLoad> pending_;             // momentum handed over by the mapping since the last step
+  std::vector<std::vector<BodyLoad>> thread_loads_;  // per-thread sums of the sweep's moving links
+  std::size_t moving_count_ = 0;
   std::vector<int> block_begin_;              // rows of thread t: [block_begin_[t], block_begin_[t+1])
   std::vector<PeriodicPair> periodic_;
   std::size_t fluid_count_ = 0;

@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <cstdio>
+#include <fstream>
 #include <iostream>
 
 #include <filesystem>
@@ -12,6 +13,8 @@
 #include "scene/fluid_scene.hpp"
 #include "scene/packing.hpp"
 #include "sim/fluid_run.hpp"
+#include "sim/sinkhole_run.hpp"
+#include "scene/sinkhole_scene.hpp"
 #include "core/error.hpp"
 #include "verify/coupling_cases.hpp"
 #include "verify/dem_cases.hpp"
@@ -47,7 +50,30 @@ int run_demo(const std::string& out_dir) {
 }
 
 int run_scene(const std::string& scene_path, const std::string& out_dir) {
-  scene::FluidScene s = scene::read_fluid_scene_file(scene_path);
+  std::ifstream in(scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (scene::scene_kind(text.str(), scene_path) == "sinkhole") {
+    scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), scene_path);
+    const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
+    std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << "\n";
+    sim::SinkholeRunOptions opt;
+    opt.out_dir = dir;
+    opt.progress = true;
+    const sim::SinkholeRunResult r = sim::run_sinkhole_scene(s, opt, std::cout);
+    if (r.status != "finished") {
+      std::cerr << "error: " << r.message << "\n";
+      return 4;
+    }
+    std::printf("finished: %.4g s simulated in %.3g s wall (%lld steps)\n", r.simulated, r.wall_s, (long long)r.steps);
+    std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
+                r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
+    std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
+                r.surface_initial, r.surface_final, r.front_height);
+    std::printf("summary: %s/summary.md, series: %s/timeseries.csv\n", dir.c_str(), dir.c_str());
+    return 0;
+  }
+  scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path);
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
 }
 

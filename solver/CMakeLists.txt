@@ -17,6 +17,8 @@ add_library(suffosion_solver STATIC
   io/colormap.cpp
   io/grain_output.cpp
   sim/fluid_run.cpp
+  sim/sinkhole_run.cpp
+  scene/sinkhole_scene.cpp
   verify/lbm_cases.cpp
   verify/dem_cases.cpp
   verify/coupling_cases.cpp

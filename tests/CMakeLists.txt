@@ -15,7 +15,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_lattice.cpp
   unit/test_io.cpp
   unit/test_dem_laws.cpp
-  unit/test_dem_output.cpp)
+  unit/test_dem_output.cpp
+  unit/test_sinkhole_scene.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

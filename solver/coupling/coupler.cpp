@@ -29,17 +29,24 @@ Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const Couplin
 }
 
 template <class T>
+void Coupler<T>::update_bodies() {
+  // Body states in lattice units, for the moving bounce-back and the refill.
+  const dem::Grains& g = dem_.grains();
+  std::vector<lbm::Body>& bodies = lattice_.bodies();
+  bodies.resize(g.size());
+  const double dx = config_.dx_si, to_lattice_velocity = config_.dt_si / dx;
+  for (std::size_t k = 0; k < g.size(); ++k)
+    bodies[k] = {(g.x[k] - config_.origin_x_si) / dx, (g.y[k] - config_.origin_y_si) / dx,
+                 g.vx[k] * to_lattice_velocity, g.vy[k] * to_lattice_velocity, g.omega[k] * config_.dt_si};
+}
+
+template <class T>
 void Coupler<T>::map_grains() {
   const dem::Grains& g = dem_.grains();
   const int nx = lattice_.nx(), ny = lattice_.ny();
-  const double dx = config_.dx_si, ox = config_.origin_x_si, oy = config_.origin_y_si;
-  // Body states in lattice units, for the moving bounce-back and the refill.
-  std::vector<lbm::Body>& bodies = lattice_.bodies();
-  bodies.resize(g.size());
-  const double to_lattice_velocity = config_.dt_si / dx;
-  for (std::size_t k = 0; k < g.size(); ++k)
-    bodies[k] = {(g.x[k] - ox) / dx, (g.y[k] - oy) / dx, g.vx[k] * to_lattice_velocity, g.vy[k] * to_lattice_velocity,
-                 g.omega[k] * config_.dt_si};
+  const double dx = config_.dx_si;
+  update_bodies();
+  const std::vector<lbm::Body>& bodies = lattice_.bodies();
   // Previous cover tagged as -2 - grain; then the new cover written over it, grain by grain (the first
   // grain keeps a node where hydraulic disks overlap); what stays tagged is uncovered.
   for (std::int32_t idx : covered_nodes_) cover_[std::size_t(idx)] = -2 - cover_[std::size_t(idx)];
@@ -111,6 +118,44 @@ void Coupler<T>::step() {
   clock.restart();
   dem_.run(config_.dem_substeps);
   timing_.grains += clock.seconds();
+}
+
+template <class T>
+std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
+  const std::size_t n = dem_.grains().size();
+  std::vector<std::int32_t> renumber(n, -1);
+  std::int32_t next = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) renumber[k] = next++;
+  if (std::size_t(next) == n) return 0;
+  const int nx = lattice_.nx();
+  auto at = [nx](std::int32_t idx) { return std::pair<int, int>{int(idx % nx), int(idx / nx)}; };
+  // 1. The removed grains' nodes turn fluid, refilled at those grains' velocity (old numbering).
+  for (std::int32_t idx : covered_nodes_)
+    if (renumber[std::size_t(cover_[std::size_t(idx)])] < 0) {
+      const auto [x, y] = at(idx);
+      cover_[std::size_t(idx)] = -1;
+      lattice_.set_solid(x, y, false);
+    }
+  lattice_.update_topology();
+  // 2. The others take their new numbers, in the lattice and in the DEM; then the bodies follow.
+  std::vector<std::int32_t> kept_nodes;
+  for (std::int32_t idx : covered_nodes_) {
+    const std::int32_t k = cover_[std::size_t(idx)];
+    if (k < 0) continue;
+    const std::int32_t to = renumber[std::size_t(k)];
+    if (to != k) {
+      const auto [x, y] = at(idx);
+      lattice_.set_owner(x, y, to);
+    }
+    cover_[std::size_t(idx)] = to;
+    kept_nodes.push_back(idx);
+  }
+  covered_nodes_ = std::move(kept_nodes);
+  const std::size_t removed = dem_.remove_grains(keep);
+  update_bodies();
+  lattice_.update_topology();
+  return removed;
 }
 
 template class Coupler<float>;

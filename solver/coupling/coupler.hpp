@@ -39,11 +39,15 @@ class Coupler {
   Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config);
 
   void step();
+  // Removes the grains whose flag is 0 (eroded): their nodes turn fluid, the others keep their nodes under
+  // their new numbers. Returns the number removed.
+  std::size_t remove_grains(const std::vector<std::uint8_t>& keep);
   const CouplingTiming& timing() const { return timing_; }
   double force_scale() const { return config_.fluid_density_si * config_.dx_si * config_.dx_si * config_.dx_si /
                                        (config_.dt_si * config_.dt_si); }
 
  private:
+  void update_bodies();
   void map_grains();
   void apply_fluid_loads();
 

@@ -79,6 +79,9 @@ class Lattice {
   std::int64_t steps() const { return steps_; }
   const LatticeConfig& config() const { return config_; }
 
+  // The density held on a pressure side, from the next step on (a pressure ramped in time).
+  void set_side_density(Side side, double density) { config_.sides[std::size_t(side)].density = density; }
+
   // Solid mask. Changes take effect at the next step() or update_topology().
   void set_solid(int x, int y, bool solid);
   bool is_solid(int x, int y) const { return flags_[node(x, y)] == solid_flag; }

@@ -1,0 +1,51 @@
+#pragma once
+// The sinkhole scene (kind = "sinkhole", physics.md sections 1-2): a bonded sample of height H and length L
+// on a bottom wall with an orifice of width `orifice` above a conduit, water above it held at
+// inlet_pressure, the conduit's bottom at outlet_pressure. SI units. Grains that reach the conduit's
+// bottom are removed and counted as eroded.
+#include <cstdint>
+#include <string>
+
+#include "dem/contact_law.hpp"
+#include "units/unit_system.hpp"
+
+namespace suffosion::scene {
+
+struct SinkholeScene {
+  std::string name = "sinkhole", source;
+  // sample
+  double length = 0.40, height = 0.135, mean_radius = 1.5e-3, radius_spread = 0.2;
+  double solid_density = 2500.0;
+  std::uint64_t seed = 1;
+  double cohesion_number = 95.0;  // Coh = C / ((rho_s - rho_f) g pi r^2); sets the bond strength C
+  // geometry
+  double orifice = 0.045, conduit_height = 0.06, wall_thickness = 0.003, water_height = 0.052;
+  // fluid
+  double inlet_pressure = 1000.0, outlet_pressure = 0.0;  // Pa, excess over hydrostatic
+  double ramp_time = 0.02;  // s over which the inlet pressure rises to its value
+  // lattice and fluid properties (units.*), and their limits
+  units::UnitInputs units;
+  units::UnitLimits limits;
+  bool raise_speed = false;
+  // grains
+  double normal_stiffness = 4e6, stiffness_ratio = 0.25, restitution = 0.3, friction = 0.5;
+  double moment_arm = 0.0;  // 0: the mean radius
+  double damage_rate = 0.0, damage_threshold = 0.5, damage_exponent = 2.0;
+  double hydraulic_ratio = 0.8;
+  int dem_substeps = 2;
+  // run and outputs
+  double duration = 0.1, output_interval = 0.01;
+  bool write_vtk = true, write_png = true;
+
+  double bond_strength() const;  // C = Coh (rho_s - rho_f) g pi r^2
+  double total_height() const { return conduit_height + wall_thickness + height + water_height; }
+  std::string resolved_toml() const;
+};
+
+// Reads and checks a sinkhole scene; SceneError (key, line, fix) on the first bad value.
+SinkholeScene read_sinkhole_scene(const std::string& toml_text, const std::string& source_name);
+
+// "fluid" or "sinkhole": the [scene] kind of a scene text (default "fluid").
+std::string scene_kind(const std::string& toml_text, const std::string& source_name);
+
+}  // namespace suffosion::scene

@@ -1,0 +1,34 @@
+#pragma once
+// The run loop of a sinkhole scene: make the sample (dry deposition, trimmed, bonded), place it on the
+// bottom wall, immerse it, couple it to the fluid, step, remove the grains that reach the conduit's bottom,
+// and write the time series, pictures and VTK series the scene asks for. A run that goes unstable writes
+// FAILED.txt and moves its partial outputs to failed_partial/.
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+
+#include "coupling/coupler.hpp"
+#include "scene/sinkhole_scene.hpp"
+
+namespace suffosion::sim {
+
+struct SinkholeRunOptions {
+  std::string out_dir = "out/sinkhole";
+  bool progress = false;
+};
+
+struct SinkholeRunResult {
+  std::string status, message;
+  std::int64_t steps = 0;
+  double simulated = 0.0, wall_s = 0.0;
+  std::size_t grains_initial = 0, grains_final = 0, bonds_initial = 0, bonds_broken = 0;
+  double eroded_mass = 0.0;       // kg/m
+  double surface_initial = 0.0, surface_final = 0.0;  // m above the floor, over the orifice zone
+  double front_height = 0.0;      // m above the floor: highest broken bond over the orifice zone
+  double bond_strength = 0.0;     // N/m
+  coupling::CouplingTiming timing;
+};
+
+SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene scene, const SinkholeRunOptions& options, std::ostream& log);
+
+}  // namespace suffosion::sim

@@ -23,7 +23,8 @@ suffosion_test_tier(tests_regression regression
   regression/test_extreme_cases.cpp
   regression/test_fluid_run.cpp
   regression/test_cli.cpp
-  regression/test_dem_system.cpp)
+  regression/test_dem_system.cpp
+  regression/test_sinkhole_run.cpp)
 catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABELS regression)
 
 suffosion_test_tier(tests_validation validation

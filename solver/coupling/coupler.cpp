@@ -12,6 +12,9 @@ namespace suffosion::coupling {
 template <class T>
 Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config)
     : lattice_(lattice), dem_(dem), config_(config) {
+  if (!(config_.force_relaxation > 0.0 && config_.force_relaxation <= 1.0))
+    throw SceneError("dem.fluid_force_relaxation", "the relaxation weight must lie in (0, 1]",
+                     "use 1 for none, or a smaller weight such as 0.2 to damp the coupling");
   const double dem_dt = dem_.config().time_step * config_.dem_substeps;
   if (config_.dem_substeps < 1 || std::abs(dem_dt - config_.dt_si) > 1e-9 * config_.dt_si)
     throw SceneError("coupling.dem_substeps",
@@ -93,11 +96,12 @@ void Coupler<T>::apply_fluid_loads() {
   dem::Grains& g = dem_.grains();
   const auto& loads = lattice_.body_loads();
   const double fs = force_scale(), ts = fs * config_.dx_si;
+  const double a = config_.force_relaxation, keep = 1.0 - a;
   for (std::size_t k = 0; k < g.size(); ++k) {
     const bool has = k < loads.size();
-    g.ext_fx[k] = has ? loads[k].fx * fs : 0.0;
-    g.ext_fy[k] = has ? loads[k].fy * fs : 0.0;
-    g.ext_torque[k] = has ? loads[k].torque * ts : 0.0;
+    g.ext_fx[k] = keep * g.ext_fx[k] + a * (has ? loads[k].fx * fs : 0.0);
+    g.ext_fy[k] = keep * g.ext_fy[k] + a * (has ? loads[k].fy * fs : 0.0);
+    g.ext_torque[k] = keep * g.ext_torque[k] + a * (has ? loads[k].torque * ts : 0.0);
   }
 }
 

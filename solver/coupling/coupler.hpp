@@ -23,6 +23,10 @@ struct CouplingConfig {
   double origin_x_si = 0.0, origin_y_si = 0.0;  // m, position of node (0, 0)
   double hydraulic_ratio = 0.8;   // the fluid sees disks of this fraction of the grain radius
   int dem_substeps = 2;           // DEM steps per LBM step; dem time step x substeps must equal dt_si
+  // Weight a of each new fluid load: F <- (1 - a) F + a F_new (1: none). The explicit momentum-exchange
+  // coupling was seen to go unstable in packed bonded samples (1-node gaps between grains, or between a
+  // grain and a wall): a = 0.2 (a lag of about 5 LBM steps) kept the demo sinkhole stable; see README.
+  double force_relaxation = 1.0;
 };
 
 // Wall-clock seconds spent in each part of the step, summed over the steps done.

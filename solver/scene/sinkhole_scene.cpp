@@ -84,6 +84,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.damage_exponent = dem.number("damage_exponent", 2.0, 0.0, 100.0);
   s.hydraulic_ratio = dem.number("hydraulic_ratio", 0.8, 0.1, 1.0);
   s.dem_substeps = int(dem.integer("substeps", 2, 1, 1000));
+  s.force_relaxation = dem.number("fluid_force_relaxation", 1.0, 1e-3, 1.0);
   dem.finish();
 
   TableReader run = root.table("run");
@@ -118,6 +119,7 @@ std::string SinkholeScene::resolved_toml() const {
                               {"restitution", restitution}, {"friction", friction}, {"moment_arm", moment_arm},
                               {"damage_rate", damage_rate}, {"damage_threshold", damage_threshold},
                               {"damage_exponent", damage_exponent}, {"hydraulic_ratio", hydraulic_ratio},
+                              {"fluid_force_relaxation", force_relaxation},
                               {"substeps", std::int64_t(dem_substeps)}});
   t.insert("run", toml::table{{"duration", duration}});
   t.insert("output", toml::table{{"interval", output_interval}, {"vtk", write_vtk}, {"png", write_png}});

@@ -32,6 +32,7 @@ struct SinkholeScene {
   double moment_arm = 0.0;  // 0: the mean radius
   double damage_rate = 0.0, damage_threshold = 0.5, damage_exponent = 2.0;
   double hydraulic_ratio = 0.8;
+  double force_relaxation = 1.0;  // weight of each new fluid load (1: none); see coupling::CouplingConfig
   int dem_substeps = 2;
   // run and outputs
   double duration = 0.1, output_interval = 0.01;

@@ -142,6 +142,7 @@ SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunO
   cc.origin_x_si = cc.origin_y_si = 0.5 * dx;
   cc.hydraulic_ratio = sc.hydraulic_ratio;
   cc.dem_substeps = sc.dem_substeps;
+  cc.force_relaxation = sc.force_relaxation;
   coupling::Coupler<double> coupler(lattice, dem, cc);
   log << "lattice " << lc.nx << " x " << lc.ny << " nodes, dt = " << dt << " s, " << sc.dem_substeps
       << " DEM steps per LBM step\n";

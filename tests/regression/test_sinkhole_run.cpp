@@ -1,0 +1,66 @@
+// The coupled sinkhole run end to end, on the small demo scene: outputs written and consistent; a weak
+// cover under a strong load breaks and erodes, a strong one holds.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scene/sinkhole_scene.hpp"
+#include "sim/sinkhole_run.hpp"
+
+using namespace suffosion;
+namespace fs = std::filesystem;
+
+namespace {
+scene::SinkholeScene demo() {
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  return scene::read_sinkhole_scene(s.str(), "demo_sinkhole.toml");
+}
+sim::SinkholeRunResult run(scene::SinkholeScene s, const std::string& name) {
+  const fs::path out = fs::temp_directory_path() / name;
+  fs::remove_all(out);
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = out.string();
+  std::ostringstream log;
+  return sim::run_sinkhole_scene(s, opt, log);
+}
+}  // namespace
+
+TEST_CASE("the demo sinkhole runs, holds at 1 kPa and writes its series and pictures", "[regression][sinkhole]") {
+  scene::SinkholeScene s = demo();
+  s.duration = 0.05;
+  s.output_interval = 0.01;
+  const auto r = run(s, "suffosion_test_sinkhole");
+  REQUIRE(r.status == "finished");
+  CHECK(r.steps == 1667);
+  CHECK(r.grains_initial > 150);
+  CHECK(r.eroded_mass == 0.0);
+  CHECK(r.bonds_broken == 0);
+  CHECK(std::abs(r.surface_final - r.surface_initial) < 1e-4);  // the surface holds (0.1 mm)
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_sinkhole";
+  for (const char* f : {"timeseries.csv", "summary.md", "grains.pvd", "force_network_000005.png", "speed_000005.png",
+                        "scene.resolved.toml", "units.txt"})
+    CHECK(fs::exists(out / f));
+  std::ifstream series(out / "timeseries.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(series, line)) ++rows;
+  CHECK(rows == 7);  // t = 0, every 333 steps (0.00999 s) up to 1665, and the last step 1667
+}
+
+TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][sinkhole]") {
+  scene::SinkholeScene s = demo();
+  s.cohesion_number = 5.0;
+  s.inlet_pressure = 3000.0;
+  s.raise_speed = true;  // 3 kPa at c = 10 m/s is a 9 % compressibility error
+  s.duration = 0.12;
+  s.output_interval = 0.0;
+  s.write_png = s.write_vtk = false;
+  const auto r = run(s, "suffosion_test_sinkhole_weak");
+  REQUIRE(r.status == "finished");
+  CHECK(r.bonds_broken > 0);
+  CHECK(r.front_height > 0.0);
+}

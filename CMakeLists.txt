@@ -21,6 +21,7 @@ include(cmake/sanitizers.cmake)
 include(cmake/version.cmake)
 
 add_subdirectory(solver)
+add_subdirectory(data)
 add_subdirectory(app)
 if(SUFFOSION_BENCH)
   add_subdirectory(bench)

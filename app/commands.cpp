@@ -13,6 +13,7 @@
 #include "scene/fluid_scene.hpp"
 #include "scene/packing.hpp"
 #include "sim/fluid_run.hpp"
+#include "store/results_store.hpp"
 #include "sim/sinkhole_run.hpp"
 #include "scene/sinkhole_scene.hpp"
 #include "core/error.hpp"
@@ -49,32 +50,83 @@ int run_demo(const std::string& out_dir) {
   return run_and_report(scene::read_fluid_scene(scene::demo_fluid_scene_text(), "embedded:demo_fluid"), out_dir);
 }
 
-int run_scene(const std::string& scene_path, const std::string& out_dir) {
+namespace {
+
+std::string default_store(const std::string& out_dir) {
+  const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
+  return ((parent.empty() ? std::filesystem::path(".") : parent) / "suffosion.sqlite").string();
+}
+
+int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
+                 const std::string& store_path) {
+  scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path);
+  const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
+  std::filesystem::create_directories(dir);
+  data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
+  const std::int64_t id = store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed),
+                                          SUFFOSION_VERSION, dir);
+  std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
+            << store.path() << "\n";
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = dir;
+  opt.progress = true;
+  sim::SinkholeRunResult r;
+  try {
+    r = sim::run_sinkhole_scene(s, opt, std::cout);
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  if (r.status != "finished") {
+    store.end_run(id, "failed", r.message, r.wall_s, {});
+    std::cerr << "error: " << r.message << "\n";
+    return 4;
+  }
+  std::vector<std::string> quantities;
+  std::vector<std::vector<double>> rows;
+  data::read_series_csv(dir + "/timeseries.csv", quantities, rows);
+  store.add_series(id, quantities, rows);
+  store.end_run(id, "finished", "", r.wall_s,
+                {{"eroded_mass_kg_m", r.eroded_mass},
+                 {"bonds_broken", double(r.bonds_broken)},
+                 {"bonds_initial", double(r.bonds_initial)},
+                 {"grains_initial", double(r.grains_initial)},
+                 {"grains_final", double(r.grains_final)},
+                 {"surface_initial_m", r.surface_initial},
+                 {"surface_final_m", r.surface_final},
+                 {"damage_front_m", r.front_height},
+                 {"bond_strength_n_m", r.bond_strength},
+                 {"simulated_s", r.simulated}});
+  std::printf("finished: %.4g s simulated in %.3g s wall (%lld steps)\n", r.simulated, r.wall_s, (long long)r.steps);
+  std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
+              r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
+  std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
+              r.surface_initial, r.surface_final, r.front_height);
+  std::printf("summary: %s/summary.md, series: %s/timeseries.csv, store: %s (run %lld)\n", dir.c_str(), dir.c_str(),
+              store.path().c_str(), (long long)id);
+  return 0;
+}
+
+}  // namespace
+
+int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path) {
   std::ifstream in(scene_path);
   std::stringstream text;
   text << in.rdbuf();
-  if (scene::scene_kind(text.str(), scene_path) == "sinkhole") {
-    scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), scene_path);
-    const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
-    std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << "\n";
-    sim::SinkholeRunOptions opt;
-    opt.out_dir = dir;
-    opt.progress = true;
-    const sim::SinkholeRunResult r = sim::run_sinkhole_scene(s, opt, std::cout);
-    if (r.status != "finished") {
-      std::cerr << "error: " << r.message << "\n";
-      return 4;
-    }
-    std::printf("finished: %.4g s simulated in %.3g s wall (%lld steps)\n", r.simulated, r.wall_s, (long long)r.steps);
-    std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
-                r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
-    std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
-                r.surface_initial, r.surface_final, r.front_height);
-    std::printf("summary: %s/summary.md, series: %s/timeseries.csv\n", dir.c_str(), dir.c_str());
-    return 0;
-  }
+  if (scene::scene_kind(text.str(), scene_path) == "sinkhole") return run_sinkhole(scene_path, text.str(), out_dir, store_path);
   scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path);
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
+}
+
+int list_runs(const std::string& store_path) {
+  data::ResultsStore store(store_path);
+  const auto runs = store.runs();
+  std::printf("%5s  %-20s %-9s %-12s %-21s %10s  %s\n", "id", "name", "kind", "status", "started", "wall s", "reason");
+  for (const auto& r : runs)
+    std::printf("%5lld  %-20s %-9s %-12s %-21s %10.2f  %s\n", (long long)r.id, r.name.c_str(), r.kind.c_str(),
+                r.status.c_str(), r.started.c_str(), r.wall_s, r.reason.substr(0, 60).c_str());
+  std::printf("%zu runs in %s\n", runs.size(), store.path().c_str());
+  return 0;
 }
 
 int print_units(const std::string& scene_path, bool raise_speed) {

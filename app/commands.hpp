@@ -6,7 +6,8 @@
 namespace suffosion::app {
 
 int run_demo(const std::string& out_dir);
-int run_scene(const std::string& scene_path, const std::string& out_dir);
+int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path);
+int list_runs(const std::string& store_path);
 int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);

@@ -19,6 +19,11 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "Run a scene file");
   run->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "Output folder (default: out/<scene name>)");
+  std::string store_path;
+  run->add_option("--store", store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  std::string runs_store = "out/suffosion.sqlite";
+  auto* runs = app.add_subcommand("runs", "List the runs of a results store");
+  runs->add_option("--store", runs_store, "Results store")->capture_default_str()->check(CLI::ExistingFile);
 
   bool raise = false;
   auto* units = app.add_subcommand("units", "Print the lattice units of a scene and check their limits");
@@ -47,7 +52,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir);
-    if (*run) return suffosion::app::run_scene(scene_path, run_out);
+    if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path);
+    if (*runs) return suffosion::app::list_runs(runs_store);
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);

@@ -2,7 +2,7 @@
 #   unit, regression, validation (short form); validation_long runs on demand (ctest -L long).
 function(suffosion_test_tier name label)
   add_executable(${name} ${ARGN} main.cpp)
-  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_warnings Catch2::Catch2)
+  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_warnings Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SUFFOSION_BINARY="$<TARGET_FILE:suffosion>")
@@ -16,7 +16,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_io.cpp
   unit/test_dem_laws.cpp
   unit/test_dem_output.cpp
-  unit/test_sinkhole_scene.cpp)
+  unit/test_sinkhole_scene.cpp
+  unit/test_results_store.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

@@ -88,3 +88,29 @@ TEST_CASE("suffosion sample deposits, bonds and writes its pictures and report",
   const Outcome bad = run("sample --length -1");
   CHECK(bad.code != 0);
 }
+
+TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs lists it", "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_store_cli";
+  fs::remove_all(dir);
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  s.replace(s.find("duration = 0.1 "), 15, "duration = 0.01 ");
+  const fs::path short_scene = fs::temp_directory_path() / "suffosion_test_short_sinkhole.toml";
+  std::ofstream(short_scene) << s;
+  const Outcome r = run("run " + short_scene.string() + " --out " + (dir / "demo").string());
+  CHECK(r.code == 0);
+  const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
+  CHECK(list.code == 0);
+  CHECK_THAT(list.output, Catch::Contains("demo_sinkhole") && Catch::Contains("finished") && Catch::Contains("1 runs"));
+  // A scene refused at set-up is stored as failed, with its reason.
+  std::string bad = s;
+  bad.replace(bad.find("substeps = 2"), 12, "substeps = 1");
+  std::ofstream(short_scene) << bad;
+  const Outcome refused = run("run " + short_scene.string() + " --out " + (dir / "demo2").string());
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.output, Catch::Contains("dem.substeps"));
+  const Outcome list2 = run("runs --store " + (dir / "suffosion.sqlite").string());
+  CHECK_THAT(list2.output, Catch::Contains("failed") && Catch::Contains("2 runs"));
+}

@@ -1,0 +1,217 @@
+#include "store/results_store.hpp"
+
+// fast-cpp-csv-parser copies file names with strncpy, which GCC 12 reports (in its inlined code, here) as a
+// possible truncation; the library bounds it by design.
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
+#include <sqlite3.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace suffosion::data {
+
+namespace {
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// A prepared statement that finalises itself.
+class Statement {
+ public:
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
+      throw IoError(path, std::string("results store: ") + sqlite3_errmsg(db), "check the file is a suffosion store");
+  }
+  ~Statement() { sqlite3_finalize(s_); }
+  Statement& text(int i, const std::string& v) {
+    sqlite3_bind_text(s_, i, v.c_str(), int(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  Statement& integer(int i, std::int64_t v) {
+    sqlite3_bind_int64(s_, i, v);
+    return *this;
+  }
+  Statement& real(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
+  int step() { return sqlite3_step(s_); }
+  void reset() {
+    sqlite3_reset(s_);
+    sqlite3_clear_bindings(s_);
+  }
+  std::string column_text(int i) const {
+    const unsigned char* t = sqlite3_column_text(s_, i);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+  std::int64_t column_int(int i) const { return sqlite3_column_int64(s_, i); }
+  double column_real(int i) const { return sqlite3_column_double(s_, i); }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* s_ = nullptr;
+};
+
+}  // namespace
+
+std::string ResultsStore::hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", (unsigned long long)h);
+  return buf;
+}
+
+ResultsStore::ResultsStore(const std::string& path) : path_(path) {
+  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw IoError(path, "cannot open the results store: " + why, "check the folder exists and is writable (--store)");
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  exec("PRAGMA journal_mode=WAL;");
+  exec("PRAGMA foreign_keys=ON;");
+  exec(R"sql(
+    CREATE TABLE IF NOT EXISTS runs (
+      id INTEGER PRIMARY KEY,
+      name TEXT NOT NULL, kind TEXT NOT NULL,
+      scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
+      started TEXT NOT NULL, ended TEXT,
+      status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
+      reason TEXT, wall_s REAL, out_dir TEXT);
+    CREATE TABLE IF NOT EXISTS results (
+      run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL,
+      PRIMARY KEY (run_id, key));
+    CREATE TABLE IF NOT EXISTS timeseries (
+      run_id INTEGER NOT NULL REFERENCES runs(id), time_s REAL NOT NULL, quantity TEXT NOT NULL, value REAL);
+    CREATE INDEX IF NOT EXISTS timeseries_run ON timeseries (run_id, quantity, time_s);
+  )sql");
+}
+
+ResultsStore::~ResultsStore() { sqlite3_close(db_); }
+
+void ResultsStore::exec(const std::string& sql) const {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string why = err ? err : "unknown error";
+    sqlite3_free(err);
+    throw IoError(path_, "results store: " + why, "check the disk has room and the file is a suffosion store");
+  }
+}
+
+std::int64_t ResultsStore::begin_run(const std::string& name, const std::string& kind, const std::string& scene,
+                                     std::int64_t seed, const std::string& version, const std::string& out_dir) {
+  Statement s(db_,
+              "INSERT INTO runs (name, kind, scene, scene_hash, code_version, seed, started, status, out_dir) "
+              "VALUES (?, ?, ?, ?, ?, ?, ?, 'running', ?)",
+              path_);
+  s.text(1, name).text(2, kind).text(3, scene).text(4, hash(scene)).text(5, version).integer(6, seed);
+  s.text(7, now_utc()).text(8, out_dir);
+  if (s.step() != SQLITE_DONE)
+    throw IoError(path_, std::string("cannot record the run: ") + sqlite3_errmsg(db_), "free disk space");
+  return sqlite3_last_insert_rowid(db_);
+}
+
+void ResultsStore::end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
+                           const std::map<std::string, double>& results) {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    Statement s(db_, "UPDATE runs SET status = ?, reason = ?, wall_s = ?, ended = ? WHERE id = ?", path_);
+    s.text(1, status).text(2, reason).real(3, wall_s).text(4, now_utc()).integer(5, id);
+    if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    Statement r(db_, "INSERT OR REPLACE INTO results (run_id, key, value) VALUES (?, ?, ?)", path_);
+    for (const auto& [k, v] : results) {
+      r.integer(1, id).text(2, k).real(3, v);
+      if (r.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+      r.reset();
+    }
+    exec("COMMIT;");
+  } catch (...) {
+    exec("ROLLBACK;");
+    throw;
+  }
+}
+
+void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& quantities,
+                              const std::vector<std::vector<double>>& rows) {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    Statement s(db_, "INSERT INTO timeseries (run_id, time_s, quantity, value) VALUES (?, ?, ?, ?)", path_);
+    for (const auto& row : rows)
+      for (std::size_t q = 1; q < row.size() && q < quantities.size(); ++q) {
+        s.integer(1, id).real(2, row[0]).text(3, quantities[q]).real(4, row[q]);
+        if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+        s.reset();
+      }
+    exec("COMMIT;");
+  } catch (...) {
+    exec("ROLLBACK;");
+    throw;
+  }
+}
+
+std::vector<RunRow> ResultsStore::runs() const {
+  Statement s(db_,
+              "SELECT id, name, kind, status, started, COALESCE(ended, ''), COALESCE(reason, ''), "
+              "COALESCE(out_dir, ''), scene_hash, code_version, COALESCE(seed, 0), COALESCE(wall_s, 0) "
+              "FROM runs ORDER BY id",
+              path_);
+  std::vector<RunRow> out;
+  while (s.step() == SQLITE_ROW) {
+    RunRow r;
+    r.id = s.column_int(0);
+    r.name = s.column_text(1), r.kind = s.column_text(2), r.status = s.column_text(3);
+    r.started = s.column_text(4), r.ended = s.column_text(5), r.reason = s.column_text(6);
+    r.out_dir = s.column_text(7), r.scene_hash = s.column_text(8), r.code_version = s.column_text(9);
+    r.seed = s.column_int(10);
+    r.wall_s = s.column_real(11);
+    out.push_back(r);
+  }
+  return out;
+}
+
+std::map<std::string, double> ResultsStore::results(std::int64_t id) const {
+  Statement s(db_, "SELECT key, value FROM results WHERE run_id = ?", path_);
+  s.integer(1, id);
+  std::map<std::string, double> out;
+  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
+  return out;
+}
+
+const std::vector<std::string>& sinkhole_series_columns() {
+  static const std::vector<std::string> names = {"time_s", "eroded_mass_kg_m", "broken_bonds", "surface_level_m",
+                                                 "damage_front_m", "orifice_flux_m2_s", "grain_kinetic_energy_j_m",
+                                                 "grains", "wall_s"};
+  return names;
+}
+
+void read_series_csv(const std::string& path, std::vector<std::string>& quantities,
+                     std::vector<std::vector<double>>& rows) {
+  quantities = sinkhole_series_columns();
+  rows.clear();
+  const auto& n = quantities;
+  try {
+    io::CSVReader<9, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow> in(path);
+    in.read_header(io::ignore_no_column, n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8]);
+    for (const auto& name : n)
+      if (!in.has_column(name))
+        throw IoError(path + ":1", "column " + name + " is missing", "this is not a sinkhole time series of this version");
+    std::vector<double> r(9);
+    while (in.read_row(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8])) rows.push_back(r);
+  } catch (const io::error::base& e) {
+    // fast-cpp-csv-parser's message names the file, the line and the column.
+    throw IoError(path, std::string("malformed time series: ") + e.what(), "fix or remove that line");
+  }
+}
+
+}  // namespace suffosion::data

@@ -1,0 +1,61 @@
+#pragma once
+// The results store (architecture.md rule 12): one SQLite file, a row per run with its resolved scene,
+// scene hash, code version, seed, start and end, status and wall time, its scalar results, and its time
+// series. Written in WAL mode and in transactions, so that a killed run leaves a consistent store (its row
+// stays 'running') and a failed run is marked failed with its reason. Schema: see README ("Results store").
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+struct sqlite3;
+
+namespace suffosion::data {
+
+struct RunRow {
+  std::int64_t id = 0;
+  std::string name, kind, status, started, ended, reason, out_dir, scene_hash, code_version;
+  std::int64_t seed = 0;
+  double wall_s = 0.0;
+};
+
+class ResultsStore {
+ public:
+  // Opens or creates the store; throws IoError naming the file and the fix.
+  explicit ResultsStore(const std::string& path);
+  ~ResultsStore();
+  ResultsStore(const ResultsStore&) = delete;
+  ResultsStore& operator=(const ResultsStore&) = delete;
+
+  // A new run in status 'running'; returns its id.
+  std::int64_t begin_run(const std::string& name, const std::string& kind, const std::string& resolved_scene,
+                         std::int64_t seed, const std::string& code_version, const std::string& out_dir);
+  // Ends a run: status 'finished', 'failed' or 'interrupted', with its reason, wall time and scalar results.
+  void end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
+               const std::map<std::string, double>& results);
+  // Time series rows: one (time, quantity, value) per entry, in one transaction.
+  void add_series(std::int64_t id, const std::vector<std::string>& quantities,
+                  const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
+
+  std::vector<RunRow> runs() const;
+  std::map<std::string, double> results(std::int64_t id) const;
+  const std::string& path() const { return path_; }
+
+  static std::string hash(const std::string& text);  // FNV-1a 64, hex
+
+ private:
+  void exec(const std::string& sql) const;
+  std::string path_;
+  sqlite3* db_ = nullptr;
+};
+
+// The columns of a sinkhole run's timeseries.csv (the first is the time).
+const std::vector<std::string>& sinkhole_series_columns();
+
+// Reads a sinkhole run's time series with fast-cpp-csv-parser; throws IoError with the file, line and
+// column on a malformed file (missing column, text in a number, wrong count).
+void read_series_csv(const std::string& path, std::vector<std::string>& quantities,
+                     std::vector<std::vector<double>>& rows);
+
+}  // namespace suffosion::data

@@ -1,0 +1,68 @@
+// The SQLite results store and the time-series reader.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "store/results_store.hpp"
+
+using namespace suffosion;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path fresh(const std::string& name) {
+  const fs::path p = fs::temp_directory_path() / name;
+  fs::remove(p);
+  fs::remove(p.string() + "-wal");
+  fs::remove(p.string() + "-shm");
+  return p;
+}
+const char* header =
+    "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
+    "grain_kinetic_energy_j_m,grains,wall_s\n";
+}  // namespace
+
+TEST_CASE("a run goes from running to finished with its results and series; a second opening sees it",
+          "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store.sqlite");
+  std::int64_t id = 0;
+  {
+    data::ResultsStore store(db.string());
+    id = store.begin_run("demo", "sinkhole", "[scene]\nname = \"demo\"\n", 7, "test", "/tmp/x");
+    REQUIRE(store.runs().size() == 1);
+    CHECK(store.runs()[0].status == "running");  // a killed run stays visible as running
+    store.add_series(id, {"time_s", "eroded_mass_kg_m"}, {{0.0, 0.0}, {0.1, 0.5}});
+    store.end_run(id, "finished", "", 1.5, {{"eroded_mass_kg_m", 0.5}});
+  }
+  data::ResultsStore again(db.string());
+  const auto runs = again.runs();
+  REQUIRE(runs.size() == 1);
+  CHECK(runs[0].status == "finished");
+  CHECK(runs[0].seed == 7);
+  CHECK(runs[0].wall_s == 1.5);
+  CHECK(runs[0].scene_hash == data::ResultsStore::hash("[scene]\nname = \"demo\"\n"));
+  CHECK(again.results(id).at("eroded_mass_kg_m") == 0.5);
+  const std::int64_t failed = again.begin_run("bad", "sinkhole", "x", 1, "test", "/tmp/y");
+  again.end_run(failed, "failed", "step 12: NaN", 0.1, {});
+  CHECK(again.runs()[1].reason == "step 12: NaN");
+}
+
+TEST_CASE("malformed time series are errors with the file and the line", "[unit][store]") {
+  const fs::path f = fs::temp_directory_path() / "suffosion_test_series.csv";
+  std::vector<std::string> q;
+  std::vector<std::vector<double>> rows;
+  std::ofstream(f) << header << "0,0,0,0.03,0,0,0,204,0.1\n0.01,0,1,0.03,0,0,0,204,0.2\n";
+  data::read_series_csv(f.string(), q, rows);
+  CHECK(rows.size() == 2);
+  CHECK(rows[1][2] == 1.0);
+  std::ofstream(f) << header << "0,0,0,0.03,0,0,0,204,0.1\n0.01,zero,1,0.03,0,0,0,204,0.2\n";
+  CHECK_THROWS_WITH(data::read_series_csv(f.string(), q, rows),
+                    Catch::Contains("suffosion_test_series.csv") && Catch::Contains("line \"3\"") &&
+                        Catch::Contains("eroded_mass_kg_m"));
+  std::ofstream(f) << "time_s,eroded_mass_kg_m\n0,0\n";
+  CHECK_THROWS_AS(data::read_series_csv(f.string(), q, rows), IoError);
+  std::ofstream(f) << "";
+  CHECK_THROWS_AS(data::read_series_csv(f.string(), q, rows), IoError);
+  CHECK_THROWS_AS(data::ResultsStore("/nonexistent_dir/s.sqlite"), IoError);
+}

@@ -1,5 +1,7 @@
 #include "commands.hpp"
 
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -57,6 +59,10 @@ std::string default_store(const std::string& out_dir) {
   return ((parent.empty() ? std::filesystem::path(".") : parent) / "suffosion.sqlite").string();
 }
 
+// Set by SIGINT / SIGTERM while a run is going: the run stops after its step and is stored as interrupted.
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) { stop_requested.store(true); }
+
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path) {
   scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path);
@@ -70,6 +76,9 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   sim::SinkholeRunOptions opt;
   opt.out_dir = dir;
   opt.progress = true;
+  opt.stop = &stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
   sim::SinkholeRunResult r;
   try {
     r = sim::run_sinkhole_scene(s, opt, std::cout);
@@ -77,7 +86,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
-  if (r.status != "finished") {
+  if (r.status == "failed") {
     store.end_run(id, "failed", r.message, r.wall_s, {});
     std::cerr << "error: " << r.message << "\n";
     return 4;
@@ -86,7 +95,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   std::vector<std::vector<double>> rows;
   data::read_series_csv(dir + "/timeseries.csv", quantities, rows);
   store.add_series(id, quantities, rows);
-  store.end_run(id, "finished", "", r.wall_s,
+  store.end_run(id, r.status, r.message, r.wall_s,
                 {{"eroded_mass_kg_m", r.eroded_mass},
                  {"bonds_broken", double(r.bonds_broken)},
                  {"bonds_initial", double(r.bonds_initial)},
@@ -97,14 +106,15 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
                  {"damage_front_m", r.front_height},
                  {"bond_strength_n_m", r.bond_strength},
                  {"simulated_s", r.simulated}});
-  std::printf("finished: %.4g s simulated in %.3g s wall (%lld steps)\n", r.simulated, r.wall_s, (long long)r.steps);
+  std::printf("%s: %.4g s simulated in %.3g s wall (%lld steps)\n", r.status.c_str(), r.simulated, r.wall_s,
+              (long long)r.steps);
   std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
               r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
   std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
               r.surface_initial, r.surface_final, r.front_height);
   std::printf("summary: %s/summary.md, series: %s/timeseries.csv, store: %s (run %lld)\n", dir.c_str(), dir.c_str(),
               store.path().c_str(), (long long)id);
-  return 0;
+  return r.status == "finished" ? 0 : 5;
 }
 
 }  // namespace

@@ -233,7 +233,13 @@ SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunO
       for (std::size_t k = 0; k < g.size(); ++k)
         if (g.y[k] < 2.0 * g.r[k]) keep[k] = 0, any = true, result.eroded_mass += g.mass[k];
       if (any) coupler.remove_grains(keep);
-      if (s % interval == 0 || s == total_steps) observe();
+      const bool stopping = opt.stop && opt.stop->load();
+      if (s % interval == 0 || s == total_steps || stopping) observe();
+      if (stopping) {
+        result.status = "interrupted";
+        result.message = "interrupted at t = " + std::to_string(double(s) * dt) + " s (step " + std::to_string(s) + ")";
+        break;
+      }
       if (show && since_print.seconds() > 1.0) {
         since_print.restart();
         const double rate = double(s) / clock.seconds();
@@ -261,7 +267,7 @@ SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunO
     return result;
   }
   if (show) std::fprintf(stderr, "\n");
-  result.status = "finished";
+  if (result.status.empty()) result.status = "finished";
   result.steps = lattice.steps();
   result.simulated = double(result.steps) * dt;
   result.wall_s = clock.seconds();
@@ -273,6 +279,7 @@ SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunO
   std::ostringstream md;
   md.precision(5);
   md << "# Sinkhole run: " << sc.name << "\n\n| quantity | value |\n|---|---|\n"
+     << "| status | " << result.status << (result.message.empty() ? "" : " (" + result.message + ")") << " |\n"
      << "| sample | " << sc.length << " m x " << sc.height << " m, " << result.grains_initial << " grains, "
      << result.bonds_initial << " bonds |\n"
      << "| bond strength | C = " << result.bond_strength << " N/m (Coh = " << sc.cohesion_number << ") |\n"

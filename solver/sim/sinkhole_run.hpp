@@ -3,6 +3,7 @@
 // bottom wall, immerse it, couple it to the fluid, step, remove the grains that reach the conduit's bottom,
 // and write the time series, pictures and VTK series the scene asks for. A run that goes unstable writes
 // FAILED.txt and moves its partial outputs to failed_partial/.
+#include <atomic>
 #include <cstdint>
 #include <iosfwd>
 #include <string>
@@ -15,10 +16,13 @@ namespace suffosion::sim {
 struct SinkholeRunOptions {
   std::string out_dir = "out/sinkhole";
   bool progress = false;
+  // Set from outside (a SIGINT/SIGTERM handler) to stop the run after the current step; the run then
+  // writes what it has and reports status "interrupted".
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SinkholeRunResult {
-  std::string status, message;
+  std::string status, message;  // finished, failed or interrupted
   std::int64_t steps = 0;
   double simulated = 0.0, wall_s = 0.0;
   std::size_t grains_initial = 0, grains_final = 0, bonds_initial = 0, bonds_broken = 0;

@@ -231,23 +231,12 @@ int verify_dem(bool long_form) {
 }
 
 int make_sample(const SampleOptions& o) {
-  // Laws of the paper's cover soil (physics.md section 2; the paper gives no stiffness, friction or damping):
-  // k_n = 4e6 N/m keeps dt = 1.5e-5 s (2 DEM steps per LBM step at c = 10 m/s) under 0.15 of the critical
-  // step of the lightest grain; k_t = k_n / 4; restitution 0.3; friction 0.5; bond stiffness as contacts.
   scene::PackingSpec spec;
   spec.length = o.length;
   spec.height = o.height;
   spec.mean_radius = o.radius;
   spec.seed = o.seed;
-  spec.dem.contact.kn = 4e6;
-  spec.dem.contact.kt = 1e6;
-  spec.dem.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
-  spec.dem.contact.mu = 0.5;
-  spec.dem.bond.kn = 4e6;
-  spec.dem.bond.kt = 1e6;
-  spec.dem.bond.strength = o.strength;
-  spec.dem.bond.moment_arm = o.radius;
-  spec.dem.time_step = 1.5e-5;
+  spec.dem = scene::cover_soil_laws(1.5e-5, o.strength, o.radius);
   std::printf("depositing a %.3g m x %.3g m sample of grains r = %.3g m (seed %llu)\n", o.length, o.height, o.radius,
               (unsigned long long)o.seed);
   scene::PackingReport r;

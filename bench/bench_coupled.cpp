@@ -32,14 +32,7 @@ int main(int argc, char** argv) {
   scene::PackingSpec spec;
   spec.length = L;
   spec.height = H;
-  spec.dem.contact.kn = 4e6;
-  spec.dem.contact.kt = 1e6;
-  spec.dem.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
-  spec.dem.bond.kn = 4e6;
-  spec.dem.bond.kt = 1e6;
-  spec.dem.bond.strength = 10.0;
-  spec.dem.bond.moment_arm = 1.5e-3;
-  spec.dem.time_step = u.dt_si() / 2;
+  spec.dem = scene::cover_soil_laws(u.dt_si() / 2, 10.0);
   scene::PackingReport report;
   const dem::DemSystem sample = scene::make_packing(spec, &report);
   dem::Grains g = sample.grains();

@@ -20,20 +20,7 @@ using namespace suffosion;
 
 namespace {
 
-dem::DemConfig laws() {
-  dem::DemConfig c;
-  c.contact.kn = 4e6;
-  c.contact.kt = 1e6;
-  c.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
-  c.contact.mu = 0.5;
-  c.contact.tangential = dem::TangentialModel::spring_coulomb;
-  c.bond.kn = 4e6;
-  c.bond.kt = 1e6;
-  c.bond.strength = 10.0;
-  c.bond.moment_arm = 1.5e-3;
-  c.time_step = 1.5e-5;
-  return c;
-}
+dem::DemConfig laws() { return scene::cover_soil_laws(1.5e-5, 10.0); }
 
 struct Figure {
   std::string name;

@@ -313,6 +313,14 @@ void DemSystem::compute_forces(double dt) {
     }
 }
 
+void DemSystem::half_kick(std::size_t k, double half) {
+  // v += F/m dt/2 and omega += T/I dt/2, except for the prescribed components.
+  const std::uint8_t d = g_.driven[k];
+  if (!(d & drive_x)) g_.vx[k] += half * g_.fx[k] / g_.mass[k];
+  if (!(d & drive_y)) g_.vy[k] += half * g_.fy[k] / g_.mass[k];
+  if (!(d & drive_rotation)) g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+}
+
 void DemSystem::step() {
   const double dt = config_.time_step, half = 0.5 * dt;
   const auto n = std::ptrdiff_t(g_.size());
@@ -321,10 +329,7 @@ void DemSystem::step() {
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= parallel_grains)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const auto k = std::size_t(kk);
-    const std::uint8_t d = g_.driven[k];
-    if (!(d & drive_x)) g_.vx[k] += half * g_.fx[k] / g_.mass[k];
-    if (!(d & drive_y)) g_.vy[k] += half * g_.fy[k] / g_.mass[k];
-    if (!(d & drive_rotation)) g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+    half_kick(k, half);
     g_.x[k] += dt * g_.vx[k];
     g_.y[k] += dt * g_.vy[k];
     const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
@@ -340,10 +345,7 @@ void DemSystem::step() {
 #pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_grains)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const auto k = std::size_t(kk);
-    const std::uint8_t d = g_.driven[k];
-    if (!(d & drive_x)) g_.vx[k] += half * g_.fx[k] / g_.mass[k];
-    if (!(d & drive_y)) g_.vy[k] += half * g_.fy[k] / g_.mass[k];
-    if (!(d & drive_rotation)) g_.omega[k] += half * g_.torque[k] / g_.inertia[k];
+    half_kick(k, half);
     speed2 = std::max(speed2, g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k]);
   }
   ++steps_;

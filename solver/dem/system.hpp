@@ -88,6 +88,7 @@ class DemSystem {
  private:
   void rebuild_neighbours();
   void build_incidence();
+  void half_kick(std::size_t k, double half);
   // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the
   // forces are only re-evaluated, as after a change made from outside).
   void compute_forces(double dt);

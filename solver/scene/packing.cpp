@@ -9,6 +9,20 @@
 
 namespace suffosion::scene {
 
+dem::DemConfig cover_soil_laws(double time_step, double bond_strength, double mean_radius) {
+  dem::DemConfig c;
+  c.contact.kn = 4e6;
+  c.contact.kt = 1e6;
+  c.contact.zeta_n = dem::damping_ratio_from_restitution(0.3);
+  c.contact.mu = 0.5;
+  c.bond.kn = 4e6;
+  c.bond.kt = 1e6;
+  c.bond.strength = bond_strength;
+  c.bond.moment_arm = mean_radius;
+  c.time_step = time_step;
+  return c;
+}
+
 std::vector<dem::Wall> box_walls(double length, double height) {
   std::vector<dem::Wall> w(3);
   w[0] = {0.0, 0.0, length, 0.0};

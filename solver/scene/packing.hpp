@@ -31,6 +31,12 @@ struct PackingReport {
   double wall_s = 0.0;
 };
 
+// The grain laws used for the paper's cover soil (physics.md section 2; the paper gives no stiffness,
+// friction or damping): k_n = 4e6 N/m keeps the DEM step of 1.5e-5 s (2 DEM steps per LBM step at c = 10 m/s)
+// under 0.15 of the critical step of the lightest grain, with overlaps near 0.2 % of r at forces of the
+// order of C; k_t = k_n / 4; restitution 0.3; friction 0.5; bonds as stiff as contacts, C_m = r C.
+dem::DemConfig cover_soil_laws(double time_step, double bond_strength, double mean_radius = 1.5e-3);
+
 // Walls of the box: bottom (y = 0) and the two sides (x = 0, x = L), up to the given height.
 std::vector<dem::Wall> box_walls(double length, double height);
 

@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -78,7 +79,7 @@ Lattice<T>::Lattice(const LatticeConfig& config)
   for (std::size_t k = 0; k < 9 * n_; ++k) f_[k] = T(0);
   flags_.assign(n_, ghost_flag);
   rows_.resize(std::size_t(ny_));
-  row_dirty_.assign(std::size_t(ny_), 1);
+  dirty_cols_.assign(std::size_t(ny_), {0, nx_ - 1});
   for (int y = 0; y < ny_; ++y)
     for (int x = 0; x < nx_; ++x) flags_[node(x, y)] = fluid_flag;
 }
@@ -98,7 +99,7 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
   else turned_solid_.push_back(nd);
   flags_[nd] = want;
   dirty_ = true;
-  mark_rows(y);
+  mark_rows(x, y);
 }
 
 template <class T>
@@ -131,7 +132,7 @@ void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
   if (owner_[nd] == body) return;
   owner_[nd] = body;
   dirty_ = true;
-  mark_rows(y);
+  mark_rows(x, y);
 }
 
 template <class T>
@@ -199,12 +200,17 @@ void Lattice<T>::update_topology() {
   // Rows whose spans or links may have changed are rebuilt; the others keep theirs.
   const bool everything = all_dirty_;
   std::vector<int> rebuilt;
-  for (int y = 0; y < ny_; ++y)
-    if (everything || row_dirty_[std::size_t(y)]) rebuilt.push_back(y);
+  for (int y = 0; y < ny_; ++y) {
+    if (everything) dirty_cols_[std::size_t(y)] = {0, nx_ - 1};
+    if (dirty_cols_[std::size_t(y)][0] <= dirty_cols_[std::size_t(y)][1]) rebuilt.push_back(y);
+  }
   const auto count = std::ptrdiff_t(rebuilt.size());
 #pragma omp parallel for schedule(dynamic, 8) if (count > 16)
-  for (std::ptrdiff_t k = 0; k < count; ++k) rebuild_row(rebuilt[std::size_t(k)]);  // rows are independent
-  std::fill(row_dirty_.begin(), row_dirty_.end(), std::uint8_t(0));
+  for (std::ptrdiff_t k = 0; k < count; ++k) {  // rows are independent
+    const int y = rebuilt[std::size_t(k)];
+    rebuild_row(y, dirty_cols_[std::size_t(y)][0], dirty_cols_[std::size_t(y)][1]);
+    dirty_cols_[std::size_t(y)] = {nx_, -1};
+  }
   fluid_count_ = 0;
   moving_count_ = 0;
   for (const Row& r : rows_) fluid_count_ += r.fluid, moving_count_ += r.moving.size();
@@ -238,15 +244,17 @@ void Lattice<T>::update_topology() {
   }
   // Links of unchanged rows were set at the end of the last step; only the rebuilt rows' need setting
   // (copying from the fluid side again is idempotent), then the cheap edge passes.
+  // The moving links take the bodies' velocities of the last sweep, as the links set at its end did.
+  if (swept_bodies_.size() < bodies_.size()) swept_bodies_.resize(bodies_.size(), Body{});
   for (int y : rebuilt) {
     bounce_rows(y, y + 1, odd);
-    moving_rows(y, y + 1, odd, nullptr);
+    moving_rows(y, y + 1, odd, nullptr, swept_bodies_);
   }
   apply_edges(odd);
 }
 
 template <class T>
-void Lattice<T>::rebuild_row(int y) {
+void Lattice<T>::rebuild_row(int y, int x0, int x1) {
   Row& row = rows_[std::size_t(y)];
   // Sweep spans: runs of fluid nodes, where runs separated by a solid gap of at most merge_gap nodes are
   // joined across it. Skipping a gap shorter than a couple of cache lines saves almost no memory traffic,
@@ -284,11 +292,15 @@ void Lattice<T>::rebuild_row(int y) {
     if (syi >= 0 && config_.sides[std::size_t(syi)].type == SideType::pressure) return syi;
     return syi >= 0 ? syi : sxi;
   };
-  row.links.clear();
-  row.edges.clear();
-  row.moving.clear();
-  row.pressure.clear();
-  for (x = 0; x < nx_; ++x) {
+  // Links and pressure nodes of the fluid nodes x0 .. x1, in node order, into `out`.
+  Row fresh;
+  Row& out = (x0 == 0 && x1 == nx_ - 1) ? row : fresh;
+  out.links.clear();
+  out.edges.clear();
+  out.moving.clear();
+  out.pressure.clear();
+  Row& row_out = out;
+  for (x = x0; x <= x1; ++x) {
     const std::size_t nd = node(x, y);
     if (flags_[nd] != fluid_flag) continue;
     int pressure_side = -1;
@@ -300,14 +312,14 @@ void Lattice<T>::rebuild_row(int y) {
         const std::size_t src = node(ux, uy);
         if (flags_[src] != solid_flag) continue;
         if (!owner_.empty() && owner_[src] >= 0)
-          row.moving.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
+          row_out.moving.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
         else
-          row.links.push_back({here, there});
+          row_out.links.push_back({here, there});
         continue;
       }
       const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
       if (sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_) {  // periodic image
-        if (flags_[node(sxn, syn)] == solid_flag) row.edges.push_back({here, there, T(0)});
+        if (flags_[node(sxn, syn)] == solid_flag) row_out.edges.push_back({here, there, T(0)});
         continue;
       }
       const int side = outside_side(sxn, syn);
@@ -316,22 +328,40 @@ void Lattice<T>::rebuild_row(int y) {
         pressure_side = side;
       } else {
         const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
-        row.edges.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
+        row_out.edges.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
       }
     }
-    if (pressure_side >= 0) row.pressure.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
+    if (pressure_side >= 0) row_out.pressure.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
   }
-  row.moving_fx.assign(row.moving.size(), 0.0);
-  row.moving_fy.assign(row.moving.size(), 0.0);
+  if (&out == &row) return;
+  // Partial rebuild: the entries of nodes x0 .. x1 replace theirs (each list is in node order).
+  const std::size_t first = node(x0, y), last = node(x1, y);
+  auto splice = [&](auto& list, const auto& replacement, auto node_of) {
+    auto lo = std::lower_bound(list.begin(), list.end(), first, [&](const auto& e, std::size_t v) { return node_of(e) < v; });
+    auto hi = std::upper_bound(lo, list.end(), last, [&](std::size_t v, const auto& e) { return v < node_of(e); });
+    list.insert(list.erase(lo, hi), replacement.begin(), replacement.end());
+  };
+  const std::size_t n = n_;
+  auto link_node = [n](const auto& e) { return std::size_t(e.here) % n; };
+  splice(row.links, fresh.links, link_node);
+  splice(row.edges, fresh.edges, link_node);
+  splice(row.moving, fresh.moving, link_node);
+  splice(row.pressure, fresh.pressure, [](const PressureNode& p) { return std::size_t(p.node); });
 }
 
 template <class T>
-void Lattice<T>::mark_rows(int y) {
-  // A node's change alters the links of the rows around it (periodic wrap included) and its own spans.
+void Lattice<T>::mark_rows(int x, int y) {
+  // A node's change alters its own row's spans and the links of the nodes around it (x - 1 .. x + 1 in
+  // rows y - 1 .. y + 1, periodic wrap included: a node on a periodic x side marks whole rows).
+  const bool whole = config_.sides[0].type == SideType::periodic && (x == 0 || x == nx_ - 1);
+  const int lo = whole ? 0 : std::max(0, x - 1), hi = whole ? nx_ - 1 : std::min(nx_ - 1, x + 1);
   for (int d = -1; d <= 1; ++d) {
     int r = y + d;
     if (config_.sides[2].type == SideType::periodic) r = (r % ny_ + ny_) % ny_;
-    if (r >= 0 && r < ny_) row_dirty_[std::size_t(r)] = 1;
+    if (r < 0 || r >= ny_) continue;
+    auto& cols = dirty_cols_[std::size_t(r)];
+    cols[0] = std::min(cols[0], lo);
+    cols[1] = std::max(cols[1], hi);
   }
 }
 
@@ -371,14 +401,14 @@ void Lattice<T>::apply_edges(bool odd) {
 }
 
 template <class T>
-void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc) {
+void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
   T* f = f_.get();
-  const auto nbodies = std::int32_t(bodies_.size());
+  const auto nbodies = std::int32_t(bodies.size());
   for (int y = y0; y < y1; ++y)
     for (const MovingLink& l : rows_[std::size_t(y)].moving) {
       const int i = l.dir;
       double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
-      const Body* b = l.body < nbodies ? &bodies_[std::size_t(l.body)] : nullptr;
+      const Body* b = l.body < nbodies ? &bodies[std::size_t(l.body)] : nullptr;
       if (b) {
         wx = b->ux - b->omega * (double(l.by) - b->y);
         wy = b->uy + b->omega * (double(l.bx) - b->x);
@@ -400,7 +430,8 @@ void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc) {
 template <class T>
 void Lattice<T>::apply_moving_links(bool odd) {
   loads_.assign(bodies_.size(), BodyLoad{});
-  moving_rows(0, ny_, odd, loads_.data());
+  moving_rows(0, ny_, odd, loads_.data(), bodies_);
+  swept_bodies_ = bodies_;
 }
 
 template <class T>
@@ -548,17 +579,18 @@ bool Lattice<T>::sweep() {
       }
       if (y >= y0 + 2) {
         bounce_rows(y - 1, y, !Odd);
-        if (moving) moving_rows(y - 1, y, !Odd, thread_loads_[std::size_t(t)].data());
+        if (moving) moving_rows(y - 1, y, !Odd, thread_loads_[std::size_t(t)].data(), bodies_);
       }
     }
 #pragma omp barrier
     auto fix_row = [&](int yr) {
       bounce_rows(yr, yr + 1, !Odd);
-      if (moving) moving_rows(yr, yr + 1, !Odd, thread_loads_[std::size_t(t)].data());
+      if (moving) moving_rows(yr, yr + 1, !Odd, thread_loads_[std::size_t(t)].data(), bodies_);
     };
     if (y1 > y0) fix_row(y0);
     if (y1 - 1 > y0) fix_row(y1 - 1);
   }
+  if (moving) swept_bodies_ = bodies_;
   if (moving) {  // loads summed over the threads in order: deterministic at a fixed thread count
     loads_.assign(bodies_.size(), BodyLoad{});
     for (const auto& acc : thread_loads_)

@@ -168,9 +168,9 @@ class Lattice {
   void apply_moving_links(bool odd);  // bounce-back from bodies in every row, and the loads on them
   // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and (acc non-null) the
   // momentum exchanged, added to acc[body].
-  void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc);
-  void rebuild_row(int y);            // spans, links and pressure nodes of row y
-  void mark_rows(int y);              // a node of row y changed: rows y-1 .. y+1 need rebuilding
+  void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  void rebuild_row(int y, int x0, int x1);  // spans of row y; links and pressure nodes of its nodes x0 .. x1
+  void mark_rows(int x, int y);             // node (x, y) changed: its neighbourhood needs rebuilding
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
   void zou_he(const PressureNode& p, bool odd);
@@ -192,16 +192,16 @@ class Lattice {
     std::vector<Link> links;          // fixed solids inside the box, fixed within the sweep
     std::vector<EdgeLink> edges;
     std::vector<MovingLink> moving;
-    std::vector<double> moving_fx, moving_fy;  // momentum exchanged by each moving link in the last step
     std::vector<PressureNode> pressure;
     std::uint32_t fluid = 0;
   };
   std::vector<Row> rows_;
-  std::vector<std::uint8_t> row_dirty_;
+  std::vector<std::array<int, 2>> dirty_cols_;  // per row, the columns whose links need rebuilding ({nx, -1}: none)
   bool all_dirty_ = true;
   std::vector<std::int32_t> owner_;           // body of each node (-1 none); empty until set_owner is used
   std::vector<Body> bodies_;
   std::vector<BodyLoad> loads_;
+  std::vector<Body> swept_bodies_;            // the bodies as the last sweep's links saw them
   std::vector<BodyLoad> pending_;             // momentum handed over by the mapping since the last step
   std::vector<std::vector<BodyLoad>> thread_loads_;  // per-thread sums of the sweep's moving links
   std::size_t moving_count_ = 0;

@@ -35,7 +35,10 @@ std::string numbered(const char* stem, int frame, const char* ext) {
 
 SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunOptions& opt, std::ostream& log) {
   SinkholeRunResult result;
-  // Units, with the limits of issue 2.
+  // Units, with the limits of issue 2, from the scene as it is now (its fields may have been edited since
+  // it was read).
+  sc.units.pressure_scale_si = std::abs(sc.inlet_pressure - sc.outlet_pressure);
+  sc.units.grain_diameter_si = 2.0 * sc.mean_radius;
   units::UnitKeys keys;
   keys.speed = "lattice.lattice_speed";
   keys.velocity_scale = "fluid.velocity_scale";

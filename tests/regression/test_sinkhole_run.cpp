@@ -60,6 +60,7 @@ TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][s
   s.output_interval = 0.0;
   s.write_png = s.write_vtk = false;
   const auto r = run(s, "suffosion_test_sinkhole_weak");
+  INFO(r.message);
   REQUIRE(r.status == "finished");
   CHECK(r.bonds_broken > 0);
   CHECK(r.front_height > 0.0);

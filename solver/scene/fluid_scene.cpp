@@ -142,6 +142,7 @@ FluidScene read_fluid_scene_file(const std::string& path) {
 }
 
 units::UnitSystem resolve_units(FluidScene& scene, std::string& note) {
+  scene.units.pressure_scale_si = scene.pressure_scale_si();  // from the sides as they are now
   units::UnitKeys keys;
   keys.velocity_scale = "fluid.velocity_scale";
   keys.pressure_scale = "boundary.*.pressure";

@@ -77,8 +77,7 @@ TEST_CASE("34 kPa at c = 10 m/s is refused, or run at the raised speed when the 
                     Catch::Contains("compressibility") && Catch::Contains("45.17"));
   scene::FluidScene raised = scene::read_fluid_scene(
       demo_with("precision = \"double\"", "precision = \"double\"\nraise_speed = true"), "p34.toml");
-  raised.sides[3].pressure_si = 34000.0;
-  raised.units.pressure_scale_si = raised.pressure_scale_si();
+  raised.sides[3].pressure_si = 34000.0;  // edited after reading: the unit check must see it
   const units::UnitSystem u = scene::resolve_units(raised, note);
   CHECK(u.inputs().lattice_speed_si == Approx(std::sqrt(3 * 34000.0 / (1000 * 0.05))).epsilon(1e-6));
   CHECK_THAT(note, Catch::Contains("x the steps"));

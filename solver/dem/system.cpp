@@ -22,6 +22,13 @@ std::uint64_t pair_key(std::int32_t a, std::int32_t b) { return (std::uint64_t(a
 // Below this many grains a step is shorter than the cost of starting threads: run it on one.
 constexpr std::ptrdiff_t parallel_grains = 1000;
 
+// The point of a wall segment nearest to (x, y).
+std::pair<double, double> nearest_point(const Wall& w, double x, double y) {
+  const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, len2 = ex * ex + ey * ey;
+  const double s = std::clamp(len2 > 0 ? ((x - w.x0) * ex + (y - w.y0) * ey) / len2 : 0.0, 0.0, 1.0);
+  return {w.x0 + s * ex, w.y0 + s * ey};
+}
+
 // Relative kinematics of the contact point of j seen from i.
 struct Kinematics {
   double nx, ny, dist;  // unit normal i -> j, centre distance
@@ -256,32 +263,26 @@ void DemSystem::compute_forces(double dt) {
     for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
       const auto k = std::size_t(kk);
       double fx = 0.0, fy = 0.0, tq = 0.0;
-      for (std::int32_t e = inc_begin_[k]; e < inc_begin_[k + 1]; ++e) {
-        const std::int32_t id = inc_[std::size_t(e)];
-        if (id >= 0) {
-          fx += pair_fx_[std::size_t(id)], fy += pair_fy_[std::size_t(id)], tq += pair_tj_[std::size_t(id)];
-        } else {
-          const auto p = std::size_t(-id - 1);
-          fx -= pair_fx_[p], fy -= pair_fy_[p], tq += pair_ti_[p];
-        }
-      }
-      if (nb > 0)
-        for (std::int32_t e = bond_inc_begin_[k]; e < bond_inc_begin_[k + 1]; ++e) {
-          const std::int32_t id = bond_inc_[std::size_t(e)];
+      // Interactions in their slots: entry e >= 0 is slot e with k as j, e < 0 slot -e-1 with k as i.
+      auto gather = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& inc,
+                        const std::vector<double>& sx, const std::vector<double>& sy, const std::vector<double>& ti,
+                        const std::vector<double>& tj) {
+        for (std::int32_t e = begin[k]; e < begin[k + 1]; ++e) {
+          const std::int32_t id = inc[std::size_t(e)];
           if (id >= 0) {
-            fx += bond_fx_[std::size_t(id)], fy += bond_fy_[std::size_t(id)], tq += bond_tj_[std::size_t(id)];
+            fx += sx[std::size_t(id)], fy += sy[std::size_t(id)], tq += tj[std::size_t(id)];
           } else {
-            const auto b = std::size_t(-id - 1);
-            fx -= bond_fx_[b], fy -= bond_fy_[b], tq += bond_ti_[b];
+            const auto q = std::size_t(-id - 1);
+            fx -= sx[q], fy -= sy[q], tq += ti[q];
           }
         }
+      };
+      gather(inc_begin_, inc_, pair_fx_, pair_fy_, pair_ti_, pair_tj_);
+      if (nb > 0) gather(bond_inc_begin_, bond_inc_, bond_fx_, bond_fy_, bond_ti_, bond_tj_);
       // Walls: the grain (as j) against the nearest point of each segment (as a fixed, infinitely heavy i).
       for (std::ptrdiff_t w = 0; w < nw; ++w) {
         const Wall& wl = walls_[std::size_t(w)];
-        const double ex = wl.x1 - wl.x0, ey = wl.y1 - wl.y0, len2 = ex * ex + ey * ey;
-        double s = len2 > 0 ? ((g_.x[k] - wl.x0) * ex + (g_.y[k] - wl.y0) * ey) / len2 : 0.0;
-        s = std::clamp(s, 0.0, 1.0);
-        const double px = wl.x0 + s * ex, py = wl.y0 + s * ey;
+        const auto [px, py] = nearest_point(wl, g_.x[k], g_.y[k]);
         const double dx = g_.x[k] - px, dy = g_.y[k] - py, d2 = dx * dx + dy * dy;
         double& xi = wall_xi_[k * std::size_t(nw) + std::size_t(w)];
         if (d2 >= g_.r[k] * g_.r[k] || d2 == 0.0) {
@@ -425,9 +426,8 @@ double DemSystem::elastic_energy() const {
   }
   for (std::size_t k = 0; k < g_.size(); ++k)
     for (const Wall& wl : walls_) {
-      const double ex = wl.x1 - wl.x0, ey = wl.y1 - wl.y0, len2 = ex * ex + ey * ey;
-      const double s = std::clamp(len2 > 0 ? ((g_.x[k] - wl.x0) * ex + (g_.y[k] - wl.y0) * ey) / len2 : 0.0, 0.0, 1.0);
-      const double d = std::hypot(g_.x[k] - wl.x0 - s * ex, g_.y[k] - wl.y0 - s * ey), overlap = g_.r[k] - d;
+      const auto [px, py] = nearest_point(wl, g_.x[k], g_.y[k]);
+      const double d = std::hypot(g_.x[k] - px, g_.y[k] - py), overlap = g_.r[k] - d;
       if (overlap > 0) e += 0.5 * c.kn * overlap * overlap;
     }
   return e;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "analysis/sinkhole_analysis.hpp"
 #include "dem/stress.hpp"
 #include "io/grain_output.hpp"
 #include "io/vtk_writer.hpp"
@@ -16,6 +17,7 @@
 #include "scene/packing.hpp"
 #include "sim/fluid_run.hpp"
 #include "store/results_store.hpp"
+#include "sim/sinkhole_model.hpp"
 #include "sim/sinkhole_run.hpp"
 #include "scene/sinkhole_scene.hpp"
 #include "core/error.hpp"
@@ -57,6 +59,13 @@ namespace {
 std::string default_store(const std::string& out_dir) {
   const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
   return ((parent.empty() ? std::filesystem::path(".") : parent) / "suffosion.sqlite").string();
+}
+
+// The erosion analysis of a run folder, stored with the run.
+void analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
+  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
+  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.numbers());
+  std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
 }
 
 // Set by SIGINT / SIGTERM while a run is going: the run stops after its step and is stored as interrupted.
@@ -108,6 +117,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
                  {"simulated_s", r.simulated}});
   std::printf("%s: %.4g s simulated in %.3g s wall (%lld steps)\n", r.status.c_str(), r.simulated, r.wall_s,
               (long long)r.steps);
+  analyse_and_store(store, id, dir);
   std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
               r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
   std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
@@ -128,6 +138,27 @@ int run_scene(const std::string& scene_path, const std::string& out_dir, const s
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
 }
 
+int analyse_run(const std::string& run, const std::string& store_path) {
+  data::ResultsStore store(store_path);
+  std::error_code same_error;  // a stored folder that is gone is simply not this one
+  const bool is_id = !run.empty() && run.find_first_not_of("0123456789") == std::string::npos;
+  for (const auto& row : store.runs())
+    if ((is_id && std::to_string(row.id) == run) || (!is_id && std::filesystem::equivalent(row.out_dir, run, same_error))) {
+      if (row.kind != "sinkhole")
+        throw SceneError("RUN", "run " + std::to_string(row.id) + " is a " + row.kind + " run; only sinkhole runs are analysed",
+                         "give the id of a sinkhole run (suffosion runs lists them)");
+      std::cout << "run " << row.id << " (" << row.name << ", " << row.status << ") in " << row.out_dir << "\n";
+      analyse_and_store(store, row.id, row.out_dir);
+      return 0;
+    }
+  if (is_id)
+    throw SceneError("RUN", "no run " + run + " in " + store.path(), "suffosion runs --store " + store.path() + " lists them");
+  // a folder the store does not know: analysed, not stored
+  data::analyse_sinkhole_run(run, std::cout);
+  std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n", run.c_str(), store.path().c_str());
+  return 0;
+}
+
 int list_runs(const std::string& store_path) {
   data::ResultsStore store(store_path);
   const auto runs = store.runs();
@@ -136,6 +167,40 @@ int list_runs(const std::string& store_path) {
     std::printf("%5lld  %-20s %-9s %-12s %-21s %10.2f  %s\n", (long long)r.id, r.name.c_str(), r.kind.c_str(),
                 r.status.c_str(), r.started.c_str(), r.wall_s, r.reason.substr(0, 60).c_str());
   std::printf("%zu runs in %s\n", runs.size(), store.path().c_str());
+  return 0;
+}
+
+int validate_scene(const std::string& scene_path) {
+  std::ifstream in(scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (scene::scene_kind(text.str(), scene_path) != "sinkhole") {
+    scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path);
+    std::string note;
+    std::cout << units::UnitSystem(s.units).report(s.limits);
+    const units::UnitSystem u = scene::resolve_units(s, note);
+    if (!note.empty()) std::cout << "note: " << note << "\n" << u.report(s.limits);
+    std::printf("fluid scene %s: %ld x %ld nodes (%s), %.0f steps for %.4g s; scene ok\n", s.name.c_str(),
+                std::lround(s.length_si / u.dx_si()), std::lround(s.height_si / u.dx_si()), s.precision.c_str(),
+                std::ceil(s.duration_si / u.dt_si()), s.duration_si);
+    return 0;
+  }
+  scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), scene_path);
+  const auto u = sim::check_sinkhole_scene(s, std::cout);
+  std::printf("sinkhole scene %s: %s, %s, %s\n", s.name.c_str(), s.fluid ? "wet" : "dry (no lattice)",
+              s.bonded() ? "bonded" : "cohesionless (no bonds)",
+              s.damage_rate > 0 ? "bond damage on" : "no bond damage");
+  if (u) {
+    std::cout << u->report(s.limits);
+    const long nx = std::lround(s.length / u->dx_si()), ny = std::lround(s.total_height() / u->dx_si());
+    const double bytes = double(nx) * double(ny) * 9.0 * (s.precision == "float" ? 4.0 : 8.0);
+    std::printf("lattice %ld x %ld nodes (%s, %.0f MB of populations), %.0f steps for %.4g s\n", nx, ny,
+                s.precision.c_str(), bytes / 1e6, std::ceil(s.duration / u->dt_si()), s.duration);
+  } else {
+    std::printf("%.0f steps of %d DEM steps (%.3g s each) for %.4g s\n",
+                std::ceil(s.duration / (s.dem_time_step * s.dem_substeps)), s.dem_substeps, s.dem_time_step, s.duration);
+  }
+  std::printf("bond strength C = %.4g N/m (Coh = %.4g); scene ok\n", s.bond_strength(), s.cohesion_number);
   return 0;
 }
 

@@ -8,6 +8,10 @@ namespace suffosion::app {
 int run_demo(const std::string& out_dir);
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path);
 int list_runs(const std::string& store_path);
+// RUN: a run id of the store, or a run folder.
+int analyse_run(const std::string& run, const std::string& store_path);
+// Reads and checks a scene (units, limits, DEM step) and prints what a run would allocate, without running.
+int validate_scene(const std::string& scene_path);
 int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);

@@ -25,6 +25,14 @@ int main(int argc, char** argv) {
   auto* runs = app.add_subcommand("runs", "List the runs of a results store");
   runs->add_option("--store", runs_store, "Results store")->capture_default_str()->check(CLI::ExistingFile);
 
+  std::string analyse_target, analyse_store = "out/suffosion.sqlite";
+  auto* analyse = app.add_subcommand("analyse", "Erosion analysis of a sinkhole run: regime, t0, collapse width");
+  analyse->add_option("run", analyse_target, "Run id in the store, or a run folder")->required();
+  analyse->add_option("--store", analyse_store, "Results store")->capture_default_str();
+
+  auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
+  validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+
   bool raise = false;
   auto* units = app.add_subcommand("units", "Print the lattice units of a scene and check their limits");
   units->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
@@ -54,6 +62,8 @@ int main(int argc, char** argv) {
     if (*demo) return suffosion::app::run_demo(out_dir);
     if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path);
     if (*runs) return suffosion::app::list_runs(runs_store);
+    if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
+    if (*validate) return suffosion::app::validate_scene(scene_path);
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);

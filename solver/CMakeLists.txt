@@ -15,8 +15,12 @@ add_library(suffosion_solver STATIC
   io/vtk_writer.cpp
   io/png_writer.cpp
   io/colormap.cpp
+  io/plot.cpp
   io/grain_output.cpp
+  analysis/profiles.cpp
+  analysis/erosion.cpp
   sim/fluid_run.cpp
+  sim/sinkhole_model.cpp
   sim/sinkhole_run.cpp
   scene/sinkhole_scene.cpp
   verify/lbm_cases.cpp

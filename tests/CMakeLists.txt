@@ -17,7 +17,9 @@ suffosion_test_tier(tests_unit unit
   unit/test_dem_laws.cpp
   unit/test_dem_output.cpp
   unit/test_sinkhole_scene.cpp
-  unit/test_results_store.cpp)
+  unit/test_results_store.cpp
+  unit/test_erosion_analysis.cpp
+  unit/test_plot.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

@@ -95,6 +95,9 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
     CREATE TABLE IF NOT EXISTS timeseries (
       run_id INTEGER NOT NULL REFERENCES runs(id), time_s REAL NOT NULL, quantity TEXT NOT NULL, value REAL);
     CREATE INDEX IF NOT EXISTS timeseries_run ON timeseries (run_id, quantity, time_s);
+    CREATE TABLE IF NOT EXISTS analyses (
+      run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, confidence REAL,
+      evidence TEXT, analysed TEXT NOT NULL);
   )sql");
 }
 
@@ -158,6 +161,34 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
     exec("ROLLBACK;");
     throw;
   }
+}
+
+void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, double confidence,
+                                const std::string& evidence, const std::map<std::string, double>& numbers) {
+  exec("BEGIN IMMEDIATE;");
+  try {
+    Statement s(db_,
+                "INSERT OR REPLACE INTO analyses (run_id, regime, confidence, evidence, analysed) VALUES (?, ?, ?, ?, ?)",
+                path_);
+    s.integer(1, id).text(2, regime).real(3, confidence).text(4, evidence).text(5, now_utc());
+    if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    Statement r(db_, "INSERT OR REPLACE INTO results (run_id, key, value) VALUES (?, ?, ?)", path_);
+    for (const auto& [k, v] : numbers) {
+      r.integer(1, id).text(2, k).real(3, v);
+      if (r.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+      r.reset();
+    }
+    exec("COMMIT;");
+  } catch (...) {
+    exec("ROLLBACK;");
+    throw;
+  }
+}
+
+std::string ResultsStore::regime(std::int64_t id) const {
+  Statement s(db_, "SELECT regime FROM analyses WHERE run_id = ?", path_);
+  s.integer(1, id);
+  return s.step() == SQLITE_ROW ? s.column_text(0) : "";
 }
 
 std::vector<RunRow> ResultsStore::runs() const {

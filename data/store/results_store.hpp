@@ -38,6 +38,12 @@ class ResultsStore {
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 
+  // The erosion analysis of a run (issue 5): its regime, confidence and evidence, and its numbers (t0_s,
+  // lambda_m, ...) among the run's results; a second analysis replaces the first.
+  void set_analysis(std::int64_t id, const std::string& regime, double confidence, const std::string& evidence,
+                    const std::map<std::string, double>& numbers);
+  std::string regime(std::int64_t id) const;  // "" when the run was not analysed
+
   std::vector<RunRow> runs() const;
   std::map<std::string, double> results(std::int64_t id) const;
   const std::string& path() const { return path_; }

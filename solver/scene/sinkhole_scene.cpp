@@ -29,6 +29,11 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   head.text("kind", "sinkhole", {"sinkhole"});
   head.finish();
 
+  TableReader physics = root.table("physics");
+  s.fluid = physics.boolean("fluid", true);
+  s.bonds = physics.boolean("bonds", true);
+  physics.finish();
+
   TableReader sample = root.table("sample");
   s.length = sample.number("length", 0.40, 0.005, 10.0);
   s.height = sample.number("height", 0.135, 0.003, 10.0);
@@ -67,7 +72,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.units.nodes_per_diameter = lat.number("nodes_per_diameter", 10.0, 2.0, 200.0);
   s.units.lattice_speed_si = lat.number("lattice_speed", 10.0, 1e-3, 1e5);
   s.units.magic = lat.number("magic", 3.0 / 16.0, 1e-4, 10.0);
-  lat.text("precision", "double", {"double"});
+  s.precision = lat.text("precision", "double", {"double", "float"});
   s.raise_speed = lat.boolean("raise_speed", false);
   s.limits.max_lattice_velocity = lat.number("max_lattice_velocity", 0.1, 1e-4, 0.5);
   s.limits.max_compressibility = lat.number("max_compressibility", 0.05, 1e-4, 1.0);
@@ -84,6 +89,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.damage_exponent = dem.number("damage_exponent", 2.0, 0.0, 100.0);
   s.hydraulic_ratio = dem.number("hydraulic_ratio", 0.8, 0.1, 1.0);
   s.dem_substeps = int(dem.integer("substeps", 2, 1, 1000));
+  s.dem_time_step = dem.number("time_step", 1.5e-5, 1e-9, 1.0);
   s.force_relaxation = dem.number("fluid_force_relaxation", 1.0, 1e-3, 1.0);
   dem.finish();
 
@@ -92,6 +98,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   run.finish();
   TableReader out = root.table("output");
   s.output_interval = out.number("interval", 0.01, 0.0, 1e4);
+  s.series_interval = out.number("series_interval", 0.005, 0.0, 1e4);
   s.write_vtk = out.boolean("vtk", true);
   s.write_png = out.boolean("png", true);
   out.finish();
@@ -102,6 +109,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
 std::string SinkholeScene::resolved_toml() const {
   toml::table t;
   t.insert("scene", toml::table{{"name", name}, {"kind", "sinkhole"}});
+  t.insert("physics", toml::table{{"fluid", fluid}, {"bonds", bonds}});
   t.insert("sample", toml::table{{"length", length}, {"height", height}, {"mean_radius", mean_radius},
                                  {"radius_spread", radius_spread}, {"solid_density", solid_density},
                                  {"seed", std::int64_t(seed)}, {"cohesion_number", cohesion_number}});
@@ -112,7 +120,7 @@ std::string SinkholeScene::resolved_toml() const {
                                 {"velocity_scale", units.velocity_scale_si}});
   t.insert("lattice", toml::table{{"nodes_per_diameter", units.nodes_per_diameter},
                                   {"lattice_speed", units.lattice_speed_si}, {"magic", units.magic},
-                                  {"precision", "double"}, {"raise_speed", raise_speed},
+                                  {"precision", precision}, {"raise_speed", raise_speed},
                                   {"max_lattice_velocity", limits.max_lattice_velocity},
                                   {"max_compressibility", limits.max_compressibility}});
   t.insert("dem", toml::table{{"normal_stiffness", normal_stiffness}, {"stiffness_ratio", stiffness_ratio},
@@ -120,9 +128,9 @@ std::string SinkholeScene::resolved_toml() const {
                               {"damage_rate", damage_rate}, {"damage_threshold", damage_threshold},
                               {"damage_exponent", damage_exponent}, {"hydraulic_ratio", hydraulic_ratio},
                               {"fluid_force_relaxation", force_relaxation},
-                              {"substeps", std::int64_t(dem_substeps)}});
+                              {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
   t.insert("run", toml::table{{"duration", duration}});
-  t.insert("output", toml::table{{"interval", output_interval}, {"vtk", write_vtk}, {"png", write_png}});
+  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"vtk", write_vtk}, {"png", write_png}});
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
     << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"

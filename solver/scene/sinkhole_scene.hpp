@@ -13,6 +13,9 @@ namespace suffosion::scene {
 
 struct SinkholeScene {
   std::string name = "sinkhole", source;
+  // physics the scene needs ([physics]): what it does not need is neither allocated nor computed
+  bool fluid = true;   // false: dry, no lattice
+  bool bonds = true;   // false (or Coh = 0): cohesionless, no bonds
   // sample
   double length = 0.40, height = 0.135, mean_radius = 1.5e-3, radius_spread = 0.2;
   double solid_density = 2500.0;
@@ -27,6 +30,7 @@ struct SinkholeScene {
   units::UnitInputs units;
   units::UnitLimits limits;
   bool raise_speed = false;
+  std::string precision = "double";  // lattice storage: "double" or "float"
   // grains
   double normal_stiffness = 4e6, stiffness_ratio = 0.25, restitution = 0.3, friction = 0.5;
   double moment_arm = 0.0;  // 0: the mean radius
@@ -34,11 +38,14 @@ struct SinkholeScene {
   double hydraulic_ratio = 0.8;
   double force_relaxation = 1.0;  // weight of each new fluid load (1: none); see coupling::CouplingConfig
   int dem_substeps = 2;
+  double dem_time_step = 1.5e-5;  // s, DEM step of a dry scene (a wet one takes the LBM step / substeps)
   // run and outputs
-  double duration = 0.1, output_interval = 0.01;
+  double duration = 0.1, output_interval = 0.01;  // s; pictures and VTK frames at output_interval
+  double series_interval = 0.005;  // s: time series and profiles (0: at output_interval)
   bool write_vtk = true, write_png = true;
 
   double bond_strength() const;  // C = Coh (rho_s - rho_f) g pi r^2
+  bool bonded() const { return bonds && cohesion_number > 0.0; }
   double total_height() const { return conduit_height + wall_thickness + height + water_height; }
   std::string resolved_toml() const;
 };

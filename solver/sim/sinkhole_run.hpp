@@ -30,6 +30,7 @@ struct SinkholeRunResult {
   double surface_initial = 0.0, surface_final = 0.0;  // m above the floor, over the orifice zone
   double front_height = 0.0;      // m above the floor: highest broken bond over the orifice zone
   double bond_strength = 0.0;     // N/m
+  std::size_t lattice_nodes = 0;  // 0: a dry scene, no lattice allocated
   coupling::CouplingTiming timing;
 };
 

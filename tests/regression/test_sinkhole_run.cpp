@@ -33,6 +33,7 @@ TEST_CASE("the demo sinkhole runs, holds at 1 kPa and writes its series and pict
   scene::SinkholeScene s = demo();
   s.duration = 0.05;
   s.output_interval = 0.01;
+  s.series_interval = 0.0;  // the series at the picture interval
   const auto r = run(s, "suffosion_test_sinkhole");
   REQUIRE(r.status == "finished");
   CHECK(r.steps == 1667);
@@ -64,4 +65,32 @@ TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][s
   REQUIRE(r.status == "finished");
   CHECK(r.bonds_broken > 0);
   CHECK(r.front_height > 0.0);
+}
+
+TEST_CASE("a dry scene allocates no lattice; a cohesionless one creates no bonds", "[regression][sinkhole]") {
+  scene::SinkholeScene s = demo();
+  s.fluid = false;
+  s.cohesion_number = 0.0;
+  s.duration = 0.2;
+  s.output_interval = 0.0;
+  s.write_png = s.write_vtk = false;
+  const auto r = run(s, "suffosion_test_sinkhole_dry");
+  REQUIRE(r.status == "finished");
+  CHECK(r.lattice_nodes == 0);
+  CHECK(r.bonds_initial == 0);
+  CHECK(r.timing.fluid == 0.0);
+  // Without bonds and fluid the grains above the 1 cm orifice (3.3 grain diameters) run out under gravity:
+  // they fall the 1.8 cm to the conduit's bottom in about 0.06 s, and the surface over the orifice sinks.
+  CHECK(r.grains_final < r.grains_initial);
+  CHECK(r.surface_final < r.surface_initial - 3e-3);
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_sinkhole_dry";
+  CHECK_FALSE(fs::exists(out / "units.txt"));  // no fluid, no lattice units
+  CHECK(fs::exists(out / "timeseries.csv"));
+
+  s.fluid = true;  // wet and cohesionless: a lattice, still no bonds
+  s.duration = 0.003;
+  const auto w = run(s, "suffosion_test_sinkhole_loose");
+  REQUIRE(w.status == "finished");
+  CHECK(w.lattice_nodes == 200u * 200u);
+  CHECK(w.bonds_initial == 0);
 }

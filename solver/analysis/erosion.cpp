@@ -1,0 +1,169 @@
+#include "analysis/erosion.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+
+namespace suffosion::analysis {
+
+namespace {
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  const std::size_t m = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(m), v.end());
+  return v[m];
+}
+}  // namespace
+
+Onset detect_onset(const std::vector<double>& t, const std::vector<double>& s, double d, const OnsetRule& rule) {
+  Onset o;
+  const std::size_t n = std::min(t.size(), s.size());
+  if (n == 0) return o;
+  const double t_ref = t.front() + rule.reference_fraction * (t[n - 1] - t.front());
+  std::vector<double> early;
+  for (std::size_t k = 0; k < n && (t[k] <= t_ref || early.size() < 3); ++k) early.push_back(s[k]);
+  o.reference = median(early);
+  o.final_drop = o.reference - s[n - 1];
+  const double limit = rule.threshold_diameters * d;
+  const std::size_t need = std::size_t(std::max(1, rule.persistence));
+  std::size_t run = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    run = o.reference - s[k] > limit ? run + 1 : 0;
+    // the last samples of a run count even when fewer than `need` remain: a collapse at the very end
+    if (run == need || (run > 0 && k == n - 1)) {
+      o.found = true;
+      o.t0 = t[k + 1 - run];
+      break;
+    }
+  }
+  return o;
+}
+
+Width collapse_width(const std::vector<double>& x, const std::vector<double>& ref, const std::vector<double>& now,
+                     double centre, const WidthRule& rule) {
+  Width w;
+  const std::size_t n = std::min({x.size(), ref.size(), now.size()});
+  if (n < 2) return w;
+  const double mean_ref = std::accumulate(ref.begin(), ref.begin() + std::ptrdiff_t(n), 0.0) / double(n);
+  if (!(mean_ref > 0)) return w;
+  std::vector<double> loss(n);
+  const int half = std::max(0, rule.smoothing_bins / 2);
+  for (std::size_t k = 0; k < n; ++k) {
+    double sum = 0.0;
+    int count = 0;
+    for (int o = -half; o <= half; ++o) {
+      const long m = long(k) + o;
+      if (m < 0 || m >= long(n)) continue;
+      sum += ref[std::size_t(m)] - now[std::size_t(m)];
+      ++count;
+    }
+    loss[k] = sum / count / mean_ref;
+  }
+  // the bin nearest the centre, then outwards while the loss stays above threshold (one-bin gaps bridged)
+  std::size_t c = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (std::abs(x[k] - centre) < std::abs(x[c] - centre)) c = k;
+  auto above = [&](long k) { return k >= 0 && k < long(n) && loss[std::size_t(k)] > rule.threshold; };
+  if (!above(long(c))) {
+    if (above(long(c) - 1)) --c;
+    else if (above(long(c) + 1)) ++c;
+    else return w;
+  }
+  long lo = long(c), hi = long(c);
+  while (above(lo - 1) || (above(lo - 2) && lo - 2 >= 0)) lo -= above(lo - 1) ? 1 : 2;
+  while (above(hi + 1) || (above(hi + 2) && hi + 2 < long(n))) hi += above(hi + 1) ? 1 : 2;
+  const double bin = x[1] - x[0];
+  w.found = true;
+  w.x_left = x[std::size_t(lo)] - 0.5 * bin;
+  w.x_right = x[std::size_t(hi)] + 0.5 * bin;
+  w.width = w.x_right - w.x_left;
+  return w;
+}
+
+const char* regime_name(Regime r) {
+  switch (r) {
+    case Regime::stable_cavity: return "stable cavity";
+    case Regime::dropout: return "dropout";
+    case Regime::subsidence: return "subsidence";
+    case Regime::undecided: break;
+  }
+  return "undecided";
+}
+
+RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& rule) {
+  RegimeCall c;
+  const std::size_t n = std::min({h.time.size(), h.surface.size(), h.front.size(), h.eroded.size()});
+  char buf[512];
+  if (n < 2) {
+    c.evidence = "fewer than two samples: nothing to classify";
+    return c;
+  }
+  const double t_end = h.time[n - 1], t_begin = h.time.front();
+  const double dt_sample = (t_end - t_begin) / double(n - 1);
+  c.onset = detect_onset(h.time, h.surface, d, rule.onset);
+  for (std::size_t k = 0; k < n; ++k) {
+    c.max_front = std::max(c.max_front, h.front[k]);
+    if (std::isnan(c.t_front) && h.front[k] > 0.0 && h.front[k] >= h.surface[k] - rule.front_margin_diameters * d)
+      c.t_front = h.time[k];
+  }
+  // eroded mass in the last window of the run
+  const double m_end = h.eroded[n - 1];
+  const double t_late = t_end - rule.late_window * (t_end - t_begin);
+  std::size_t k_late = 0;
+  while (k_late + 1 < n && h.time[k_late] < t_late) ++k_late;
+  c.late_erosion = m_end > 0.0 ? (m_end - h.eroded[k_late]) / m_end : 0.0;
+
+  if (!c.onset.found) {
+    const double drop_margin = 1.0 - c.onset.final_drop / (rule.onset.threshold_diameters * d);
+    if (c.late_erosion <= rule.late_erosion_fraction) {
+      c.regime = Regime::stable_cavity;
+      c.confidence = std::clamp(std::min(1.0 - c.late_erosion / rule.late_erosion_fraction, drop_margin), 0.0, 1.0);
+      std::snprintf(buf, sizeof buf,
+                    "the surface held (final drop %.3g m < %.3g m) and erosion stopped (%.1f %% of the eroded "
+                    "%.3g kg/m in the last %.0f %% of the run, limit %.0f %%); damage front at most %.3g m",
+                    c.onset.final_drop, rule.onset.threshold_diameters * d, 100 * c.late_erosion, m_end,
+                    100 * rule.late_window, 100 * rule.late_erosion_fraction, c.max_front);
+    } else {
+      c.regime = Regime::undecided;
+      std::snprintf(buf, sizeof buf,
+                    "the surface held (final drop %.3g m) but erosion is still going (%.1f %% of the eroded mass "
+                    "in the last %.0f %% of the run): run longer to tell a stable cavity from a late collapse",
+                    c.onset.final_drop, 100 * c.late_erosion, 100 * rule.late_window);
+    }
+    c.evidence = buf;
+    return c;
+  }
+  const double t0 = c.onset.t0;
+  const double gap = std::isnan(c.t_front) ? t_end - t0 : c.t_front - t0;  // > 0: the surface sank first
+  const double min_gap = rule.min_gap_samples * dt_sample;
+  c.confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
+  if (gap < -min_gap) {
+    c.regime = Regime::dropout;
+    std::snprintf(buf, sizeof buf,
+                  "the damage front reached the surface (within %.3g m) at t_f = %.4g s, before the surface caved "
+                  "in at t0 = %.4g s (by %.3g s)",
+                  rule.front_margin_diameters * d, c.t_front, t0, -gap);
+  } else if (gap > min_gap) {
+    c.regime = Regime::subsidence;
+    if (std::isnan(c.t_front))
+      std::snprintf(buf, sizeof buf,
+                    "the surface caved in at t0 = %.4g s and the damage front never reached it (at most %.3g m "
+                    "above the floor, surface %.3g m)",
+                    t0, c.max_front, c.onset.reference);
+    else
+      std::snprintf(buf, sizeof buf,
+                    "the surface caved in at t0 = %.4g s, before the damage front reached it at t_f = %.4g s",
+                    t0, c.t_front);
+  } else {
+    c.regime = Regime::undecided;
+    c.confidence = 0.0;
+    std::snprintf(buf, sizeof buf,
+                  "the surface caved in at t0 = %.4g s and the front reached it at t_f = %.4g s: closer than %.3g s "
+                  "(%.0f samples), the order cannot be told; record the series more often (output.series_interval)",
+                  t0, c.t_front, min_gap, rule.min_gap_samples);
+  }
+  c.evidence = buf;
+  return c;
+}
+
+}  // namespace suffosion::analysis

@@ -1,0 +1,99 @@
+#pragma once
+// The erosion analysis of a sinkhole run (issue 5; physics.md section 6), done by the program where the
+// paper's authors used ImageJ and their eyes:
+//   - the onset t0 of the surface's collapse, from the surface-level series;
+//   - the collapse width lambda, from the horizontal solid-fraction profile at t0;
+//   - the regime (stable cavity, dropout, subsidence, or undecided) with its evidence and a confidence.
+// Each rule is a plain function of plain series, so that tests can feed it synthetic histories whose answer
+// is known. Lengths in m, times in s.
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace suffosion::analysis {
+
+// ---- t0 ----
+// The reference level is the median of the surface over the first `reference_fraction` of the run (at least
+// three samples). The surface has caved in at the first sample from which its drop below the reference
+// exceeds threshold_diameters grain diameters for `persistence` consecutive samples; t0 is the time of that
+// sample. Half a diameter is well above the elastic settling of a loaded cover (micrometres) and below one
+// grain layer, the smallest drop one would call a collapse; the persistence rejects a single grain rocking
+// at the top.
+struct OnsetRule {
+  double threshold_diameters = 0.5;
+  int persistence = 3;
+  double reference_fraction = 0.05;
+};
+
+struct Onset {
+  bool found = false;
+  double t0 = NAN;         // s
+  double reference = 0.0;  // m, the undisturbed surface level
+  double final_drop = 0.0; // m, reference minus the last surface level
+};
+
+Onset detect_onset(const std::vector<double>& time, const std::vector<double>& surface, double grain_diameter,
+                   const OnsetRule& rule = {});
+
+// ---- lambda ----
+// The loss of solid fraction along x, (phi_ref(x) - phi(x)) / mean(phi_ref), smoothed by a running mean over
+// `smoothing_bins`; the collapse zone is the run of bins around `centre` (the orifice's axis) where the loss
+// exceeds `threshold`, bridging gaps of one bin; lambda is its width. Default threshold 10 % of the
+// undisturbed fraction: above the bin-to-bin noise of a settled packing (a few %), below the loss of a
+// cavity that spans a third of the cover.
+struct WidthRule {
+  double threshold = 0.10;
+  int smoothing_bins = 3;
+};
+
+struct Width {
+  bool found = false;
+  double width = 0.0, x_left = 0.0, x_right = 0.0;  // m
+};
+
+Width collapse_width(const std::vector<double>& x, const std::vector<double>& reference,
+                     const std::vector<double>& profile, double centre, const WidthRule& rule = {});
+
+// ---- regime ----
+enum class Regime { stable_cavity, dropout, subsidence, undecided };
+const char* regime_name(Regime r);
+
+// The series a classification reads (samples at the same times).
+struct ErosionHistory {
+  std::vector<double> time, surface, front, eroded;  // s, m above the floor, m above the floor, kg/m
+};
+
+// Rules (physics.md section 6):
+//   the surface has not caved in (no t0):
+//     erosion has stopped (less than late_erosion_fraction of the eroded mass in the last late_window of
+//     the run)                                            -> stable cavity
+//     erosion still going                                 -> undecided (run longer)
+//   the surface has caved in at t0; t_f is the first time the damage front (highest broken bond) comes
+//   within front_margin_diameters of the surface:
+//     t_f before t0 by more than min_gap_samples samples  -> dropout (the front broke through, then collapse)
+//     t_f after t0 by more, or never                      -> subsidence (the surface sank first)
+//     otherwise                                           -> undecided (the two are too close to order)
+// Confidence in [0, 1]: for dropout / subsidence, |t0 - t_f| over ten sample intervals (capped at 1); for a
+// stable cavity, the smaller of the margins 1 - late erosion / its limit and 1 - final drop / the onset
+// threshold.
+struct RegimeRule {
+  double front_margin_diameters = 2.0;
+  double late_window = 0.2;
+  double late_erosion_fraction = 0.05;
+  double min_gap_samples = 2.0;
+  OnsetRule onset;
+};
+
+struct RegimeCall {
+  Regime regime = Regime::undecided;
+  double confidence = 0.0;
+  Onset onset;
+  double t_front = NAN;        // s, front within the margin of the surface; NaN: never
+  double late_erosion = 0.0;   // fraction of the eroded mass eroded in the last window
+  double max_front = 0.0;      // m
+  std::string evidence;        // the rule that decided, with its numbers
+};
+
+RegimeCall classify_regime(const ErosionHistory& history, double grain_diameter, const RegimeRule& rule = {});
+
+}  // namespace suffosion::analysis

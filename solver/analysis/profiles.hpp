@@ -1,0 +1,36 @@
+#pragma once
+// Solid-fraction profiles of a cover (issue 5): the quantity behind the spatio-temporal diagrams and the
+// collapse width. Solid fraction rather than intact-bond density, because it is what the paper's images
+// show (where the grains are), it is defined for cohesionless covers too, and a cavity is a plain void in it
+// whether its walls broke or not.
+//
+// Computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies inside a grain
+// (the full radius, not the hydraulic one). With bins of one grain radius a grain spans 16 cells across,
+// and a disk's sampled area is within about 1 % of pi r^2 (the test on a square packing of disks of 8 cells
+// in radius checks 3 %).
+
+#include <vector>
+
+#include "dem/grains.hpp"
+
+namespace suffosion::analysis {
+
+struct ProfileGeometry {
+  double length = 0.4;                     // m; the horizontal profile spans x in [0, length]
+  double column_x0 = 0.0, column_x1 = 0.0; // m: the central column (over the orifice)
+  double floor_y = 0.0;                    // m: heights z are measured from here
+  double cover_height = 0.135;             // m: H, the layer z in [0, H) averaged for the horizontal profile
+  double z_min = 0.0, z_max = 0.135;       // m: range of the column profile (z_min < 0 reaches into the conduit)
+  double bin = 1.5e-3;                     // m: bin size of both profiles
+  int column_bins() const;
+  int across_bins() const;
+};
+
+struct Profiles {
+  std::vector<double> column;  // solid fraction of the central column, per height bin from z_min up
+  std::vector<double> across;  // solid fraction of the layer 0 <= z < H, per x bin from x = 0
+};
+
+Profiles sample_profiles(const dem::Grains& grains, const ProfileGeometry& geometry);
+
+}  // namespace suffosion::analysis

@@ -1,0 +1,244 @@
+#include "io/plot.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+namespace suffosion::io {
+
+namespace {
+
+// 5 x 7 glyphs, one byte per row from the top, bit 4 the leftmost pixel.
+struct Glyph {
+  char c;
+  std::array<std::uint8_t, 7> rows;
+};
+constexpr Glyph font[] = {
+    {'0', {0x0E, 0x11, 0x13, 0x15, 0x19, 0x11, 0x0E}}, {'1', {0x04, 0x0C, 0x04, 0x04, 0x04, 0x04, 0x0E}},
+    {'2', {0x0E, 0x11, 0x01, 0x02, 0x04, 0x08, 0x1F}}, {'3', {0x1F, 0x02, 0x04, 0x02, 0x01, 0x11, 0x0E}},
+    {'4', {0x02, 0x06, 0x0A, 0x12, 0x1F, 0x02, 0x02}}, {'5', {0x1F, 0x10, 0x1E, 0x01, 0x01, 0x11, 0x0E}},
+    {'6', {0x06, 0x08, 0x10, 0x1E, 0x11, 0x11, 0x0E}}, {'7', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x08, 0x08}},
+    {'8', {0x0E, 0x11, 0x11, 0x0E, 0x11, 0x11, 0x0E}}, {'9', {0x0E, 0x11, 0x11, 0x0F, 0x01, 0x02, 0x0C}},
+    {'A', {0x0E, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}}, {'B', {0x1E, 0x11, 0x11, 0x1E, 0x11, 0x11, 0x1E}},
+    {'C', {0x0E, 0x11, 0x10, 0x10, 0x10, 0x11, 0x0E}}, {'D', {0x1C, 0x12, 0x11, 0x11, 0x11, 0x12, 0x1C}},
+    {'E', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x1F}}, {'F', {0x1F, 0x10, 0x10, 0x1E, 0x10, 0x10, 0x10}},
+    {'G', {0x0E, 0x11, 0x10, 0x17, 0x11, 0x11, 0x0F}}, {'H', {0x11, 0x11, 0x11, 0x1F, 0x11, 0x11, 0x11}},
+    {'I', {0x0E, 0x04, 0x04, 0x04, 0x04, 0x04, 0x0E}}, {'J', {0x07, 0x02, 0x02, 0x02, 0x02, 0x12, 0x0C}},
+    {'K', {0x11, 0x12, 0x14, 0x18, 0x14, 0x12, 0x11}}, {'L', {0x10, 0x10, 0x10, 0x10, 0x10, 0x10, 0x1F}},
+    {'M', {0x11, 0x1B, 0x15, 0x15, 0x11, 0x11, 0x11}}, {'N', {0x11, 0x11, 0x19, 0x15, 0x13, 0x11, 0x11}},
+    {'O', {0x0E, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}}, {'P', {0x1E, 0x11, 0x11, 0x1E, 0x10, 0x10, 0x10}},
+    {'Q', {0x0E, 0x11, 0x11, 0x11, 0x15, 0x12, 0x0D}}, {'R', {0x1E, 0x11, 0x11, 0x1E, 0x14, 0x12, 0x11}},
+    {'S', {0x0F, 0x10, 0x10, 0x0E, 0x01, 0x01, 0x1E}}, {'T', {0x1F, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04}},
+    {'U', {0x11, 0x11, 0x11, 0x11, 0x11, 0x11, 0x0E}}, {'V', {0x11, 0x11, 0x11, 0x11, 0x11, 0x0A, 0x04}},
+    {'W', {0x11, 0x11, 0x11, 0x15, 0x15, 0x15, 0x0A}}, {'X', {0x11, 0x11, 0x0A, 0x04, 0x0A, 0x11, 0x11}},
+    {'Y', {0x11, 0x11, 0x11, 0x0A, 0x04, 0x04, 0x04}}, {'Z', {0x1F, 0x01, 0x02, 0x04, 0x08, 0x10, 0x1F}},
+    {'.', {0x00, 0x00, 0x00, 0x00, 0x00, 0x0C, 0x0C}}, {'-', {0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x00}},
+    {'(', {0x02, 0x04, 0x08, 0x08, 0x08, 0x04, 0x02}}, {')', {0x08, 0x04, 0x02, 0x02, 0x02, 0x04, 0x08}},
+    {'/', {0x00, 0x01, 0x02, 0x04, 0x08, 0x10, 0x00}}, {'=', {0x00, 0x00, 0x1F, 0x00, 0x1F, 0x00, 0x00}},
+    {',', {0x00, 0x00, 0x00, 0x00, 0x0C, 0x04, 0x08}}, {':', {0x00, 0x0C, 0x0C, 0x00, 0x0C, 0x0C, 0x00}},
+    {'+', {0x00, 0x04, 0x04, 0x1F, 0x04, 0x04, 0x00}}, {'%', {0x18, 0x19, 0x02, 0x04, 0x08, 0x13, 0x03}},
+    {'_', {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F}}, {'<', {0x02, 0x04, 0x08, 0x10, 0x08, 0x04, 0x02}},
+    {'>', {0x08, 0x04, 0x02, 0x01, 0x02, 0x04, 0x08}}, {'^', {0x04, 0x0A, 0x11, 0x00, 0x00, 0x00, 0x00}},
+};
+
+const Glyph* find_glyph(char c) {
+  const char u = char(std::toupper(static_cast<unsigned char>(c)));
+  for (const Glyph& g : font)
+    if (g.c == u) return &g;
+  return nullptr;  // a space, or a sign the font lacks: left blank
+}
+
+constexpr Rgb black{0, 0, 0};
+
+void fill(RgbImage& im, int x0, int y0, int x1, int y1, Rgb c) {
+  for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
+    for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) im.set(x, y, c);
+}
+
+// Bresenham's line, `thick` pixels wide.
+void draw_line(RgbImage& im, int x0, int y0, int x1, int y1, Rgb c, int thick = 1) {
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
+  int err = dx + dy;
+  for (;;) {
+    fill(im, x0 - thick / 2, y0 - thick / 2, x0 - thick / 2 + thick, y0 - thick / 2 + thick, c);
+    if (x0 == x1 && y0 == y1) break;
+    const int e2 = 2 * err;
+    if (e2 >= dy) err += dy, x0 += sx;
+    if (e2 <= dx) err += dx, y0 += sy;
+  }
+}
+
+std::string tick_label(double v, double step) {
+  if (std::abs(v) < 1e-9 * step) v = 0.0;
+  char buf[32];
+  const double a = std::max(std::abs(v), step);
+  if (a >= 1e5 || a < 1e-3)
+    std::snprintf(buf, sizeof buf, "%.2g", v);
+  else {
+    const int decimals = std::max(0, -int(std::floor(std::log10(step) + 1e-9)));
+    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  }
+  return buf;
+}
+
+}  // namespace
+
+int text_width(const std::string& text, int scale) { return int(text.size()) * 6 * scale; }
+
+void draw_text(RgbImage& im, int x, int y, const std::string& text, Rgb c, int scale, bool vertical) {
+  for (std::size_t n = 0; n < text.size(); ++n) {
+    const Glyph* g = find_glyph(text[n]);
+    if (!g) continue;
+    for (int row = 0; row < 7; ++row)
+      for (int col = 0; col < 5; ++col) {
+        if (!(g->rows[std::size_t(row)] & (0x10 >> col))) continue;
+        const int along = int(n) * 6 + col;  // font pixels along the text, and across it
+        if (vertical)
+          fill(im, x + row * scale, y - (along + 1) * scale, x + (row + 1) * scale, y - along * scale, c);
+        else
+          fill(im, x + along * scale, y + row * scale, x + (along + 1) * scale, y + (row + 1) * scale, c);
+      }
+  }
+}
+
+std::vector<double> nice_ticks(double min, double max, int target) {
+  std::vector<double> ticks;
+  if (!(max > min) || !std::isfinite(min) || !std::isfinite(max)) return ticks;
+  const double raw = (max - min) / std::max(1, target);
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw) {
+      step = m * mag;
+      break;
+    }
+  for (double v = std::ceil(min / step - 1e-9) * step; v <= max + 1e-9 * step; v += step) ticks.push_back(v);
+  return ticks;
+}
+
+Rgb series_colour(int k) {
+  static constexpr Rgb palette[] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115},  {204, 121, 167},
+                                    {230, 159, 0},  {86, 180, 233}, {0, 0, 0},      {240, 228, 66}};
+  return palette[std::size_t(k) % 8];
+}
+
+Plot::Plot(int width, int height, Axis x, Axis y, std::string title)
+    : image_(width, height), x_(std::move(x)), y_(std::move(y)), title_(std::move(title)) {
+  if (!(x_.max > x_.min)) x_.max = x_.min + 1.0;
+  if (!(y_.max > y_.min)) y_.max = y_.min + 1.0;
+  left_ = 110, right_ = width - 30, top_ = 50, bottom_ = height - 70;
+}
+
+int Plot::px(double x) const { return left_ + int(std::lround((x - x_.min) / (x_.max - x_.min) * (right_ - left_))); }
+int Plot::py(double y) const { return bottom_ - int(std::lround((y - y_.min) / (y_.max - y_.min) * (bottom_ - top_))); }
+
+void Plot::heatmap(const std::vector<double>& values, int nx, int ny, double vmin, double vmax,
+                   const std::string& bar_label) {
+  colour_bar_ = true;
+  bar_min_ = vmin, bar_max_ = vmax > vmin ? vmax : vmin + 1.0;
+  bar_label_ = bar_label;
+  right_ = image_.width - 150;  // room for the colour bar
+  for (int y = top_; y < bottom_; ++y)
+    for (int x = left_; x < right_; ++x) {
+      const int i = std::min(nx - 1, (x - left_) * nx / (right_ - left_));
+      const int j = std::min(ny - 1, (bottom_ - 1 - y) * ny / (bottom_ - top_));
+      const double v = values[std::size_t(j) * std::size_t(nx) + std::size_t(i)];
+      if (std::isfinite(v)) image_.set(x, y, viridis((v - bar_min_) / (bar_max_ - bar_min_)));
+    }
+}
+
+void Plot::add_legend(const std::string& text, Rgb colour) {
+  if (!text.empty()) legend_.push_back({text, colour});
+}
+
+void Plot::line(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend) {
+  for (std::size_t k = 1; k < std::min(x.size(), y.size()); ++k) {
+    if (!std::isfinite(y[k - 1]) || !std::isfinite(y[k])) continue;
+    draw_line(image_, std::clamp(px(x[k - 1]), left_, right_), std::clamp(py(y[k - 1]), top_, bottom_),
+              std::clamp(px(x[k]), left_, right_), std::clamp(py(y[k]), top_, bottom_), colour, 2);
+  }
+  add_legend(legend, colour);
+}
+
+void Plot::points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend) {
+  for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
+    if (!std::isfinite(y[k])) continue;
+    const int cx = px(x[k]), cy = py(y[k]);
+    if (cx >= left_ && cx <= right_ && cy >= top_ && cy <= bottom_) fill(image_, cx - 3, cy - 3, cx + 4, cy + 4, colour);
+  }
+  add_legend(legend, colour);
+}
+
+void Plot::vertical_marker(double x, Rgb colour, const std::string& legend) {
+  const int c = px(x);
+  if (c >= left_ && c <= right_)
+    for (int y = top_; y < bottom_; y += 8) draw_line(image_, c, y, c, std::min(bottom_, y + 4), colour, 2);
+  add_legend(legend, colour);
+}
+
+void Plot::horizontal_marker(double y, Rgb colour, const std::string& legend) {
+  const int r = py(y);
+  if (r >= top_ && r <= bottom_)
+    for (int x = left_; x < right_; x += 8) draw_line(image_, x, r, std::min(right_, x + 4), r, colour, 2);
+  add_legend(legend, colour);
+}
+
+RgbImage Plot::finish() {
+  // frame, ticks, grid-free
+  draw_line(image_, left_, top_, right_, top_, black);
+  draw_line(image_, left_, bottom_, right_, bottom_, black);
+  draw_line(image_, left_, top_, left_, bottom_, black);
+  draw_line(image_, right_, top_, right_, bottom_, black);
+  const auto xt = nice_ticks(x_.min, x_.max, 6), yt = nice_ticks(y_.min, y_.max, 6);
+  const double xstep = xt.size() > 1 ? xt[1] - xt[0] : 1.0, ystep = yt.size() > 1 ? yt[1] - yt[0] : 1.0;
+  for (double v : xt) {
+    const int c = px(v);
+    draw_line(image_, c, bottom_, c, bottom_ + 6, black);
+    const std::string s = tick_label(v, xstep);
+    draw_text(image_, c - text_width(s) / 2, bottom_ + 10, s, black);
+  }
+  for (double v : yt) {
+    const int r = py(v);
+    draw_line(image_, left_ - 6, r, left_, r, black);
+    const std::string s = tick_label(v, ystep);
+    draw_text(image_, left_ - 10 - text_width(s), r - 7, s, black);
+  }
+  draw_text(image_, (left_ + right_ - text_width(x_.label)) / 2, bottom_ + 38, x_.label, black);
+  draw_text(image_, 12, (top_ + bottom_ + text_width(y_.label)) / 2, y_.label, black, 2, true);
+  draw_text(image_, (left_ + right_ - text_width(title_)) / 2, 14, title_, black);
+  if (colour_bar_) {
+    const int bx0 = right_ + 20, bx1 = bx0 + 20;
+    for (int y = top_; y < bottom_; ++y)
+      fill(image_, bx0, y, bx1, y + 1, viridis(double(bottom_ - 1 - y) / double(bottom_ - top_ - 1)));
+    draw_line(image_, bx0, top_, bx1, top_, black);
+    draw_line(image_, bx0, bottom_, bx1, bottom_, black);
+    draw_line(image_, bx0, top_, bx0, bottom_, black);
+    draw_line(image_, bx1, top_, bx1, bottom_, black);
+    const auto bt = nice_ticks(bar_min_, bar_max_, 5);
+    const double bstep = bt.size() > 1 ? bt[1] - bt[0] : 1.0;
+    for (double v : bt) {
+      const int r = bottom_ - int(std::lround((v - bar_min_) / (bar_max_ - bar_min_) * (bottom_ - top_)));
+      draw_line(image_, bx1, r, bx1 + 5, r, black);
+      draw_text(image_, bx1 + 8, r - 7, tick_label(v, bstep), black);
+    }
+    draw_text(image_, image_.width - 24, (top_ + bottom_ + text_width(bar_label_)) / 2, bar_label_, black, 2, true);
+  }
+  // legend, top right inside the frame, on a light box
+  if (!legend_.empty()) {
+    int w = 0;
+    for (const auto& e : legend_) w = std::max(w, text_width(e.text));
+    const int x0 = right_ - w - 40, y0 = top_ + 8;
+    fill(image_, x0 - 6, y0 - 6, right_ - 6, y0 + 20 * int(legend_.size()), Rgb{245, 245, 245});
+    for (std::size_t k = 0; k < legend_.size(); ++k) {
+      const int y = y0 + 20 * int(k);
+      fill(image_, x0, y + 5, x0 + 20, y + 9, legend_[k].colour);
+      draw_text(image_, x0 + 26, y, legend_[k].text, black);
+    }
+  }
+  return image_;
+}
+
+}  // namespace suffosion::io

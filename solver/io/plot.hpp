@@ -1,0 +1,64 @@
+#pragma once
+// Plots as PNG pictures, with axes, ticks, labels and colour bars, for the analysis and the reports: a
+// heat map (spatio-temporal diagrams) and line plots (series against time, objective against evaluation).
+// Text is drawn with a built-in 5 x 7 pixel font (upper case, digits, a few signs; lower case is drawn as
+// upper case), so that pictures need nothing beyond libpng.
+#include <string>
+#include <vector>
+
+#include "io/png_writer.hpp"
+
+namespace suffosion::io {
+
+struct Axis {
+  double min = 0.0, max = 1.0;
+  std::string label;
+};
+
+// Tick positions of [min, max]: multiples of 1, 2 or 5 x 10^k, about `target` of them.
+std::vector<double> nice_ticks(double min, double max, int target = 5);
+
+class Plot {
+ public:
+  Plot(int width, int height, Axis x, Axis y, std::string title);
+
+  // values[j * nx + i]: cell i of nx along x (from x.min), j of ny along y (from y.min), viridis between
+  // vmin and vmax; NaN cells stay white. Adds a colour bar labelled `bar_label`.
+  void heatmap(const std::vector<double>& values, int nx, int ny, double vmin, double vmax,
+               const std::string& bar_label);
+  void line(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "");
+  void points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "");
+  void vertical_marker(double x, Rgb colour, const std::string& legend = "");
+  void horizontal_marker(double y, Rgb colour, const std::string& legend = "");
+
+  // Draws the axes, ticks, labels, legend and title over what was plotted, and returns the picture.
+  RgbImage finish();
+
+ private:
+  int px(double x) const;  // pixel column of abscissa x
+  int py(double y) const;  // pixel row of ordinate y
+  void add_legend(const std::string& text, Rgb colour);
+
+  RgbImage image_;
+  Axis x_, y_;
+  std::string title_;
+  int left_, right_, top_, bottom_;  // the plotting frame, in pixels
+  struct Entry {
+    std::string text;
+    Rgb colour;
+  };
+  std::vector<Entry> legend_;
+  bool colour_bar_ = false;
+  double bar_min_ = 0, bar_max_ = 1;
+  std::string bar_label_;
+};
+
+// Draws `text` with its top-left corner at (x, y), `scale` pixels per font pixel; vertical text runs
+// upwards from (x, y) (its bottom-left corner).
+void draw_text(RgbImage& image, int x, int y, const std::string& text, Rgb colour, int scale = 2, bool vertical = false);
+int text_width(const std::string& text, int scale = 2);
+
+// Distinct line colours (Okabe & Ito 2008, colour-blind safe).
+Rgb series_colour(int k);
+
+}  // namespace suffosion::io

@@ -1,0 +1,163 @@
+// The erosion analysis on synthetic inputs whose answer is known: a surface with a known break time, a
+// profile with a known width, three regime histories, and the solid-fraction sampler on a known packing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "analysis/erosion.hpp"
+#include "analysis/profiles.hpp"
+
+using namespace suffosion;
+using namespace suffosion::analysis;
+
+namespace {
+constexpr double d = 3e-3;  // grain diameter, m
+constexpr double H = 0.135;
+
+// A surface at H with noise of 20 micrometres, falling at `rate` m/s from `t_break` on.
+std::vector<double> surface(const std::vector<double>& t, double t_break, double rate, unsigned seed = 1) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, 2e-5);
+  std::vector<double> s;
+  for (double ti : t) s.push_back(H - (ti > t_break ? rate * (ti - t_break) : 0.0) + noise(rng));
+  return s;
+}
+std::vector<double> times(double t_end, double dt) {
+  std::vector<double> t;
+  for (int k = 0; k * dt <= t_end + 1e-12; ++k) t.push_back(k * dt);
+  return t;
+}
+}  // namespace
+
+TEST_CASE("t0 is found where a noisy surface starts to fall, within one sample of the threshold crossing",
+          "[unit][analysis]") {
+  const auto t = times(2.0, 0.005);
+  const double t_break = 0.8, rate = 0.05;  // 1.5 mm (half a diameter) below after 0.03 s
+  const Onset o = detect_onset(t, surface(t, t_break, rate), d);
+  REQUIRE(o.found);
+  CHECK(o.reference == Approx(H).margin(3e-5));
+  const double crossing = t_break + 0.5 * d / rate;
+  CHECK(o.t0 >= crossing - 1e-9);
+  CHECK(o.t0 <= crossing + 0.005 + 1e-9);
+  CHECK(o.final_drop == Approx(rate * (2.0 - t_break)).margin(1e-4));
+}
+
+TEST_CASE("a surface that holds, or rocks for one sample, has no t0", "[unit][analysis]") {
+  const auto t = times(1.0, 0.005);
+  std::vector<double> s = surface(t, 10.0, 0.0);
+  CHECK_FALSE(detect_onset(t, s, d).found);
+  s[100] -= 2 * d;  // one grain rocking at the top for one sample: rejected by the persistence
+  CHECK_FALSE(detect_onset(t, s, d).found);
+  s[101] -= 2 * d, s[102] -= 2 * d;  // three samples: a collapse
+  const Onset o = detect_onset(t, s, d);
+  REQUIRE(o.found);
+  CHECK(o.t0 == Approx(t[100]));
+}
+
+TEST_CASE("the collapse width of a profile with a known trough", "[unit][analysis]") {
+  // 1.5 mm bins across 40 cm; the undisturbed fraction 0.83 with +-0.02 noise; a trough of width W where the
+  // fraction falls to 0.4, with soft edges of one bin.
+  const double bin = 1.5e-3, W = 0.135;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-0.02, 0.02);
+  std::vector<double> x, ref, now;
+  for (int b = 0; b < 267; ++b) {
+    x.push_back(-0.2 + (b + 0.5) * bin);
+    ref.push_back(0.83 + noise(rng));
+    const double inside = std::clamp((0.5 * W - std::abs(x.back())) / bin + 0.5, 0.0, 1.0);
+    now.push_back(ref.back() - inside * 0.43 + noise(rng));
+  }
+  const Width w = collapse_width(x, ref, now, 0.0);
+  REQUIRE(w.found);
+  CHECK(w.width == Approx(W).margin(2 * bin));
+  CHECK(0.5 * (w.x_left + w.x_right) == Approx(0.0).margin(bin));
+  // an undisturbed profile has no collapse zone
+  CHECK_FALSE(collapse_width(x, ref, ref, 0.0).found);
+  // a higher threshold than the trough's depth finds none either
+  WidthRule deep;
+  deep.threshold = 0.6;
+  CHECK_FALSE(collapse_width(x, ref, now, 0.0, deep).found);
+}
+
+TEST_CASE("three synthetic histories are classified as the three regimes", "[unit][analysis]") {
+  const auto t = times(2.0, 0.005);
+  ErosionHistory h;
+  h.time = t;
+
+  SECTION("stable cavity: erosion stops, the front stops at mid-height, the surface holds") {
+    h.surface = surface(t, 10.0, 0.0);
+    for (double ti : t) {
+      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
+      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::stable_cavity);
+    CHECK(c.confidence > 0.5);
+    CHECK_FALSE(c.onset.found);
+  }
+  SECTION("dropout: the front climbs to the surface at 0.6 s, the roof falls at 0.75 s") {
+    h.surface = surface(t, 0.75, 0.2);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.front.push_back(std::min(H - d, H * ti / 0.6));
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::dropout);
+    CHECK(c.t_front == Approx(0.6 * (H - 2 * d) / H).margin(0.006));
+    CHECK(c.onset.t0 == Approx(0.75 + 0.5 * d / 0.2).margin(0.006));
+    CHECK(c.confidence == Approx(1.0));
+  }
+  SECTION("subsidence: the surface sinks from 0.1 s, the front stays low") {
+    h.surface = surface(t, 0.1, 0.02);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.front.push_back(std::min(0.03, 0.1 * ti));
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::subsidence);
+    CHECK(std::isnan(c.t_front));
+    CHECK(c.onset.t0 == Approx(0.1 + 0.5 * d / 0.02).margin(0.006));
+  }
+  SECTION("still eroding at the end with the surface intact: undecided, not a stable cavity") {
+    h.surface = surface(t, 10.0, 0.0);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.front.push_back(0.04 * ti);
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::undecided);
+    CHECK(c.evidence.find("run longer") != std::string::npos);
+  }
+  SECTION("front and collapse in the same sample: undecided") {
+    h.surface = surface(t, 0.7, 1.0);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.front.push_back(ti >= 0.7 ? H : 0.02);
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::undecided);
+    CHECK(c.confidence == 0.0);
+  }
+}
+
+TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
+  dem::Grains g;
+  const double r = 1e-3;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 40; ++i) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
+  ProfileGeometry p;
+  p.length = 0.08;
+  p.column_x0 = 0.02, p.column_x1 = 0.06;
+  p.floor_y = 0.01;
+  p.cover_height = 0.04;
+  p.z_min = -0.01, p.z_max = 0.05;
+  p.bin = 2 * r;  // one disk per bin
+  const Profiles prof = sample_profiles(g, p);
+  REQUIRE(prof.column.size() == 30);
+  REQUIRE(prof.across.size() == 40);
+  CHECK(prof.column[0] == 0.0);   // the conduit, below the floor
+  CHECK(prof.column[29] == 0.0);  // above the packing
+  for (int b = 5; b < 25; ++b) CHECK(prof.column[std::size_t(b)] == Approx(M_PI / 4).margin(0.03));
+  for (double v : prof.across) CHECK(v == Approx(M_PI / 4).margin(0.03));
+}

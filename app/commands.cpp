@@ -73,17 +73,35 @@ std::atomic<bool> stop_requested{false};
 extern "C" void request_stop(int) { stop_requested.store(true); }
 
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
-                 const std::string& store_path) {
+                 const std::string& store_path, bool resume) {
   scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path);
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
-  const std::int64_t id = store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed),
-                                          SUFFOSION_VERSION, dir);
+  std::int64_t id = -1;
+  if (resume) {  // the store's last run in this folder continues
+    std::error_code ec;
+    std::string status;
+    for (const auto& row : store.runs())
+      if (std::filesystem::equivalent(row.out_dir, dir, ec)) id = row.id, status = row.status;
+    if (id < 0)
+      throw SceneError("--resume", "the store " + store.path() + " has no run in " + dir,
+                       "give the --out and --store of the interrupted run");
+    if (status == "finished")
+      throw SceneError("--resume", "run " + std::to_string(id) + " in " + dir + " has finished: nothing to resume",
+                       "run the scene again without --resume, into another folder to keep this one");
+    if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
+      throw SceneError("--resume", "run " + std::to_string(id) + " (" + status + ") left no checkpoint in " + dir,
+                       "run the scene again without --resume");
+    store.reopen_run(id);
+  } else {
+    id = store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
+  }
   std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
-            << store.path() << "\n";
+            << store.path() << (resume ? " (resumed)" : "") << "\n";
   sim::SinkholeRunOptions opt;
   opt.out_dir = dir;
+  opt.resume = resume;
   opt.progress = true;
   opt.stop = &stop_requested;
   std::signal(SIGINT, request_stop);
@@ -129,11 +147,14 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 
 }  // namespace
 
-int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path) {
+int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume) {
   std::ifstream in(scene_path);
   std::stringstream text;
   text << in.rdbuf();
-  if (scene::scene_kind(text.str(), scene_path) == "sinkhole") return run_sinkhole(scene_path, text.str(), out_dir, store_path);
+  if (scene::scene_kind(text.str(), scene_path) == "sinkhole")
+    return run_sinkhole(scene_path, text.str(), out_dir, store_path, resume);
+  if (resume)
+    throw SceneError("--resume", "fluid scenes run in one piece and keep no checkpoints", "run the scene without --resume");
   scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path);
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
 }

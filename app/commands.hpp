@@ -6,7 +6,7 @@
 namespace suffosion::app {
 
 int run_demo(const std::string& out_dir);
-int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path);
+int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume);
 int list_runs(const std::string& store_path);
 // RUN: a run id of the store, or a run folder.
 int analyse_run(const std::string& run, const std::string& store_path);

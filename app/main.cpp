@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", run_out, "Output folder (default: out/<scene name>)");
   std::string store_path;
   run->add_option("--store", store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  bool resume = false;
+  run->add_flag("--resume", resume, "Continue an interrupted sinkhole run from the checkpoint in its output folder");
   std::string runs_store = "out/suffosion.sqlite";
   auto* runs = app.add_subcommand("runs", "List the runs of a results store");
   runs->add_option("--store", runs_store, "Results store")->capture_default_str()->check(CLI::ExistingFile);
@@ -60,7 +62,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir);
-    if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path);
+    if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume);
     if (*runs) return suffosion::app::list_runs(runs_store);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path);

@@ -2,6 +2,7 @@
 # NLopt or reports (architecture.md).
 add_library(suffosion_solver STATIC
   core/error.cpp
+  core/checkpoint.cpp
   units/unit_system.cpp
   lbm/lattice.cpp
   lbm/reference_kernel.cpp

@@ -19,7 +19,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_sinkhole_scene.cpp
   unit/test_results_store.cpp
   unit/test_erosion_analysis.cpp
-  unit/test_plot.cpp)
+  unit/test_plot.cpp
+  unit/test_coupler.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

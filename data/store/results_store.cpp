@@ -125,6 +125,12 @@ std::int64_t ResultsStore::begin_run(const std::string& name, const std::string&
   return sqlite3_last_insert_rowid(db_);
 }
 
+void ResultsStore::reopen_run(std::int64_t id) {
+  Statement s(db_, "UPDATE runs SET status = 'running', ended = NULL WHERE id = ?", path_);
+  s.integer(1, id);
+  if (s.step() != SQLITE_DONE) throw IoError(path_, std::string("cannot reopen the run: ") + sqlite3_errmsg(db_), "free disk space");
+}
+
 void ResultsStore::end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
                            const std::map<std::string, double>& results) {
   exec("BEGIN IMMEDIATE;");
@@ -149,6 +155,9 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
                               const std::vector<std::vector<double>>& rows) {
   exec("BEGIN IMMEDIATE;");
   try {
+    Statement clear(db_, "DELETE FROM timeseries WHERE run_id = ?", path_);
+    clear.integer(1, id);
+    if (clear.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
     Statement s(db_, "INSERT INTO timeseries (run_id, time_s, quantity, value) VALUES (?, ?, ?, ?)", path_);
     for (const auto& row : rows)
       for (std::size_t q = 1; q < row.size() && q < quantities.size(); ++q) {

@@ -34,7 +34,10 @@ class ResultsStore {
   // Ends a run: status 'finished', 'failed' or 'interrupted', with its reason, wall time and scalar results.
   void end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
                const std::map<std::string, double>& results);
-  // Time series rows: one (time, quantity, value) per entry, in one transaction.
+  // A resumed run: back to 'running' (its row, scene and start are kept).
+  void reopen_run(std::int64_t id);
+  // Time series rows: one (time, quantity, value) per entry, in one transaction; they replace any the
+  // run had (an interrupted run stored what it had done).
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 

@@ -32,6 +32,26 @@ Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const Couplin
 }
 
 template <class T>
+void Coupler<T>::save(CheckpointWriter& out) const {
+  out.put(cover_), out.put(covered_nodes_), out.put(pockets_), out.put(timing_);
+  // The fluid loads held on the grains (the relaxation's memory), which the constructor resets.
+  const dem::Grains& g = dem_.grains();
+  out.put(g.ext_fx), out.put(g.ext_fy), out.put(g.ext_torque);
+}
+
+template <class T>
+void Coupler<T>::load(CheckpointReader& in) {
+  const std::size_t nodes = cover_.size();
+  in.get(cover_), in.get(covered_nodes_), in.get(pockets_), in.get(timing_);
+  dem::Grains& g = dem_.grains();
+  in.get(g.ext_fx), in.get(g.ext_fy), in.get(g.ext_torque);
+  if (cover_.size() != nodes)
+    throw IoError(in.path(), "the checkpoint's cover has " + std::to_string(cover_.size()) + " nodes, the scene's " +
+                                 std::to_string(nodes),
+                  "resume with the scene that wrote the checkpoint");
+}
+
+template <class T>
 void Coupler<T>::update_bodies() {
   // Body states in lattice units, for the moving bounce-back and the refill.
   const dem::Grains& g = dem_.grains();
@@ -83,12 +103,55 @@ void Coupler<T>::map_grains() {
         fresh.push_back(std::int32_t(idx));
       }
   }
+  if (config_.fill_dead_ends) fill_dead_ends(fresh);
   for (std::int32_t idx : covered_nodes_) {
     if (cover_[std::size_t(idx)] > -2) continue;  // covered again
     cover_[std::size_t(idx)] = -1;
     lattice_.set_solid(int(std::size_t(idx) % std::size_t(nx)), int(std::size_t(idx) / std::size_t(nx)), false);
   }
   covered_nodes_ = std::move(fresh);
+}
+
+template <class T>
+void Coupler<T>::fill_dead_ends(std::vector<std::int32_t>& fresh) {
+  // Candidates: the pockets of the last mapping and the dead ends of the lattice's last topology update.
+  // Neither list is long (a few per wall-side grain), so this costs little beside the disk loop.
+  const int nx = lattice_.nx(), ny = lattice_.ny();
+  std::vector<std::int32_t> candidates = pockets_;
+  for (const auto& [x, y] : lattice_.dead_ends()) candidates.push_back(y * nx + x);
+  const auto& sides = lattice_.config().sides;
+  pockets_.clear();
+  for (std::int32_t idx : candidates) {
+    const std::int32_t before = cover_[std::size_t(idx)];
+    const int x = idx % nx, y = idx / nx;
+    if (before >= 0 || (before == -1 && lattice_.is_solid(x, y))) continue;  // covered already, or fixed solid
+    // Open neighbours after this mapping (uncovered ones included: they turn fluid), and the first grain
+    // beside the node.
+    int open = 0;
+    std::int32_t grain = -1;
+    for (int i = 1; i < 9; ++i) {
+      const int ux = x + lbm::d2q9::cx[i], uy = y + lbm::d2q9::cy[i];
+      if (ux < 0 || ux >= nx || uy < 0 || uy >= ny) {
+        const int side = ux < 0 ? 0 : ux >= nx ? 1 : uy < 0 ? 2 : 3;
+        open += sides[std::size_t(side)].type != lbm::SideType::wall;
+        continue;
+      }
+      const std::int32_t c = cover_[std::size_t(uy) * std::size_t(nx) + std::size_t(ux)];
+      if (c >= 0) {
+        if (grain < 0) grain = c;
+      } else if (c < -1 || !lattice_.is_solid(ux, uy)) {
+        ++open;
+      }
+    }
+    if (open > 1 || grain < 0) continue;
+    if (before != -2 - grain) {
+      if (before == -1) lattice_.set_solid(x, y, true);
+      lattice_.set_owner(x, y, grain);
+    }
+    cover_[std::size_t(idx)] = grain;
+    fresh.push_back(idx);
+    pockets_.push_back(idx);
+  }
 }
 
 template <class T>

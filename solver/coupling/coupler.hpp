@@ -27,6 +27,13 @@ struct CouplingConfig {
   // coupling was seen to go unstable in packed bonded samples (1-node gaps between grains, or between a
   // grain and a wall): a = 0.2 (a lag of about 5 LBM steps) kept the demo sinkhole stable; see README.
   double force_relaxation = 1.0;
+  // Fluid nodes beside a grain with at most one open neighbour among their eight (dead ends: the 1-node
+  // pockets a hydraulic radius of 0.8 r leaves between a grain and a wall) join that grain while they stay
+  // dead ends. They carry no flow, but the population trapped in one resonated with the grain's motion
+  // through the explicit coupling: in the paper's scene |u| grew 1.3x every 250 steps in such a pocket at
+  // the side wall until the run stopped at |u| = 0.4 (step 7911), whatever the magic parameter (1/12, 3/16,
+  // 1/4) and with or without the torque fed back.
+  bool fill_dead_ends = true;
 };
 
 // Wall-clock seconds spent in each part of the step, summed over the steps done.
@@ -47,6 +54,10 @@ class Coupler {
   // their new numbers. Returns the number removed.
   std::size_t remove_grains(const std::vector<std::uint8_t>& keep);
   const CouplingTiming& timing() const { return timing_; }
+  // Checkpoints: the cover of every node, the fluid loads held on the grains, the timing; the lattice and
+  // the grains save their own (load the grains first: this constructor resets the loads).
+  void save(CheckpointWriter& out) const;
+  void load(CheckpointReader& in);
   double force_scale() const { return config_.fluid_density_si * config_.dx_si * config_.dx_si * config_.dx_si /
                                        (config_.dt_si * config_.dt_si); }
 
@@ -54,12 +65,14 @@ class Coupler {
   void update_bodies();
   void map_grains();
   void apply_fluid_loads();
+  void fill_dead_ends(std::vector<std::int32_t>& fresh);  // during map_grains: pockets join their grain
 
   lbm::Lattice<T>& lattice_;
   dem::DemSystem& dem_;
   CouplingConfig config_;
   std::vector<std::int32_t> cover_;          // grain covering each interior node (y * nx + x), or -1
   std::vector<std::int32_t> covered_nodes_;  // the nodes with cover_ >= 0
+  std::vector<std::int32_t> pockets_;        // covered_nodes_ that are dead ends filled by fill_dead_ends
   CouplingTiming timing_;
 };
 

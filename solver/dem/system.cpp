@@ -361,6 +361,46 @@ void DemSystem::step() {
                                show(config_.safety) + "), or the stiffness, or the driving velocities");
 }
 
+namespace {
+// The fields of a system, in checkpoint order; `io` is a writer's put or a reader's get.
+template <class Io, class Grains_, class Bonds_>
+void grain_and_bond_fields(Io&& io, Grains_& g, Bonds_& b) {
+  io(g.x), io(g.y), io(g.vx), io(g.vy), io(g.omega), io(g.r), io(g.mass), io(g.inertia);
+  io(g.fx), io(g.fy), io(g.torque), io(g.driven), io(g.ext_fx), io(g.ext_fy), io(g.ext_torque);
+  io(b.i), io(b.j), io(b.rest_length), io(b.xi), io(b.theta), io(b.damage), io(b.broken), io(b.fn), io(b.ft);
+  io(b.moment);
+}
+}  // namespace
+
+void DemSystem::save(CheckpointWriter& out) const {
+  auto put = [&](const auto& v) { out.put(v); };
+  grain_and_bond_fields(put, g_, bonds_);
+  put(walls_), put(bond_keys_), put(bond_order_), put(skin_), put(min_radius_);
+  put(pairs_.i), put(pairs_.j), put(pair_xi_), put(pair_bond_), put(pair_fx_), put(pair_fy_), put(pair_ti_);
+  put(pair_tj_), put(pair_fn_), put(bond_fx_), put(bond_fy_), put(bond_ti_), put(bond_tj_), put(wall_xi_);
+  put(wall_load_), put(inc_begin_), put(inc_), put(bond_inc_begin_), put(bond_inc_), put(x_at_build_);
+  put(y_at_build_), put(steps_), put(std::uint64_t(rebuilds_));
+}
+
+void DemSystem::load(CheckpointReader& in) {
+  auto get = [&](auto& v) { in.get(v); };
+  grain_and_bond_fields(get, g_, bonds_);
+  const std::size_t walls = walls_.size();
+  get(walls_);
+  if (walls_.size() != walls)
+    throw IoError(in.path(), "the checkpoint has " + std::to_string(walls_.size()) + " walls, the scene " +
+                                 std::to_string(walls),
+                  "resume with the scene that wrote the checkpoint");
+  get(bond_keys_), get(bond_order_), get(skin_), get(min_radius_);
+  get(pairs_.i), get(pairs_.j), get(pair_xi_), get(pair_bond_), get(pair_fx_), get(pair_fy_), get(pair_ti_);
+  get(pair_tj_), get(pair_fn_), get(bond_fx_), get(bond_fy_), get(bond_ti_), get(bond_tj_), get(wall_xi_);
+  get(wall_load_), get(inc_begin_), get(inc_), get(bond_inc_begin_), get(bond_inc_), get(x_at_build_);
+  get(y_at_build_), get(steps_);
+  std::uint64_t rebuilds = 0;
+  get(rebuilds);
+  rebuilds_ = std::size_t(rebuilds);
+}
+
 std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   const std::size_t n = g_.size();
   std::vector<std::int32_t> new_index(n, -1);

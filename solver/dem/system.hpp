@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/checkpoint.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/grains.hpp"
 #include "dem/neighbours.hpp"
@@ -56,6 +57,11 @@ class DemSystem {
   }
   // Removes the grains whose flag is 0, with their bonds; returns how many were removed.
   std::size_t remove_grains(const std::vector<std::uint8_t>& keep);
+
+  // Checkpoints (core/checkpoint.hpp): the whole state, lists and histories included, so that a resumed
+  // run continues bit for bit. load() goes onto a system made from the same scene (walls, configuration).
+  void save(CheckpointWriter& out) const;
+  void load(CheckpointReader& in);
 
   const Grains& grains() const { return g_; }
   Grains& grains() { return g_; }  // positions or velocities changed from outside: call moved()

@@ -111,6 +111,22 @@ void write_vti(const std::string& path, const ImageGrid& g, const std::vector<Im
   out.close();
 }
 
+void PvdIndex::save(CheckpointWriter& out) const {
+  out.put(std::uint64_t(frames_.size()));
+  for (const Frame& f : frames_) out.put(f.time), out.put(f.file);
+}
+
+void PvdIndex::load(CheckpointReader& in) {
+  std::uint64_t n = 0;
+  in.get(n);
+  frames_.clear();
+  for (std::uint64_t k = 0; k < n && !in.done(); ++k) {
+    Frame f;
+    in.get(f.time), in.get(f.file);
+    frames_.push_back(f);
+  }
+}
+
 void PvdIndex::write(const std::string& path) const {
   std::ostringstream s;
   s.precision(10);

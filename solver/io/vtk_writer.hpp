@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/checkpoint.hpp"
+
 namespace suffosion::io {
 
 struct ImageField {
@@ -29,6 +31,8 @@ class PvdIndex {
   void add(double time_si, const std::string& relative_file) { frames_.push_back({time_si, relative_file}); }
   void write(const std::string& path) const;  // atomic: written beside, then renamed
   std::size_t size() const { return frames_.size(); }
+  void save(CheckpointWriter& out) const;  // the frames listed so far, for a resumed run
+  void load(CheckpointReader& in);
 
  private:
   struct Frame {

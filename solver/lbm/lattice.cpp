@@ -85,6 +85,31 @@ Lattice<T>::Lattice(const LatticeConfig& config)
 }
 
 template <class T>
+void Lattice<T>::save(CheckpointWriter& out) const {
+  out.put(std::int32_t(nx_)), out.put(std::int32_t(ny_));
+  out.put_raw(f_.get(), 9 * n_ * sizeof(T));
+  out.put(flags_), out.put(owner_), out.put(bodies_), out.put(swept_bodies_), out.put(pending_);
+  out.put(turned_fluid_), out.put(turned_solid_), out.put(steps_);
+  for (const SideCondition& side : config_.sides) out.put(side.density);
+}
+
+template <class T>
+void Lattice<T>::load(CheckpointReader& in) {
+  std::int32_t nx = 0, ny = 0;
+  in.get(nx), in.get(ny);
+  if (nx != nx_ || ny != ny_)
+    throw IoError(in.path(), "the checkpoint's lattice is " + std::to_string(nx) + " x " + std::to_string(ny) +
+                                 ", the scene's " + std::to_string(nx_) + " x " + std::to_string(ny_),
+                  "resume with the scene that wrote the checkpoint");
+  in.get_raw(f_.get(), 9 * n_ * sizeof(T));
+  in.get(flags_), in.get(owner_), in.get(bodies_), in.get(swept_bodies_), in.get(pending_);
+  in.get(turned_fluid_), in.get(turned_solid_), in.get(steps_);
+  for (SideCondition& side : config_.sides) in.get(side.density);
+  all_dirty_ = dirty_ = true;
+  update_topology();
+}
+
+template <class T>
 std::size_t Lattice<T>::incoming_slot(std::size_t nd, int i, bool odd) const {
   if (odd) return std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]);
   return std::size_t(i) * n_ + nd;
@@ -299,11 +324,13 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
   out.edges.clear();
   out.moving.clear();
   out.pressure.clear();
+  out.dead_ends.clear();
   Row& row_out = out;
   for (x = x0; x <= x1; ++x) {
     const std::size_t nd = node(x, y);
     if (flags_[nd] != fluid_flag) continue;
     int pressure_side = -1;
+    int blocked = 0;  // directions whose source is a solid or a wall
     for (int i = 1; i < 9; ++i) {
       const auto here = std::uint32_t(std::size_t(i) * n_ + nd);
       const auto there = std::uint32_t(std::size_t(opposite[i]) * n_ + std::size_t(std::ptrdiff_t(nd) - offset_[i]));
@@ -311,6 +338,7 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
       if (ux >= 0 && ux < nx_ && uy >= 0 && uy < ny_) {
         const std::size_t src = node(ux, uy);
         if (flags_[src] != solid_flag) continue;
+        ++blocked;
         if (!owner_.empty() && owner_[src] >= 0)
           row_out.moving.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
         else
@@ -319,7 +347,7 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
       }
       const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
       if (sxn >= 0 && sxn < nx_ && syn >= 0 && syn < ny_) {  // periodic image
-        if (flags_[node(sxn, syn)] == solid_flag) row_out.edges.push_back({here, there, T(0)});
+        if (flags_[node(sxn, syn)] == solid_flag) row_out.edges.push_back({here, there, T(0)}), ++blocked;
         continue;
       }
       const int side = outside_side(sxn, syn);
@@ -329,9 +357,11 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
       } else {
         const double cu = cx[i] * sc.wall_ux + cy[i] * sc.wall_uy;
         row_out.edges.push_back({here, there, T(6.0 * d2q9::w[i] * cu)});
+        ++blocked;
       }
     }
     if (pressure_side >= 0) row_out.pressure.push_back({std::int32_t(nd), std::int8_t(pressure_side)});
+    if (blocked >= 7) row_out.dead_ends.push_back(std::int32_t(nd));
   }
   if (&out == &row) return;
   // Partial rebuild: the entries of nodes x0 .. x1 replace theirs (each list is in node order).
@@ -347,6 +377,15 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
   splice(row.edges, fresh.edges, link_node);
   splice(row.moving, fresh.moving, link_node);
   splice(row.pressure, fresh.pressure, [](const PressureNode& p) { return std::size_t(p.node); });
+  splice(row.dead_ends, fresh.dead_ends, [](std::int32_t nd) { return std::size_t(nd); });
+}
+
+template <class T>
+std::vector<std::array<int, 2>> Lattice<T>::dead_ends() const {
+  std::vector<std::array<int, 2>> out;
+  for (const Row& r : rows_)
+    for (std::int32_t nd : r.dead_ends) out.push_back({int(nd % sx_) - 1, int(nd / sx_) - 1});
+  return out;
 }
 
 template <class T>

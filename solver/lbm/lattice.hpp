@@ -31,6 +31,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/checkpoint.hpp"
 #include "lbm/trt.hpp"
 
 namespace suffosion::lbm {
@@ -92,6 +93,9 @@ class Lattice {
     return n;
   }
   void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
+  // Fluid nodes with at most one fluid (or pressure-side) neighbour among their eight, as of the last
+  // topology update: dead ends that carry no flow (the coupling fills those beside a grain, see Coupler).
+  std::vector<std::array<int, 2>> dead_ends() const;
 
   // Moving bodies. set_owner marks a solid node as part of body `body` (-1: a fixed solid); ownership
   // changes take effect with the mask. bodies() must hold the state of every body before each step.
@@ -103,6 +107,13 @@ class Lattice {
   // Drops the momentum the mapping has handed over since the last step: for the first mapping of bodies
   // into a fluid at set-up, which is not a physical exchange.
   void forget_mapping_momentum() { pending_.clear(); }
+
+  // Checkpoints (core/checkpoint.hpp): populations, mask, owners, bodies and pending momentum, between
+  // steps. load() goes onto a lattice of the same configuration; it rebuilds the spans and links from the
+  // mask and sets the boundary slots again (the same values: each is a copy from the fluid side), so that
+  // the resumed run continues bit for bit.
+  void save(CheckpointWriter& out) const;
+  void load(CheckpointReader& in);
 
   // Every fluid node at equilibrium with the given density and velocity.
   void initialise(double rho, double ux, double uy);
@@ -193,6 +204,7 @@ class Lattice {
     std::vector<EdgeLink> edges;
     std::vector<MovingLink> moving;
     std::vector<PressureNode> pressure;
+    std::vector<std::int32_t> dead_ends;  // nodes with at most one open neighbour, in node order
     std::uint32_t fluid = 0;
   };
   std::vector<Row> rows_;

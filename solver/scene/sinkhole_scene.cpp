@@ -91,6 +91,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.dem_substeps = int(dem.integer("substeps", 2, 1, 1000));
   s.dem_time_step = dem.number("time_step", 1.5e-5, 1e-9, 1.0);
   s.force_relaxation = dem.number("fluid_force_relaxation", 1.0, 1e-3, 1.0);
+  s.fill_dead_ends = dem.boolean("fill_dead_ends", true);
   dem.finish();
 
   TableReader run = root.table("run");
@@ -99,6 +100,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   TableReader out = root.table("output");
   s.output_interval = out.number("interval", 0.01, 0.0, 1e4);
   s.series_interval = out.number("series_interval", 0.005, 0.0, 1e4);
+  s.checkpoint_interval = out.number("checkpoint_interval", 0.1, 0.0, 1e4);
   s.write_vtk = out.boolean("vtk", true);
   s.write_png = out.boolean("png", true);
   out.finish();
@@ -127,10 +129,10 @@ std::string SinkholeScene::resolved_toml() const {
                               {"restitution", restitution}, {"friction", friction}, {"moment_arm", moment_arm},
                               {"damage_rate", damage_rate}, {"damage_threshold", damage_threshold},
                               {"damage_exponent", damage_exponent}, {"hydraulic_ratio", hydraulic_ratio},
-                              {"fluid_force_relaxation", force_relaxation},
+                              {"fluid_force_relaxation", force_relaxation}, {"fill_dead_ends", fill_dead_ends},
                               {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
   t.insert("run", toml::table{{"duration", duration}});
-  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"vtk", write_vtk}, {"png", write_png}});
+  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"checkpoint_interval", checkpoint_interval}, {"vtk", write_vtk}, {"png", write_png}});
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
     << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"

@@ -37,11 +37,13 @@ struct SinkholeScene {
   double damage_rate = 0.0, damage_threshold = 0.5, damage_exponent = 2.0;
   double hydraulic_ratio = 0.8;
   double force_relaxation = 1.0;  // weight of each new fluid load (1: none); see coupling::CouplingConfig
+  bool fill_dead_ends = true;     // dead-end fluid nodes beside a grain join it; see coupling::CouplingConfig
   int dem_substeps = 2;
   double dem_time_step = 1.5e-5;  // s, DEM step of a dry scene (a wet one takes the LBM step / substeps)
   // run and outputs
   double duration = 0.1, output_interval = 0.01;  // s; pictures and VTK frames at output_interval
   double series_interval = 0.005;  // s: time series and profiles (0: at output_interval)
+  double checkpoint_interval = 0.1;  // s between checkpoints (0: only when interrupted)
   bool write_vtk = true, write_png = true;
 
   double bond_strength() const;  // C = Coh (rho_s - rho_f) g pi r^2

@@ -47,7 +47,8 @@ std::unique_ptr<units::UnitSystem> check_sinkhole_scene(scene::SinkholeScene& s,
 }
 
 template <class T>
-SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log) : scene_(std::move(sc)) {
+SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, CheckpointReader* resume)
+    : scene_(std::move(sc)) {
   scene::SinkholeScene& s = scene_;
   units_ = check_sinkhole_scene(s, log);
   dt_ = units_ ? units_->dt_si() : s.dem_time_step * s.dem_substeps;
@@ -77,19 +78,29 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log) : sc
   ps.seed = s.seed;
   ps.dem = dc;
   ps.bond = false;
-  dem::Grains grains = scene::make_packing(ps, &packing_).grains();
+  dem::Grains grains;  // a resumed run takes its grains from the checkpoint
+  if (resume)
+    resume->get(packing_), resume->get(steps_), resume->get(eroded_mass_), resume->get(bonds_initial_),
+        resume->get(grains_initial_);
+  else
+    grains = scene::make_packing(ps, &packing_).grains();
   floor_y_ = s.conduit_height + s.wall_thickness;
   const double top = s.total_height();
-  for (double& y : grains.y) y += floor_y_;
+  if (!resume)
+    for (double& y : grains.y) y += floor_y_;
   left_ = 0.5 * (s.length - s.orifice), right_ = 0.5 * (s.length + s.orifice);
   std::vector<dem::Wall> walls = {{0.0, floor_y_, left_, floor_y_},          {right_, floor_y_, s.length, floor_y_},
                                   {left_, s.conduit_height, left_, floor_y_}, {right_, s.conduit_height, right_, floor_y_},
                                   {0.0, 0.0, 0.0, top},                      {s.length, 0.0, s.length, top}};
   dc.fluid_density = s.fluid ? s.units.fluid_density_si : 0.0;
   dem_ = std::make_unique<dem::DemSystem>(std::move(grains), walls, dc);
-  if (s.bonded()) bonds_initial_ = dem_->bond_contacts(ps.bond_gap);
-  grains_initial_ = dem_->grains().size();
-  log << "sample: " << packing_.grains << " grains (solid fraction " << packing_.solid_fraction << "), "
+  if (resume) {
+    dem_->load(*resume);
+  } else {
+    if (s.bonded()) bonds_initial_ = dem_->bond_contacts(ps.bond_gap);
+    grains_initial_ = dem_->grains().size();
+  }
+  log << (resume ? "resumed sample: " : "sample: ") << packing_.grains << " grains (solid fraction " << packing_.solid_fraction << "), "
       << bonds_initial_ << " bonds, C = " << s.bond_strength() << " N/m (Coh = " << s.cohesion_number << ")\n";
   if (!s.fluid) {
     log << "dry scene: no fluid, " << s.dem_substeps << " DEM steps of " << dc.time_step << " s per step\n";
@@ -126,9 +137,24 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log) : sc
   cc.hydraulic_ratio = s.hydraulic_ratio;
   cc.dem_substeps = s.dem_substeps;
   cc.force_relaxation = s.force_relaxation;
+  cc.fill_dead_ends = s.fill_dead_ends;
   coupler_ = std::make_unique<coupling::Coupler<T>>(*lattice_, *dem_, cc);
+  if (resume) {  // after the coupler's own set-up, which the checkpoint overrides
+    lattice_->load(*resume);
+    coupler_->load(*resume);
+  }
   log << "lattice " << lc.nx << " x " << lc.ny << " nodes (" << (sizeof(T) == 4 ? "float" : "double")
       << "), dt = " << dt_ << " s, " << s.dem_substeps << " DEM steps per LBM step\n";
+}
+
+template <class T>
+void SinkholeModel<T>::save(CheckpointWriter& out) const {
+  out.put(packing_), out.put(steps_), out.put(eroded_mass_), out.put(bonds_initial_), out.put(grains_initial_);
+  dem_->save(out);
+  if (lattice_) {
+    lattice_->save(out);
+    coupler_->save(out);
+  }
 }
 
 // The inlet pressure rises linearly from the outlet's over ramp_time: a step would send a pressure front of

@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include "core/checkpoint.hpp"
 #include "coupling/coupler.hpp"
 #include "dem/system.hpp"
 #include "lbm/lattice.hpp"
@@ -30,7 +31,10 @@ class SinkholeModel {
  public:
   // Checks the units (fluid scenes) and the DEM step; SceneError / UnitsError with the key and the fix.
   // Notes (a raised lattice speed, warnings) go to `log`.
-  SinkholeModel(scene::SinkholeScene scene, std::ostream& log);
+  // With `resume`, the state is read from a checkpoint written by save() for the same scene, instead of
+  // depositing a new sample.
+  SinkholeModel(scene::SinkholeScene scene, std::ostream& log, CheckpointReader* resume = nullptr);
+  void save(CheckpointWriter& out) const;
 
   void step();  // one LBM step with its DEM sub-steps (dry: one DEM step), then the erosion
 

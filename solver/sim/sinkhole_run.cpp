@@ -8,10 +8,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <memory>
 #include <ostream>
 #include <sstream>
 
 #include "analysis/profiles.hpp"
+#include "core/checkpoint.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "dem/stress.hpp"
@@ -32,12 +34,36 @@ std::string numbered(const char* stem, int frame, const char* ext) {
   return buf;
 }
 
+// How far a run's outputs had got at a checkpoint: the bytes of each series file and the frames written.
+struct OutputProgress {
+  std::uint64_t bytes[3] = {0, 0, 0};  // timeseries.csv, profiles_column.csv, profiles_across.csv
+  std::int32_t frame = 0;
+  io::PvdIndex grains_pvd, fluid_pvd;
+
+  void save(CheckpointWriter& out) const {
+    for (std::uint64_t b : bytes) out.put(b);
+    out.put(frame);
+    grains_pvd.save(out);
+    fluid_pvd.save(out);
+  }
+  void load(CheckpointReader& in) {
+    for (std::uint64_t& b : bytes) in.get(b);
+    in.get(frame);
+    grains_pvd.load(in);
+    fluid_pvd.load(in);
+  }
+};
+
+constexpr const char* series_files[3] = {"timeseries.csv", "profiles_column.csv", "profiles_across.csv"};
+
 // The outputs of a run: time series and profiles at the series interval, pictures and VTK frames at the
-// output interval.
+// output interval. A resumed run cuts its series files back to what they held at the checkpoint (rows
+// written after it are written again, identically) and appends.
 template <class T>
 class Outputs {
  public:
-  Outputs(const SinkholeModel<T>& model, const std::string& dir) : m_(model), dir_(dir) {
+  Outputs(const SinkholeModel<T>& model, const std::string& dir, const OutputProgress* resumed)
+      : m_(model), dir_(dir) {
     const scene::SinkholeScene& sc = m_.scene();
     // Solid-fraction profiles for the erosion analysis: the central column from the conduit's bottom to
     // two grain radii above the cover, and across the whole cover; bins of one grain radius.
@@ -48,15 +74,29 @@ class Outputs {
     pg_.bin = sc.mean_radius;
     pg_.z_min = -m_.floor_y();
     pg_.z_max = sc.height + 2.0 * sc.mean_radius;
-    series_.open(path("timeseries.csv"));
-    column_.open(path("profiles_column.csv"));
-    across_.open(path("profiles_across.csv"));
+    std::ofstream* files[3] = {&series_, &column_, &across_};
+    for (int k = 0; k < 3; ++k) {
+      const std::string p = path(series_files[k]);
+      if (resumed) {
+        std::error_code ec;
+        if (fs::file_size(p, ec) < resumed->bytes[k] || ec)
+          throw IoError(p, "the file is shorter than at the checkpoint", "run the scene again without --resume");
+        fs::resize_file(p, resumed->bytes[k]);
+      }
+      files[k]->open(p, resumed ? std::ios::app : std::ios::trunc);
+    }
     if (!series_ || !column_ || !across_)
       throw IoError(dir_, "cannot write the run's series", "check the output folder is writable and has room");
-    series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
-               "grain_kinetic_energy_j_m,grains,wall_s\n";
-    column_ << "time_s,height_m,solid_fraction\n";
-    across_ << "time_s,x_m,solid_fraction\n";
+    if (resumed) {
+      frame_ = resumed->frame;
+      grains_pvd_ = resumed->grains_pvd;
+      fluid_pvd_ = resumed->fluid_pvd;
+    } else {
+      series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
+                 "grain_kinetic_energy_j_m,grains,wall_s\n";
+      column_ << "time_s,height_m,solid_fraction\n";
+      across_ << "time_s,x_m,solid_fraction\n";
+    }
     series_ << std::setprecision(8);
     column_ << std::setprecision(8);
     across_ << std::setprecision(8);
@@ -116,6 +156,19 @@ class Outputs {
     ++frame_;
   }
 
+  OutputProgress progress() {
+    OutputProgress p;
+    std::ofstream* files[3] = {&series_, &column_, &across_};
+    for (int k = 0; k < 3; ++k) {
+      files[k]->flush();
+      p.bytes[k] = std::uint64_t(files[k]->tellp());
+    }
+    p.frame = frame_;
+    p.grains_pvd = grains_pvd_;
+    p.fluid_pvd = fluid_pvd_;
+    return p;
+  }
+
   void close() {
     series_.close();
     column_.close();
@@ -156,13 +209,47 @@ class Outputs {
   int frame_ = 0;
 };
 
+// A checkpoint: the resolved scene (a resumed run must use the same), the wall time so far, the initial
+// surface level, the outputs' progress, then the model.
+template <class T>
+void write_checkpoint(const std::string& file, const SinkholeModel<T>& model, double wall_s, double surface_initial,
+                      Outputs<T>& out) {
+  CheckpointWriter w;
+  w.put(model.scene().resolved_toml());
+  w.put(wall_s);
+  w.put(surface_initial);
+  out.progress().save(w);
+  model.save(w);
+  w.save(file);
+}
+
 template <class T>
 SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRunOptions& opt, std::ostream& log) {
   SinkholeRunResult result;
   fs::create_directories(opt.out_dir);
-  SinkholeModel<T> model(scene, log);
-  const scene::SinkholeScene& sc = model.scene();
   auto path = [&](const std::string& f) { return (fs::path(opt.out_dir) / f).string(); };
+  const std::string checkpoint = path("checkpoint.bin");
+  std::unique_ptr<CheckpointReader> resume;
+  OutputProgress resumed;
+  double wall_before = 0.0;  // wall time of the run up to its checkpoint
+  if (opt.resume) {
+    resume = std::make_unique<CheckpointReader>(checkpoint);
+    scene::SinkholeScene probe = scene;
+    std::ostringstream quiet;
+    check_sinkhole_scene(probe, quiet);
+    std::string text;
+    resume->get(text);
+    if (text != probe.resolved_toml())
+      throw SceneError(scene.source, "the scene differs from the one the checkpoint in " + opt.out_dir + " was written with",
+                       "resume with the same scene file (see scene.resolved.toml there), or run without --resume");
+    resume->get(wall_before);
+    resume->get(result.surface_initial);
+    resumed.load(*resume);
+  }
+  SinkholeModel<T> model(scene, log, resume.get());
+  if (resume && !resume->done())
+    throw IoError(checkpoint, "the checkpoint holds more than this scene's state", "run the scene again without --resume");
+  const scene::SinkholeScene& sc = model.scene();
   io::write_file_atomic(path("scene.resolved.toml"), sc.resolved_toml());
   if (model.units()) io::write_file_atomic(path("units.txt"), model.units()->report(sc.limits));
   result.bond_strength = sc.bond_strength();
@@ -170,33 +257,48 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   result.grains_initial = model.grains_initial();
   result.lattice_nodes = model.lattice() ? std::size_t(model.lattice()->nx()) * std::size_t(model.lattice()->ny()) : 0;
 
-  Outputs<T> out(model, opt.out_dir);
+  Outputs<T> out(model, opt.out_dir, resume ? &resumed : nullptr);
   const double dt = model.dt();
   const auto total_steps = std::int64_t(std::ceil(sc.duration / dt - 1e-9));
   const auto interval =
       sc.output_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.output_interval / dt)) : total_steps;
   const auto series_interval =
       sc.series_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.series_interval / dt)) : interval;
+  const auto checkpoint_interval =
+      sc.checkpoint_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.checkpoint_interval / dt)) : -1;
   const bool show = opt.progress && isatty(STDERR_FILENO);
   Stopwatch clock, since_print;
-  result.surface_initial = model.surface_level();
+  auto wall = [&] { return wall_before + clock.seconds(); };
+  if (!resume) result.surface_initial = model.surface_level();
+  const std::int64_t first = model.steps() + 1;
+  if (resume) log << "resumed at t = " << model.time() << " s (step " << model.steps() << ")\n";
   try {
-    out.record(0.0);
-    out.picture();
-    for (std::int64_t s = 1; s <= total_steps; ++s) {
+    if (!resume) {
+      out.record(0.0);
+      out.picture();
+    }
+    for (std::int64_t s = first; s <= total_steps; ++s) {
       model.step();
-      const bool stopping = opt.stop && opt.stop->load();
-      const bool last = s == total_steps || stopping;
-      if (s % series_interval == 0 || last) out.record(clock.seconds());
-      if (s % interval == 0 || last) out.picture();
+      const bool stopping = (opt.stop && opt.stop->load()) || s == opt.stop_at_step;
+      const bool series_due = s % series_interval == 0 || s == total_steps;
+      const bool frame_due = s % interval == 0 || s == total_steps;
+      if (series_due) out.record(wall());
+      if (frame_due) out.picture();
+      // The checkpoint holds the outputs up to here; what a stop adds below (the state it stopped in) is cut
+      // off again by a resumed run, which writes the same rows and frames at their regular times.
+      if (stopping || (checkpoint_interval > 0 && s % checkpoint_interval == 0 && s != total_steps))
+        write_checkpoint(checkpoint, model, wall(), result.surface_initial, out);
       if (stopping) {
+        if (!series_due) out.record(wall());
+        if (!frame_due) out.picture();
         result.status = "interrupted";
-        result.message = "interrupted at t = " + std::to_string(model.time()) + " s (step " + std::to_string(s) + ")";
+        result.message = "interrupted at t = " + std::to_string(model.time()) + " s (step " + std::to_string(s) +
+                         "); continue with --resume";
         break;
       }
       if (show && since_print.seconds() > 1.0) {
         since_print.restart();
-        const double rate = double(s) / clock.seconds();
+        const double rate = double(s - first + 1) / clock.seconds();
         std::fprintf(stderr, "\r  t = %.4f / %.4f s   %.0f steps/s   eroded %.3g kg/m   ETA %.0f s   ", model.time(),
                      sc.duration, rate, model.eroded_mass(), double(total_steps - s) / rate);
       }
@@ -217,16 +319,17 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
                                                   result.message + "\nPartial outputs: failed_partial/\n");
     log << "run failed: " << result.message << "\n";
     result.steps = model.steps();
-    result.wall_s = clock.seconds();
+    result.wall_s = wall();
     return result;
   }
   out.close();
+  if (result.status.empty()) fs::remove(checkpoint);  // finished: nothing to resume
   if (show) std::fprintf(stderr, "\n");
   if (result.status.empty()) result.status = "finished";
   const dem::DemSystem& dem = model.dem();
   result.steps = model.steps();
   result.simulated = model.time();
-  result.wall_s = clock.seconds();
+  result.wall_s = wall();
   result.eroded_mass = model.eroded_mass();
   result.grains_final = dem.grains().size();
   result.bonds_broken = dem.bonds().size() - dem.intact_bonds();

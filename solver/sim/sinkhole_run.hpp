@@ -19,6 +19,10 @@ struct SinkholeRunOptions {
   // Set from outside (a SIGINT/SIGTERM handler) to stop the run after the current step; the run then
   // writes what it has and reports status "interrupted".
   const std::atomic<bool>* stop = nullptr;
+  std::int64_t stop_at_step = -1;  // > 0: stop there as if interrupted (a run done in pieces)
+  // Continue from out_dir/checkpoint.bin (written at output.checkpoint_interval and when interrupted); the
+  // scene must be the one the checkpoint was written with.
+  bool resume = false;
 };
 
 struct SinkholeRunResult {

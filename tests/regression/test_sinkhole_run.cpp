@@ -94,3 +94,70 @@ TEST_CASE("a dry scene allocates no lattice; a cohesionless one creates no bonds
   CHECK(w.lattice_nodes == 200u * 200u);
   CHECK(w.bonds_initial == 0);
 }
+
+TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit",
+          "[regression][sinkhole][checkpoint]") {
+  scene::SinkholeScene s = demo();
+  s.duration = 0.012;  // 400 steps
+  s.output_interval = 0.006;
+  s.series_interval = 0.001;
+  s.checkpoint_interval = 0.0;
+  s.write_png = false;
+  const auto whole = run(s, "suffosion_test_whole");
+  REQUIRE(whole.status == "finished");
+
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_pieces";
+  fs::remove_all(out);
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = out.string();
+  opt.stop_at_step = 157;  // between two series rows and two frames
+  std::ostringstream log;
+  const auto first = sim::run_sinkhole_scene(s, opt, log);
+  REQUIRE(first.status == "interrupted");
+  REQUIRE(fs::exists(out / "checkpoint.bin"));
+  opt.stop_at_step = -1;
+  opt.resume = true;
+  const auto second = sim::run_sinkhole_scene(s, opt, log);
+  REQUIRE(second.status == "finished");
+  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));  // finished: nothing left to resume
+  CHECK(second.steps == whole.steps);
+  CHECK(second.surface_initial == whole.surface_initial);
+  CHECK(second.surface_final == whole.surface_final);  // exact: the same operations in the same order
+
+  // The series and profiles, every column but the wall time, are the same to the last digit written.
+  auto without_wall = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::string line, all;
+    while (std::getline(in, line)) all += line.substr(0, line.rfind(',')) + "\n";
+    return all;
+  };
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const fs::path ref = fs::temp_directory_path() / "suffosion_test_whole";
+  CHECK(without_wall(out / "timeseries.csv") == without_wall(ref / "timeseries.csv"));
+  CHECK(text(out / "profiles_column.csv") == text(ref / "profiles_column.csv"));
+  CHECK(text(out / "profiles_across.csv") == text(ref / "profiles_across.csv"));
+  CHECK(text(out / "grains.pvd") == text(ref / "grains.pvd"));
+  CHECK(text(out / "grains_000002.vtp") == text(ref / "grains_000002.vtp"));  // the last frame: every grain
+
+  // A changed scene is refused, and a corrupt checkpoint is reported, not read.
+  opt.out_dir = (fs::temp_directory_path() / "suffosion_test_bad_resume").string();
+  fs::remove_all(opt.out_dir);
+  opt.stop_at_step = 100;
+  opt.resume = false;
+  REQUIRE(sim::run_sinkhole_scene(s, opt, log).status == "interrupted");
+  scene::SinkholeScene other = s;
+  other.inlet_pressure = 900.0;
+  opt.resume = true;
+  CHECK_THROWS_WITH(sim::run_sinkhole_scene(other, opt, log), Catch::Contains("differs"));
+  {
+    std::fstream f(fs::path(opt.out_dir) / "checkpoint.bin", std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(5000);
+    f.put('\x5a');
+  }
+  CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
+}

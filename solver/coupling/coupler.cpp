@@ -34,6 +34,7 @@ Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const Couplin
 template <class T>
 void Coupler<T>::save(CheckpointWriter& out) const {
   out.put(cover_), out.put(covered_nodes_), out.put(pockets_), out.put(timing_);
+  out.put(wall_vx_), out.put(wall_vy_), out.put(wall_omega_), out.put(last_vx_), out.put(last_vy_), out.put(last_omega_);
   // The fluid loads held on the grains (the relaxation's memory), which the constructor resets.
   const dem::Grains& g = dem_.grains();
   out.put(g.ext_fx), out.put(g.ext_fy), out.put(g.ext_torque);
@@ -43,6 +44,7 @@ template <class T>
 void Coupler<T>::load(CheckpointReader& in) {
   const std::size_t nodes = cover_.size();
   in.get(cover_), in.get(covered_nodes_), in.get(pockets_), in.get(timing_);
+  in.get(wall_vx_), in.get(wall_vy_), in.get(wall_omega_), in.get(last_vx_), in.get(last_vy_), in.get(last_omega_);
   dem::Grains& g = dem_.grains();
   in.get(g.ext_fx), in.get(g.ext_fy), in.get(g.ext_torque);
   if (cover_.size() != nodes)
@@ -53,14 +55,30 @@ void Coupler<T>::load(CheckpointReader& in) {
 
 template <class T>
 void Coupler<T>::update_bodies() {
-  // Body states in lattice units, for the moving bounce-back and the refill.
+  // Body states in lattice units, for the moving bounce-back and the refill: the positions of now, the
+  // velocities the fluid is to see (wall_vx_ ..., set by advance_wall_velocities).
   const dem::Grains& g = dem_.grains();
   std::vector<lbm::Body>& bodies = lattice_.bodies();
   bodies.resize(g.size());
   const double dx = config_.dx_si, to_lattice_velocity = config_.dt_si / dx;
   for (std::size_t k = 0; k < g.size(); ++k)
     bodies[k] = {(g.x[k] - config_.origin_x_si) / dx, (g.y[k] - config_.origin_y_si) / dx,
-                 g.vx[k] * to_lattice_velocity, g.vy[k] * to_lattice_velocity, g.omega[k] * config_.dt_si};
+                 wall_vx_[k] * to_lattice_velocity, wall_vy_[k] * to_lattice_velocity, wall_omega_[k] * config_.dt_si};
+}
+
+template <class T>
+void Coupler<T>::advance_wall_velocities() {
+  const dem::Grains& g = dem_.grains();
+  const std::size_t n = g.size();
+  if (last_vx_.size() != n) last_vx_ = g.vx, last_vy_ = g.vy, last_omega_ = g.omega;  // the first step
+  wall_vx_.resize(n), wall_vy_.resize(n), wall_omega_.resize(n);
+  const double w = config_.average_wall_velocity ? 0.5 : 0.0;  // weight of the last step's velocity
+  for (std::size_t k = 0; k < n; ++k) {
+    wall_vx_[k] = (1.0 - w) * g.vx[k] + w * last_vx_[k];
+    wall_vy_[k] = (1.0 - w) * g.vy[k] + w * last_vy_[k];
+    wall_omega_[k] = (1.0 - w) * g.omega[k] + w * last_omega_[k];
+  }
+  last_vx_ = g.vx, last_vy_ = g.vy, last_omega_ = g.omega;
 }
 
 template <class T>
@@ -68,6 +86,7 @@ void Coupler<T>::map_grains() {
   const dem::Grains& g = dem_.grains();
   const int nx = lattice_.nx(), ny = lattice_.ny();
   const double dx = config_.dx_si;
+  advance_wall_velocities();
   update_bodies();
   const std::vector<lbm::Body>& bodies = lattice_.bodies();
   // Previous cover tagged as -2 - grain; then the new cover written over it, grain by grain (the first
@@ -220,6 +239,12 @@ std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
   }
   covered_nodes_ = std::move(kept_nodes);
   const std::size_t removed = dem_.remove_grains(keep);
+  for (auto* v : {&wall_vx_, &wall_vy_, &wall_omega_, &last_vx_, &last_vy_, &last_omega_}) {
+    std::size_t to = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (keep[k]) (*v)[to++] = (*v)[k];
+    v->resize(to);
+  }
   update_bodies();
   lattice_.update_topology();
   return removed;

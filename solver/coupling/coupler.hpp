@@ -34,6 +34,10 @@ struct CouplingConfig {
   // the side wall until the run stopped at |u| = 0.4 (step 7911), whatever the magic parameter (1/12, 3/16,
   // 1/4) and with or without the torque fed back.
   bool fill_dead_ends = true;
+  // The velocity of a grain's surface in the bounce-back is the mean of its velocities at the start of
+  // this LBM step and of the last (the grain's mean velocity over the last step, as its displacement is).
+  // Off, the fluid sees the velocity of now. See README ("Findings worth keeping") for what it cures.
+  bool average_wall_velocity = true;
 };
 
 // Wall-clock seconds spent in each part of the step, summed over the steps done.
@@ -63,6 +67,7 @@ class Coupler {
 
  private:
   void update_bodies();
+  void advance_wall_velocities();  // once per step, before the mapping
   void map_grains();
   void apply_fluid_loads();
   void fill_dead_ends(std::vector<std::int32_t>& fresh);  // during map_grains: pockets join their grain
@@ -73,6 +78,8 @@ class Coupler {
   std::vector<std::int32_t> cover_;          // grain covering each interior node (y * nx + x), or -1
   std::vector<std::int32_t> covered_nodes_;  // the nodes with cover_ >= 0
   std::vector<std::int32_t> pockets_;        // covered_nodes_ that are dead ends filled by fill_dead_ends
+  std::vector<double> wall_vx_, wall_vy_, wall_omega_;  // m/s, rad/s: what the bounce-back sees, per grain
+  std::vector<double> last_vx_, last_vy_, last_omega_;  // the grains' velocities at the last mapping
   CouplingTiming timing_;
 };
 

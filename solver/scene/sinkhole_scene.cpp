@@ -92,6 +92,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.dem_time_step = dem.number("time_step", 1.5e-5, 1e-9, 1.0);
   s.force_relaxation = dem.number("fluid_force_relaxation", 1.0, 1e-3, 1.0);
   s.fill_dead_ends = dem.boolean("fill_dead_ends", true);
+  s.average_wall_velocity = dem.boolean("average_wall_velocity", true);
   dem.finish();
 
   TableReader run = root.table("run");
@@ -130,6 +131,7 @@ std::string SinkholeScene::resolved_toml() const {
                               {"damage_rate", damage_rate}, {"damage_threshold", damage_threshold},
                               {"damage_exponent", damage_exponent}, {"hydraulic_ratio", hydraulic_ratio},
                               {"fluid_force_relaxation", force_relaxation}, {"fill_dead_ends", fill_dead_ends},
+                              {"average_wall_velocity", average_wall_velocity},
                               {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
   t.insert("run", toml::table{{"duration", duration}});
   t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"checkpoint_interval", checkpoint_interval}, {"vtk", write_vtk}, {"png", write_png}});

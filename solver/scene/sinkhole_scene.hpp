@@ -38,6 +38,7 @@ struct SinkholeScene {
   double hydraulic_ratio = 0.8;
   double force_relaxation = 1.0;  // weight of each new fluid load (1: none); see coupling::CouplingConfig
   bool fill_dead_ends = true;     // dead-end fluid nodes beside a grain join it; see coupling::CouplingConfig
+  bool average_wall_velocity = true;  // the bounce-back sees the grain's mean velocity over the last step
   int dem_substeps = 2;
   double dem_time_step = 1.5e-5;  // s, DEM step of a dry scene (a wet one takes the LBM step / substeps)
   // run and outputs

@@ -138,6 +138,7 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   cc.dem_substeps = s.dem_substeps;
   cc.force_relaxation = s.force_relaxation;
   cc.fill_dead_ends = s.fill_dead_ends;
+  cc.average_wall_velocity = s.average_wall_velocity;
   coupler_ = std::make_unique<coupling::Coupler<T>>(*lattice_, *dem_, cc);
   if (resume) {  // after the coupler's own set-up, which the checkpoint overrides
     lattice_->load(*resume);

@@ -161,3 +161,26 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   }
   CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
 }
+
+TEST_CASE("without relaxation the packed cover is stable when the bounce-back sees the grains' mean velocity",
+          "[regression][sinkhole][stability]") {
+  // The explicit coupling pumped the neutral period-2 mode of the momentum across 1-node gaps (between a
+  // grain and a wall or another grain): with the velocity of now in the bounce-back the demo cover stopped
+  // at step 293 (|u| > 0.4); the mean over the last step has a zero at that frequency.
+  scene::SinkholeScene s = demo();
+  s.force_relaxation = 1.0;
+  s.fill_dead_ends = false;
+  s.duration = 0.05;  // 1667 steps
+  s.output_interval = 0.0;
+  s.write_png = s.write_vtk = false;
+  s.average_wall_velocity = false;
+  const auto now = run(s, "suffosion_test_velocity_now");
+  CHECK(now.status == "failed");
+  CHECK(now.steps < 1667);
+  s.average_wall_velocity = true;
+  const auto mean = run(s, "suffosion_test_velocity_mean");
+  INFO(mean.message);
+  CHECK(mean.status == "finished");
+  CHECK(mean.steps == 1667);
+  CHECK(mean.bonds_broken == 0);
+}

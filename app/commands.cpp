@@ -353,6 +353,55 @@ int make_sample(const SampleOptions& o) {
   return 0;
 }
 
+int verify_sinkhole(const std::string& scene_path, bool long_form) {
+  // The resolution ladder of issue 5: one scene at 5, 7 and 10 nodes per grain diameter in double, and at
+  // 10 in float; regime, t0 and lambda from the program's own analysis, with the wall time of each run.
+  const std::string path =
+      !scene_path.empty() ? scene_path : long_form ? "data/scenes/paper_dropout.toml" : "data/scenes/small_sinkhole.toml";
+  std::ifstream in(path);
+  if (!in)
+    throw SceneError(path, "cannot read the scene", "run from the project's folder, or give a sinkhole scene (--scene)");
+  std::stringstream text;
+  text << in.rdbuf();
+  const scene::SinkholeScene base = scene::read_sinkhole_scene(text.str(), path);
+  std::printf("Resolution ladder of %s (H = %.3g m, %.4g s simulated per run)\n", base.name.c_str(), base.height,
+              base.duration);
+  std::printf("%10s %9s %15s %10s %10s %10s %8s %10s %10s\n", "nodes/d", "storage", "regime", "confidence", "t0 s",
+              "lambda m", "lambda/H", "steps", "wall s");
+  const std::filesystem::path root = std::filesystem::temp_directory_path() / "suffosion_verify_sinkhole";
+  struct Rung {
+    double nodes;
+    const char* precision;
+  };
+  for (const Rung& rung : {Rung{5, "double"}, Rung{7, "double"}, Rung{10, "double"}, Rung{10, "float"}}) {
+    scene::SinkholeScene s = base;
+    s.units.nodes_per_diameter = rung.nodes;
+    s.precision = rung.precision;
+    s.write_png = s.write_vtk = false;
+    s.checkpoint_interval = 0.0;
+    // dx grows as the resolution falls: the lattice speed stays, so dt = dx / c grows and the DEM needs
+    // more sub-steps for the same DEM step.
+    s.dem_substeps = std::max(1, int(std::ceil(base.dem_substeps * base.units.nodes_per_diameter / rung.nodes - 1e-9)));
+    const std::string dir = (root / (std::to_string(int(rung.nodes)) + "_" + rung.precision)).string();
+    std::filesystem::remove_all(dir);
+    sim::SinkholeRunOptions opt;
+    opt.out_dir = dir;
+    std::ostringstream log;
+    const sim::SinkholeRunResult r = sim::run_sinkhole_scene(s, opt, log);
+    if (r.status != "finished") {
+      std::printf("%10.0f %9s %15s   (%s)\n", rung.nodes, rung.precision, r.status.c_str(), r.message.substr(0, 80).c_str());
+      continue;
+    }
+    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
+    std::printf("%10.0f %9s %15s %10.2f %10.4g %10.4g %8.3f %10lld %10.1f\n", rung.nodes, rung.precision,
+                analysis::regime_name(a.regime.regime), a.regime.confidence,
+                a.regime.onset.found ? a.regime.onset.t0 : NAN, a.lambda.found ? a.lambda.width : NAN,
+                a.lambda.found ? a.lambda.width / base.height : NAN, (long long)r.steps, r.wall_s);
+  }
+  std::printf("runs in %s\n", root.string().c_str());
+  return 0;
+}
+
 int verify_coupling(bool long_form) {
   std::printf("Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s\n");
   std::printf("%12s %14s %10s %8s %10s %10s %10s\n", "nodes/diam", "velocity m/s", "Re", "C_D", "DEM sub", "steps",

@@ -50,6 +50,11 @@ int main(int argc, char** argv) {
   auto* verify_coupling = verify->add_subcommand("coupling", "Settling grain: terminal velocity against resolution");
   verify_coupling->add_flag("--long", long_form, "Add 32 nodes per diameter (minutes)");
 
+  std::string ladder_scene;
+  auto* verify_sinkhole = verify->add_subcommand("sinkhole", "Resolution ladder of a sinkhole scene: regime, t0, lambda, wall time");
+  verify_sinkhole->add_flag("--long", long_form, "The paper's dropout scene (hours) instead of the small scene");
+  verify_sinkhole->add_option("--scene", ladder_scene, "Another sinkhole scene")->check(CLI::ExistingFile);
+
   suffosion::app::SampleOptions sample_opt;
   auto* sample = app.add_subcommand("sample", "Deposit, trim and bond a cover-soil sample (DEM only: no fluid)");
   sample->add_option("--length", sample_opt.length, "Sample length L (m)")->capture_default_str()->check(CLI::PositiveNumber);
@@ -70,6 +75,7 @@ int main(int argc, char** argv) {
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);
     if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
+    if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

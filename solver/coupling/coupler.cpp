@@ -238,6 +238,9 @@ std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
     kept_nodes.push_back(idx);
   }
   covered_nodes_ = std::move(kept_nodes);
+  // The lattice's per-grain memory follows the new numbers: without it the links rebuilt below took the
+  // velocity of another grain (the one that had the number before) for a step after every removal.
+  lattice_.renumber_bodies(renumber);
   const std::size_t removed = dem_.remove_grains(keep);
   for (auto* v : {&wall_vx_, &wall_vy_, &wall_omega_, &last_vx_, &last_vy_, &last_omega_}) {
     std::size_t to = 0;

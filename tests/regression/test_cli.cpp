@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace fs = std::filesystem;
@@ -113,4 +114,35 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   CHECK_THAT(refused.output, Catch::Contains("dem.substeps"));
   const Outcome list2 = run("runs --store " + (dir / "suffosion.sqlite").string());
   CHECK_THAT(list2.output, Catch::Contains("failed") && Catch::Contains("2 runs"));
+}
+
+TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
+          "[regression][cli][sinkhole]") {
+  const std::string out = (std::filesystem::temp_directory_path() / "suffosion_ladder.txt").string();
+  const std::string cmd = std::string("cd ") + SUFFOSION_SOURCE_DIR + " && " + SUFFOSION_BINARY + " verify sinkhole > " + out + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(out);
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(in, line))
+    if (line.find("double") != std::string::npos || line.find("float") != std::string::npos) rows.push_back(line);
+  REQUIRE(rows.size() == 4);
+  // Every rung reports a regime, or says it failed and why (5 nodes per diameter leave gaps under one
+  // node: that rung went unstable at 2 threads and not at 1); the 10-node rungs must run.
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    INFO(rows[k]);
+    const bool regime_found = rows[k].find("dropout") != std::string::npos ||
+                              rows[k].find("cavity") != std::string::npos ||
+                              rows[k].find("subsidence") != std::string::npos ||
+                              rows[k].find("undecided") != std::string::npos;
+    const bool failed_with_reason = rows[k].find("failed") != std::string::npos && rows[k].find("(") != std::string::npos;
+    CHECK((regime_found || (k < 2 && failed_with_reason)));
+  }
+  auto regime = [](const std::string& r) {
+    std::istringstream s(r);
+    std::string nodes, storage, word;
+    s >> nodes >> storage >> word;
+    return word;
+  };
+  CHECK(regime(rows[2]) == regime(rows[3]));  // 10 nodes: double and float
 }

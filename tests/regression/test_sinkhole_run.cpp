@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "analysis/sinkhole_analysis.hpp"
 #include "scene/sinkhole_scene.hpp"
 #include "sim/sinkhole_run.hpp"
 
@@ -183,4 +184,35 @@ TEST_CASE("without relaxation the packed cover is stable when the bounce-back se
   CHECK(mean.status == "finished");
   CHECK(mean.steps == 1667);
   CHECK(mean.bonds_broken == 0);
+}
+
+TEST_CASE("the small scene's regimes: a weak cover under a low load drops out, a strong one under a high "
+          "load leaves a stable cavity", "[regression][sinkhole][regime]") {
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/small_sinkhole.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), "small_sinkhole.toml");
+  s.write_png = s.write_vtk = false;
+  const fs::path weak = fs::temp_directory_path() / "suffosion_test_regime_weak";
+  REQUIRE(run(s, weak.filename().string()).status == "finished");
+  std::ostringstream log;
+  const auto a = data::analyse_sinkhole_run(weak.string(), log);
+  INFO(a.regime.evidence);
+  CHECK(a.regime.regime == analysis::Regime::dropout);
+  CHECK(a.regime.onset.found);
+  CHECK(a.lambda.found);
+
+  // Coh = 95 at 4 kPa: bonds break over the orifice at 0.25 s, grains leave until 0.4 s, then nothing.
+  s.cohesion_number = 95.0;
+  s.inlet_pressure = 4000.0;
+  s.units.velocity_scale_si = 3.0;  // the jet through the orifice: c is raised to 30 m/s
+  s.duration = 0.5;
+  const fs::path strong = fs::temp_directory_path() / "suffosion_test_regime_strong";
+  const auto r = run(s, strong.filename().string());
+  REQUIRE(r.status == "finished");
+  CHECK(r.eroded_mass > 0.0);
+  const auto b = data::analyse_sinkhole_run(strong.string(), log);
+  INFO(b.regime.evidence);
+  CHECK(b.regime.regime == analysis::Regime::stable_cavity);
+  CHECK_FALSE(b.regime.onset.found);
 }

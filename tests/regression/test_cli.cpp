@@ -102,6 +102,17 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   std::ofstream(short_scene) << s;
   const Outcome r = run("run " + short_scene.string() + " --out " + (dir / "demo").string());
   CHECK(r.code == 0);
+  CHECK(r.output.find('\r') == std::string::npos);  // no progress bar when the output is not a terminal
+  CHECK_THAT(r.output, Catch::Contains("regime: stable cavity"));  // the analysis ran at the end
+  CHECK(fs::exists(dir / "demo" / "analysis.md"));
+  CHECK(fs::exists(dir / "demo" / "space_time_column.png"));
+  const Outcome again = run("analyse 1 --store " + (dir / "suffosion.sqlite").string());
+  CHECK(again.code == 0);
+  CHECK_THAT(again.output, Catch::Contains("run 1 (demo_sinkhole, finished)"));
+  const Outcome checked = run("validate " + short_scene.string());
+  CHECK(checked.code == 0);
+  CHECK_THAT(checked.output, Catch::Contains("200 x 200 nodes") && Catch::Contains("scene ok"));
+  CHECK_FALSE(fs::exists(dir / "demo2"));  // validate runs nothing
   const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
   CHECK(list.code == 0);
   CHECK_THAT(list.output, Catch::Contains("demo_sinkhole") && Catch::Contains("finished") && Catch::Contains("1 runs"));

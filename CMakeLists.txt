@@ -22,6 +22,7 @@ include(cmake/version.cmake)
 
 add_subdirectory(solver)
 add_subdirectory(data)
+add_subdirectory(calibration)
 add_subdirectory(app)
 if(SUFFOSION_BENCH)
   add_subdirectory(bench)

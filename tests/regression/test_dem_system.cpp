@@ -102,7 +102,7 @@ TEST_CASE("a settled bonded packing stays at rest", "[regression][dem]") {
   CHECK(s.intact_bonds() == s.bonds().size());
 }
 
-TEST_CASE("same seed, same sample; and the same result at 1 and 2 threads, to the bit", "[regression][dem]") {
+TEST_CASE("same seed, same sample, and the same result at 1 and 2 threads, to the bit", "[regression][dem]") {
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   DemSystem a = scene::make_packing(small_sample(11));

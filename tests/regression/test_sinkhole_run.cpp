@@ -68,7 +68,7 @@ TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][s
   CHECK(r.front_height > 0.0);
 }
 
-TEST_CASE("a dry scene allocates no lattice; a cohesionless one creates no bonds", "[regression][sinkhole]") {
+TEST_CASE("a dry scene allocates no lattice, and a cohesionless one creates no bonds", "[regression][sinkhole]") {
   scene::SinkholeScene s = demo();
   s.fluid = false;
   s.cohesion_number = 0.0;

@@ -23,7 +23,7 @@ const char* header =
     "grain_kinetic_energy_j_m,grains,wall_s\n";
 }  // namespace
 
-TEST_CASE("a run goes from running to finished with its results and series; a second opening sees it",
+TEST_CASE("a run goes from running to finished with its results and series, and a second opening sees it",
           "[unit][store]") {
   const fs::path db = fresh("suffosion_test_store.sqlite");
   std::int64_t id = 0;

@@ -56,7 +56,7 @@ TEST_CASE("a lattice velocity of 0.3 is refused with the key and the speed that 
   }
 }
 
-TEST_CASE("34 kPa at c = 10 m/s is refused; raising the speed picks the smallest c that passes", "[unit][units]") {
+TEST_CASE("34 kPa at c = 10 m/s is refused, and raising the speed picks the smallest c that passes", "[unit][units]") {
   UnitInputs in = paper();
   in.pressure_scale_si = 34000;  // 102 % compressibility error
   UnitSystem u(in);
@@ -75,7 +75,7 @@ TEST_CASE("34 kPa at c = 10 m/s is refused; raising the speed picks the smallest
   CHECK(raised.warnings().size() == 1);
 }
 
-TEST_CASE("tau = 0.5001 is warned with the speed that restores 0.51; tau <= 1/2 is refused", "[unit][units]") {
+TEST_CASE("tau = 0.5001 is warned with the speed that restores 0.51, and tau <= 1/2 is refused", "[unit][units]") {
   UnitInputs in = paper();
   // tau - 1/2 = 3 nu / (c dx)  ->  c = 3 nu / (1e-4 dx) gives tau = 0.5001
   in.lattice_speed_si = 3 * 4e-5 / (1e-4 * 3e-4);

@@ -1,0 +1,86 @@
+#include "traction_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+#include "scene/packing.hpp"
+
+namespace suffosion::calibration {
+
+TractionResult run_traction_test(const TractionSpec& t) {
+  if (!(t.length > 2.0 * t.grip_width + 4.0 * t.mean_radius))
+    throw SceneError("traction.length", "the sample is not longer than its two grips and two grains",
+                     "lengthen the sample or narrow the grips (traction.grip_width)");
+  if (!(t.bond_strength > 0.0))
+    throw SceneError("traction.bond_strength", "a traction test needs bonds", "give a positive bond strength C");
+  Stopwatch clock;
+  const double r_min = t.mean_radius * (1.0 - t.radius_spread);
+  const double m_min = 2500.0 * M_PI * r_min * r_min;
+  const double dt = 0.15 * 2.0 * std::sqrt(m_min / t.normal_stiffness);
+  dem::DemConfig laws = scene::cover_soil_laws(dt, t.bond_strength, t.mean_radius);
+  laws.contact.kn = laws.bond.kn = t.normal_stiffness;
+  laws.contact.kt = laws.bond.kt = 0.25 * t.normal_stiffness;
+  laws.contact.mu = t.friction;
+
+  // The sample, deposited and trimmed as the sinkhole sample is; then freed of its box and of gravity, and
+  // bonded at the same gap.
+  scene::PackingSpec ps;
+  ps.length = t.length;
+  ps.height = t.height;
+  ps.mean_radius = t.mean_radius;
+  ps.radius_spread = t.radius_spread;
+  ps.seed = t.seed;
+  ps.dem = laws;
+  ps.bond = false;
+  dem::Grains g = scene::make_packing(ps).grains();
+  laws.gravity = {0.0, 0.0};
+  const double wave_speed = 2.0 * t.mean_radius * std::sqrt(t.normal_stiffness / (2500.0 * M_PI * t.mean_radius * t.mean_radius));
+  {
+    // Out of its box and without gravity the settled packing springs back a little: let it, before the
+    // bonds are made, or bonds made at the compressed distances would start in tension (a sample at
+    // C = 10 N/m broke at 9 Pa that way).
+    dem::DemSystem free(std::move(g), {}, laws);
+    free.run(std::int64_t(std::ceil(40.0 * t.length / wave_speed / dt)));
+    g = free.grains();
+    for (std::size_t k = 0; k < g.size(); ++k) g.vx[k] = g.vy[k] = g.omega[k] = 0.0;
+  }
+
+  // Grips, and the pull: each platen moves at half the rate, apart.
+  const double failure_strain = t.bond_strength / (t.normal_stiffness * 2.0 * t.mean_radius);
+  const double speed = failure_strain * t.length / (t.wave_passes * t.length / wave_speed);  // m/s, grip separation
+  std::vector<std::int8_t> grip(g.size(), 0);  // -1 left, +1 right
+  for (std::size_t k = 0; k < g.size(); ++k) {
+    if (g.x[k] - g.r[k] < t.grip_width) grip[k] = -1;
+    else if (g.x[k] + g.r[k] > t.length - t.grip_width) grip[k] = 1;
+    if (!grip[k]) continue;
+    g.driven[k] = dem::drive_all;
+    g.vx[k] = 0.5 * speed * grip[k];
+    g.vy[k] = g.omega[k] = 0.0;
+  }
+  dem::DemSystem s(std::move(g), {}, laws);
+  TractionResult r;
+  r.bonds = s.bond_contacts(ps.bond_gap);
+  r.grains = s.grains().size();
+
+  // Pull until the force has fallen to a third of its peak, or to five nominal failure strains.
+  const auto record_every = std::max<std::int64_t>(1, std::int64_t(failure_strain * t.length / speed / dt / 200.0));
+  const double max_time = 5.0 * failure_strain * t.length / speed;
+  while (s.time() < max_time) {
+    s.step();
+    double pull = 0.0;  // force of the sample on the right grip, tension positive
+    for (std::size_t k = 0; k < s.grains().size(); ++k)
+      if (grip[k] > 0) pull -= s.grains().fx[k];
+    const double stress = pull / t.height, opening = speed * s.time();
+    if (stress > r.peak_stress) r.peak_stress = stress, r.peak_displacement = opening;
+    if (s.steps() % record_every == 0) r.displacement.push_back(opening), r.stress.push_back(stress);
+    if (r.peak_stress > 0.0 && stress < r.peak_stress / 3.0 && opening > r.peak_displacement) break;
+  }
+  r.kappa = r.peak_stress * 2.0 * t.mean_radius / t.bond_strength;
+  r.steps = s.steps();
+  r.wall_s = clock.seconds();
+  return r;
+}
+
+}  // namespace suffosion::calibration

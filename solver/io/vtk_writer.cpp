@@ -113,7 +113,7 @@ void write_vti(const std::string& path, const ImageGrid& g, const std::vector<Im
 
 void PvdIndex::save(CheckpointWriter& out) const {
   out.put(std::uint64_t(frames_.size()));
-  for (const Frame& f : frames_) out.put(f.time), out.put(f.file);
+  for (const Frame& f : frames_) out.put(f.time), out.put(f.file), out.put(std::int32_t(f.part));
 }
 
 void PvdIndex::load(CheckpointReader& in) {
@@ -122,7 +122,9 @@ void PvdIndex::load(CheckpointReader& in) {
   frames_.clear();
   for (std::uint64_t k = 0; k < n && !in.done(); ++k) {
     Frame f;
-    in.get(f.time), in.get(f.file);
+    std::int32_t part = 0;
+    in.get(f.time), in.get(f.file), in.get(part);
+    f.part = part;
     frames_.push_back(f);
   }
 }
@@ -133,7 +135,7 @@ void PvdIndex::write(const std::string& path) const {
   s << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     << "  <Collection>\n";
   for (const auto& f : frames_)
-    s << "    <DataSet timestep=\"" << f.time << "\" group=\"\" part=\"0\" file=\"" << f.file << "\"/>\n";
+    s << "    <DataSet timestep=\"" << f.time << "\" group=\"\" part=\"" << f.part << "\" file=\"" << f.file << "\"/>\n";
   s << "  </Collection>\n</VTKFile>\n";
   write_file_atomic(path, s.str());
 }

@@ -28,7 +28,11 @@ void write_vti(const std::string& path, const ImageGrid& grid, const std::vector
 // A .pvd index of frames (time in seconds, file relative to the index).
 class PvdIndex {
  public:
-  void add(double time_si, const std::string& relative_file) { frames_.push_back({time_si, relative_file}); }
+  // A frame; frames of one time with different parts (a fluid field and its grains) open in ParaView as
+  // one multi-block data set.
+  void add(double time_si, const std::string& relative_file, int part = 0) {
+    frames_.push_back({time_si, relative_file, part});
+  }
   void write(const std::string& path) const;  // atomic: written beside, then renamed
   std::size_t size() const { return frames_.size(); }
   void save(CheckpointWriter& out) const;  // the frames listed so far, for a resumed run
@@ -38,6 +42,7 @@ class PvdIndex {
   struct Frame {
     double time;
     std::string file;
+    int part = 0;
   };
   std::vector<Frame> frames_;
 };

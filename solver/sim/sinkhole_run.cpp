@@ -38,19 +38,21 @@ std::string numbered(const char* stem, int frame, const char* ext) {
 struct OutputProgress {
   std::uint64_t bytes[3] = {0, 0, 0};  // timeseries.csv, profiles_column.csv, profiles_across.csv
   std::int32_t frame = 0;
-  io::PvdIndex grains_pvd, fluid_pvd;
+  io::PvdIndex grains_pvd, fluid_pvd, run_pvd;
 
   void save(CheckpointWriter& out) const {
     for (std::uint64_t b : bytes) out.put(b);
     out.put(frame);
     grains_pvd.save(out);
     fluid_pvd.save(out);
+    run_pvd.save(out);
   }
   void load(CheckpointReader& in) {
     for (std::uint64_t& b : bytes) in.get(b);
     in.get(frame);
     grains_pvd.load(in);
     fluid_pvd.load(in);
+    run_pvd.load(in);
   }
 };
 
@@ -91,6 +93,7 @@ class Outputs {
       frame_ = resumed->frame;
       grains_pvd_ = resumed->grains_pvd;
       fluid_pvd_ = resumed->fluid_pvd;
+      run_pvd_ = resumed->run_pvd;
     } else {
       series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
                  "grain_kinetic_energy_j_m,grains,wall_s\n";
@@ -144,6 +147,7 @@ class Outputs {
       io::write_vtp(path(gname), dem, stress);
       grains_pvd_.add(m_.time(), gname);
       grains_pvd_.write(path("grains.pvd"));
+      run_pvd_.add(m_.time(), gname, 1);
       if (lat) {
         const std::string fname = numbered("fluid", frame_, "vti");
         const double dx = m_.units()->dx_si();
@@ -151,7 +155,9 @@ class Outputs {
                       {{"pressure_pa", 1, fluid.pressure}, {"velocity_m_s", 3, fluid.velocity}}, &fluid.solid);
         fluid_pvd_.add(m_.time(), fname);
         fluid_pvd_.write(path("fluid.pvd"));
+        run_pvd_.add(m_.time(), fname, 0);
       }
+      run_pvd_.write(path("run.pvd"));  // fluid and grains together
     }
     ++frame_;
   }
@@ -166,6 +172,7 @@ class Outputs {
     p.frame = frame_;
     p.grains_pvd = grains_pvd_;
     p.fluid_pvd = fluid_pvd_;
+    p.run_pvd = run_pvd_;
     return p;
   }
 
@@ -205,7 +212,7 @@ class Outputs {
   std::string dir_;
   analysis::ProfileGeometry pg_;
   std::ofstream series_, column_, across_;
-  io::PvdIndex grains_pvd_, fluid_pvd_;
+  io::PvdIndex grains_pvd_, fluid_pvd_, run_pvd_;
   int frame_ = 0;
 };
 
@@ -359,7 +366,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
        << " s, fluid " << result.timing.fluid << " s, grains " << result.timing.grains << " s |\n";
   md << "\nFiles: `timeseries.csv`, `profiles_column.csv`, `profiles_across.csv`, `force_network_*.png`, "
         "`stress_determinant_*.png`"
-     << (sc.fluid ? ", `speed_*.png`, `fluid.pvd`" : "") << ", `grains.pvd` (ParaView), `scene.resolved.toml`"
+     << (sc.fluid ? ", `speed_*.png`, `fluid.pvd`" : "") << ", `grains.pvd`, `run.pvd` (ParaView: both together), `scene.resolved.toml`"
      << (sc.fluid ? ", `units.txt`" : "") << ".\n";
   io::write_file_atomic(path("summary.md"), md.str());
   return result;

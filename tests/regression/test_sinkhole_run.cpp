@@ -43,8 +43,9 @@ TEST_CASE("the demo sinkhole runs, holds at 1 kPa and writes its series and pict
   CHECK(r.bonds_broken == 0);
   CHECK(std::abs(r.surface_final - r.surface_initial) < 1e-4);  // the surface holds (0.1 mm)
   const fs::path out = fs::temp_directory_path() / "suffosion_test_sinkhole";
-  for (const char* f : {"timeseries.csv", "summary.md", "grains.pvd", "force_network_000005.png", "speed_000005.png",
-                        "scene.resolved.toml", "units.txt"})
+  for (const char* f : {"timeseries.csv", "profiles_column.csv", "profiles_across.csv", "summary.md", "grains.pvd",
+                        "fluid.pvd", "run.pvd", "fluid_000005.vti", "force_network_000005.png",
+                        "stress_determinant_000005.png", "speed_000005.png", "scene.resolved.toml", "units.txt"})
     CHECK(fs::exists(out / f));
   std::ifstream series(out / "timeseries.csv");
   std::string line;

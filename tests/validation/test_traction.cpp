@@ -2,6 +2,7 @@
 // strength, and it is quasi-static (the peak barely moves when the loading rate halves).
 #include <catch2/catch.hpp>
 
+#include "lab/lab_results.hpp"
 #include "traction_test.hpp"
 
 using namespace suffosion;
@@ -32,4 +33,19 @@ TEST_CASE("the traction test is quasi-static: halving the rate moves the peak by
                << t.wave_passes);
   CHECK(std::abs(slow.peak_stress - fast.peak_stress) / slow.peak_stress < 0.05);
   CHECK(slow.steps > fast.steps);
+}
+
+TEST_CASE("the virtual lab file holds what the simulator gives at C = 10 N/m", "[validation][calibration]") {
+  const auto rows = data::read_lab_results(std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv");
+  REQUIRE(rows.size() == 3);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    calibration::TractionSpec t;
+    t.seed = k + 1;
+    t.bond_strength = 10.0;
+    t.length = rows[k].sample_length;
+    t.height = rows[k].sample_height;
+    t.mean_radius = 0.5 * rows[k].grain_diameter;
+    const auto r = calibration::run_traction_test(t);
+    CHECK(rows[k].peak_stress == Approx(r.peak_stress).epsilon(1e-5));  // the file keeps 6 digits
+  }
 }

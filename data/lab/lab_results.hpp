@@ -1,0 +1,27 @@
+#pragma once
+// Lab results for the calibration (issue 6), one CSV file read with fast-cpp-csv-parser. Lines starting
+// with '#' are comments: a file says there which values are measured, on what, and from where. Columns
+// (SI units in their names; the order is free, unknown columns are errors):
+//   test              "traction" or "shear"
+//   sample_id         text
+//   normal_stress_pa  the normal stress of a shear test (Pa); empty for traction
+//   peak_stress_pa    the peak tensile (traction) or shear stress (Pa), > 0
+//   sample_length_m, sample_height_m, grain_diameter_m   optional (empty: the calibration's defaults)
+//   curve_file        optional: a second CSV (displacement_m, stress_pa) beside this one
+#include <string>
+#include <vector>
+
+namespace suffosion::data {
+
+struct LabResult {
+  std::string test, sample_id, curve_file;
+  double normal_stress = 0.0, peak_stress = 0.0;          // Pa
+  double sample_length = 0.0, sample_height = 0.0, grain_diameter = 0.0;  // m, 0: not given
+  int line = 0;                                            // in the file, for messages
+};
+
+// Throws IoError naming the file, the line and the column, and what to change, for a missing or unknown
+// column, a wrong unit, text in a number, an impossible value or a file without results.
+std::vector<LabResult> read_lab_results(const std::string& path);
+
+}  // namespace suffosion::data

@@ -1,0 +1,57 @@
+// Lab files: a good one is read; bad ones are refused with the file, line, column and fix.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "lab/lab_results.hpp"
+
+using namespace suffosion;
+namespace fs = std::filesystem;
+
+namespace {
+std::string lab_file(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+const std::string header = "test,sample_id,normal_stress_pa,peak_stress_pa,sample_length_m,sample_height_m,grain_diameter_m,curve_file\n";
+}  // namespace
+
+TEST_CASE("a lab file with comments, traction and shear rows is read", "[unit][lab]") {
+  const auto rows = data::read_lab_results(lab_file("lab_good.csv", "# measured by nobody: a test file\n" + header +
+                                                                         "traction,T1,,1200,0.04,0.02,0.003,\n"
+                                                                         "\n"
+                                                                         "shear,S1,5000,4100,,,,s1_curve.csv\n"));
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].test == "traction");
+  CHECK(rows[0].peak_stress == 1200.0);
+  CHECK(rows[0].sample_length == 0.04);
+  CHECK(rows[1].normal_stress == 5000.0);
+  CHECK(rows[1].sample_length == 0.0);  // not given
+  CHECK(rows[1].curve_file == "s1_curve.csv");
+  CHECK(rows[1].line == 5);
+}
+
+TEST_CASE("bad lab files name the file, line and column, and what to change", "[unit][lab]") {
+  using Catch::Contains;
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_text.csv", header + "traction,T1,,12oo,,,,\n")),
+                    Contains("lab_text.csv:2") && Contains("peak_stress_pa") && Contains("not a number"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_unit.csv", "test,sample_id,peak_stress_kpa\ntraction,T1,1.2\n")),
+                    Contains("lab_unit.csv:1") && Contains("peak_stress_kpa") && Contains("peak_stress_pa"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_missing.csv", "test,sample_id\ntraction,T1\n")),
+                    Contains("peak_stress_pa is missing"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_empty.csv", "# nothing yet\n" + header)),
+                    Contains("holds no result"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_shear.csv", header + "shear,S1,,4100,,,,\n")),
+                    Contains("lab_shear.csv:2") && Contains("normal_stress_pa is empty"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_kind.csv", header + "tension,T1,,1200,,,,\n")),
+                    Contains("neither traction nor shear"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_sign.csv", header + "traction,T1,,-5,,,,\n")),
+                    Contains("must be positive"));
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_cols.csv", header + "traction,T1,,1200\n")),
+                    Contains("lab_cols.csv"));  // too few columns: fast-cpp-csv-parser's own message
+  CHECK_THROWS_WITH(data::read_lab_results((fs::temp_directory_path() / "no_such_lab.csv").string()),
+                    Contains("cannot read"));
+}

@@ -9,23 +9,30 @@
 
 namespace suffosion::calibration {
 
-TractionResult run_traction_test(const TractionSpec& t) {
-  if (!(t.length > 2.0 * t.grip_width + 4.0 * t.mean_radius))
-    throw SceneError("traction.length", "the sample is not longer than its two grips and two grains",
-                     "lengthen the sample or narrow the grips (traction.grip_width)");
-  if (!(t.bond_strength > 0.0))
-    throw SceneError("traction.bond_strength", "a traction test needs bonds", "give a positive bond strength C");
-  Stopwatch clock;
+namespace {
+double time_step(const TractionSpec& t) {
   const double r_min = t.mean_radius * (1.0 - t.radius_spread);
   const double m_min = 2500.0 * M_PI * r_min * r_min;
-  const double dt = 0.15 * 2.0 * std::sqrt(m_min / t.normal_stiffness);
-  dem::DemConfig laws = scene::cover_soil_laws(dt, t.bond_strength, t.mean_radius);
+  return 0.15 * 2.0 * std::sqrt(m_min / t.normal_stiffness);
+}
+dem::DemConfig test_laws(const TractionSpec& t) {
+  dem::DemConfig laws = scene::cover_soil_laws(time_step(t), t.bond_strength, t.mean_radius);
   laws.contact.kn = laws.bond.kn = t.normal_stiffness;
   laws.contact.kt = laws.bond.kt = 0.25 * t.normal_stiffness;
   laws.contact.mu = t.friction;
+  return laws;
+}
+double wave_speed(const TractionSpec& t) {
+  return 2.0 * t.mean_radius * std::sqrt(t.normal_stiffness / (2500.0 * M_PI * t.mean_radius * t.mean_radius));
+}
+}  // namespace
 
-  // The sample, deposited and trimmed as the sinkhole sample is; then freed of its box and of gravity, and
-  // bonded at the same gap.
+dem::Grains make_traction_sample(const TractionSpec& t) {
+  if (!(t.length > 2.0 * t.grip_width + 4.0 * t.mean_radius))
+    throw SceneError("traction.length", "the sample is not longer than its two grips and two grains",
+                     "lengthen the sample or narrow the grips (traction.grip_width)");
+  // Deposited and trimmed as the sinkhole sample is.
+  dem::DemConfig laws = test_laws(t);
   scene::PackingSpec ps;
   ps.length = t.length;
   ps.height = t.height;
@@ -35,21 +42,30 @@ TractionResult run_traction_test(const TractionSpec& t) {
   ps.dem = laws;
   ps.bond = false;
   dem::Grains g = scene::make_packing(ps).grains();
+  // Out of its box and without gravity the settled packing springs back a little: let it, before the
+  // bonds are made, or bonds made at the compressed distances would start in tension (a sample at
+  // C = 10 N/m broke at 9 Pa that way).
   laws.gravity = {0.0, 0.0};
-  const double wave_speed = 2.0 * t.mean_radius * std::sqrt(t.normal_stiffness / (2500.0 * M_PI * t.mean_radius * t.mean_radius));
-  {
-    // Out of its box and without gravity the settled packing springs back a little: let it, before the
-    // bonds are made, or bonds made at the compressed distances would start in tension (a sample at
-    // C = 10 N/m broke at 9 Pa that way).
-    dem::DemSystem free(std::move(g), {}, laws);
-    free.run(std::int64_t(std::ceil(40.0 * t.length / wave_speed / dt)));
-    g = free.grains();
-    for (std::size_t k = 0; k < g.size(); ++k) g.vx[k] = g.vy[k] = g.omega[k] = 0.0;
-  }
+  dem::DemSystem free(std::move(g), {}, laws);
+  free.run(std::int64_t(std::ceil(40.0 * t.length / wave_speed(t) / laws.time_step)));
+  g = free.grains();
+  for (std::size_t k = 0; k < g.size(); ++k) g.vx[k] = g.vy[k] = g.omega[k] = 0.0;
+  return g;
+}
+
+TractionResult run_traction_test(const TractionSpec& t, const dem::Grains* sample) {
+  if (!(t.bond_strength > 0.0))
+    throw SceneError("traction.bond_strength", "a traction test needs bonds", "give a positive bond strength C");
+  Stopwatch clock;
+  dem::Grains g = sample ? *sample : make_traction_sample(t);
+  dem::DemConfig laws = test_laws(t);
+  laws.gravity = {0.0, 0.0};
+  const double dt = laws.time_step;
+  const double bond_gap = scene::PackingSpec{}.bond_gap;  // the sinkhole sample's
 
   // Grips, and the pull: each platen moves at half the rate, apart.
   const double failure_strain = t.bond_strength / (t.normal_stiffness * 2.0 * t.mean_radius);
-  const double speed = failure_strain * t.length / (t.wave_passes * t.length / wave_speed);  // m/s, grip separation
+  const double speed = failure_strain * t.length / (t.wave_passes * t.length / wave_speed(t));  // m/s, grip separation
   std::vector<std::int8_t> grip(g.size(), 0);  // -1 left, +1 right
   for (std::size_t k = 0; k < g.size(); ++k) {
     if (g.x[k] - g.r[k] < t.grip_width) grip[k] = -1;
@@ -61,7 +77,7 @@ TractionResult run_traction_test(const TractionSpec& t) {
   }
   dem::DemSystem s(std::move(g), {}, laws);
   TractionResult r;
-  r.bonds = s.bond_contacts(ps.bond_gap);
+  r.bonds = s.bond_contacts(bond_gap);
   r.grains = s.grains().size();
 
   // Pull until the force has fallen to a third of its peak, or to five nominal failure strains.

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "dem/grains.hpp"
+
 namespace suffosion::calibration {
 
 struct TractionSpec {
@@ -32,7 +34,12 @@ struct TractionResult {
   double wall_s = 0.0;
 };
 
+// The sample of a test, deposited, trimmed and relaxed out of its box, not yet bonded: it depends on the
+// sizes, the seed, the stiffness and the friction, not on C, so a calibration makes it once per seed.
+dem::Grains make_traction_sample(const TractionSpec& spec);
+
 // Throws SceneError for impossible inputs (a sample shorter than its two grips, non-positive sizes).
-TractionResult run_traction_test(const TractionSpec& spec);
+// `sample`: one made by make_traction_sample for the same spec (else it is made here).
+TractionResult run_traction_test(const TractionSpec& spec, const dem::Grains* sample = nullptr);
 
 }  // namespace suffosion::calibration

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "lab/lab_results.hpp"
+#include "calibrate.hpp"
 #include "traction_test.hpp"
 
 using namespace suffosion;
@@ -48,4 +49,37 @@ TEST_CASE("the virtual lab file holds what the simulator gives at C = 10 N/m", "
     const auto r = calibration::run_traction_test(t);
     CHECK(rows[k].peak_stress == Approx(r.peak_stress).epsilon(1e-5));  // the file keeps 6 digits
   }
+}
+
+TEST_CASE("round trip: the virtual lab made at C = 10 N/m is fitted back", "[validation][calibration]") {
+  const auto lab = data::read_lab_results(std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv");
+  calibration::CalibrationSpec spec;  // seeds 1, 2, 3: the lab's own samples
+  int infeasible = 0;
+  const auto same = calibration::calibrate_traction(lab, spec, [&](const calibration::Evaluation& e) { infeasible += !e.feasible; });
+  INFO("C = " << same.c << " +- " << same.c_seed_sd << " (seeds), " << same.c_curvature_sd << " (curvature), "
+              << same.evaluations.size() << " evaluations, " << same.wall_s << " s");
+  // The lab rows are three samples, and every simulated seed is compared with every row (the program
+  // cannot know which sample a lab row was): the fit is the C whose mean peak matches the rows' mean, 2.5 %
+  // off here, and the rows' own spread (1201 to 1483 Pa) stays in the misfit.
+  CHECK(same.c == Approx(10.0).epsilon(0.05));
+  CHECK(same.rms_misfit < 0.15);
+  CHECK(same.c_seed_sd > 0.0);
+  CHECK(infeasible == 0);
+  CHECK(same.kappa == Approx(0.4).margin(0.1));
+  // Other samples (seeds 4, 5, 6): the fit moves within the packings' spread (about 10 % per sample).
+  spec.seeds = {4, 5, 6};
+  const auto other = calibration::calibrate_traction(lab, spec);
+  INFO("other seeds: C = " << other.c << " +- " << other.c_seed_sd);
+  CHECK(other.c == Approx(10.0).epsilon(0.15));
+  CHECK(std::abs(other.c - 10.0) < 3.0 * std::max(other.c_seed_sd, 0.1));
+}
+
+TEST_CASE("impossible calibration bounds and seedless specs are refused", "[validation][calibration]") {
+  const auto lab = data::read_lab_results(std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv");
+  calibration::CalibrationSpec spec;
+  spec.c_min = 10.0, spec.c_max = 5.0;
+  CHECK_THROWS_WITH(calibration::calibrate_traction(lab, spec), Catch::Contains("c_min < c_max"));
+  spec = {};
+  spec.seeds.clear();
+  CHECK_THROWS_WITH(calibration::calibrate_traction(lab, spec), Catch::Contains("seed"));
 }

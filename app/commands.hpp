@@ -27,4 +27,12 @@ struct SampleOptions {
 };
 int make_sample(const SampleOptions& options);
 
+struct CalibrateOptions {
+  std::string lab_file, tests = "traction", out_dir = "out/calibration", store_path;
+  int seeds = 3;
+  double c_min = 0.5, c_max = 200.0;
+};
+// Fits C to the lab file's results (issue 6); writes calibration.md, calibration.csv, objective.png.
+int calibrate(const CalibrateOptions& options);
+
 }  // namespace suffosion::app

@@ -64,6 +64,16 @@ int main(int argc, char** argv) {
   sample->add_option("--seed", sample_opt.seed, "Random seed")->capture_default_str();
   sample->add_option("--out", sample_opt.out_dir, "Output folder")->capture_default_str();
 
+  suffosion::app::CalibrateOptions cal;
+  auto* calibrate = app.add_subcommand("calibrate", "Fit the bond strength C to lab results (simulated tests, NLopt)");
+  calibrate->add_option("lab", cal.lab_file, "Lab results (CSV, see README)")->required()->check(CLI::ExistingFile);
+  calibrate->add_option("--tests", cal.tests, "Tests to fit (traction)")->capture_default_str();
+  calibrate->add_option("--seeds", cal.seeds, "Packing seeds per evaluation")->capture_default_str()->check(CLI::Range(1, 100));
+  calibrate->add_option("--c-min", cal.c_min, "Lower bound of C (N/m)")->capture_default_str();
+  calibrate->add_option("--c-max", cal.c_max, "Upper bound of C (N/m)")->capture_default_str();
+  calibrate->add_option("--out", cal.out_dir, "Output folder")->capture_default_str();
+  calibrate->add_option("--store", cal.store_path, "Results store (default: beside the output folder)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir);
@@ -77,6 +87,7 @@ int main(int argc, char** argv) {
     if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
     if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
+    if (*calibrate) return suffosion::app::calibrate(cal);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

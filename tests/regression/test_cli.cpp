@@ -157,3 +157,21 @@ TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and fl
   };
   CHECK(regime(rows[2]) == regime(rows[3]));  // 10 nodes: double and float
 }
+
+TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it; a bad lab file exits 2",
+          "[regression][cli][calibration]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_calibrate";
+  fs::remove_all(dir);
+  const std::string lab = std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv";
+  const Outcome r = run("calibrate " + lab + " --seeds 2 --out " + (dir / "cal").string());
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("C = ") && Catch::Contains("Coh = "));
+  for (const char* f : {"calibration.md", "calibration.csv", "objective.png"}) CHECK(fs::exists(dir / "cal" / f));
+  const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
+  CHECK_THAT(list.output, Catch::Contains("calibration") && Catch::Contains("finished"));
+  const fs::path bad = dir / "bad_lab.csv";
+  std::ofstream(bad) << "test,sample_id,peak_stress_pa\ntraction,T1,twelve hundred\n";
+  const Outcome refused = run("calibrate " + bad.string() + " --out " + (dir / "cal2").string());
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.output, Catch::Contains("bad_lab.csv:2") && Catch::Contains("peak_stress_pa"));
+}

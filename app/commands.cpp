@@ -478,6 +478,50 @@ int calibrate(const CalibrateOptions& o) {
   return 0;
 }
 
+int verify_calibration(bool long_form) {
+  // Error against run time of the calibration: a virtual lab made by the simulator at C = 10 N/m on three
+  // samples (seeds 101-103) is fitted back on other samples (seeds 1..n), for sample sizes, seed counts and
+  // loading rates.
+  std::printf("Calibration of C against a virtual lab at C = 10 N/m (lab samples: seeds 101-103)\n");
+  std::printf("%14s %8s %7s %8s %10s %10s %10s %12s %10s\n", "sample", "grains", "seeds", "passes", "C N/m",
+              "error %", "seed sd", "evaluations", "wall s");
+  struct Case {
+    double length, height;
+    int seeds;
+    double passes;
+  };
+  std::vector<Case> cases = {{0.04, 0.02, 1, 40}, {0.04, 0.02, 3, 40}, {0.04, 0.02, 3, 80}, {0.08, 0.04, 3, 40}};
+  if (long_form) cases.push_back({0.16, 0.08, 3, 40}), cases.push_back({0.08, 0.04, 6, 40});
+  for (const Case& c : cases) {
+    calibration::CalibrationSpec spec;
+    spec.traction.length = c.length;
+    spec.traction.height = c.height;
+    spec.traction.wave_passes = c.passes;
+    std::vector<data::LabResult> lab;
+    std::size_t grains = 0;
+    for (std::uint64_t seed = 101; seed <= 103; ++seed) {
+      calibration::TractionSpec t = spec.traction;
+      t.seed = seed;
+      t.bond_strength = 10.0;
+      const auto r = calibration::run_traction_test(t);
+      grains = r.grains;
+      data::LabResult row;
+      row.test = "traction";
+      row.sample_id = "virtual-" + std::to_string(seed);
+      row.peak_stress = r.peak_stress;
+      lab.push_back(row);
+    }
+    spec.seeds.clear();
+    for (int k = 1; k <= c.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
+    const auto fit = calibration::calibrate_traction(lab, spec);
+    char size[32];
+    std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 100 * c.height);
+    std::printf("%14s %8zu %7d %8.0f %10.4g %10.2f %10.3g %12zu %10.1f\n", size, grains, c.seeds, c.passes, fit.c,
+                100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd, fit.evaluations.size(), fit.wall_s);
+  }
+  return 0;
+}
+
 int verify_coupling(bool long_form) {
   std::printf("Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s\n");
   std::printf("%12s %14s %10s %8s %10s %10s %10s\n", "nodes/diam", "velocity m/s", "Re", "C_D", "DEM sub", "steps",

@@ -16,6 +16,9 @@ int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);
 int verify_coupling(bool long_form);
+// The calibration's error against run time: sample size, seeds and loading rate against the error of the
+// fitted C on a virtual lab, and the wall time.
+int verify_calibration(bool long_form);
 // The resolution ladder (5, 7, 10 nodes per diameter, double; 10 in float) of a sinkhole scene: regime,
 // t0, lambda and wall time. Default scene: data/scenes/small_sinkhole.toml, or paper_dropout.toml (--long).
 int verify_sinkhole(const std::string& scene_path, bool long_form);

@@ -50,6 +50,8 @@ int main(int argc, char** argv) {
   auto* verify_coupling = verify->add_subcommand("coupling", "Settling grain: terminal velocity against resolution");
   verify_coupling->add_flag("--long", long_form, "Add 32 nodes per diameter (minutes)");
 
+  auto* verify_calibration = verify->add_subcommand("calibration", "Fitted C against a virtual lab: size, seeds, rate, wall time");
+  verify_calibration->add_flag("--long", long_form, "Add larger samples and more seeds");
   std::string ladder_scene;
   auto* verify_sinkhole = verify->add_subcommand("sinkhole", "Resolution ladder of a sinkhole scene: regime, t0, lambda, wall time");
   verify_sinkhole->add_flag("--long", long_form, "The paper's dropout scene (hours) instead of the small scene");
@@ -85,6 +87,7 @@ int main(int argc, char** argv) {
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);
     if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
+    if (*verify_calibration) return suffosion::app::verify_calibration(long_form);
     if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);

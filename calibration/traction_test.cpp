@@ -42,12 +42,13 @@ dem::Grains make_traction_sample(const TractionSpec& t) {
   ps.dem = laws;
   ps.bond = false;
   dem::Grains g = scene::make_packing(ps).grains();
-  // Out of its box and without gravity the settled packing springs back a little: let it, before the
-  // bonds are made, or bonds made at the compressed distances would start in tension (a sample at
-  // C = 10 N/m broke at 9 Pa that way).
+  // Without gravity the settled packing springs back a little: let it, in its box (a mould: out of it the
+  // grains drift apart and an 8 cm x 4 cm sample kept 1.1 bonds per grain instead of 1.6), before the bonds
+  // are made, or bonds made at the compressed distances start in tension (a sample at C = 10 N/m broke at
+  // 9 Pa that way). Then the mould goes.
   laws.gravity = {0.0, 0.0};
-  dem::DemSystem free(std::move(g), {}, laws);
-  free.run(std::int64_t(std::ceil(40.0 * t.length / wave_speed(t) / laws.time_step)));
+  dem::DemSystem free(std::move(g), scene::box_walls(t.length, t.height + 2.0 * t.mean_radius), laws);
+  free.run(std::int64_t(std::ceil(10.0 * t.length / wave_speed(t) / laws.time_step)));
   g = free.grains();
   for (std::size_t k = 0; k < g.size(); ++k) g.vx[k] = g.vy[k] = g.omega[k] = 0.0;
   return g;

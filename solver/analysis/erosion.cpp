@@ -115,7 +115,14 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
 
   if (!c.onset.found) {
     const double drop_margin = 1.0 - c.onset.final_drop / (rule.onset.threshold_diameters * d);
-    if (c.late_erosion <= rule.late_erosion_fraction) {
+    if (m_end <= 0.0) {  // the degenerate stable case: said as it is
+      c.regime = Regime::stable_cavity;
+      c.confidence = std::clamp(drop_margin, 0.0, 1.0);
+      std::snprintf(buf, sizeof buf,
+                    "no grain was eroded: the cover held intact (a cavity of zero size; final surface drop %.3g m, "
+                    "damage front at most %.3g m)",
+                    c.onset.final_drop, c.max_front);
+    } else if (c.late_erosion <= rule.late_erosion_fraction) {
       c.regime = Regime::stable_cavity;
       c.confidence = std::clamp(std::min(1.0 - c.late_erosion / rule.late_erosion_fraction, drop_margin), 0.0, 1.0);
       std::snprintf(buf, sizeof buf,

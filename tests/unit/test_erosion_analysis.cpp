@@ -119,6 +119,13 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(std::isnan(c.t_front));
     CHECK(c.onset.t0 == Approx(0.1 + 0.5 * d / 0.02).margin(0.006));
   }
+  SECTION("nothing eroded: stable, and the evidence says the cover held intact") {
+    h.surface = surface(t, 10.0, 0.0);
+    for (std::size_t k = 0; k < t.size(); ++k) h.eroded.push_back(0.0), h.front.push_back(0.01);
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::stable_cavity);
+    CHECK(c.evidence.find("held intact") != std::string::npos);
+  }
   SECTION("still eroding at the end with the surface intact: undecided, not a stable cavity") {
     h.surface = surface(t, 10.0, 0.0);
     for (double ti : t) {

@@ -42,8 +42,9 @@ Evaluation evaluate(Problem& p, double c) {
     for (const auto& row : p.rows)
       for (std::uint64_t seed : p.spec->seeds) {
         const TractionSpec t = test_for(*p.spec, row, seed, c);
-        if (p.samples.size() <= k) p.samples.push_back(make_traction_sample(t));
-        const double peak = run_traction_test(t, &p.samples[k++]).peak_stress;
+        if (p.samples.size() <= k) p.samples.push_back(p.spec->runner ? dem::Grains{} : make_traction_sample(t));
+        const dem::Grains& sample = p.samples[k++];
+        const double peak = p.spec->runner ? p.spec->runner(t, sample) : run_traction_test(t, &sample).peak_stress;
         e.peaks.push_back(peak);
         const double r = (peak - row.peak_stress) / row.peak_stress;
         sum += r * r;

@@ -16,8 +16,13 @@
 
 namespace suffosion::calibration {
 
+// The simulated test the loop runs: the peak stress (Pa) of a spec on its sample. Default: the DEM traction
+// test; a test of the loop itself may give a cheaper stand-in.
+using TractionRunner = std::function<double(const TractionSpec&, const dem::Grains& sample)>;
+
 struct CalibrationSpec {
   std::vector<std::uint64_t> seeds = {1, 2, 3};
+  TractionRunner runner;              // empty: run_traction_test
   double c_min = 0.5, c_max = 200.0;  // N/m, the bounds of the search
   int global_evaluations = 12, local_evaluations = 12;
   TractionSpec traction;              // the test's defaults; a lab row's sizes replace them

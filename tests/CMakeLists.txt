@@ -21,7 +21,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_erosion_analysis.cpp
   unit/test_plot.cpp
   unit/test_coupler.cpp
-  unit/test_lab_results.cpp)
+  unit/test_lab_results.cpp
+  unit/test_calibration_loop.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

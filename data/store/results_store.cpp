@@ -131,19 +131,11 @@ void ResultsStore::reopen_run(std::int64_t id) {
   if (s.step() != SQLITE_DONE) throw IoError(path_, std::string("cannot reopen the run: ") + sqlite3_errmsg(db_), "free disk space");
 }
 
-void ResultsStore::end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
-                           const std::map<std::string, double>& results) {
+template <class Fn>
+void ResultsStore::transaction(Fn&& body) {
   exec("BEGIN IMMEDIATE;");
   try {
-    Statement s(db_, "UPDATE runs SET status = ?, reason = ?, wall_s = ?, ended = ? WHERE id = ?", path_);
-    s.text(1, status).text(2, reason).real(3, wall_s).text(4, now_utc()).integer(5, id);
-    if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
-    Statement r(db_, "INSERT OR REPLACE INTO results (run_id, key, value) VALUES (?, ?, ?)", path_);
-    for (const auto& [k, v] : results) {
-      r.integer(1, id).text(2, k).real(3, v);
-      if (r.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
-      r.reset();
-    }
+    body();
     exec("COMMIT;");
   } catch (...) {
     exec("ROLLBACK;");
@@ -151,10 +143,28 @@ void ResultsStore::end_run(std::int64_t id, const std::string& status, const std
   }
 }
 
+void ResultsStore::put_results(std::int64_t id, const std::map<std::string, double>& results) {
+  Statement r(db_, "INSERT OR REPLACE INTO results (run_id, key, value) VALUES (?, ?, ?)", path_);
+  for (const auto& [k, v] : results) {
+    r.integer(1, id).text(2, k).real(3, v);
+    if (r.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    r.reset();
+  }
+}
+
+void ResultsStore::end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
+                           const std::map<std::string, double>& results) {
+  transaction([&] {
+    Statement s(db_, "UPDATE runs SET status = ?, reason = ?, wall_s = ?, ended = ? WHERE id = ?", path_);
+    s.text(1, status).text(2, reason).real(3, wall_s).text(4, now_utc()).integer(5, id);
+    if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    put_results(id, results);
+  });
+}
+
 void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& quantities,
                               const std::vector<std::vector<double>>& rows) {
-  exec("BEGIN IMMEDIATE;");
-  try {
+  transaction([&] {
     Statement clear(db_, "DELETE FROM timeseries WHERE run_id = ?", path_);
     clear.integer(1, id);
     if (clear.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
@@ -165,33 +175,19 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
         if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
         s.reset();
       }
-    exec("COMMIT;");
-  } catch (...) {
-    exec("ROLLBACK;");
-    throw;
-  }
+  });
 }
 
 void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, double confidence,
                                 const std::string& evidence, const std::map<std::string, double>& numbers) {
-  exec("BEGIN IMMEDIATE;");
-  try {
+  transaction([&] {
     Statement s(db_,
                 "INSERT OR REPLACE INTO analyses (run_id, regime, confidence, evidence, analysed) VALUES (?, ?, ?, ?, ?)",
                 path_);
     s.integer(1, id).text(2, regime).real(3, confidence).text(4, evidence).text(5, now_utc());
     if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
-    Statement r(db_, "INSERT OR REPLACE INTO results (run_id, key, value) VALUES (?, ?, ?)", path_);
-    for (const auto& [k, v] : numbers) {
-      r.integer(1, id).text(2, k).real(3, v);
-      if (r.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
-      r.reset();
-    }
-    exec("COMMIT;");
-  } catch (...) {
-    exec("ROLLBACK;");
-    throw;
-  }
+    put_results(id, numbers);
+  });
 }
 
 std::string ResultsStore::regime(std::int64_t id) const {

@@ -55,6 +55,9 @@ class ResultsStore {
 
  private:
   void exec(const std::string& sql) const;
+  template <class Fn>
+  void transaction(Fn&& body);  // body() inside BEGIN IMMEDIATE .. COMMIT, rolled back when it throws
+  void put_results(std::int64_t id, const std::map<std::string, double>& results);
   std::string path_;
   sqlite3* db_ = nullptr;
 };

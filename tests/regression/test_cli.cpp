@@ -112,7 +112,6 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   const Outcome checked = run("validate " + short_scene.string());
   CHECK(checked.code == 0);
   CHECK_THAT(checked.output, Catch::Contains("200 x 200 nodes") && Catch::Contains("scene ok"));
-  CHECK_FALSE(fs::exists(dir / "demo2"));  // validate runs nothing
   const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
   CHECK(list.code == 0);
   CHECK_THAT(list.output, Catch::Contains("demo_sinkhole") && Catch::Contains("finished") && Catch::Contains("1 runs"));

@@ -33,15 +33,8 @@ dem::Grains make_traction_sample(const TractionSpec& t) {
                      "lengthen the sample or narrow the grips (traction.grip_width)");
   // Deposited and trimmed as the sinkhole sample is.
   dem::DemConfig laws = test_laws(t);
-  scene::PackingSpec ps;
-  ps.length = t.length;
-  ps.height = t.height;
-  ps.mean_radius = t.mean_radius;
-  ps.radius_spread = t.radius_spread;
-  ps.seed = t.seed;
-  ps.dem = laws;
-  ps.bond = false;
-  dem::Grains g = scene::make_packing(ps).grains();
+  dem::Grains g =
+      scene::make_packing(scene::unbonded_sample(t.length, t.height, t.mean_radius, t.radius_spread, t.seed, laws)).grains();
   // Without gravity the settled packing springs back a little: let it, in its box (a mould: out of it the
   // grains drift apart and an 8 cm x 4 cm sample kept 1.1 bonds per grain instead of 1.6), before the bonds
   // are made, or bonds made at the compressed distances start in tension (a sample at C = 10 N/m broke at

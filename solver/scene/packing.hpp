@@ -23,6 +23,21 @@ struct PackingSpec {
   bool bond = true;
 };
 
+// The spec of an unbonded sample of the given size and grains, deposited with the laws `dem` (the
+// sinkhole sample and the lab-test samples are all made this way; each bonds it where it needs to).
+inline PackingSpec unbonded_sample(double length, double height, double mean_radius, double radius_spread,
+                                   std::uint64_t seed, const dem::DemConfig& dem) {
+  PackingSpec ps;
+  ps.length = length;
+  ps.height = height;
+  ps.mean_radius = mean_radius;
+  ps.radius_spread = radius_spread;
+  ps.seed = seed;
+  ps.dem = dem;
+  ps.bond = false;
+  return ps;
+}
+
 struct PackingReport {
   std::size_t grains = 0, bonds = 0;
   double solid_fraction = 0.0;   // grain area / (L H)

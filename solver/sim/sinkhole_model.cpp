@@ -70,14 +70,7 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   dc.time_step = dt_ / s.dem_substeps;
 
   // The sample: deposited dry, trimmed to H, bonded, then placed on the floor (and immersed).
-  scene::PackingSpec ps;
-  ps.length = s.length;
-  ps.height = s.height;
-  ps.mean_radius = s.mean_radius;
-  ps.radius_spread = s.radius_spread;
-  ps.seed = s.seed;
-  ps.dem = dc;
-  ps.bond = false;
+  const scene::PackingSpec ps = scene::unbonded_sample(s.length, s.height, s.mean_radius, s.radius_spread, s.seed, dc);
   dem::Grains grains;  // a resumed run takes its grains from the checkpoint
   if (resume)
     resume->get(packing_), resume->get(steps_), resume->get(eroded_mass_), resume->get(bonds_initial_),

@@ -10,9 +10,7 @@
 #include <sstream>
 
 #include "analysis/sinkhole_analysis.hpp"
-#include "calibrate.hpp"
 #include "io/plot.hpp"
-#include "lab/lab_results.hpp"
 #include "dem/stress.hpp"
 #include "io/grain_output.hpp"
 #include "io/vtk_writer.hpp"
@@ -57,12 +55,12 @@ int run_demo(const std::string& out_dir) {
   return run_and_report(scene::read_fluid_scene(scene::demo_fluid_scene_text(), "embedded:demo_fluid"), out_dir);
 }
 
-namespace {
-
 std::string default_store(const std::string& out_dir) {
   const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
   return ((parent.empty() ? std::filesystem::path(".") : parent) / "suffosion.sqlite").string();
 }
+
+namespace {
 
 // The erosion analysis of a run folder, stored with the run.
 void analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
@@ -154,10 +152,11 @@ int run_scene(const std::string& scene_path, const std::string& out_dir, const s
   std::ifstream in(scene_path);
   std::stringstream text;
   text << in.rdbuf();
-  if (scene::scene_kind(text.str(), scene_path) == "sinkhole")
-    return run_sinkhole(scene_path, text.str(), out_dir, store_path, resume);
+  const std::string kind = scene::scene_kind(text.str(), scene_path);
+  if (kind == "sinkhole") return run_sinkhole(scene_path, text.str(), out_dir, store_path, resume);
   if (resume)
-    throw SceneError("--resume", "fluid scenes run in one piece and keep no checkpoints", "run the scene without --resume");
+    throw SceneError("--resume", kind + " scenes run in one piece and keep no checkpoints", "run the scene without --resume");
+  if (kind == "traction" || kind == "shear") return run_lab_test(scene_path, text.str(), out_dir, store_path);
   scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path);
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
 }
@@ -402,123 +401,6 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
                 a.lambda.found ? a.lambda.width / base.height : NAN, (long long)r.steps, r.wall_s);
   }
   std::printf("runs in %s\n", root.string().c_str());
-  return 0;
-}
-
-int calibrate(const CalibrateOptions& o) {
-  const std::vector<data::LabResult> lab = data::read_lab_results(o.lab_file);
-  if (o.tests != "traction")
-    throw SceneError("--tests", "only the traction test is calibrated so far (the shear test is to come)",
-                     "use --tests traction");
-  calibration::CalibrationSpec spec;
-  spec.seeds.clear();
-  for (int k = 1; k <= o.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
-  spec.c_min = o.c_min;
-  spec.c_max = o.c_max;
-  std::filesystem::create_directories(o.out_dir);
-  std::ifstream lab_in(o.lab_file);
-  std::stringstream lab_text;
-  lab_text << lab_in.rdbuf();
-  data::ResultsStore store(o.store_path.empty() ? default_store(o.out_dir) : o.store_path);
-  const std::int64_t id = store.begin_run("calibration", "calibration", lab_text.str(), std::int64_t(o.seeds),
-                                          SUFFOSION_VERSION, o.out_dir);
-  std::printf("calibrating C on %zu lab results of %s, %d seeds, C in [%g, %g] N/m (run %lld in %s)\n", lab.size(),
-              o.lab_file.c_str(), o.seeds, o.c_min, o.c_max, (long long)id, store.path().c_str());
-  std::vector<std::vector<double>> rows;  // evaluation, C, objective, feasible, wall
-  calibration::CalibrationResult r;
-  try {
-    r = calibration::calibrate_traction(lab, spec, [&](const calibration::Evaluation& e) {
-      rows.push_back({double(rows.size()), e.c, e.objective, e.feasible ? 1.0 : 0.0, e.wall_s});
-      std::printf("  %3zu  C = %10.5g N/m   J = %10.4e   %s %.2f s\n", rows.size(), e.c, e.objective,
-                  e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(), e.wall_s);
-    });
-  } catch (const std::exception& e) {
-    store.end_run(id, "failed", e.what(), 0.0, {});
-    throw;
-  }
-  store.add_series(id, {"evaluation", "c_n_m", "objective", "feasible", "wall_s"}, rows);
-  const double coh = r.c / (1500.0 * 9.81 * M_PI * spec.traction.mean_radius * spec.traction.mean_radius);
-  store.end_run(id, "finished", "", r.wall_s,
-                {{"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
-                 {"objective", r.objective}, {"kappa", r.kappa}, {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}});
-
-  // Report: Markdown and CSV, and the objective against evaluation.
-  const std::string dir = o.out_dir + "/";
-  {
-    std::vector<double> k, j;
-    for (const auto& row : rows) k.push_back(row[0] + 1), j.push_back(std::log10(std::max(row[2], 1e-12)));
-    io::Plot plot(1000, 560, {0.0, double(rows.size()) + 1, "EVALUATION"}, {*std::min_element(j.begin(), j.end()) - 0.2,
-                  *std::max_element(j.begin(), j.end()) + 0.2, "LOG10 OBJECTIVE"}, "CALIBRATION OF C");
-    plot.line(k, j, io::series_colour(0));
-    plot.points(k, j, io::series_colour(1), "EVALUATIONS");
-    io::write_png(dir + "objective.png", plot.finish());
-  }
-  std::ostringstream md, csv;
-  md.precision(5);
-  md << "# Calibration of the bond strength\n\nLab file: `" << o.lab_file << "` (" << lab.size() << " results). Test: "
-     << "traction, " << o.seeds << " packing seeds (the same at every evaluation).\n\n| quantity | value |\n|---|---|\n"
-     << "| fitted C | " << r.c << " N/m |\n| seed-to-seed spread of C | " << r.c_seed_sd << " N/m |\n"
-     << "| standard error from the objective's curvature | " << r.c_curvature_sd << " N/m |\n"
-     << "| cohesion number Coh = C / ((rho_s - rho_f) g pi r^2) | " << coh << " |\n"
-     << "| kappa = sigma_t d / C | " << r.kappa << " |\n| rms relative misfit of the peaks | " << r.rms_misfit << " |\n"
-     << "| evaluations, wall time | " << r.evaluations.size() << ", " << r.wall_s << " s |\n\n"
-     << "| lab sample | measured sigma_t Pa | simulated (mean over seeds) Pa |\n|---|---|---|\n";
-  std::size_t m = 0;
-  for (const auto& row : lab)
-    if (row.test == "traction" && m < r.simulated.size())
-      md << "| " << row.sample_id << " | " << row.peak_stress << " | " << r.simulated[m++] << " |\n";
-  md << "\n![objective](objective.png)\n";
-  csv << "evaluation,c_n_m,objective,feasible,wall_s\n";
-  for (const auto& row : rows) csv << row[0] << "," << row[1] << "," << row[2] << "," << row[3] << "," << row[4] << "\n";
-  io::write_file_atomic(dir + "calibration.md", md.str());
-  io::write_file_atomic(dir + "calibration.csv", csv.str());
-  std::printf("C = %.4g N/m (seed spread %.3g, curvature %.3g), Coh = %.4g, kappa = %.3f, rms misfit %.3f\n", r.c,
-              r.c_seed_sd, r.c_curvature_sd, coh, r.kappa, r.rms_misfit);
-  std::printf("report: %scalibration.md, %scalibration.csv, %sobjective.png\n", dir.c_str(), dir.c_str(), dir.c_str());
-  return 0;
-}
-
-int verify_calibration(bool long_form) {
-  // Error against run time of the calibration: a virtual lab made by the simulator at C = 10 N/m on three
-  // samples (seeds 101-103) is fitted back on other samples (seeds 1..n), for sample sizes, seed counts and
-  // loading rates.
-  std::printf("Calibration of C against a virtual lab at C = 10 N/m (lab samples: seeds 101-103)\n");
-  std::printf("%14s %8s %7s %8s %10s %10s %10s %12s %10s\n", "sample", "grains", "seeds", "passes", "C N/m",
-              "error %", "seed sd", "evaluations", "wall s");
-  struct Case {
-    double length, height;
-    int seeds;
-    double passes;
-  };
-  std::vector<Case> cases = {{0.04, 0.02, 1, 40}, {0.04, 0.02, 3, 40}, {0.04, 0.02, 3, 80}, {0.08, 0.04, 3, 40}};
-  if (long_form) cases.push_back({0.16, 0.08, 3, 40}), cases.push_back({0.08, 0.04, 6, 40});
-  for (const Case& c : cases) {
-    calibration::CalibrationSpec spec;
-    spec.traction.length = c.length;
-    spec.traction.height = c.height;
-    spec.traction.wave_passes = c.passes;
-    std::vector<data::LabResult> lab;
-    std::size_t grains = 0;
-    for (std::uint64_t seed = 101; seed <= 103; ++seed) {
-      calibration::TractionSpec t = spec.traction;
-      t.seed = seed;
-      t.bond_strength = 10.0;
-      const auto r = calibration::run_traction_test(t);
-      grains = r.grains;
-      data::LabResult row;
-      row.test = "traction";
-      row.sample_id = "virtual-" + std::to_string(seed);
-      row.peak_stress = r.peak_stress;
-      lab.push_back(row);
-    }
-    spec.seeds.clear();
-    for (int k = 1; k <= c.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
-    const auto fit = calibration::calibrate_traction(lab, spec);
-    char size[32];
-    std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 100 * c.height);
-    std::printf("%14s %8zu %7d %8.0f %10.4g %10.2f %10.3g %12zu %10.1f\n", size, grains, c.seeds, c.passes, fit.c,
-                100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd, fit.evaluations.size(), fit.wall_s);
-  }
   return 0;
 }
 

@@ -2,6 +2,7 @@
 // Subcommands of the suffosion program; each returns the process exit code.
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace suffosion::app {
 
@@ -17,7 +18,7 @@ int verify_lbm(bool long_form);
 int verify_dem(bool long_form);
 int verify_coupling(bool long_form);
 // The calibration's error against run time: sample size, seeds and loading rate against the error of the
-// fitted C on a virtual lab, and the wall time.
+// fitted C (and mu) on virtual labs of traction and shear tests, and the wall time.
 int verify_calibration(bool long_form);
 // The resolution ladder (5, 7, 10 nodes per diameter, double; 10 in float) of a sinkhole scene: regime,
 // t0, lambda and wall time. Default scene: data/scenes/small_sinkhole.toml, or paper_dropout.toml (--long).
@@ -31,11 +32,20 @@ struct SampleOptions {
 int make_sample(const SampleOptions& options);
 
 struct CalibrateOptions {
-  std::string lab_file, tests = "traction", out_dir = "out/calibration", store_path;
+  std::string lab_file, out_dir = "out/calibration", store_path;
+  std::vector<std::string> tests = {"traction"}, fit;  // fit: friction, stiffness (C always)
   int seeds = 3;
   double c_min = 0.5, c_max = 200.0;
 };
-// Fits C to the lab file's results (issue 6); writes calibration.md, calibration.csv, objective.png.
+// Fits C (and mu, k_n on request) to the lab file's results (issue 6); writes the calibration report
+// (reports/calibration_report.hpp) and stores every evaluation as it ends.
 int calibrate(const CalibrateOptions& options);
+
+// A simulated lab test scene (kind traction or shear): its curves, peaks, Mohr-Coulomb line, in the store.
+int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
+                 const std::string& store_path);
+
+// The results store beside an output folder: <parent of out_dir>/suffosion.sqlite.
+std::string default_store(const std::string& out_dir);
 
 }  // namespace suffosion::app

@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
   auto* verify_coupling = verify->add_subcommand("coupling", "Settling grain: terminal velocity against resolution");
   verify_coupling->add_flag("--long", long_form, "Add 32 nodes per diameter (minutes)");
 
-  auto* verify_calibration = verify->add_subcommand("calibration", "Fitted C against a virtual lab: size, seeds, rate, wall time");
+  auto* verify_calibration = verify->add_subcommand("calibration", "Fitted C (and mu) against virtual labs: test, size, seeds, rate, wall time");
   verify_calibration->add_flag("--long", long_form, "Add larger samples and more seeds");
   std::string ladder_scene;
   auto* verify_sinkhole = verify->add_subcommand("sinkhole", "Resolution ladder of a sinkhole scene: regime, t0, lambda, wall time");
@@ -67,9 +67,10 @@ int main(int argc, char** argv) {
   sample->add_option("--out", sample_opt.out_dir, "Output folder")->capture_default_str();
 
   suffosion::app::CalibrateOptions cal;
-  auto* calibrate = app.add_subcommand("calibrate", "Fit the bond strength C to lab results (simulated tests, NLopt)");
+  auto* calibrate = app.add_subcommand("calibrate", "Fit the bond strength C (and friction, stiffness) to lab traction and shear results (simulated tests, NLopt)");
   calibrate->add_option("lab", cal.lab_file, "Lab results (CSV, see README)")->required()->check(CLI::ExistingFile);
-  calibrate->add_option("--tests", cal.tests, "Tests to fit (traction)")->capture_default_str();
+  calibrate->add_option("--tests", cal.tests, "Lab tests to fit: traction, shear or traction,shear")->delimiter(',')->capture_default_str();
+  calibrate->add_option("--fit", cal.fit, "Parameters fitted besides C: friction, stiffness")->delimiter(',');
   calibrate->add_option("--seeds", cal.seeds, "Packing seeds per evaluation")->capture_default_str()->check(CLI::Range(1, 100));
   calibrate->add_option("--c-min", cal.c_min, "Lower bound of C (N/m)")->capture_default_str();
   calibrate->add_option("--c-max", cal.c_max, "Upper bound of C (N/m)")->capture_default_str();

@@ -4,53 +4,109 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
 
 namespace suffosion::calibration {
 
-namespace {
+double run_peak(const LabTest& test, const dem::Grains& sample) {
+  return test.kind == LabTest::Kind::traction ? run_traction_test(test.traction, &sample).peak_stress
+                                              : run_shear_test(test.shear, &sample).peak_shear_stress;
+}
 
-struct Problem {
-  std::vector<data::LabResult> rows;  // traction rows
-  const CalibrationSpec* spec;
-  const std::function<void(const Evaluation&)>* on_evaluation;
-  std::vector<Evaluation> evaluations;
-  std::vector<dem::Grains> samples;   // per row and seed, made once: the common random numbers
-};
-
-TractionSpec test_for(const CalibrationSpec& spec, const data::LabResult& row, std::uint64_t seed, double c) {
-  TractionSpec t = spec.traction;
-  if (row.sample_length > 0) t.length = row.sample_length;
-  if (row.sample_height > 0) t.height = row.sample_height;
-  if (row.grain_diameter > 0) t.mean_radius = 0.5 * row.grain_diameter;
-  t.seed = seed;
-  t.bond_strength = c;
+LabTest test_for(const CalibrationSpec& spec, const data::LabResult& row, std::uint64_t seed, double c,
+                 double friction, double stiffness) {
+  LabTest t;
+  t.kind = row.test == "shear" ? LabTest::Kind::shear : LabTest::Kind::traction;
+  t.traction = spec.traction;
+  t.shear = spec.shear;
+  t.shear.normal_stress = row.normal_stress;
+  SampleSpec& s = t.sample();
+  if (row.sample_length > 0) s.length = row.sample_length;
+  if (row.sample_height > 0) s.height = row.sample_height;
+  if (row.grain_diameter > 0) s.mean_radius = 0.5 * row.grain_diameter;
+  s.seed = seed;
+  s.bond_strength = c;
+  s.friction = friction;
+  s.normal_stiffness = stiffness;
   return t;
 }
 
-Evaluation evaluate(Problem& p, double c) {
+namespace {
+
+// The fitted parameters' place in x, and back.
+struct Parameters {
+  const CalibrationSpec* spec;
+  std::size_t count() const { return 1 + spec->fit_friction + spec->fit_stiffness; }
+  std::vector<double> lower() const { return pack(spec->c_min, spec->friction_min, spec->stiffness_min); }
+  std::vector<double> upper() const { return pack(spec->c_max, spec->friction_max, spec->stiffness_max); }
+  std::vector<double> pack(double c, double mu, double kn) const {
+    std::vector<double> x = {std::log(c)};
+    if (spec->fit_friction) x.push_back(mu);
+    if (spec->fit_stiffness) x.push_back(std::log(kn));
+    return x;
+  }
+  // (C, mu, k_n) of x; the ones not fitted are the spec's.
+  std::tuple<double, double, double> unpack(const double* x) const {
+    std::size_t k = 1;
+    const double mu = spec->fit_friction ? x[k++] : spec->traction.sample.friction;
+    const double kn = spec->fit_stiffness ? std::exp(x[k++]) : spec->traction.sample.normal_stiffness;
+    return {std::exp(x[0]), mu, kn};
+  }
+};
+
+struct Problem {
+  std::vector<data::LabResult> rows;  // the rows of the tests asked for
+  const CalibrationSpec* spec;
+  const std::function<void(const Evaluation&)>* on_evaluation;
+  std::vector<Evaluation> evaluations;
+  // Samples per (length, height, radius, seed), made once with the starting stiffness: the common random
+  // numbers. Rows of the same size share them.
+  std::map<std::tuple<double, double, double, std::uint64_t>, dem::Grains> samples;
+
+  const dem::Grains& sample_of(const LabTest& t) {
+    const SampleSpec& s = t.sample();
+    const auto key = std::make_tuple(s.length, s.height, s.mean_radius, s.seed);
+    auto it = samples.find(key);
+    if (it == samples.end()) {
+      SampleSpec preparation = s;
+      preparation.normal_stiffness = spec->traction.sample.normal_stiffness;
+      it = samples.emplace(key, spec->runner ? dem::Grains{} : make_test_sample(preparation)).first;
+    }
+    return it->second;
+  }
+};
+
+Evaluation evaluate(Problem& p, double c, double mu, double kn) {
   Stopwatch clock;
   Evaluation e;
-  e.c = c;
+  e.c = c, e.friction = mu, e.stiffness = kn;
   double sum = 0.0;
-  std::size_t n = 0;
+  // Rows that ask for the same test (the same sample and normal stress: several lab samples of one kind)
+  // share its run.
+  std::map<std::tuple<bool, double, double, double, std::uint64_t, double>, double> done;
   try {
-    std::size_t k = 0;
     for (const auto& row : p.rows)
       for (std::uint64_t seed : p.spec->seeds) {
-        const TractionSpec t = test_for(*p.spec, row, seed, c);
-        if (p.samples.size() <= k) p.samples.push_back(p.spec->runner ? dem::Grains{} : make_traction_sample(t));
-        const dem::Grains& sample = p.samples[k++];
-        const double peak = p.spec->runner ? p.spec->runner(t, sample) : run_traction_test(t, &sample).peak_stress;
+        const LabTest t = test_for(*p.spec, row, seed, c, mu, kn);
+        const SampleSpec& s = t.sample();
+        const auto key = std::make_tuple(t.kind == LabTest::Kind::shear, s.length, s.height, s.mean_radius, s.seed,
+                                         t.shear.normal_stress);
+        auto it = done.find(key);
+        if (it == done.end()) {
+          const dem::Grains& sample = p.sample_of(t);
+          it = done.emplace(key, p.spec->runner ? p.spec->runner(t, sample) : run_peak(t, sample)).first;
+        }
+        const double peak = it->second;
         e.peaks.push_back(peak);
         const double r = (peak - row.peak_stress) / row.peak_stress;
         sum += r * r;
-        ++n;
       }
-    e.objective = sum / double(n);
+    e.objective = sum / double(e.peaks.size());
   } catch (const Error& err) {  // an unstable or refused test: infeasible, and the loop goes on
     e.feasible = false;
     e.objective = 1e6;
@@ -62,83 +118,161 @@ Evaluation evaluate(Problem& p, double c) {
   return e;
 }
 
+struct Objective {
+  Problem* problem;
+  Parameters parameters;
+};
 double objective(unsigned, const double* x, double*, void* data) {
-  auto& p = *static_cast<Problem*>(data);
-  return evaluate(p, std::exp(x[0])).objective;
+  auto& o = *static_cast<Objective*>(data);
+  const auto [c, mu, kn] = o.parameters.unpack(x);
+  return evaluate(*o.problem, c, mu, kn).objective;
+}
+
+// Standard error of one parameter from the objective's curvature, the others held at the fit: J'' from
+// J at value (1 +- h) (relative) or value +- h (absolute); for J the mean of n squared residuals and m
+// fitted parameters, var = 2 J_min / ((n - m) J''). Returns the two evaluations too (for the sensitivity).
+struct Curvature {
+  double sd = 0.0;
+  Evaluation minus, plus;
+  double step = 0.0;
+};
+Curvature curvature(Problem& p, const Evaluation& best, int which, double h, std::size_t n, std::size_t m) {
+  auto at = [&](double sign) {
+    double c = best.c, mu = best.friction, kn = best.stiffness;
+    if (which == 0) c *= 1.0 + sign * h;
+    if (which == 1) mu += sign * h;
+    if (which == 2) kn *= 1.0 + sign * h;
+    return evaluate(p, c, mu, kn);
+  };
+  Curvature k;
+  k.sd = NAN;  // unless the objective is convex there: the brittle peaks of bonded samples may not be
+  k.minus = at(-1.0), k.plus = at(1.0);
+  const double value = which == 0 ? best.c : which == 1 ? best.friction : best.stiffness;
+  k.step = which == 1 ? h : h * value;
+  const double d2 = (k.plus.objective - 2.0 * best.objective + k.minus.objective) / (k.step * k.step);
+  if (k.minus.feasible && k.plus.feasible && d2 > 0 && n > m) k.sd = std::sqrt(2.0 * best.objective / (double(n - m) * d2));
+  return k;
 }
 
 }  // namespace
 
-CalibrationResult calibrate_traction(const std::vector<data::LabResult>& lab, const CalibrationSpec& spec,
-                                     const std::function<void(const Evaluation&)>& on_evaluation) {
+CalibrationResult calibrate(const std::vector<data::LabResult>& lab, const CalibrationSpec& spec,
+                            const std::function<void(const Evaluation&)>& on_evaluation) {
   if (!(spec.c_min > 0.0 && spec.c_max > spec.c_min))
     throw SceneError("calibration.bounds", "the bounds of C must satisfy 0 < c_min < c_max",
                      "give positive bounds, the lower below the upper (N/m)");
+  if (spec.fit_friction && !(spec.friction_min >= 0.0 && spec.friction_max > spec.friction_min))
+    throw SceneError("calibration.friction", "the bounds of the friction must satisfy 0 <= min < max",
+                     "give friction bounds such as 0.1 and 1.0");
+  if (spec.fit_stiffness && !(spec.stiffness_min > 0.0 && spec.stiffness_max > spec.stiffness_min))
+    throw SceneError("calibration.stiffness", "the bounds of the stiffness must satisfy 0 < min < max",
+                     "give stiffness bounds such as 1e6 and 1.6e7 N/m");
   if (spec.seeds.empty())
     throw SceneError("calibration.seeds", "no packing seed to run the tests on", "give at least one seed (three or more for a spread)");
+  for (const auto& name : spec.tests)
+    if (name != "traction" && name != "shear")
+      throw SceneError("--tests", "unknown test '" + name + "'", "use traction, shear or traction,shear");
   Stopwatch clock;
   Problem p{{}, &spec, &on_evaluation, {}, {}};
   for (const auto& row : lab)
-    if (row.test == "traction") p.rows.push_back(row);
+    if (std::find(spec.tests.begin(), spec.tests.end(), row.test) != spec.tests.end()) p.rows.push_back(row);
   if (p.rows.empty())
-    throw SceneError("--tests", "the lab file has no traction result", "add traction rows, or calibrate on the tests it has");
+    throw SceneError("--tests", "the lab file has no result of the tests asked for",
+                     "add rows of those tests, or calibrate on the tests the file has (--tests)");
 
-  // Global, then local, over x = log C.
-  std::vector<double> x = {0.5 * (std::log(spec.c_min) + std::log(spec.c_max))};
-  double best = 0.0;
+  // Global, then local.
+  const Parameters params{&spec};
+  const std::size_t m = params.count();
+  Objective o{&p, params};
+  std::vector<double> x = params.lower(), hi = params.upper();
+  for (std::size_t k = 0; k < m; ++k) x[k] = 0.5 * (x[k] + hi[k]);
+  double best_j = 0.0;
   for (int stage = 0; stage < 2; ++stage) {
-    nlopt::opt opt(stage == 0 ? nlopt::GN_DIRECT_L : nlopt::LN_SBPLX, 1);
-    opt.set_lower_bounds({std::log(spec.c_min)});
-    opt.set_upper_bounds({std::log(spec.c_max)});
-    opt.set_min_objective(objective, &p);
-    opt.set_maxeval(stage == 0 ? spec.global_evaluations : spec.local_evaluations);
+    const auto local = m == 1 ? nlopt::LN_SBPLX : nlopt::LN_BOBYQA;
+    nlopt::opt opt(stage == 0 ? nlopt::GN_DIRECT_L : local, unsigned(m));
+    opt.set_lower_bounds(params.lower());
+    opt.set_upper_bounds(hi);
+    opt.set_min_objective(objective, &o);
+    opt.set_maxeval(int(m) * (stage == 0 ? spec.global_evaluations : spec.local_evaluations));
     opt.set_xtol_rel(1e-4);
-    if (stage == 1) opt.set_initial_step(0.1);
+    if (stage == 1) opt.set_initial_step(std::vector<double>(m, 0.1));
     try {
-      opt.optimize(x, best);
+      opt.optimize(x, best_j);
     } catch (const nlopt::roundoff_limited&) {  // converged as far as the objective's round-off allows
     }
   }
   // The best evaluation seen (the optimiser's own point is one of them).
-  const auto best_eval = std::min_element(p.evaluations.begin(), p.evaluations.end(),
-                                          [](const Evaluation& a, const Evaluation& b) { return a.objective < b.objective; });
+  const Evaluation best = *std::min_element(p.evaluations.begin(), p.evaluations.end(),
+                                            [](const Evaluation& a, const Evaluation& b) { return a.objective < b.objective; });
   CalibrationResult r;
-  r.c = best_eval->c;
-  r.objective = best_eval->objective;
+  r.c = best.c, r.friction = best.friction, r.stiffness = best.stiffness;
+  r.objective = best.objective;
   r.rms_misfit = std::sqrt(r.objective);
-  // Per row: the mean simulated peak at the fit; kappa; and the C each seed alone would give (the peak is
-  // linear in C: C_s = C sigma_lab / sigma_s).
-  const std::size_t ns = spec.seeds.size();
-  std::vector<double> per_seed_c(ns, 0.0);
-  double kappa = 0.0;
+  r.rows = p.rows;
+  const std::size_t ns = spec.seeds.size(), n = p.rows.size() * ns;
+
+  const Curvature kc = curvature(p, best, 0, 0.02, n, m);
+  r.c_curvature_sd = kc.sd;
+  if (spec.fit_friction) r.friction_curvature_sd = curvature(p, best, 1, 0.02, n, m).sd;
+  if (spec.fit_stiffness) r.stiffness_curvature_sd = curvature(p, best, 2, 0.02, n, m).sd;
+
+  // Per row: the mean simulated peak at the fit, and kappa for traction rows. The sensitivity
+  // S = d ln(peak) / d ln C from the curvature's two evaluations; the C each seed alone would give, to first
+  // order, is C exp(-rbar_s / S), rbar_s its mean log residual ln(peak / lab) over the rows.
+  std::vector<double> seed_residual(ns, 0.0);
+  double kappa = 0.0, sensitivity = 0.0;
+  std::size_t traction_rows = 0, sensitive = 0;
   for (std::size_t i = 0; i < p.rows.size(); ++i) {
     double mean = 0.0;
     for (std::size_t s = 0; s < ns; ++s) {
-      const double peak = best_eval->peaks[i * ns + s];
-      mean += peak / double(ns);
-      per_seed_c[s] += r.c * p.rows[i].peak_stress / peak / double(p.rows.size());
-      kappa += peak * 2.0 * test_for(spec, p.rows[i], spec.seeds[s], r.c).mean_radius / r.c;
+      const std::size_t k = i * ns + s;
+      mean += best.peaks[k] / double(ns);
+      seed_residual[s] += std::log(best.peaks[k] / p.rows[i].peak_stress) / double(p.rows.size());
+      if (kc.minus.feasible && kc.plus.feasible && kc.minus.peaks[k] > 0 && kc.plus.peaks[k] > 0) {
+        sensitivity += std::log(kc.plus.peaks[k] / kc.minus.peaks[k]) / std::log(1.02 / 0.98);
+        ++sensitive;
+      }
+      if (p.rows[i].test == "traction") {
+        const LabTest t = test_for(spec, p.rows[i], spec.seeds[s], r.c, r.friction, r.stiffness);
+        kappa += best.peaks[k] * 2.0 * t.sample().mean_radius / r.c;
+      }
     }
+    traction_rows += p.rows[i].test == "traction";
     r.simulated.push_back(mean);
-    r.measured.push_back(p.rows[i].peak_stress);
   }
-  r.kappa = kappa / double(p.rows.size() * ns);
-  if (ns > 1) {
-    const double m = std::accumulate(per_seed_c.begin(), per_seed_c.end(), 0.0) / double(ns);
+  if (traction_rows) r.kappa = kappa / double(traction_rows * ns);
+  if (sensitive) r.sensitivity = sensitivity / double(sensitive);
+  if (ns > 1 && r.sensitivity > 0.0) {
+    std::vector<double> per_seed_c;
+    for (double rs : seed_residual) per_seed_c.push_back(r.c * std::exp(-rs / r.sensitivity));
+    const double mean = std::accumulate(per_seed_c.begin(), per_seed_c.end(), 0.0) / double(ns);
     double v = 0.0;
-    for (double c : per_seed_c) v += (c - m) * (c - m);
+    for (double c : per_seed_c) v += (c - mean) * (c - mean);
     r.c_seed_sd = std::sqrt(v / double(ns - 1));
   }
-  // Curvature: J'' at the fit from two more evaluations at C (1 +- h); for J = mean of n squared residuals,
-  // var(C) = 2 J_min / ((n - 1) J'').
-  const double h = 0.02;
-  const double jm = evaluate(p, r.c * (1 - h)).objective, jp = evaluate(p, r.c * (1 + h)).objective;
-  const double d2 = (jp - 2.0 * r.objective + jm) / ((h * r.c) * (h * r.c));
-  const double n = double(p.rows.size() * ns);
-  if (d2 > 0 && n > 1) r.c_curvature_sd = std::sqrt(2.0 * r.objective / ((n - 1.0) * d2));
   r.evaluations = p.evaluations;
   r.wall_s = clock.seconds();
   return r;
+}
+
+std::vector<TestCurve> curves_at_fit(const CalibrationSpec& spec, const CalibrationResult& result) {
+  std::vector<TestCurve> curves;
+  for (const auto& row : result.rows) {
+    const LabTest t = test_for(spec, row, spec.seeds.front(), result.c, result.friction, result.stiffness);
+    SampleSpec preparation = t.sample();
+    preparation.normal_stiffness = spec.traction.sample.normal_stiffness;  // as the loop made it
+    const dem::Grains sample = make_test_sample(preparation);
+    TestCurve c;
+    if (t.kind == LabTest::Kind::traction) {
+      auto r = run_traction_test(t.traction, &sample);
+      c.displacement = std::move(r.displacement), c.stress = std::move(r.stress);
+    } else {
+      auto r = run_shear_test(t.shear, &sample);
+      c.displacement = std::move(r.displacement), c.stress = std::move(r.shear_stress);
+    }
+    curves.push_back(std::move(c));
+  }
+  return curves;
 }
 
 }  // namespace suffosion::calibration

@@ -2,7 +2,7 @@
 #   unit, regression, validation (short form); validation_long runs on demand (ctest -L long).
 function(suffosion_test_tier name label)
   add_executable(${name} ${ARGN} main.cpp)
-  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_calibration suffosion_warnings Catch2::Catch2)
+  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_calibration suffosion_reports suffosion_warnings Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SUFFOSION_BINARY="$<TARGET_FILE:suffosion>")
@@ -37,6 +37,7 @@ suffosion_test_tier(tests_validation validation
   validation/test_lbm_validation.cpp
   validation/test_dem_validation.cpp
   validation/test_coupling_validation.cpp
-  validation/test_traction.cpp)
+  validation/test_traction.cpp
+  validation/test_shear.cpp)
 catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " PROPERTIES LABELS validation)
 catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " PROPERTIES LABELS long)

@@ -108,4 +108,29 @@ std::vector<LabResult> read_lab_results(const std::string& path) {
   return out;
 }
 
+LabCurve read_lab_curve(const std::string& path) {
+  if (!std::ifstream(path)) throw IoError(path, "cannot read the lab curve", "check the curve_file column and the path");
+  LabCurve c;
+  try {
+    ::io::CSVReader<2, ::io::trim_chars<' ', '\t', '\r'>, ::io::no_quote_escape<','>, ::io::throw_on_overflow,
+                    ::io::single_and_empty_line_comment<'#'>>
+        in(path);
+    in.read_header(::io::ignore_extra_column, "displacement_m", "stress_pa");
+    double u = 0.0, s = 0.0;
+    while (in.read_row(u, s)) {
+      const std::string where = path + ":" + std::to_string(in.get_file_line());
+      if (!std::isfinite(u) || !std::isfinite(s)) throw IoError(where, "a value is not finite", "write plain numbers");
+      if (!c.displacement.empty() && u < c.displacement.back())
+        throw IoError(where, "column displacement_m goes back", "give the curve in the order it was measured");
+      c.displacement.push_back(u);
+      c.stress.push_back(s);
+    }
+  } catch (const ::io::error::base& e) {
+    throw IoError(path, std::string("malformed lab curve: ") + e.what(),
+                  "write plain numbers under the header displacement_m,stress_pa (m, Pa), one point per line");
+  }
+  if (c.displacement.empty()) throw IoError(path, "the lab curve holds no point", "add one line per point below the header");
+  return c;
+}
+
 }  // namespace suffosion::data

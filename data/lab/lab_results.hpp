@@ -7,7 +7,8 @@
 //   normal_stress_pa  the normal stress of a shear test (Pa); empty for traction
 //   peak_stress_pa    the peak tensile (traction) or shear stress (Pa), > 0
 //   sample_length_m, sample_height_m, grain_diameter_m   optional (empty: the calibration's defaults)
-//   curve_file        optional: a second CSV (displacement_m, stress_pa) beside this one
+//   curve_file        optional: a second CSV (columns displacement_m, stress_pa; '#' comments) beside this
+//                     one, read by read_lab_curve
 #include <string>
 #include <vector>
 
@@ -23,5 +24,13 @@ struct LabResult {
 // Throws IoError naming the file, the line and the column, and what to change, for a missing or unknown
 // column, a wrong unit, text in a number, an impossible value or a file without results.
 std::vector<LabResult> read_lab_results(const std::string& path);
+
+// A measured curve: displacement (m, increasing) and stress (Pa).
+struct LabCurve {
+  std::vector<double> displacement, stress;
+};
+// Throws IoError naming the file, line and column for a missing column, text in a number, a displacement
+// that goes back, or a file without points.
+LabCurve read_lab_curve(const std::string& path);
 
 }  // namespace suffosion::data

@@ -3,6 +3,8 @@
 // heat map (spatio-temporal diagrams) and line plots (series against time, objective against evaluation).
 // Text is drawn with a built-in 5 x 7 pixel font (upper case, digits, a few signs; lower case is drawn as
 // upper case), so that pictures need nothing beyond libpng.
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,19 @@ namespace suffosion::io {
 struct Axis {
   double min = 0.0, max = 1.0;
   std::string label;
+};
+
+// The span of plotted values (non-finite ones skipped), and an axis over it with 5 % headroom.
+struct Range {
+  double lo = INFINITY, hi = -INFINITY;
+  void add(double v) {
+    if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  // from_zero: the axis starts at 0 (or below, for negative values).
+  Axis axis(const std::string& label, bool from_zero) const {
+    const double a = from_zero ? std::min(0.0, lo) : lo, b = hi > a ? hi : a + 1.0;
+    return {a, b + 0.05 * (b - a), label};
+  }
 };
 
 // Tick positions of [min, max]: multiples of 1, 2 or 5 x 10^k, about `target` of them.

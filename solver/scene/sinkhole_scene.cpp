@@ -16,7 +16,7 @@ std::string scene_kind(const std::string& toml_text, const std::string& source_n
   Document doc = Document::from_text(toml_text, source_name);
   TableReader root = doc.root();
   TableReader head = root.table("scene");
-  return head.text("kind", "fluid", {"fluid", "sinkhole"});
+  return head.text("kind", "fluid", {"fluid", "sinkhole", "traction", "shear"});
 }
 
 SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& source_name) {

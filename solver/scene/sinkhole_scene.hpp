@@ -56,7 +56,8 @@ struct SinkholeScene {
 // Reads and checks a sinkhole scene; SceneError (key, line, fix) on the first bad value.
 SinkholeScene read_sinkhole_scene(const std::string& toml_text, const std::string& source_name);
 
-// "fluid" or "sinkhole": the [scene] kind of a scene text (default "fluid").
+// "fluid", "sinkhole", or a lab test of the calibration, "traction" or "shear" (calibration/lab_test_scene.hpp):
+// the [scene] kind of a scene text (default "fluid").
 std::string scene_kind(const std::string& toml_text, const std::string& source_name);
 
 }  // namespace suffosion::scene

@@ -140,6 +140,27 @@ std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key) {
   return out;
 }
 
+std::vector<double> TableReader::numbers(const std::string& key, const std::vector<double>& fallback, double min,
+                                         double max) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  const toml::array* arr = node->as_array();
+  if (!arr || arr->empty())
+    throw SceneError(where(source_, *node, key_path(key)), "expected a list of numbers", "write " + key + " = [1, 2, 3]");
+  std::vector<double> out;
+  for (const auto& item : *arr) {
+    if (!item.is_number())
+      throw SceneError(where(source_, item, key_path(key)), "expected a number", "write plain numbers in the list");
+    const double v = *item.value<double>();
+    if (!(v >= min && v <= max))
+      throw SceneError(where(source_, item, key_path(key)),
+                       "value " + std::to_string(v) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]",
+                       "give values within that range");
+    out.push_back(v);
+  }
+  return out;
+}
+
 TableReader TableReader::table(const std::string& key) {
   const toml::node* node = get(key);
   if (node && !node->is_table())

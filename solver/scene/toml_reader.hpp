@@ -26,6 +26,8 @@ class TableReader {
   std::string text(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
   std::array<double, 2> pair(const std::string& key, std::array<double, 2> fallback);
   std::vector<std::array<double, 2>> pairs(const std::string& key);
+  // A list of numbers, each in [min, max]; `fallback` when the key is absent.
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback, double min, double max);
   TableReader table(const std::string& key);  // a missing table reads as empty
   std::vector<TableReader> array_of_tables(const std::string& key);
 

@@ -174,3 +174,22 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it; a ba
   CHECK(refused.code == 2);
   CHECK_THAT(refused.output, Catch::Contains("bad_lab.csv:2") && Catch::Contains("peak_stress_pa"));
 }
+
+TEST_CASE("suffosion run runs a traction test scene; a typo in a lab test scene exits 2 with the key",
+          "[regression][cli][calibration]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_lab_scene";
+  fs::remove_all(dir);
+  const Outcome r = run("run " + std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/traction_test.toml --out " +
+                        (dir / "traction").string());
+  CHECK(r.code == 0);
+  CHECK_THAT(r.output, Catch::Contains("sigma_t = ") && Catch::Contains("kappa = "));
+  for (const char* f : {"summary.md", "curves.png", "traction_curve.csv", "scene.resolved.toml"})
+    CHECK(fs::exists(dir / "traction" / f));
+  const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
+  CHECK_THAT(list.output, Catch::Contains("traction_test") && Catch::Contains("finished"));
+  const fs::path bad = dir / "bad_shear.toml";
+  std::ofstream(bad) << "[scene]\nkind = \"shear\"\n[shear]\nnormal_stress = [1000]\n";
+  const Outcome refused = run("run " + bad.string() + " --out " + (dir / "bad").string());
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.output, Catch::Contains("shear.normal_stress"));
+}

@@ -55,3 +55,18 @@ TEST_CASE("bad lab files name the file, line and column, and what to change", "[
   CHECK_THROWS_WITH(data::read_lab_results((fs::temp_directory_path() / "no_such_lab.csv").string()),
                     Contains("cannot read"));
 }
+
+TEST_CASE("a lab curve is read; a bad one names the file, line and column", "[unit][lab]") {
+  using Catch::Contains;
+  const auto c = data::read_lab_curve(lab_file("curve_good.csv", "# displacement of the upper box\ndisplacement_m,stress_pa\n"
+                                                                 "0,0\n1e-4,850\n2e-4,1200.5\n"));
+  REQUIRE(c.displacement.size() == 3);
+  CHECK(c.stress[2] == 1200.5);
+  CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_text.csv", "displacement_m,stress_pa\n0,0\n1e-4,8s0\n")),
+                    Contains("curve_text.csv") && Contains("line \"3\"") && Contains("stress_pa"));
+  CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_back.csv", "displacement_m,stress_pa\n2e-4,0\n1e-4,850\n")),
+                    Contains("curve_back.csv:3") && Contains("goes back"));
+  CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_cols.csv", "u_m,stress_pa\n0,0\n")),
+                    Contains("curve_cols.csv") && Contains("displacement_m"));
+  CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_empty.csv", "displacement_m,stress_pa\n")), Contains("no point"));
+}

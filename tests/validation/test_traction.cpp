@@ -10,9 +10,9 @@ using namespace suffosion;
 
 TEST_CASE("the traction peak of a bonded packing scales linearly with C", "[validation][calibration]") {
   calibration::TractionSpec t;  // 4 cm x 2 cm, about 90 grains
-  t.bond_strength = 10.0;
+  t.sample.bond_strength = 10.0;
   const auto a = calibration::run_traction_test(t);
-  t.bond_strength = 20.0;
+  t.sample.bond_strength = 20.0;
   const auto b = calibration::run_traction_test(t);
   INFO("sigma_t " << a.peak_stress << " Pa at C = 10, " << b.peak_stress << " Pa at C = 20; kappa " << a.kappa);
   REQUIRE(a.peak_stress > 0.0);
@@ -41,11 +41,11 @@ TEST_CASE("the virtual lab file holds what the simulator gives at C = 10 N/m", "
   REQUIRE(rows.size() == 3);
   for (std::size_t k = 0; k < rows.size(); ++k) {
     calibration::TractionSpec t;
-    t.seed = k + 1;
-    t.bond_strength = 10.0;
-    t.length = rows[k].sample_length;
-    t.height = rows[k].sample_height;
-    t.mean_radius = 0.5 * rows[k].grain_diameter;
+    t.sample.seed = k + 1;
+    t.sample.bond_strength = 10.0;
+    t.sample.length = rows[k].sample_length;
+    t.sample.height = rows[k].sample_height;
+    t.sample.mean_radius = 0.5 * rows[k].grain_diameter;
     const auto r = calibration::run_traction_test(t);
     CHECK(rows[k].peak_stress == Approx(r.peak_stress).epsilon(1e-5));  // the file keeps 6 digits
   }
@@ -55,7 +55,7 @@ TEST_CASE("round trip: the virtual lab made at C = 10 N/m is fitted back", "[val
   const auto lab = data::read_lab_results(std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv");
   calibration::CalibrationSpec spec;  // seeds 1, 2, 3: the lab's own samples
   int infeasible = 0;
-  const auto same = calibration::calibrate_traction(lab, spec, [&](const calibration::Evaluation& e) { infeasible += !e.feasible; });
+  const auto same = calibration::calibrate(lab, spec, [&](const calibration::Evaluation& e) { infeasible += !e.feasible; });
   INFO("C = " << same.c << " +- " << same.c_seed_sd << " (seeds), " << same.c_curvature_sd << " (curvature), "
               << same.evaluations.size() << " evaluations, " << same.wall_s << " s");
   // The lab rows are three samples, and every simulated seed is compared with every row (the program
@@ -69,7 +69,7 @@ TEST_CASE("round trip: the virtual lab made at C = 10 N/m is fitted back", "[val
   CHECK(same.kappa < 1.155);
   // Other samples (seeds 4, 5, 6): the fit moves within the packings' spread (about 10 % per sample).
   spec.seeds = {4, 5, 6};
-  const auto other = calibration::calibrate_traction(lab, spec);
+  const auto other = calibration::calibrate(lab, spec);
   INFO("other seeds: C = " << other.c << " +- " << other.c_seed_sd);
   CHECK(other.c == Approx(10.0).epsilon(0.15));
   CHECK(std::abs(other.c - 10.0) < 3.0 * std::max(other.c_seed_sd, 0.1));
@@ -79,8 +79,8 @@ TEST_CASE("impossible calibration bounds and seedless specs are refused", "[vali
   const auto lab = data::read_lab_results(std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_traction.csv");
   calibration::CalibrationSpec spec;
   spec.c_min = 10.0, spec.c_max = 5.0;
-  CHECK_THROWS_WITH(calibration::calibrate_traction(lab, spec), Catch::Contains("c_min < c_max"));
+  CHECK_THROWS_WITH(calibration::calibrate(lab, spec), Catch::Contains("c_min < c_max"));
   spec = {};
   spec.seeds.clear();
-  CHECK_THROWS_WITH(calibration::calibrate_traction(lab, spec), Catch::Contains("seed"));
+  CHECK_THROWS_WITH(calibration::calibrate(lab, spec), Catch::Contains("seed"));
 }

@@ -1,0 +1,262 @@
+// The calibration subcommands of issue 6: `suffosion calibrate LAB.csv` and `suffosion verify calibration`.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "calibrate.hpp"
+#include "calibration_report.hpp"
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "io/plot.hpp"
+#include "io/png_writer.hpp"
+#include "io/vtk_writer.hpp"
+#include "lab/lab_results.hpp"
+#include "lab_test_scene.hpp"
+#include "store/results_store.hpp"
+
+namespace suffosion::app {
+
+namespace {
+
+// Coh = C / ((rho_s - rho_f) g pi r^2): the cohesion number of the sinkhole scene (physics.md section 2).
+double cohesion_number(double c, double mean_radius) { return c / (1500.0 * 9.81 * M_PI * mean_radius * mean_radius); }
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
+  return s;
+}
+
+// curve.csv-style text: a header and one row per point.
+std::string curve_csv(const std::string& header, const std::vector<std::vector<double>>& columns) {
+  std::ostringstream o;
+  o.precision(8);
+  o << header << "\n";
+  for (std::size_t k = 0; k < columns.front().size(); ++k)
+    for (std::size_t c = 0; c < columns.size(); ++c) o << columns[c][k] << (c + 1 < columns.size() ? "," : "\n");
+  return o.str();
+}
+
+}  // namespace
+
+int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
+                 const std::string& store_path) {
+  const calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path);
+  const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
+  std::filesystem::create_directories(dir);
+  io::write_file_atomic(dir + "/scene.resolved.toml", s.resolved_toml());
+  data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
+  const std::int64_t id = store.begin_run(s.name, s.kind, s.resolved_toml(), std::int64_t(s.sample().seed), SUFFOSION_VERSION, dir);
+  std::printf("%s test %s (%s) -> %s (run %lld in %s)\n", s.kind.c_str(), s.name.c_str(), scene_path.c_str(), dir.c_str(),
+              (long long)id, store.path().c_str());
+  try {
+    const dem::Grains sample = calibration::make_test_sample(s.sample());
+    std::map<std::string, double> results;
+    std::ostringstream md;
+    md.precision(5);
+    md << "# " << s.kind << " test " << s.name << "\n\nSample " << 100 * s.sample().length << " cm x " << 100 * s.sample().height
+       << " cm, " << sample.size() << " grains, seed " << s.sample().seed << ", C = " << s.sample().bond_strength
+       << " N/m, mu = " << s.sample().friction << ", k_n = " << s.sample().normal_stiffness << " N/m.\n\n";
+    io::Range x, y;
+    std::vector<std::vector<double>> curves_u, curves_s;
+    std::vector<std::string> names;
+    double wall = 0.0;
+    if (s.kind == "traction") {
+      const auto r = calibration::run_traction_test(s.traction, &sample);
+      io::write_file_atomic(dir + "/traction_curve.csv", curve_csv("displacement_m,stress_pa", {r.displacement, r.stress}));
+      results = {{"peak_stress_pa", r.peak_stress}, {"peak_displacement_m", r.peak_displacement}, {"kappa", r.kappa},
+                 {"grains", double(r.grains)}, {"bonds", double(r.bonds)}};
+      md << "| quantity | value |\n|---|---|\n| peak tensile stress sigma_t | " << r.peak_stress << " Pa |\n"
+         << "| at a grip separation of | " << 1e3 * r.peak_displacement << " mm |\n| kappa = sigma_t d / C | " << r.kappa
+         << " |\n| bonds | " << r.bonds << " |\n| steps, wall time | " << r.steps << ", " << r.wall_s << " s |\n";
+      std::printf("sigma_t = %.5g Pa at %.4g mm, kappa = %.4f, %zu grains, %zu bonds, %.2f s\n", r.peak_stress,
+                  1e3 * r.peak_displacement, r.kappa, r.grains, r.bonds, r.wall_s);
+      curves_u.push_back(r.displacement), curves_s.push_back(r.stress), names.push_back("TRACTION");
+      wall = r.wall_s;
+    } else {
+      std::vector<double> sigma, peak;
+      md << "| normal stress Pa | held Pa (sd) | peak tau Pa | at mm | bonds intact at shear | wall s |\n|---|---|---|---|---|---|\n";
+      for (double sn : s.normal_stresses) {
+        calibration::ShearSpec t = s.shear;
+        t.normal_stress = sn;
+        const auto r = calibration::run_shear_test(t, &sample);
+        char file[64];
+        std::snprintf(file, sizeof file, "/shear_curve_%.0fpa.csv", sn);
+        io::write_file_atomic(dir + file, curve_csv("displacement_m,shear_stress_pa,normal_stress_pa",
+                                                    {r.displacement, r.shear_stress, r.normal_stress}));
+        sigma.push_back(sn), peak.push_back(r.peak_shear_stress);
+        results["peak_shear_pa_at_" + std::to_string(int(sn))] = r.peak_shear_stress;
+        md << "| " << sn << " | " << r.normal_stress_held << " (" << r.normal_stress_spread << ") | " << r.peak_shear_stress
+           << " | " << 1e3 * r.peak_displacement << " | " << r.bonds_intact_at_shear << " of " << r.bonds << " | " << r.wall_s << " |\n";
+        std::printf("sigma_n = %.5g Pa (held %.5g +- %.3g): tau_p = %.5g Pa at %.4g mm, %zu of %zu bonds intact, %.2f s\n", sn,
+                    r.normal_stress_held, r.normal_stress_spread, r.peak_shear_stress, 1e3 * r.peak_displacement,
+                    r.bonds_intact_at_shear, r.bonds, r.wall_s);
+        curves_u.push_back(r.displacement), curves_s.push_back(r.shear_stress);
+        names.push_back("SIGMA N " + std::to_string(int(sn)) + " PA");
+        wall += r.wall_s;
+      }
+      const bool distinct = *std::max_element(sigma.begin(), sigma.end()) > *std::min_element(sigma.begin(), sigma.end());
+      if (distinct) {
+        const auto m = calibration::fit_mohr_coulomb(sigma, peak);
+        results["cohesion_pa"] = m.cohesion, results["cohesion_se_pa"] = m.cohesion_se;
+        results["friction_angle_deg"] = m.friction_angle, results["friction_angle_se_deg"] = m.friction_angle_se;
+        md << "\nMohr-Coulomb (GSL least squares): c = " << m.cohesion << " +- " << m.cohesion_se << " Pa, phi = "
+           << m.friction_angle << " +- " << m.friction_angle_se << " deg.\n";
+        std::printf("Mohr-Coulomb: c = %.4g +- %.3g Pa, phi = %.3g +- %.2g deg\n", m.cohesion, m.cohesion_se, m.friction_angle,
+                    m.friction_angle_se);
+      }
+    }
+    for (std::size_t k = 0; k < curves_u.size(); ++k)
+      for (std::size_t i = 0; i < curves_u[k].size(); ++i) x.add(1e3 * curves_u[k][i]), y.add(curves_s[k][i]);
+    io::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true),
+                  s.kind == "traction" ? "TRACTION TEST" : "DIRECT SHEAR TEST");
+    for (std::size_t k = 0; k < curves_u.size(); ++k) {
+      std::vector<double> mm;
+      for (double u : curves_u[k]) mm.push_back(1e3 * u);
+      plot.line(mm, curves_s[k], io::series_colour(int(k % 7)), names[k]);
+    }
+    io::write_png(dir + "/curves.png", plot.finish());
+    md << "\n![curves](curves.png)\n";
+    io::write_file_atomic(dir + "/summary.md", md.str());
+    store.end_run(id, "finished", "", wall, results);
+    std::printf("wrote %s/summary.md, curves.png and the curve CSV files\n", dir.c_str());
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  return 0;
+}
+
+int calibrate(const CalibrateOptions& o) {
+  const std::vector<data::LabResult> lab = data::read_lab_results(o.lab_file);
+  calibration::CalibrationSpec spec;
+  spec.tests = o.tests;
+  spec.seeds.clear();
+  for (int k = 1; k <= o.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
+  spec.c_min = o.c_min;
+  spec.c_max = o.c_max;
+  for (const auto& p : o.fit) {
+    if (p == "friction") spec.fit_friction = true;
+    else if (p == "stiffness") spec.fit_stiffness = true;
+    else throw SceneError("--fit", "unknown parameter '" + p + "'", "use friction, stiffness or friction,stiffness (C is always fitted)");
+  }
+  std::filesystem::create_directories(o.out_dir);
+  std::ifstream lab_in(o.lab_file);
+  std::stringstream record;  // what the run was: the options, then the lab file as read
+  record << "# suffosion calibrate: tests " << joined(o.tests) << "; fit C" << (o.fit.empty() ? "" : "," + joined(o.fit))
+         << "; seeds 1.." << o.seeds << "; C in [" << o.c_min << ", " << o.c_max << "] N/m\n"
+         << lab_in.rdbuf();
+  data::ResultsStore store(o.store_path.empty() ? default_store(o.out_dir) : o.store_path);
+  const std::int64_t id = store.begin_run("calibration", "calibration", record.str(), std::int64_t(o.seeds),
+                                          SUFFOSION_VERSION, o.out_dir);
+  std::printf("calibrating C%s on the %s results of %s, %d seeds, C in [%g, %g] N/m (run %lld in %s)\n",
+              o.fit.empty() ? "" : (" and " + joined(o.fit)).c_str(), joined(o.tests).c_str(), o.lab_file.c_str(),
+              o.seeds, o.c_min, o.c_max, (long long)id, store.path().c_str());
+  // Every evaluation goes to the store as it ends: a killed calibration keeps what it had done.
+  std::vector<std::string> columns = {"evaluation", "c_n_m", "friction", "stiffness_n_m", "objective", "feasible", "wall_s"};
+  std::vector<std::vector<double>> rows;
+  calibration::CalibrationResult r;
+  try {
+    r = calibration::calibrate(lab, spec, [&](const calibration::Evaluation& e) {
+      std::vector<double> row = {double(rows.size() + 1), e.c, e.friction, e.stiffness, e.objective, e.feasible ? 1.0 : 0.0, e.wall_s};
+      if (rows.empty())
+        for (std::size_t k = 0; k < e.peaks.size(); ++k) columns.push_back("peak_" + std::to_string(k + 1) + "_pa");
+      for (std::size_t k = 0; k + 7 < columns.size(); ++k) row.push_back(k < e.peaks.size() ? e.peaks[k] : NAN);
+      rows.push_back(row);
+      store.add_series(id, columns, rows);
+      std::printf("  %3zu  C = %10.5g N/m  mu = %6.4f  k_n = %9.4g   J = %10.4e   %s %.2f s\n", rows.size(), e.c,
+                  e.friction, e.stiffness, e.objective, e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(),
+                  e.wall_s);
+    });
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  const double coh = cohesion_number(r.c, spec.traction.sample.mean_radius);
+  store.end_run(id, "finished", "", r.wall_s,
+                {{"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
+                 {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},
+                 {"stiffness_sd_n_m", r.stiffness_curvature_sd}, {"objective", r.objective}, {"kappa", r.kappa},
+                 {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}});
+
+  reports::CalibrationReport rep;
+  rep.lab_file = o.lab_file;
+  rep.tests = o.tests;
+  rep.seeds = o.seeds;
+  rep.result = &r;
+  rep.cohesion_number = coh;
+  rep.simulated_curves = calibration::curves_at_fit(spec, r);
+  const std::filesystem::path lab_dir = std::filesystem::path(o.lab_file).parent_path();
+  for (const auto& row : r.rows)
+    rep.lab_curves.push_back(row.curve_file.empty() ? data::LabCurve{} : data::read_lab_curve((lab_dir / row.curve_file).string()));
+  const auto files = reports::write_calibration_report(o.out_dir, rep);
+  std::printf("C = %.4g N/m (seed spread %.3g, curvature %.3g), mu = %.4g, k_n = %.4g N/m, Coh = %.4g, kappa = %.3f, "
+              "rms misfit %.3f\n",
+              r.c, r.c_seed_sd, r.c_curvature_sd, r.friction, r.stiffness, coh, r.kappa, r.rms_misfit);
+  std::printf("report in %s:", o.out_dir.c_str());
+  for (const auto& f : files) std::printf(" %s", f.c_str());
+  std::printf("\n");
+  return 0;
+}
+
+int verify_calibration(bool long_form) {
+  // Error against run time of the calibration: virtual labs made by the simulator at C = 10 N/m and
+  // mu = 0.5 on three samples (seeds 101-103) are fitted back on other samples (seeds 1..n): traction
+  // tests, and shear tests at 1, 2 and 4 kPa, for sample sizes, seed counts and loading rates.
+  std::printf("Calibration against virtual labs at C = 10 N/m, mu = 0.5 (lab samples: seeds 101-103; shear at 1, 2, 4 kPa)\n");
+  std::printf("%9s %10s %7s %6s %9s %5s %9s %8s %8s %8s %8s %6s %8s\n", "test", "sample", "grains", "seeds", "rate",
+              "fit", "C N/m", "error %", "seed sd", "mu", "error %", "evals", "wall s");
+  struct Case {
+    const char* test;
+    double length;
+    int seeds;
+    double rate;  // wave passes (traction) or inertial number (shear)
+    bool fit_friction;
+  };
+  std::vector<Case> cases = {{"traction", 0.04, 1, 40, false}, {"traction", 0.04, 3, 40, false}, {"shear", 0.04, 1, 5e-4, false}};
+  if (long_form)
+    cases.insert(cases.end(), {{"traction", 0.04, 3, 80, false}, {"traction", 0.08, 3, 40, false}, {"traction", 0.16, 3, 40, false},
+                               {"shear", 0.08, 1, 5e-4, false}, {"shear", 0.08, 3, 5e-4, false}, {"shear", 0.08, 3, 2.5e-4, false},
+                               {"shear", 0.08, 3, 5e-4, true}});
+  for (const Case& c : cases) {
+    const bool shear = c.test[0] == 's';
+    calibration::CalibrationSpec spec;
+    spec.tests = {c.test};
+    spec.fit_friction = c.fit_friction;
+    spec.traction.sample.length = spec.shear.sample.length = c.length;
+    spec.traction.sample.height = spec.shear.sample.height = 0.5 * c.length;
+    spec.traction.wave_passes = shear ? spec.traction.wave_passes : c.rate;
+    spec.shear.inertial_number = shear ? c.rate : spec.shear.inertial_number;
+    std::vector<data::LabResult> lab;
+    std::size_t grains = 0;
+    for (std::uint64_t seed = 101; seed <= 103; ++seed)
+      for (double sigma : shear ? std::vector<double>{1000, 2000, 4000} : std::vector<double>{0}) {
+        data::LabResult row;
+        row.test = c.test;
+        row.sample_id = "virtual-" + std::to_string(seed);
+        row.normal_stress = sigma;
+        const calibration::LabTest t = calibration::test_for(spec, row, seed, 10.0, 0.5, spec.traction.sample.normal_stiffness);
+        const dem::Grains sample = calibration::make_test_sample(t.sample());
+        grains = sample.size();
+        row.peak_stress = calibration::run_peak(t, sample);
+        lab.push_back(row);
+      }
+    spec.seeds.clear();
+    for (int k = 1; k <= c.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
+    const auto fit = calibration::calibrate(lab, spec);
+    char size[32], rate[32];
+    std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 50 * c.length);
+    std::snprintf(rate, sizeof rate, shear ? "I=%.0e" : "%.0f pass", c.rate);
+    std::printf("%9s %10s %7zu %6d %9s %5s %9.4g %8.2f %8.3g %8.4g %8.2f %6zu %8.1f\n", c.test, size, grains, c.seeds, rate,
+                c.fit_friction ? "C,mu" : "C", fit.c, 100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd, fit.friction,
+                c.fit_friction ? 100 * (fit.friction - 0.5) / 0.5 : 0.0, fit.evaluations.size(), fit.wall_s);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace suffosion::app

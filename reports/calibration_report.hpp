@@ -1,0 +1,28 @@
+#pragma once
+// The calibration report of issue 6: calibration.md (the fit, its uncertainty, simulated against measured
+// peaks, the Mohr-Coulomb lines of the shear rows), calibration.csv (every evaluation), and the plots
+// objective.png (objective against evaluation), peaks.png (simulated against measured), curves.png (the
+// simulated curves at the fit, with the lab's where it gave them) and, with shear rows at two or more
+// normal stresses, mohr_coulomb.png.
+#include <string>
+#include <vector>
+
+#include "calibrate.hpp"
+#include "lab/lab_results.hpp"
+
+namespace suffosion::reports {
+
+struct CalibrationReport {
+  std::string lab_file;
+  std::vector<std::string> tests;
+  int seeds = 0;
+  const calibration::CalibrationResult* result = nullptr;
+  double cohesion_number = 0.0;                          // Coh of the fitted C for the sinkhole scene's grains
+  std::vector<calibration::TestCurve> simulated_curves;  // per result->rows (may be empty: no curves.png)
+  std::vector<data::LabCurve> lab_curves;                // per result->rows; empty ones: not given
+};
+
+// Writes the files into `dir` (atomically each); returns their names.
+std::vector<std::string> write_calibration_report(const std::string& dir, const CalibrationReport& report);
+
+}  // namespace suffosion::reports

@@ -171,6 +171,7 @@ int calibrate(const CalibrateOptions& o) {
       std::printf("  %3zu  C = %10.5g N/m  mu = %6.4f  k_n = %9.4g   J = %10.4e   %s %.2f s\n", rows.size(), e.c,
                   e.friction, e.stiffness, e.objective, e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(),
                   e.wall_s);
+      std::fflush(stdout);  // a log file sees each evaluation as it ends
     });
   } catch (const std::exception& e) {
     store.end_run(id, "failed", e.what(), 0.0, {});

@@ -120,7 +120,8 @@ std::vector<std::string> write_calibration_report(const std::string& dir_in, con
      << " results used). Tests: " << tests << "; " << rep.seeds
      << " packing seeds, the same at every evaluation (common random numbers).\n\n"
      << "| quantity | value |\n|---|---|\n"
-     << "| fitted C | " << r.c << " N/m |\n| seed-to-seed spread of C | " << r.c_seed_sd << " N/m |\n"
+     << "| fitted C | " << r.c << " N/m |\n| seed-to-seed spread of C | "
+     << (rep.seeds > 1 ? std::to_string(r.c_seed_sd) + " N/m" : std::string("n/a: one seed")) << " |\n"
      << "| standard error of C from the objective's curvature | "
      << (std::isnan(r.c_curvature_sd) ? std::string("n/a: the objective is not convex at +-2 % of the fit")
                                       : std::to_string(r.c_curvature_sd) + " N/m") << " |\n"

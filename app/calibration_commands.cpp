@@ -252,7 +252,7 @@ int verify_calibration(bool long_form) {
     char size[32], rate[32];
     std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 50 * c.length);
     std::snprintf(rate, sizeof rate, shear ? "I=%.0e" : "%.0f pass", c.rate);
-    std::printf("%9s %10s %7zu %6d %9s %5s %9.4g %8.2f %8.3g %8.4g %8.2f %6zu %8.1f\n", c.test, size, grains, c.seeds, rate,
+    std::printf("%9s %10s %7zu %6d %9s %5s %9.5g %8.2f %8.3g %8.4g %8.2f %6zu %8.1f\n", c.test, size, grains, c.seeds, rate,
                 c.fit_friction ? "C,mu" : "C", fit.c, 100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd, fit.friction,
                 c.fit_friction ? 100 * (fit.friction - 0.5) / 0.5 : 0.0, fit.evaluations.size(), fit.wall_s);
     std::fflush(stdout);

@@ -157,6 +157,50 @@ TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and fl
   CHECK(regime(rows[2]) == regime(rows[3]));  // 10 nodes: double and float
 }
 
+TEST_CASE("suffosion verify calibration prints its short table: traction and shear rows with their errors",
+          "[regression][cli][calibration]") {
+  const std::string out = (std::filesystem::temp_directory_path() / "suffosion_verify_calibration.txt").string();
+  const std::string cmd = std::string(SUFFOSION_BINARY) + " verify calibration > " + out + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  std::ifstream in(out);
+  std::string line;
+  struct Row {
+    std::string test;
+    double c = 0, error = 0;
+    int evaluations = 0;
+  };
+  std::vector<Row> rows;
+  while (std::getline(in, line)) {
+    std::istringstream s(line);
+    Row r;
+    std::string size, cm, rate_a, rate_b, fit, grains, seeds, seed_sd, mu, mu_error;
+    s >> r.test;
+    if (r.test != "traction" && r.test != "shear") continue;
+    // test, sample ("4x2 cm": two words), grains, seeds, rate (two words for traction: "40 pass")
+    s >> size >> cm >> grains >> seeds >> rate_a;
+    if (r.test == "traction") s >> rate_b;
+    s >> fit >> r.c >> r.error >> seed_sd >> mu >> mu_error >> r.evaluations;
+    INFO(line);
+    REQUIRE(!s.fail());
+    rows.push_back(r);
+  }
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].test == "traction");
+  CHECK(rows[2].test == "shear");
+  for (const Row& r : rows) {
+    // The table is consistent: the error is that of C (printed to 5 digits; the error to 2 decimals).
+    CHECK(r.error == Approx(100.0 * (r.c - 10.0) / 10.0).margin(0.011));
+    CHECK(r.evaluations > 10);
+  }
+  // Traction on 90-grain samples: within the packings' spread (about 6 % per sample). Shear on 4 x 2 cm
+  // samples (13 grains long, chaotic peaks) is the table's cheap, poor rung (-24 % here): it must still
+  // land within a factor 1.5 of the answer, far inside the bounds [0.5, 200] N/m.
+  CHECK(std::abs(rows[0].error) < 15.0);
+  CHECK(std::abs(rows[1].error) < 15.0);
+  CHECK(rows[2].c > 10.0 / 1.5);
+  CHECK(rows[2].c < 10.0 * 1.5);
+}
+
 TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it; a bad lab file exits 2",
           "[regression][cli][calibration]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_calibrate";

@@ -139,6 +139,7 @@ int calibrate(const CalibrateOptions& o) {
   for (int k = 1; k <= o.seeds; ++k) spec.seeds.push_back(std::uint64_t(k));
   spec.c_min = o.c_min;
   spec.c_max = o.c_max;
+  spec.fit_curves = o.objective == "curves";
   for (const auto& p : o.fit) {
     if (p == "friction") spec.fit_friction = true;
     else if (p == "stiffness") spec.fit_stiffness = true;
@@ -148,6 +149,7 @@ int calibrate(const CalibrateOptions& o) {
   std::ifstream lab_in(o.lab_file);
   std::stringstream record;  // what the run was: the options, then the lab file as read
   record << "# suffosion calibrate: tests " << joined(o.tests) << "; fit C" << (o.fit.empty() ? "" : "," + joined(o.fit))
+         << "; objective " << o.objective
          << "; seeds 1.." << o.seeds << "; C in [" << o.c_min << ", " << o.c_max << "] N/m\n"
          << lab_in.rdbuf();
   data::ResultsStore store(o.store_path.empty() ? default_store(o.out_dir) : o.store_path);
@@ -187,13 +189,11 @@ int calibrate(const CalibrateOptions& o) {
   reports::CalibrationReport rep;
   rep.lab_file = o.lab_file;
   rep.tests = o.tests;
+  rep.objective = o.objective;
   rep.seeds = o.seeds;
   rep.result = &r;
   rep.cohesion_number = coh;
   rep.simulated_curves = calibration::curves_at_fit(spec, r);
-  const std::filesystem::path lab_dir = std::filesystem::path(o.lab_file).parent_path();
-  for (const auto& row : r.rows)
-    rep.lab_curves.push_back(row.curve_file.empty() ? data::LabCurve{} : data::read_lab_curve((lab_dir / row.curve_file).string()));
   const auto files = reports::write_calibration_report(o.out_dir, rep);
   std::printf("C = %.4g N/m (seed spread %.3g, curvature %.3g), mu = %.4g, k_n = %.4g N/m, Coh = %.4g, kappa = %.3f, "
               "rms misfit %.3f\n",
@@ -243,7 +243,7 @@ int verify_calibration(bool long_form) {
         const calibration::LabTest t = calibration::test_for(spec, row, seed, 10.0, 0.5, spec.traction.sample.normal_stiffness);
         const dem::Grains sample = calibration::make_test_sample(t.sample());
         grains = sample.size();
-        row.peak_stress = calibration::run_peak(t, sample);
+        row.peak_stress = calibration::run_test(t, sample).peak;
         lab.push_back(row);
       }
     spec.seeds.clear();

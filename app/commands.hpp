@@ -34,6 +34,7 @@ int make_sample(const SampleOptions& options);
 struct CalibrateOptions {
   std::string lab_file, out_dir = "out/calibration", store_path;
   std::vector<std::string> tests = {"traction"}, fit;  // fit: friction, stiffness (C always)
+  std::string objective = "peaks";                     // or "curves": rows with a lab curve add its misfit
   int seeds = 3;
   double c_min = 0.5, c_max = 200.0;
 };

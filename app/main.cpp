@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   calibrate->add_option("lab", cal.lab_file, "Lab results (CSV, see README)")->required()->check(CLI::ExistingFile);
   calibrate->add_option("--tests", cal.tests, "Lab tests to fit: traction, shear or traction,shear")->delimiter(',')->capture_default_str();
   calibrate->add_option("--fit", cal.fit, "Parameters fitted besides C: friction, stiffness")->delimiter(',');
+  calibrate->add_option("--objective", cal.objective, "peaks, or curves (adds the misfit of the rows' lab curves)")
+      ->capture_default_str()->check(CLI::IsMember({"peaks", "curves"}));
   calibrate->add_option("--seeds", cal.seeds, "Packing seeds per evaluation")->capture_default_str()->check(CLI::Range(1, 100));
   calibrate->add_option("--c-min", cal.c_min, "Lower bound of C (N/m)")->capture_default_str();
   calibrate->add_option("--c-max", cal.c_max, "Upper bound of C (N/m)")->capture_default_str();

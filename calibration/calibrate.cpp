@@ -13,9 +13,35 @@
 
 namespace suffosion::calibration {
 
-double run_peak(const LabTest& test, const dem::Grains& sample) {
-  return test.kind == LabTest::Kind::traction ? run_traction_test(test.traction, &sample).peak_stress
-                                              : run_shear_test(test.shear, &sample).peak_shear_stress;
+TestOutcome run_test(const LabTest& test, const dem::Grains& sample) {
+  TestOutcome o;
+  if (test.kind == LabTest::Kind::traction) {
+    auto r = run_traction_test(test.traction, &sample);
+    o.peak = r.peak_stress, o.displacement = std::move(r.displacement), o.stress = std::move(r.stress);
+  } else {
+    auto r = run_shear_test(test.shear, &sample);
+    o.peak = r.peak_shear_stress, o.displacement = std::move(r.displacement), o.stress = std::move(r.shear_stress);
+  }
+  return o;
+}
+
+double curve_misfit(const TestOutcome& sim, const data::LabCurve& lab, double lab_peak) {
+  if (lab.displacement.empty() || sim.displacement.empty()) return 0.0;
+  double sum = 0.0;
+  std::size_t j = 0;  // the simulated segment [j, j + 1] holding u (both curves increase in u)
+  for (std::size_t i = 0; i < lab.displacement.size(); ++i) {
+    const double u = lab.displacement[i];
+    while (j + 1 < sim.displacement.size() && sim.displacement[j + 1] < u) ++j;
+    double s = sim.stress.back();
+    if (u <= sim.displacement.front()) s = sim.stress.front() * (sim.displacement.front() > 0 ? u / sim.displacement.front() : 1.0);
+    else if (j + 1 < sim.displacement.size()) {
+      const double w = (u - sim.displacement[j]) / (sim.displacement[j + 1] - sim.displacement[j]);
+      s = (1.0 - w) * sim.stress[j] + w * sim.stress[j + 1];
+    }
+    const double r = (s - lab.stress[i]) / lab_peak;
+    sum += r * r;
+  }
+  return sum / double(lab.displacement.size());
 }
 
 LabTest test_for(const CalibrationSpec& spec, const data::LabResult& row, std::uint64_t seed, double c,
@@ -88,7 +114,7 @@ Evaluation evaluate(Problem& p, double c, double mu, double kn) {
   double sum = 0.0;
   // Rows that ask for the same test (the same sample and normal stress: several lab samples of one kind)
   // share its run.
-  std::map<std::tuple<bool, double, double, double, std::uint64_t, double>, double> done;
+  std::map<std::tuple<bool, double, double, double, std::uint64_t, double>, TestOutcome> done;
   try {
     for (const auto& row : p.rows)
       for (std::uint64_t seed : p.spec->seeds) {
@@ -99,12 +125,13 @@ Evaluation evaluate(Problem& p, double c, double mu, double kn) {
         auto it = done.find(key);
         if (it == done.end()) {
           const dem::Grains& sample = p.sample_of(t);
-          it = done.emplace(key, p.spec->runner ? p.spec->runner(t, sample) : run_peak(t, sample)).first;
+          it = done.emplace(key, p.spec->runner ? p.spec->runner(t, sample) : run_test(t, sample)).first;
         }
-        const double peak = it->second;
-        e.peaks.push_back(peak);
-        const double r = (peak - row.peak_stress) / row.peak_stress;
+        const TestOutcome& outcome = it->second;
+        e.peaks.push_back(outcome.peak);
+        const double r = (outcome.peak - row.peak_stress) / row.peak_stress;
         sum += r * r;
+        if (p.spec->fit_curves) sum += curve_misfit(outcome, row.curve, row.peak_stress);
       }
     e.objective = sum / double(e.peaks.size());
   } catch (const Error& err) {  // an unstable or refused test: infeasible, and the loop goes on
@@ -255,22 +282,14 @@ CalibrationResult calibrate(const std::vector<data::LabResult>& lab, const Calib
   return r;
 }
 
-std::vector<TestCurve> curves_at_fit(const CalibrationSpec& spec, const CalibrationResult& result) {
-  std::vector<TestCurve> curves;
+std::vector<TestOutcome> curves_at_fit(const CalibrationSpec& spec, const CalibrationResult& result) {
+  std::vector<TestOutcome> curves;
   for (const auto& row : result.rows) {
     const LabTest t = test_for(spec, row, spec.seeds.front(), result.c, result.friction, result.stiffness);
     SampleSpec preparation = t.sample();
     preparation.normal_stiffness = spec.traction.sample.normal_stiffness;  // as the loop made it
-    const dem::Grains sample = make_test_sample(preparation);
-    TestCurve c;
-    if (t.kind == LabTest::Kind::traction) {
-      auto r = run_traction_test(t.traction, &sample);
-      c.displacement = std::move(r.displacement), c.stress = std::move(r.stress);
-    } else {
-      auto r = run_shear_test(t.shear, &sample);
-      c.displacement = std::move(r.displacement), c.stress = std::move(r.shear_stress);
-    }
-    curves.push_back(std::move(c));
+    const dem::Grains sample = spec.runner ? dem::Grains{} : make_test_sample(preparation);
+    curves.push_back(spec.runner ? spec.runner(t, sample) : run_test(t, sample));
   }
   return curves;
 }

@@ -2,7 +2,8 @@
 // The calibration loop of issue 6: the bond strength C (and, on request, the contact friction mu and the
 // stiffness k_n) that makes simulated traction and direct shear tests reproduce lab peaks.
 //
-// Objective J = mean over the lab rows used and the seeds of ((peak_sim - peak_lab) / peak_lab)^2, with the
+// Objective J = mean over the lab rows used and the seeds of ((peak_sim - peak_lab) / peak_lab)^2 (plus a
+// curve term with fit_curves), with the
 // same packing seeds at every evaluation (common random numbers: J is then a smooth function of the
 // parameters, not noise); each sample is deposited once (with the starting stiffness) and bonded at each
 // evaluation. NLopt, derivative-free and bounded, over x = (log C [, mu] [, log k_n]): GN_DIRECT_L (Jones'
@@ -29,10 +30,15 @@ struct LabTest {
   const SampleSpec& sample() const { return kind == Kind::traction ? traction.sample : shear.sample; }
 };
 
-// The peak stress (Pa) of a test on its sample. Default: the DEM tests of traction_test and shear_test; a
-// test of the loop itself may give a cheaper stand-in.
-using TestRunner = std::function<double(const LabTest&, const dem::Grains& sample)>;
-double run_peak(const LabTest& test, const dem::Grains& sample);
+// What the loop needs of a test: its peak stress (Pa) and its curve (displacement m, stress Pa).
+struct TestOutcome {
+  double peak = 0.0;
+  std::vector<double> displacement, stress;
+};
+// A test on its sample. Default: the DEM tests of traction_test and shear_test; a test of the loop itself
+// may give a cheaper stand-in.
+using TestRunner = std::function<TestOutcome(const LabTest&, const dem::Grains& sample)>;
+TestOutcome run_test(const LabTest& test, const dem::Grains& sample);
 
 struct CalibrationSpec {
   std::vector<std::uint64_t> seeds = {1, 2, 3};
@@ -44,6 +50,11 @@ struct CalibrationSpec {
   bool fit_stiffness = false;
   double stiffness_min = 1e6, stiffness_max = 1.6e7;  // N/m
   int global_evaluations = 12, local_evaluations = 12;  // per fitted parameter
+  // Whole curves: a row with a lab curve adds to its squared peak misfit the mean, over the lab's points,
+  // of ((sigma_sim(u) - sigma_lab(u)) / peak_lab)^2, sigma_sim interpolated linearly at the lab's
+  // displacements u (held at its last value past its end). The curve's rise carries the stiffness, which
+  // peaks alone leave free.
+  bool fit_curves = false;
   TractionSpec traction;              // the tests' defaults (sample, friction, stiffness); a lab row's sizes
   ShearSpec shear;                    // replace them
 };
@@ -82,11 +93,11 @@ LabTest test_for(const CalibrationSpec& spec, const data::LabResult& row, std::u
 CalibrationResult calibrate(const std::vector<data::LabResult>& lab, const CalibrationSpec& spec,
                             const std::function<void(const Evaluation&)>& on_evaluation = {});
 
+// The squared relative misfit of a simulated curve against a lab curve (the curve term of fit_curves).
+double curve_misfit(const TestOutcome& simulated, const data::LabCurve& lab, double lab_peak);
+
 // The force-displacement curves of the lab rows' tests at the fit, on the first seed's samples (for the
-// report): displacement (m) and stress (Pa), per row of result.rows. Runs the DEM tests again.
-struct TestCurve {
-  std::vector<double> displacement, stress;
-};
-std::vector<TestCurve> curves_at_fit(const CalibrationSpec& spec, const CalibrationResult& result);
+// report), per row of result.rows. Runs the tests again (spec.runner, if given).
+std::vector<TestOutcome> curves_at_fit(const CalibrationSpec& spec, const CalibrationResult& result);
 
 }  // namespace suffosion::calibration

@@ -48,8 +48,8 @@ void curves_plot(const std::string& path, const CalibrationReport& rep) {
   io::Range x, y;
   for (const auto& c : rep.simulated_curves)
     for (std::size_t k = 0; k < c.displacement.size(); ++k) x.add(1e3 * c.displacement[k]), y.add(c.stress[k]);
-  for (const auto& c : rep.lab_curves)
-    for (std::size_t k = 0; k < c.displacement.size(); ++k) x.add(1e3 * c.displacement[k]), y.add(c.stress[k]);
+  for (const auto& row : r.rows)
+    for (std::size_t k = 0; k < row.curve.displacement.size(); ++k) x.add(1e3 * row.curve.displacement[k]), y.add(row.curve.stress[k]);
   io::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true), "CURVES AT THE FIT");
   for (std::size_t i = 0; i < rep.simulated_curves.size(); ++i) {
     std::vector<double> u;
@@ -58,10 +58,10 @@ void curves_plot(const std::string& path, const CalibrationReport& rep) {
     name << (r.rows[i].test == "shear" ? "SHEAR " : "TRACTION ");
     if (r.rows[i].test == "shear") name << r.rows[i].normal_stress << " PA";
     plot.line(u, rep.simulated_curves[i].stress, io::series_colour(int(i % 7)), i < 7 ? name.str() : "");
-    if (i < rep.lab_curves.size() && !rep.lab_curves[i].displacement.empty()) {
+    if (!r.rows[i].curve.displacement.empty()) {
       std::vector<double> lu;
-      for (double d : rep.lab_curves[i].displacement) lu.push_back(1e3 * d);
-      plot.points(lu, rep.lab_curves[i].stress, io::series_colour(int(i % 7)), i < 7 ? "LAB" : "");
+      for (double d : r.rows[i].curve.displacement) lu.push_back(1e3 * d);
+      plot.points(lu, r.rows[i].curve.stress, io::series_colour(int(i % 7)), i < 7 ? "LAB" : "");
     }
   }
   io::write_png(path, plot.finish());
@@ -117,7 +117,8 @@ std::vector<std::string> write_calibration_report(const std::string& dir_in, con
   std::ostringstream md;
   md.precision(5);
   md << "# Calibration of the bond strength\n\nLab file: `" << rep.lab_file << "` (" << r.rows.size()
-     << " results used). Tests: " << tests << "; " << rep.seeds
+     << " results used). Tests: " << tests << "; objective: "
+     << (rep.objective == "curves" ? "peaks and the lab curves" : "peaks") << "; " << rep.seeds
      << " packing seeds, the same at every evaluation (common random numbers).\n\n"
      << "| quantity | value |\n|---|---|\n"
      << "| fitted C | " << r.c << " N/m |\n| seed-to-seed spread of C | "

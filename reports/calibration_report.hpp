@@ -15,11 +15,12 @@ namespace suffosion::reports {
 struct CalibrationReport {
   std::string lab_file;
   std::vector<std::string> tests;
+  std::string objective = "peaks";  // or "curves"
   int seeds = 0;
   const calibration::CalibrationResult* result = nullptr;
   double cohesion_number = 0.0;                          // Coh of the fitted C for the sinkhole scene's grains
-  std::vector<calibration::TestCurve> simulated_curves;  // per result->rows (may be empty: no curves.png)
-  std::vector<data::LabCurve> lab_curves;                // per result->rows; empty ones: not given
+  std::vector<calibration::TestOutcome> simulated_curves;  // per result->rows (may be empty: no curves.png);
+                                                         // the lab's are in the rows
 };
 
 // Writes the files into `dir` (atomically each); returns their names.

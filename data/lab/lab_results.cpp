@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 
 #include "core/error.hpp"
@@ -105,6 +106,9 @@ std::vector<LabResult> read_lab_results(const std::string& path) {
     throw IoError(path, std::string("malformed lab file: ") + e.what(), "fix that line");
   }
   if (out.empty()) throw IoError(path, "the lab file holds no result", "add one line per test below the header");
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  for (auto& r : out)
+    if (!r.curve_file.empty()) r.curve = read_lab_curve((folder / r.curve_file).string());
   return out;
 }
 

@@ -10,11 +10,19 @@ using namespace suffosion;
 namespace {
 // Traction: sigma_t = kappa C / d with kappa = 0.5 + 0.02 seed, d = 3 mm.
 // Shear: tau_p = 0.8 C / d + sigma_n (0.2 + 0.8 mu), the same for every seed.
-double stand_in(const calibration::LabTest& t) {
+// Curve: linear rise to the peak at u_p = peak / (0.1 k_n), then 30 % of the peak, sampled at u_p / 10.
+calibration::TestOutcome stand_in(const calibration::LabTest& t) {
   const calibration::SampleSpec& s = t.sample();
-  if (t.kind == calibration::LabTest::Kind::traction)
-    return (0.5 + 0.02 * double(s.seed)) * s.bond_strength / (2.0 * s.mean_radius);
-  return 0.8 * s.bond_strength / (2.0 * s.mean_radius) + t.shear.normal_stress * (0.2 + 0.8 * s.friction);
+  calibration::TestOutcome o;
+  o.peak = t.kind == calibration::LabTest::Kind::traction
+               ? (0.5 + 0.02 * double(s.seed)) * s.bond_strength / (2.0 * s.mean_radius)
+               : 0.8 * s.bond_strength / (2.0 * s.mean_radius) + t.shear.normal_stress * (0.2 + 0.8 * s.friction);
+  const double u_peak = o.peak / (0.1 * s.normal_stiffness);
+  for (int k = 0; k <= 20; ++k) {
+    o.displacement.push_back(0.1 * k * u_peak);
+    o.stress.push_back(k <= 10 ? o.peak * 0.1 * k : 0.3 * o.peak);
+  }
+  return o;
 }
 data::LabResult row_of(const std::string& test, double sigma_n, double c, double mu) {
   data::LabResult row;
@@ -27,7 +35,7 @@ data::LabResult row_of(const std::string& test, double sigma_n, double c, double
   t.sample().seed = 2;  // the middle of seeds 1, 2, 3
   t.sample().bond_strength = c;
   t.sample().friction = mu;
-  row.peak_stress = stand_in(t);
+  row.peak_stress = stand_in(t).peak;
   return row;
 }
 calibration::TestRunner runner = [](const calibration::LabTest& t, const dem::Grains&) { return stand_in(t); };
@@ -66,6 +74,27 @@ TEST_CASE("the loop fits C and the friction together on traction and shear rows"
   // Shear rows only, without traction: the tests asked for choose the rows.
   spec.tests = {"shear"};
   CHECK(calibration::calibrate(lab, spec).rows.size() == 3);
+}
+
+TEST_CASE("with whole curves the loop fits the stiffness too, which peaks alone leave free", "[unit][calibration]") {
+  calibration::CalibrationSpec spec;
+  spec.runner = runner;
+  spec.seeds = {2};
+  spec.fit_stiffness = true;
+  spec.fit_curves = true;
+  data::LabResult row = row_of("traction", 0, 23.0, 0.5);
+  calibration::LabTest t;
+  t.sample().seed = 2, t.sample().bond_strength = 23.0, t.sample().normal_stiffness = 8e6;
+  const calibration::TestOutcome lab = stand_in(t);
+  row.curve.displacement = lab.displacement, row.curve.stress = lab.stress;
+  const auto r = calibration::calibrate({row}, spec);
+  INFO("C = " << r.c << ", k_n = " << r.stiffness << ", J = " << r.objective << " after " << r.evaluations.size());
+  CHECK(r.c == Approx(23.0).epsilon(1e-3));
+  CHECK(r.stiffness == Approx(8e6).epsilon(1e-2));
+  // The curve term itself: zero on the lab's own curve, and (0.1 k)^2-like off it.
+  CHECK(calibration::curve_misfit(lab, row.curve, lab.peak) == Approx(0.0).margin(1e-12));
+  t.sample().normal_stiffness = 4e6;  // twice as soft: the rise is twice as long
+  CHECK(calibration::curve_misfit(stand_in(t), row.curve, lab.peak) > 0.05);
 }
 
 TEST_CASE("an evaluation whose test fails is infeasible and the loop goes on", "[unit][calibration]") {

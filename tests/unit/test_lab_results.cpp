@@ -19,7 +19,8 @@ std::string lab_file(const std::string& name, const std::string& text) {
 const std::string header = "test,sample_id,normal_stress_pa,peak_stress_pa,sample_length_m,sample_height_m,grain_diameter_m,curve_file\n";
 }  // namespace
 
-TEST_CASE("a lab file with comments, traction and shear rows is read", "[unit][lab]") {
+TEST_CASE("a lab file with comments, traction and shear rows is read, with its curve file", "[unit][lab]") {
+  lab_file("s1_curve.csv", "displacement_m,stress_pa\n0,0\n1e-3,4100\n");
   const auto rows = data::read_lab_results(lab_file("lab_good.csv", "# measured by nobody: a test file\n" + header +
                                                                          "traction,T1,,1200,0.04,0.02,0.003,\n"
                                                                          "\n"
@@ -31,6 +32,9 @@ TEST_CASE("a lab file with comments, traction and shear rows is read", "[unit][l
   CHECK(rows[1].normal_stress == 5000.0);
   CHECK(rows[1].sample_length == 0.0);  // not given
   CHECK(rows[1].curve_file == "s1_curve.csv");
+  CHECK(rows[0].curve.displacement.empty());
+  REQUIRE(rows[1].curve.stress.size() == 2);
+  CHECK(rows[1].curve.stress[1] == 4100.0);
   CHECK(rows[1].line == 5);
 }
 
@@ -69,4 +73,7 @@ TEST_CASE("a lab curve is read; a bad one names the file, line and column", "[un
   CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_cols.csv", "u_m,stress_pa\n0,0\n")),
                     Contains("curve_cols.csv") && Contains("displacement_m"));
   CHECK_THROWS_WITH(data::read_lab_curve(lab_file("curve_empty.csv", "displacement_m,stress_pa\n")), Contains("no point"));
+  // A lab file naming a curve file that is not there.
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_nocurve.csv", header + "shear,S1,5000,4100,,,,absent.csv\n")),
+                    Contains("absent.csv") && Contains("cannot read the lab curve"));
 }

@@ -406,15 +406,17 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
 
 int verify_coupling(bool long_form) {
   std::printf("Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s\n");
-  std::printf("%12s %14s %10s %8s %10s %10s %10s\n", "nodes/diam", "velocity m/s", "Re", "C_D", "DEM sub", "steps",
-              "wall s");
+  std::printf("%14s %12s %14s %10s %8s %10s %10s %10s\n", "bounce-back", "nodes/diam", "velocity m/s", "Re", "C_D",
+              "DEM sub", "steps", "wall s");
   std::vector<double> sizes = {8, 10, 16, 20};
   if (long_form) sizes.push_back(32);
-  for (double n : sizes) {
-    const auto r = verify::settling_grain(n);
-    std::printf("%12.0f %14.5f %10.2f %8.3f %10d %10lld %10.2f\n", n, r.velocity, r.reynolds, r.drag_coefficient,
-                r.dem_substeps, r.cost.steps, r.cost.wall_s);
-  }
+  for (bool interpolated : {false, true})
+    for (double n : sizes) {
+      const auto r = verify::settling_grain(n, interpolated);
+      std::printf("%14s %12.0f %14.5f %10.2f %8.3f %10d %10lld %10.2f\n", interpolated ? "interpolated" : "half-way", n,
+                  r.velocity, r.reynolds, r.drag_coefficient, r.dem_substeps, r.cost.steps, r.cost.wall_s);
+      std::fflush(stdout);
+    }
   return 0;
 }
 

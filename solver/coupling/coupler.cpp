@@ -63,7 +63,8 @@ void Coupler<T>::update_bodies() {
   const double dx = config_.dx_si, to_lattice_velocity = config_.dt_si / dx;
   for (std::size_t k = 0; k < g.size(); ++k)
     bodies[k] = {(g.x[k] - config_.origin_x_si) / dx, (g.y[k] - config_.origin_y_si) / dx,
-                 wall_vx_[k] * to_lattice_velocity, wall_vy_[k] * to_lattice_velocity, wall_omega_[k] * config_.dt_si};
+                 wall_vx_[k] * to_lattice_velocity, wall_vy_[k] * to_lattice_velocity, wall_omega_[k] * config_.dt_si,
+                 config_.hydraulic_ratio * g.r[k] / dx};
 }
 
 template <class T>

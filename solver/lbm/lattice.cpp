@@ -357,8 +357,12 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
         const std::size_t src = node(ux, uy);
         if (flags_[src] != solid_flag) continue;
         ++blocked;
-        if (!owner_.empty() && owner_[src] >= 0)
-          row_out.moving.push_back({here, there, owner_[src], std::int8_t(i), float(x - 0.5 * cx[i]), float(y - 0.5 * cy[i])});
+        if (!owner_.empty() && owner_[src] >= 0) {
+          const int bxn = x + cx[i], byn = y + cy[i];
+          const bool behind_fluid = bxn >= 0 && bxn < nx_ && byn >= 0 && byn < ny_ && flags_[node(bxn, byn)] == fluid_flag;
+          row_out.moving.push_back({here, there, owner_[src], std::int8_t(i), behind_fluid, float(x - 0.5 * cx[i]),
+                                    float(y - 0.5 * cy[i])});
+        }
         else
           row_out.links.push_back({here, there});
         continue;
@@ -473,15 +477,46 @@ void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const
       const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
       const std::uint32_t from = next_odd ? l.here : l.there, to = next_odd ? l.there : l.here;
       const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
-      f[to] = T(double(f[from]) + term);
+      // Shifted populations (f - w) interpolate as the populations do: the weights of a rule sum to 1.
+      double returned = double(f[from]) + term;
+      if (b && b->radius > 0.0 && config_.interpolated_bounce_back) {
+        const double q = wall_fraction(l, *b);
+        // After a sweep of parity p = !next_odd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
+        // f_o*(x + c_i) and f_i*(x) are the two slots of direction i and o at x and x + c_i.
+        const std::size_t x_node = std::size_t(l.here) - std::size_t(i) * n_;
+        const std::size_t at_x = std::size_t(opposite[i]) * n_ + x_node;
+        const std::size_t ahead = std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(x_node) + offset_[i]);
+        const std::size_t f_o_behind = next_odd ? ahead : at_x, f_i_here = next_odd ? at_x : ahead;
+        if (q < 0.5 && l.behind_fluid)
+          returned = 2.0 * q * double(f[from]) + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
+        else if (q >= 0.5)
+          returned = (double(f[from]) + term) / (2.0 * q) + (1.0 - 0.5 / q) * double(f[f_i_here]);
+      }
+      f[to] = T(returned);
       if (!acc || !b) continue;
-      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i and f_i = f_o* + term.
-      const double fx = -cx[i] * (2.0 * out + term) + wx * term, fy = -cy[i] * (2.0 * out + term) + wy * term;
+      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i: -c_i (f_o* + f_i) + u_w (f_i - f_o*).
+      const double in = returned + d2q9::w[i];
+      const double fx = -cx[i] * (out + in) + wx * (in - out), fy = -cy[i] * (out + in) + wy * (in - out);
       BodyLoad& load = acc[l.body];
       load.fx += fx;
       load.fy += fy;
       load.torque += (double(l.bx) - b->x) * fy - (double(l.by) - b->y) * fx;
     }
+}
+
+template <class T>
+double Lattice<T>::wall_fraction(const MovingLink& l, const Body& b) const {
+  // The fluid node x = midpoint + c_i / 2; the link runs from x along c_o = -c_i to the solid node. The
+  // first t in [0, 1] with |x - t c_i - X| = R: a t^2 - 2 (d . c_i) t + |d|^2 - R^2 = 0, d = x - X.
+  const int i = l.dir;
+  const double dx = double(l.bx) + 0.5 * cx[i] - b.x, dy = double(l.by) + 0.5 * cy[i] - b.y;
+  const double a = double(cx[i] * cx[i] + cy[i] * cy[i]), half_b = -(dx * cx[i] + dy * cy[i]);
+  const double c = dx * dx + dy * dy - b.radius * b.radius;
+  if (c <= 0.0) return 0.0;  // x inside the disk: the mask is one step behind the body
+  const double disc = half_b * half_b - a * c;
+  if (disc < 0.0) return 0.5;  // the line misses the disk (a pocket joined to the grain): half-way
+  const double t = (-half_b - std::sqrt(disc)) / a;
+  return t >= 0.0 && t <= 1.0 ? t : 0.5;
 }
 
 template <class T>

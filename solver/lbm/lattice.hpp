@@ -25,6 +25,13 @@
 // (2014): F = (c_o - u_w) f_o* - (c_i - u_w) f_i, with o the direction into the body, f_o* the population
 // sent towards it and f_i = f_o* + 6 w_i (c_i . u_w) the one it returns. The momentum of the fluid a body
 // covers is handed to it, and that of the fluid it uncovers (refilled) taken from it.
+// Interpolated bounce-back (LatticeConfig::interpolated_bounce_back, bodies with a radius): with q the
+// fraction of the link from the fluid node x to the disk's surface, recomputed every step from the body's
+// position, the linear rule of Bouzidi, Firdaouss & Lallemand (2001):
+//   q < 1/2:  f_i(x) = 2q f_o*(x) + (1 - 2q) f_o*(x + c_i) + 6 w_i (c_i . u_w)
+//   q >= 1/2: f_i(x) = f_o*(x) / (2q) + (1 - 1/(2q)) f_i*(x) + 6 w_i (c_i . u_w) / (2q)
+// (q = 1/2 is the half-way rule). Links whose node x + c_i is not fluid (q < 1/2), or whose line misses
+// the disk (pockets joined to a grain), keep the half-way rule.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -53,6 +60,7 @@ struct LatticeConfig {
   double force_x = 0.0, force_y = 0.0;     // uniform body force density (Guo), lattice units
   std::array<SideCondition, 4> sides{};    // indexed by Side
   double max_lattice_velocity = 0.4;       // |u| above this is reported as an instability
+  bool interpolated_bounce_back = false;   // Bouzidi on the links into bodies with a radius (see above)
 };
 
 struct Moments {
@@ -61,8 +69,11 @@ struct Moments {
 
 // A moving body in lattice units: centre in node coordinates (node (x, y) sits at (x, y)), velocity in
 // nodes per step, angular velocity in radians per step.
+// A moving solid in node coordinates (node (i, j) at (i, j)): centre, velocity, angular velocity, and the
+// radius of its disk (nodes) for the interpolated bounce-back (0: half-way bounce-back on its links).
 struct Body {
   double x = 0, y = 0, ux = 0, uy = 0, omega = 0;
+  double radius = 0;
 };
 
 // Force (lattice momentum per step) and torque (about the body centre) exerted by the fluid on a body.
@@ -160,7 +171,8 @@ class Lattice {
     std::uint32_t here, there;
     std::int32_t body;
     std::int8_t dir;
-    float bx, by;  // midpoint x - c_i / 2, node coordinates
+    bool behind_fluid;  // node x + c_i is fluid (the interpolated rule for q < 1/2 reads it)
+    float bx, by;       // midpoint x - c_i / 2, node coordinates
   };
   struct PressureNode {
     std::int32_t node;
@@ -184,6 +196,8 @@ class Lattice {
   // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and (acc non-null) the
   // momentum exchanged, added to acc[body].
   void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  // q of a link into body b: the fraction of the link from its fluid node to b's disk (0.5 where unknown).
+  double wall_fraction(const MovingLink& l, const Body& b) const;
   void rebuild_row(int y, int x0, int x1);  // spans of row y; links and pressure nodes of its nodes x0 .. x1
   void mark_rows(int x, int y);             // node (x, y) changed: its neighbourhood needs rebuilding
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges

@@ -31,6 +31,7 @@ struct SinkholeScene {
   units::UnitLimits limits;
   bool raise_speed = false;
   std::string precision = "double";  // lattice storage: "double" or "float"
+  bool interpolated_bounce_back = false;  // Bouzidi on the links into grains (lbm::LatticeConfig)
   // grains
   double normal_stiffness = 4e6, stiffness_ratio = 0.25, restitution = 0.3, friction = 0.5;
   double moment_arm = 0.0;  // 0: the mean radius

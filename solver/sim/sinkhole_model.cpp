@@ -107,6 +107,7 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   lc.ny = int(std::lround(top / dx));
   lc.omega_plus = units_->omega_plus();
   lc.omega_minus = units_->omega_minus();
+  lc.interpolated_bounce_back = s.interpolated_bounce_back;
   lc.sides[3].type = lbm::SideType::pressure;
   lc.sides[3].density = inlet_density(0.0);
   lc.sides[2].type = lbm::SideType::pressure;

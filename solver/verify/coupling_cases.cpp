@@ -8,7 +8,7 @@
 
 namespace suffosion::verify {
 
-SettlingResult settling_grain(double nodes_per_diameter) {
+SettlingResult settling_grain(double nodes_per_diameter, bool interpolated) {
   units::UnitInputs in;
   in.grain_diameter_si = 3e-3;
   in.nodes_per_diameter = nodes_per_diameter;
@@ -22,6 +22,7 @@ SettlingResult settling_grain(double nodes_per_diameter) {
   c.ny = int(std::lround(height / u.dx_si()));
   c.omega_plus = u.omega_plus();
   c.omega_minus = u.omega_minus();
+  c.interpolated_bounce_back = interpolated;
   lbm::Lattice<double> lattice(c);  // four resting walls
   lattice.initialise(1.0, 0.0, 0.0);
   dem::Grains g;

@@ -16,6 +16,7 @@ struct SettlingResult {
   int dem_substeps = 0;
   CaseCost cost;
 };
-SettlingResult settling_grain(double nodes_per_diameter);
+// interpolated: Bouzidi bounce-back on the grain's links (else half-way).
+SettlingResult settling_grain(double nodes_per_diameter, bool interpolated = false);
 
 }  // namespace suffosion::verify

@@ -55,7 +55,11 @@ coupling::CouplingConfig coupling_config() {
 }  // namespace
 
 TEST_CASE("a grain at rest in fluid at rest feels no force", "[validation][coupling]") {
-  lbm::Lattice<double> lat(periodic(40, 0.8, 0.0));
+  const bool interpolated = GENERATE(false, true);
+  INFO((interpolated ? "interpolated" : "half-way") << " bounce-back");
+  lbm::LatticeConfig config = periodic(40, 0.8, 0.0);
+  config.interpolated_bounce_back = interpolated;
+  lbm::Lattice<double> lat(config);
   dem::Grains g;
   g.add(20.3 * dx, 19.6 * dx, 7.3 * dx, 2500.0);
   g.driven = {dem::drive_all};
@@ -108,13 +112,77 @@ TEST_CASE("the drag on a fixed grain array balances the driving force and gives 
   CHECK(d.grains().ext_fx[0] == Approx(drag * rho_f * dx * dx * dx / (dt * dt)).epsilon(1e-12));
 }
 
+namespace {
+// K/a^2 of a fixed square array (cell L nodes, solid fraction c, grain centred between nodes and
+// shifted by (0.23, 0.31) node off the cell's centre), half-way or interpolated bounce-back.
+double array_permeability(int L, bool interpolated, double shift_x = 0.0, double c = 0.1) {
+  const double a = L * std::sqrt(c / M_PI), tau = 1.0, nu = (tau - 0.5) / 3.0;
+  const double force = 1e-4 * nu / (a * a * verify::sangani_acrivos_formula(c));
+  lbm::LatticeConfig config = periodic(L, tau, force);
+  config.interpolated_bounce_back = interpolated;
+  lbm::Lattice<double> lat(config);
+  dem::Grains g;
+  g.add((0.5 * L - 0.27 + shift_x) * dx, (0.5 * L - 0.19) * dx, a * dx, 2500.0);
+  g.driven = {dem::drive_all};
+  dem::DemSystem d(g, {}, weightless_dem(dt / 2));
+  lat.initialise(1.0, 0.0, 0.0);
+  coupling::Coupler<double> cp(lat, d, coupling_config());
+  double previous = 0.0;
+  for (int round = 0; round < 400; ++round) {
+    for (int s = 0; s < 200; ++s) cp.step();
+    const double drag = lat.body_loads().at(0).fx;
+    if (round > 2 && std::abs(drag - previous) < 1e-9 * std::abs(drag)) break;
+    previous = drag;
+  }
+  double jx = 0.0;
+  for (int y = 0; y < L; ++y)
+    for (int x = 0; x < L; ++x)
+      if (!lat.is_solid(x, y)) jx += lat.moments(x, y).rho * lat.moments(x, y).ux;
+  return jx / (double(L) * L) * nu / force / (a * a);
+}
+}  // namespace
+
+TEST_CASE("interpolated bounce-back: second-order permeability and a drag that no longer jumps with the grain's position",
+          "[validation][coupling]") {
+  // Half-way bounce-back sees the grain as the staircase of its nodes: K jumps as the grain moves by a
+  // fraction of a node. Bouzidi's rule sees the circle. Measured: at L = 20 (diameter 7.1 nodes) K/K_exact
+  // - 1 spans -1.42 .. +1.18 % over ten shifts of 0.1 node for half-way, +2.16 .. +2.55 % interpolated;
+  // errors at diameters 5.0 / 7.1 / 10.0 / 14.3 nodes: half-way +4.0 / +1.0 / -0.56 / -0.05 % (no order),
+  // interpolated +5.3 / +2.5 / +1.1 / +0.75 % (order 1.7 from 7.1 to 14.3 nodes).
+  const double exact = verify::sangani_acrivos_exact(0.1);
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (int k = 0; k < 10; ++k)
+    for (int m = 0; m < 2; ++m) {
+      const double e = array_permeability(20, m == 1, 0.1 * k) / exact - 1.0;
+      lo[m] = std::min(lo[m], e), hi[m] = std::max(hi[m], e);
+    }
+  INFO("over 10 shifts: half-way " << 100 * lo[0] << " .. " << 100 * hi[0] << " %, interpolated " << 100 * lo[1]
+                                   << " .. " << 100 * hi[1] << " %");
+  CHECK(hi[1] - lo[1] < (hi[0] - lo[0]) / 3.0);
+  const double e20 = array_permeability(20, true) / exact - 1.0, e40 = array_permeability(40, true) / exact - 1.0;
+  const double order = std::log(std::abs(e20 / e40)) / std::log(2.0);
+  INFO("interpolated: " << 100 * e20 << " % at L = 20, " << 100 * e40 << " % at L = 40, order " << order);
+  CHECK(std::abs(e40) < 0.03);  // the tolerance of the permeability test of the fluid solver
+  CHECK(order > 1.5);
+  // The dense case of the fluid solver's permeability test, c = 0.3, at 20 nodes per diameter (L = 32,
+  // d = 19.8): the rasterised cylinder of that test was 5.4 % low. Measured here: interpolated +0.86 %,
+  // half-way -1.42 %; at d = 27.8 +0.26 / -3.05 %, at d = 39.6 +0.39 / -0.38 %.
+  const double dense = array_permeability(32, true, 0.0, 0.3) / verify::sangani_acrivos_exact(0.3) - 1.0;
+  INFO("c = 0.3, d = 19.8 nodes: interpolated " << 100 * dense << " %");
+  CHECK(std::abs(dense) < 0.03);
+}
+
 TEST_CASE("fluid and a free grain keep their total momentum in a closed periodic box", "[validation][coupling]") {
   // Fluid moving at u = 0.01 (lattice) past a free grain initially at rest: the grain is dragged along.
   // The momentum of the fluid the grain covers goes to it and that of the refilled nodes comes from it;
   // what is left (the refill's density) must stay below 1 % of the grain's gain (measured 0.36 %; 1.4 %
   // without the mapping's momentum transfer).
+  const bool interpolated = GENERATE(false, true);
+  INFO((interpolated ? "interpolated" : "half-way") << " bounce-back");
   const int n = 48;
-  lbm::Lattice<double> lat(periodic(n, 0.8, 0.0));
+  lbm::LatticeConfig config = periodic(n, 0.8, 0.0);
+  config.interpolated_bounce_back = interpolated;
+  lbm::Lattice<double> lat(config);
   dem::Grains g;
   g.add(24.2 * dx, 23.7 * dx, 6.0 * dx, 1200.0);
   dem::DemSystem d(g, {}, weightless_dem(dt / 2));

@@ -2,7 +2,8 @@
 // a bonded sample of about 6300 grains (40 cm x 13.5 cm, r = 1.2-1.8 mm) on a bottom wall with a 4.5 cm
 // orifice above a 6 cm conduit, 1 kPa at the top and 0 at the conduit's bottom. Prints LBM steps per second,
 // the split between mapping, fluid, forces and grains, and the ratio to the pure-fluid step with the same
-// (frozen) solid mask; JSON with --json FILE (default bench_coupled.json).
+// (frozen) solid mask; JSON with --json FILE (default bench_coupled.json). --interpolated: Bouzidi
+// bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back).
 #include <omp.h>
 
 #include <cmath>
@@ -20,8 +21,11 @@ using namespace suffosion;
 
 int main(int argc, char** argv) {
   std::string json_path = "bench_coupled.json";
-  for (int i = 1; i + 1 < argc; ++i)
-    if (std::strcmp(argv[i], "--json") == 0) json_path = argv[i + 1];
+  bool interpolated = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) json_path = argv[i + 1];
+    if (std::strcmp(argv[i], "--interpolated") == 0) interpolated = true;
+  }
   units::UnitInputs in;  // the paper's: d = 3 mm at 10 nodes, c = 10 m/s, nu = 4e-5 m^2/s
   in.pressure_scale_si = 1000.0;
   in.velocity_scale_si = 0.5;
@@ -51,6 +55,7 @@ int main(int argc, char** argv) {
   lc.ny = 833;
   lc.omega_plus = u.omega_plus();
   lc.omega_minus = u.omega_minus();
+  lc.interpolated_bounce_back = interpolated;
   lc.sides[3].type = lbm::SideType::pressure;
   lc.sides[3].density = 1.0 + u.pressure_to_density(1000.0);
   lc.sides[2].type = lbm::SideType::pressure;
@@ -82,8 +87,9 @@ int main(int argc, char** argv) {
   for (int s = 0; s < steps; ++s) lattice.step();
   const double fluid_only = clock.seconds() / steps;
   const double per_second = 1.0 / u.dt_si();
-  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads\n", lc.nx, lc.ny,
-              dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads());
+  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads, %s bounce-back\n", lc.nx,
+              lc.ny, dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads(),
+              interpolated ? "interpolated" : "half-way");
   std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
               "grains %.3f ms\n",
               1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
@@ -93,7 +99,7 @@ int main(int argc, char** argv) {
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(json_path);
-  js << "{\n  \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
+  js << "{\n  \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
      << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only
      << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
      << ", \"fluid_s\": " << t.fluid / steps

@@ -76,7 +76,7 @@ struct Parameters {
     if (spec->fit_stiffness) x.push_back(std::log(kn));
     return x;
   }
-  // (C, mu, k_n) of x; the ones not fitted are the spec's.
+  // (C, mu, k_n) of x; the ones not fitted are spec.traction.sample's (the shear tests take them too).
   std::tuple<double, double, double> unpack(const double* x) const {
     std::size_t k = 1;
     const double mu = spec->fit_friction ? x[k++] : spec->traction.sample.friction;

@@ -36,7 +36,7 @@ LabTestScene read_lab_test_scene(const std::string& text, const std::string& sou
   tr.finish();
   scene::TableReader sh = root.table("shear");
   s.normal_stresses = sh.numbers("normal_stresses", {1000.0, 2000.0, 4000.0}, 0.0, 1e9);
-  s.shear.inertial_number = sh.number("inertial_number", s.shear.inertial_number, 1e-7, 0.1);
+  s.shear.inertial_number = sh.number("inertial_number", s.shear.inertial_number, 1e-5, 0.1);
   s.shear.max_travel = sh.number("max_travel", s.shear.max_travel, 1e-3, 0.49);
   sh.finish();
   root.finish();

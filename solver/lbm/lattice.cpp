@@ -289,8 +289,13 @@ void Lattice<T>::update_topology() {
   // (copying from the fluid side again is idempotent), then the cheap edge passes.
   // The moving links take the bodies' velocities of the last sweep, as the links set at its end did.
   if (swept_bodies_.size() < bodies_.size()) swept_bodies_.resize(bodies_.size(), Body{});
-  for (int y : rebuilt) {
-    bounce_rows(y, y + 1, odd);
+  for (int y : rebuilt) bounce_rows(y, y + 1, odd);
+  // Moving links of different rows write different slots and read none that a link writes: in parallel
+  // (with the interpolated rule, each link computes its q).
+  const auto rows_rebuilt = std::ptrdiff_t(rebuilt.size());
+#pragma omp parallel for schedule(dynamic, 8) if (rows_rebuilt > 16)
+  for (std::ptrdiff_t k = 0; k < rows_rebuilt; ++k) {
+    const int y = rebuilt[std::size_t(k)];
     moving_rows(y, y + 1, odd, nullptr, swept_bodies_);
   }
   apply_edges(odd);
@@ -510,12 +515,13 @@ double Lattice<T>::wall_fraction(const MovingLink& l, const Body& b) const {
   // first t in [0, 1] with |x - t c_i - X| = R: a t^2 - 2 (d . c_i) t + |d|^2 - R^2 = 0, d = x - X.
   const int i = l.dir;
   const double dx = double(l.bx) + 0.5 * cx[i] - b.x, dy = double(l.by) + 0.5 * cy[i] - b.y;
-  const double a = double(cx[i] * cx[i] + cy[i] * cy[i]), half_b = -(dx * cx[i] + dy * cy[i]);
+  const bool diagonal = cx[i] != 0 && cy[i] != 0;
+  const double a = diagonal ? 2.0 : 1.0, inv_a = diagonal ? 0.5 : 1.0, half_b = -(dx * cx[i] + dy * cy[i]);
   const double c = dx * dx + dy * dy - b.radius * b.radius;
   if (c <= 0.0) return 0.0;  // x inside the disk: the mask is one step behind the body
   const double disc = half_b * half_b - a * c;
   if (disc < 0.0) return 0.5;  // the line misses the disk (a pocket joined to the grain): half-way
-  const double t = (-half_b - std::sqrt(disc)) / a;
+  const double t = (-half_b - std::sqrt(disc)) * inv_a;
   return t >= 0.0 && t <= 1.0 ? t : 0.5;
 }
 
@@ -543,6 +549,9 @@ void Lattice<T>::partition_rows(int threads) {
     double w = 8.0;  // per-row overhead
     for (const Span& sp : row.spans) w += double(sp.end - sp.begin);
     w += 0.5 * double(row.links.size());
+    // A moving link also computes the surface velocity and its load; the interpolated rule adds q (a
+    // square root) and two more reads: counted as 1 and 3 node updates (measured on the paper's scene).
+    w += (config_.interpolated_bounce_back ? 3.0 : 1.0) * double(row.moving.size());
     work[std::size_t(y) + 1] = work[std::size_t(y)] + w;
   }
   block_begin_.assign(std::size_t(threads) + 1, ny_);

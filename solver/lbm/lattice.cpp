@@ -367,9 +367,9 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
           const bool behind_fluid = bxn >= 0 && bxn < nx_ && byn >= 0 && byn < ny_ && flags_[node(bxn, byn)] == fluid_flag;
           row_out.moving.push_back({here, there, owner_[src], std::int8_t(i), behind_fluid, float(x - 0.5 * cx[i]),
                                     float(y - 0.5 * cy[i])});
-        }
-        else
+        } else {
           row_out.links.push_back({here, there});
+        }
         continue;
       }
       const int sxn = wrap(ux, nx_, px), syn = wrap(uy, ny_, py);
@@ -550,7 +550,8 @@ void Lattice<T>::partition_rows(int threads) {
     for (const Span& sp : row.spans) w += double(sp.end - sp.begin);
     w += 0.5 * double(row.links.size());
     // A moving link also computes the surface velocity and its load; the interpolated rule adds q (a
-    // square root) and two more reads: counted as 1 and 3 node updates (measured on the paper's scene).
+    // square root) and two more reads: counted as 1 and 3 node updates (estimates; with them the paper
+    // scene's interpolated fluid step went from 8.3 to 7.0 ms at 2 threads).
     w += (config_.interpolated_bounce_back ? 3.0 : 1.0) * double(row.moving.size());
     work[std::size_t(y) + 1] = work[std::size_t(y)] + w;
   }

@@ -125,7 +125,6 @@ MohrCoulomb fit_mohr_coulomb(const std::vector<double>& sn, const std::vector<do
   gsl_fit_linear(sn.data(), 1, tp.data(), 1, n, &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
   // gsl_fit_linear's covariances are scaled by the residual variance sumsq / (n - 2).
   MohrCoulomb m;
-  m.points = n;
   m.cohesion = c0;
   m.friction_angle = std::atan(c1) * 180.0 / M_PI;
   if (n > 2) {

@@ -52,7 +52,6 @@ ShearResult run_shear_test(const ShearSpec& spec, const dem::Grains* sample = nu
 struct MohrCoulomb {
   double cohesion = 0.0, cohesion_se = 0.0;              // Pa
   double friction_angle = 0.0, friction_angle_se = 0.0;  // degrees
-  std::size_t points = 0;
 };
 MohrCoulomb fit_mohr_coulomb(const std::vector<double>& normal_stress, const std::vector<double>& peak_shear);
 

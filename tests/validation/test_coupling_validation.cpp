@@ -74,73 +74,64 @@ TEST_CASE("a grain at rest in fluid at rest feels no force", "[validation][coupl
   CHECK(std::abs(d.grains().ext_fx[0]) < 1e-12);  // N/m
 }
 
-TEST_CASE("the drag on a fixed grain array balances the driving force and gives the permeability",
-          "[validation][coupling]") {
-  // A square array (periodic cell L = 56 nodes) of grains of diameter 20 nodes at solid fraction
-  // pi a^2 / L^2 = 0.1 (a set so), held fixed, force-driven. At steady state the momentum exchange on the
-  // grain equals the body force on the fluid (to round-off), and K = U nu / F lies within 3 % of Sangani &
-  // Acrivos's exact value, as the fixed-obstacle test of the fluid solver does.
-  const int L = 56;
-  const double c = 0.1, a = L * std::sqrt(c / M_PI), tau = 1.0, nu = (tau - 0.5) / 3.0;
-  const double force = 1e-4 * nu / (a * a * verify::sangani_acrivos_formula(c));
-  lbm::Lattice<double> lat(periodic(L, tau, force));
-  dem::Grains g;
-  g.add((0.5 * L - 0.5) * dx, (0.5 * L - 0.5) * dx, a * dx, 2500.0);  // centred between nodes
-  g.driven = {dem::drive_all};
-  dem::DemSystem d(g, {}, weightless_dem(dt / 2));
-  lat.initialise(1.0, 0.0, 0.0);
-  coupling::Coupler<double> cp(lat, d, coupling_config());
-  double previous = 0.0;
-  for (int round = 0; round < 200; ++round) {
-    for (int s = 0; s < 500; ++s) cp.step();
-    const double drag = lat.body_loads().at(0).fx;
-    if (round > 2 && std::abs(drag - previous) < 1e-9 * std::abs(drag)) break;
-    previous = drag;
-  }
-  const double drag = lat.body_loads().at(0).fx;
-  const double driving = force * double(lat.fluid_nodes());
-  INFO("drag " << drag << ", driving " << driving);
-  CHECK(drag == Approx(driving).epsilon(1e-6));
-  double jx = 0.0;
-  for (int y = 0; y < L; ++y)
-    for (int x = 0; x < L; ++x)
-      if (!lat.is_solid(x, y)) jx += lat.moments(x, y).rho * lat.moments(x, y).ux;
-  const double k_over_a2 = jx / (double(L) * L) * nu / force / (a * a);
-  INFO("K/a^2 = " << k_over_a2 << ", exact " << verify::sangani_acrivos_exact(c));
-  CHECK(std::abs(k_over_a2 / verify::sangani_acrivos_exact(c) - 1.0) < 0.03);
-  // The SI force on the grain is the lattice one times rho_f dx^3 / dt^2.
-  CHECK(d.grains().ext_fx[0] == Approx(drag * rho_f * dx * dx * dx / (dt * dt)).epsilon(1e-12));
-}
-
 namespace {
-// K/a^2 of a fixed square array (cell L nodes, solid fraction c, grain centred between nodes and
-// shifted by (0.23, 0.31) node off the cell's centre), half-way or interpolated bounce-back.
-double array_permeability(int L, bool interpolated, double shift_x = 0.0, double c = 0.1) {
+// A fixed square array, force-driven to steady state: a periodic cell of L nodes holding one grain at solid
+// fraction c = pi a^2 / L^2, its centre at (L/2 + offset) nodes; half-way or interpolated bounce-back.
+struct ArrayResult {
+  double drag = 0.0, driving = 0.0;  // lattice units: the momentum exchange on the grain, force x fluid nodes
+  double k_over_a2 = 0.0;            // K / a^2 = U nu / (F a^2)
+  double grain_fx_si = 0.0;          // N/m, the force the DEM grain received
+};
+ArrayResult fixed_array(int L, double c, double offset_x, double offset_y, bool interpolated) {
   const double a = L * std::sqrt(c / M_PI), tau = 1.0, nu = (tau - 0.5) / 3.0;
   const double force = 1e-4 * nu / (a * a * verify::sangani_acrivos_formula(c));
   lbm::LatticeConfig config = periodic(L, tau, force);
   config.interpolated_bounce_back = interpolated;
   lbm::Lattice<double> lat(config);
   dem::Grains g;
-  g.add((0.5 * L - 0.27 + shift_x) * dx, (0.5 * L - 0.19) * dx, a * dx, 2500.0);
+  g.add((0.5 * L + offset_x) * dx, (0.5 * L + offset_y) * dx, a * dx, 2500.0);
   g.driven = {dem::drive_all};
   dem::DemSystem d(g, {}, weightless_dem(dt / 2));
   lat.initialise(1.0, 0.0, 0.0);
   coupling::Coupler<double> cp(lat, d, coupling_config());
   double previous = 0.0;
   for (int round = 0; round < 400; ++round) {
-    for (int s = 0; s < 200; ++s) cp.step();
+    for (int s = 0; s < 250; ++s) cp.step();
     const double drag = lat.body_loads().at(0).fx;
     if (round > 2 && std::abs(drag - previous) < 1e-9 * std::abs(drag)) break;
     previous = drag;
   }
+  ArrayResult r;
+  r.drag = lat.body_loads().at(0).fx;
+  r.driving = force * double(lat.fluid_nodes());
   double jx = 0.0;
   for (int y = 0; y < L; ++y)
     for (int x = 0; x < L; ++x)
       if (!lat.is_solid(x, y)) jx += lat.moments(x, y).rho * lat.moments(x, y).ux;
-  return jx / (double(L) * L) * nu / force / (a * a);
+  r.k_over_a2 = jx / (double(L) * L) * nu / force / (a * a);
+  r.grain_fx_si = d.grains().ext_fx[0];
+  return r;
+}
+// K/a^2 with the grain off the cell's centre by (0.23 + shift_x, 0.31) node from the node-centred position.
+double array_permeability(int L, bool interpolated, double shift_x = 0.0, double c = 0.1) {
+  return fixed_array(L, c, -0.27 + shift_x, -0.19, interpolated).k_over_a2;
 }
 }  // namespace
+
+TEST_CASE("the drag on a fixed grain array balances the driving force and gives the permeability",
+          "[validation][coupling]") {
+  // A square array (periodic cell L = 56 nodes) of grains of diameter 20 nodes at solid fraction 0.1, held
+  // fixed, centred between nodes, force-driven. At steady state the momentum exchange on the grain equals
+  // the body force on the fluid (to round-off), and K = U nu / F lies within 3 % of Sangani & Acrivos's
+  // exact value, as the fixed-obstacle test of the fluid solver does.
+  const ArrayResult r = fixed_array(56, 0.1, -0.5, -0.5, false);
+  INFO("drag " << r.drag << ", driving " << r.driving);
+  CHECK(r.drag == Approx(r.driving).epsilon(1e-6));
+  INFO("K/a^2 = " << r.k_over_a2 << ", exact " << verify::sangani_acrivos_exact(0.1));
+  CHECK(std::abs(r.k_over_a2 / verify::sangani_acrivos_exact(0.1) - 1.0) < 0.03);
+  // The SI force on the grain is the lattice one times rho_f dx^3 / dt^2.
+  CHECK(r.grain_fx_si == Approx(r.drag * rho_f * dx * dx * dx / (dt * dt)).epsilon(1e-12));
+}
 
 TEST_CASE("interpolated bounce-back: second-order permeability and a drag that no longer jumps with the grain's position",
           "[validation][coupling]") {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <ostream>
 #include <sstream>
 
@@ -23,14 +24,15 @@ namespace fs = std::filesystem;
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column) {
   ProfileSeries p;
   try {
-    ::io::CSVReader<3, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
-    in.read_header(::io::ignore_no_column, "time_s", position_column, "solid_fraction");
+    ::io::CSVReader<4, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
+    in.read_header(::io::ignore_missing_column, "time_s", position_column, "solid_fraction", "bond_density_per_m2");
     for (const char* c : {"time_s", position_column.c_str(), "solid_fraction"})
       if (!in.has_column(c))
         throw IoError(path + ":1", std::string("column ") + c + " is missing", "this is not a profile file of this version");
-    double t = 0, x = 0, v = 0;
+    const bool has_bonds = in.has_column("bond_density_per_m2");
+    double t = 0, x = 0, v = 0, b = 0;
     std::vector<double> frame_positions;
-    while (in.read_row(t, x, v)) {
+    while (in.read_row(t, x, v, b)) {
       if (p.times.empty() || t != p.times.back()) {
         if (p.times.size() == 1) p.positions = frame_positions;
         if (p.times.size() > 1 && frame_positions.size() != p.positions.size())
@@ -43,13 +45,15 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
         frame_positions.clear();
       }
       frame_positions.push_back(x);
-      p.values.push_back(v);
+      p.solid_fraction.push_back(v);
+      if (has_bonds) p.bond_density.push_back(b);
     }
     if (p.times.size() == 1) p.positions = frame_positions;
     // a last frame cut short by a killed run is dropped, not read as data
     if (!p.times.empty() && frame_positions.size() != p.positions.size()) {
       p.times.pop_back();
-      p.values.resize(p.times.size() * p.positions.size());
+      p.solid_fraction.resize(p.times.size() * p.positions.size());
+      if (has_bonds) p.bond_density.resize(p.solid_fraction.size());
     }
   } catch (const ::io::error::base& e) {
     throw IoError(path, std::string("malformed profile file: ") + e.what(), "fix or remove that line");
@@ -63,16 +67,23 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   m["regime_code"] = double(int(regime.regime));
   m["regime_confidence"] = regime.confidence;
   if (regime.onset.found) m["t0_s"] = regime.onset.t0;
+  if (!std::isnan(regime.t_first_break)) m["t_first_break_s"] = regime.t_first_break;
   if (!std::isnan(regime.t_front)) m["t_front_s"] = regime.t_front;
+  m["cavity_top_max_m"] = regime.max_cavity;
+  m["broken_bond_max_m"] = regime.max_front;
   m["surface_drop_final_m"] = regime.onset.final_drop;
   m["late_erosion_fraction"] = regime.late_erosion;
-  if (lambda.found) {
-    m["lambda_m"] = lambda.width;
-    m["lambda_over_h"] = lambda.width / cover_height;
+  m["lambda_from_bonds"] = lambda_from_bonds() ? 1.0 : 0.0;
+  if (lambda().found) {
+    m["lambda_m"] = lambda().width;
+    m["lambda_over_h"] = lambda().width / cover_height;
   }
-  for (const auto& [th, w] : lambda_sensitivity)
+  for (const auto& [th, w] : lambda_source().sensitivity)
     if (w.found) m["lambda_m_at_" + std::to_string(int(std::lround(100 * th))) + "pc"] = w.width;
-  if (width_at_end.found) m["disturbed_width_end_m"] = width_at_end.width;
+  if (solid.at_t0.found) m["lambda_solid_fraction_m"] = solid.at_t0.width;
+  if (bonds.at_t0.found) m["lambda_bond_density_m"] = bonds.at_t0.width;
+  if (solid.at_end.found) m["disturbed_width_end_m"] = solid.at_end.width;
+  if (bonds.at_end.found) m["damaged_width_end_m"] = bonds.at_end.width;
   return m;
 }
 
@@ -92,6 +103,56 @@ std::size_t frame_at(const ProfileSeries& p, double t) {  // the first frame at 
   return k;
 }
 
+// The widths of the zone where the quantity (values at(k), one frame per time) has fallen below its first
+// frame: at t0 (when the surface caved in) for the three thresholds, and at the last frame.
+template <class Frame>
+ZoneWidths zone_widths(const ProfileSeries& p, Frame at, const analysis::Onset& onset) {
+  ZoneWidths z;
+  const std::size_t nb = p.positions.size(), last = p.times.size() - 1;
+  const std::vector<double> reference(at(0), at(0) + nb), end(at(last), at(last) + nb);
+  z.available = std::any_of(reference.begin(), reference.end(), [](double v) { return v > 0.0; });
+  if (!z.available) return z;
+  z.at_end = analysis::collapse_width(p.positions, reference, end, 0.0);
+  if (!onset.found) return z;
+  const std::size_t k = frame_at(p, onset.t0);
+  const std::vector<double> now(at(k), at(k) + nb);
+  z.at_t0 = analysis::collapse_width(p.positions, reference, now, 0.0);
+  for (double th : {0.05, 0.10, 0.20}) {
+    analysis::WidthRule rule;
+    rule.threshold = th;
+    z.sensitivity.emplace_back(th, analysis::collapse_width(p.positions, reference, now, 0.0, rule));
+  }
+  return z;
+}
+
+// The spatio-temporal diagram of one quantity of the central column (heights in cm above the floor), with the
+// surface level, the cavity top, the highest broken bond and t0 drawn over it.
+template <class Frame>
+void write_space_time_png(const fs::path& file, const ProfileSeries& column, Frame at, double vmax,
+                          const std::string& quantity, const std::string& title, const analysis::ErosionHistory& h,
+                          const analysis::Onset& onset) {
+  const auto nt = int(column.times.size()), nz = int(column.positions.size());
+  std::vector<double> grid(std::size_t(nt) * std::size_t(nz));
+  for (int k = 0; k < nt; ++k)
+    for (int b = 0; b < nz; ++b) grid[std::size_t(b) * std::size_t(nt) + std::size_t(k)] = at(std::size_t(k))[b];
+  const double dz = column.positions.size() > 1 ? column.positions[1] - column.positions[0] : 1.0;
+  io::Plot plot(1100, 700, {column.times.front(), column.times.back(), "TIME (S)"},
+                {100 * (column.positions.front() - 0.5 * dz), 100 * (column.positions.back() + 0.5 * dz),
+                 "HEIGHT ABOVE THE FLOOR (CM)"},
+                title);
+  plot.heatmap(grid, nt, nz, 0.0, vmax, quantity);
+  std::vector<double> surface_cm, front_cm, cavity_cm;
+  for (std::size_t k = 0; k < h.time.size(); ++k)
+    surface_cm.push_back(100 * h.surface[k]), front_cm.push_back(100 * h.front[k]), cavity_cm.push_back(100 * h.cavity[k]);
+  plot.line(h.time, surface_cm, {255, 255, 255}, "SURFACE");
+  plot.line(h.time, front_cm, {213, 94, 0}, "HIGHEST BROKEN BOND");
+  plot.line(h.time, cavity_cm, {240, 228, 66}, "CAVITY TOP");
+  if (onset.found) plot.vertical_marker(onset.t0, {255, 0, 0}, "T0");
+  io::write_png(file.string(), plot.finish());
+}
+
+std::string width_text(const analysis::Width& w) { return w.found ? std::to_string(w.width) + " m" : "no zone"; }
+
 }  // namespace
 
 SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log) {
@@ -105,62 +166,61 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   std::vector<std::string> q;
   std::vector<std::vector<double>> rows;
   read_series_csv((dir / "timeseries.csv").string(), q, rows);
+  const ProfileSeries column = read_profile_csv((dir / "profiles_column.csv").string(), "height_m");
+  const std::size_t nz = column.positions.size();
+  const std::vector<double> column_reference(column.solid_at(0), column.solid_at(0) + nz);
   analysis::ErosionHistory h;
   for (const auto& r : rows) {
     h.time.push_back(r[0]);
     h.eroded.push_back(r[1]);
     h.surface.push_back(r[3]);
     h.front.push_back(r[4]);
+    const std::size_t k = frame_at(column, r[0]);  // the profiles are written with the series rows
+    // a void above the surface is the open air of a column that has drained, not a cavity
+    h.cavity.push_back(std::min(r[3], analysis::cavity_top(column.positions, column_reference,
+                                                           std::vector<double>(column.solid_at(k), column.solid_at(k) + nz),
+                                                           sc.height)));
   }
   a.regime = analysis::classify_regime(h, a.grain_diameter);
 
-  const ProfileSeries column = read_profile_csv((dir / "profiles_column.csv").string(), "height_m");
   const ProfileSeries across = read_profile_csv((dir / "profiles_across.csv").string(), "x_m");
-  const std::size_t nb = across.positions.size();
-  const std::vector<double> reference(across.at(0), across.at(0) + nb);
-  const std::vector<double> last(across.at(across.times.size() - 1), across.at(across.times.size() - 1) + nb);
-  a.width_at_end = analysis::collapse_width(across.positions, reference, last, 0.0);
-  std::vector<double> at_t0;
-  if (a.regime.onset.found) {
-    const std::size_t k = frame_at(across, a.regime.onset.t0);
-    at_t0.assign(across.at(k), across.at(k) + nb);
-    a.lambda = analysis::collapse_width(across.positions, reference, at_t0, 0.0);
-    for (double th : {0.05, 0.10, 0.20}) {
-      analysis::WidthRule rule;
-      rule.threshold = th;
-      a.lambda_sensitivity.emplace_back(th, analysis::collapse_width(across.positions, reference, at_t0, 0.0, rule));
-    }
-  }
+  const auto solid_at = [&](std::size_t k) { return across.solid_at(k); };
+  const auto bonds_at = [&](std::size_t k) { return across.bonds_at(k); };
+  a.solid = zone_widths(across, solid_at, a.regime.onset);
+  if (!across.bond_density.empty()) a.bonds = zone_widths(across, bonds_at, a.regime.onset);
 
-  // The spatio-temporal diagram, heights in cm above the floor, with the series drawn over it.
-  {
-    const auto nt = int(column.times.size()), nz = int(column.positions.size());
-    std::vector<double> grid(std::size_t(nt) * std::size_t(nz));
-    for (int k = 0; k < nt; ++k)
-      for (int b = 0; b < nz; ++b) grid[std::size_t(b) * std::size_t(nt) + std::size_t(k)] = column.at(std::size_t(k))[b];
-    const double dz = column.positions.size() > 1 ? column.positions[1] - column.positions[0] : 1.0;
-    io::Plot plot(1100, 700, {column.times.front(), column.times.back(), "TIME (S)"},
-                  {100 * (column.positions.front() - 0.5 * dz), 100 * (column.positions.back() + 0.5 * dz),
-                   "HEIGHT ABOVE THE FLOOR (CM)"},
-                  sc.name + ": CENTRAL COLUMN");
-    plot.heatmap(grid, nt, nz, 0.0, 1.0, "SOLID FRACTION");
-    std::vector<double> surface_cm, front_cm;
-    for (std::size_t k = 0; k < h.time.size(); ++k) surface_cm.push_back(100 * h.surface[k]), front_cm.push_back(100 * h.front[k]);
-    plot.line(h.time, surface_cm, {255, 255, 255}, "SURFACE");
-    plot.line(h.time, front_cm, {213, 94, 0}, "DAMAGE FRONT");
-    if (a.regime.onset.found) plot.vertical_marker(a.regime.onset.t0, {255, 0, 0}, "T0");
-    io::write_png((dir / "space_time_column.png").string(), plot.finish());
+  write_space_time_png(dir / "space_time_column.png", column, [&](std::size_t k) { return column.solid_at(k); }, 1.0,
+                       "SOLID FRACTION", sc.name + ": CENTRAL COLUMN", h, a.regime.onset);
+  if (a.bonds.available) {
+    // colour scale: the largest density of the first frame (bonds per cm^2)
+    const double vmax = 1e-4 * *std::max_element(column.bond_density.begin(), column.bond_density.begin() + std::ptrdiff_t(nz));
+    std::vector<double> per_cm2(column.bond_density.size());
+    for (std::size_t k = 0; k < per_cm2.size(); ++k) per_cm2[k] = 1e-4 * column.bond_density[k];
+    write_space_time_png(dir / "space_time_bonds.png", column, [&](std::size_t k) { return per_cm2.data() + k * nz; },
+                         vmax > 0 ? vmax : 1.0, "INTACT BONDS PER CM2", sc.name + ": CENTRAL COLUMN, BONDS", h,
+                         a.regime.onset);
   }
   if (a.regime.onset.found) {
+    // Both quantities as a fraction of their undisturbed cover mean, so that one axis carries them.
+    const std::size_t nb = across.positions.size(), k0 = frame_at(across, a.regime.onset.t0);
     std::vector<double> x_cm;
     for (double x : across.positions) x_cm.push_back(100 * x);
-    io::Plot plot(1100, 600, {x_cm.front(), x_cm.back(), "X FROM THE ORIFICE AXIS (CM)"}, {0.0, 1.0, "SOLID FRACTION"},
-                  sc.name + ": COVER AVERAGE AT T0");
-    plot.line(x_cm, reference, io::series_colour(6), "UNDISTURBED");
-    plot.line(x_cm, at_t0, io::series_colour(0), "AT T0");
-    if (a.lambda.found) {
-      plot.vertical_marker(100 * a.lambda.x_left, io::series_colour(1), "LAMBDA (10 %)");
-      plot.vertical_marker(100 * a.lambda.x_right, io::series_colour(1));
+    io::Plot plot(1100, 600, {x_cm.front(), x_cm.back(), "X FROM THE ORIFICE AXIS (CM)"},
+                  {0.0, 1.3, "FRACTION OF THE UNDISTURBED MEAN"}, sc.name + ": COVER AVERAGE AT T0");
+    const auto draw = [&](const auto& at, int colour, const std::string& name) {
+      const double* ref = at(0);
+      const double mean = std::accumulate(ref, ref + nb, 0.0) / double(nb);
+      std::vector<double> r0(nb), r1(nb);
+      for (std::size_t b = 0; b < nb; ++b) r0[b] = ref[b] / mean, r1[b] = at(k0)[b] / mean;
+      plot.line(x_cm, r0, io::series_colour(colour + 4), name + " UNDISTURBED");
+      plot.line(x_cm, r1, io::series_colour(colour), name + " AT T0");
+    };
+    draw(solid_at, 0, "SOLID FRACTION");
+    if (a.bonds.available) draw(bonds_at, 2, "INTACT BONDS");
+    const analysis::Width& w = a.lambda();
+    if (w.found) {
+      plot.vertical_marker(100 * w.x_left, io::series_colour(1), "LAMBDA (10 %)");
+      plot.vertical_marker(100 * w.x_right, io::series_colour(1));
     }
     io::write_png((dir / "profile_at_t0.png").string(), plot.finish());
   }
@@ -174,23 +234,38 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << "| cover H, grain diameter d | " << sc.height << " m, " << a.grain_diameter << " m |\n";
   if (a.regime.onset.found) md << "| t0 (surface down by 0.5 d) | " << a.regime.onset.t0 << " s |\n";
   else md << "| t0 | none: the surface held (final drop " << a.regime.onset.final_drop << " m) |\n";
-  md << "| damage front at the surface | "
-     << (std::isnan(a.regime.t_front) ? std::string("never") : std::to_string(a.regime.t_front) + " s") << " |\n";
-  if (a.lambda.found)
-    md << "| lambda (loss > 10 %) | " << a.lambda.width << " m = " << a.lambda.width / sc.height << " H (Sowers: 0.667 H) |\n";
-  for (const auto& [th, w] : a.lambda_sensitivity)
-    md << "| lambda at " << 100 * th << " % | " << (w.found ? std::to_string(w.width) + " m" : "no zone") << " |\n";
-  if (a.width_at_end.found) md << "| disturbed width at the end | " << a.width_at_end.width << " m |\n";
-  md << "\nPictures: `space_time_column.png`" << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << ".\n";
+  const auto time_or_never = [](double t) { return std::isnan(t) ? std::string("never") : std::to_string(t) + " s"; };
+  md << "| first broken bond over the orifice (t_1) | " << time_or_never(a.regime.t_first_break) << " |\n"
+     << "| damage front at the surface (t_f) | " << time_or_never(a.regime.t_front) << " |\n"
+     << "| highest broken bond | " << a.regime.max_front << " m above the floor |\n"
+     << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
+     << a.regime.max_cavity << " m above the floor |\n";
+  const analysis::Width& lambda = a.lambda();
+  const std::string source = a.lambda_from_bonds() ? "intact-bond density" : "solid fraction";
+  if (lambda.found)
+    md << "| lambda (" << source << ", loss > 10 %) | " << lambda.width << " m = " << lambda.width / sc.height
+       << " H (Sowers: 0.667 H) |\n";
+  for (const ZoneWidths* z : {&a.bonds, &a.solid}) {
+    if (!z->available) continue;
+    const std::string name = z == &a.bonds ? "intact-bond density" : "solid fraction";
+    for (const auto& [th, w] : z->sensitivity)
+      md << "| width at t0, " << name << ", loss > " << 100 * th << " % | " << width_text(w) << " |\n";
+    md << "| width at the end, " << name << ", loss > 10 % | " << width_text(z->at_end) << " |\n";
+  }
+  md << "\nlambda is read from the " << source
+     << (a.lambda_from_bonds() ? " (the damage zone, like the paper's force-network images at t0)"
+                               : " (the cover has no bonds, or its run predates the bond profiles)")
+     << ".\n\nPictures: `space_time_column.png`" << (a.bonds.available ? ", `space_time_bonds.png`" : "")
+     << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << ".\n";
   csv << "key,value\n";
   for (const auto& [k, v] : a.numbers()) csv << k << "," << v << "\n";
   io::write_file_atomic((dir / "analysis.md").string(), md.str());
   io::write_file_atomic((dir / "analysis.csv").string(), csv.str());
   log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << "): "
       << a.regime.evidence << "\n";
-  if (a.lambda.found)
-    log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << a.lambda.width << " m = " << a.lambda.width / sc.height
-        << " H\n";
+  if (lambda.found)
+    log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << lambda.width << " m = " << lambda.width / sc.height
+        << " H (" << source << ")\n";
   return a;
 }
 

@@ -3,9 +3,15 @@
 // timeseries.csv, profiles_column.csv, profiles_across.csv), applies the rules of solver/analysis, and writes
 // beside them:
 //   space_time_column.png   the spatio-temporal diagram: solid fraction of the central column against
-//                           height and time, with the surface level, the damage front and t0 drawn over it
-//   profile_at_t0.png       the horizontal profile at t0 against the undisturbed one, lambda marked
+//                           height and time, with the surface level, the cavity top, the highest broken bond and t0
+//   space_time_bonds.png    the same for the intact-bond density (bonded covers)
+//   profile_at_t0.png       the horizontal profiles at t0 against the undisturbed ones, lambda marked
 //   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity
+// The collapse width lambda of a bonded cover is read from the intact-bond density: the paper measured it on
+// force-network images at t0, where a cracked zone that has not yet moved already draws no force lines, and
+// at t0 the column over the orifice has only started to move, so the solid fraction shows a void narrower
+// than the damage (the paper's dropout case here: no zone at 10 % in the solid fraction). The solid
+// fraction's widths are reported beside it, and are lambda for a cohesionless cover.
 // It runs at the end of `suffosion run` and on any stored run (`suffosion analyse RUN`).
 #include <iosfwd>
 #include <map>
@@ -16,22 +22,34 @@
 
 namespace suffosion::data {
 
-// A profile series: values[k * positions.size() + b] at times[k], positions[b].
+// A profile series: solid_fraction[k * positions.size() + b] at times[k], positions[b]; bond_density the
+// same (empty for files of runs made before it was recorded).
 struct ProfileSeries {
-  std::vector<double> times, positions, values;
-  const double* at(std::size_t k) const { return values.data() + k * positions.size(); }
+  std::vector<double> times, positions, solid_fraction, bond_density;
+  const double* solid_at(std::size_t k) const { return solid_fraction.data() + k * positions.size(); }
+  const double* bonds_at(std::size_t k) const { return bond_density.data() + k * positions.size(); }
 };
 
-// Reads profiles_column.csv or profiles_across.csv (time_s, <position>_m, solid_fraction) with
-// fast-cpp-csv-parser; IoError with file, line and column on a malformed file or a ragged frame.
+// Reads profiles_column.csv or profiles_across.csv (time_s, <position>_m, solid_fraction, and
+// bond_density_per_m2 when present) with fast-cpp-csv-parser; IoError with file, line and column on a
+// malformed file or a ragged frame.
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column);
+
+// The widths of the disturbed zone in one quantity's horizontal profile, against its first frame.
+struct ZoneWidths {
+  bool available = false;           // the quantity was recorded and is not zero everywhere at the start
+  analysis::Width at_t0;            // default threshold (10 %)
+  std::vector<std::pair<double, analysis::Width>> sensitivity;  // (threshold, width) at t0: 5, 10, 20 %
+  analysis::Width at_end;           // default threshold, last frame
+};
 
 struct SinkholeAnalysis {
   analysis::RegimeCall regime;
   double cover_height = 0.0, grain_diameter = 0.0;  // m
-  analysis::Width lambda;                           // at t0, default threshold
-  std::vector<std::pair<double, analysis::Width>> lambda_sensitivity;  // (threshold, width) at t0
-  analysis::Width width_at_end;                     // of the zone disturbed at the end of the run
+  ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
+  bool lambda_from_bonds() const { return bonds.available; }
+  const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }
+  const analysis::Width& lambda() const { return lambda_source().at_t0; }
   std::map<std::string, double> numbers() const;    // for the results store: t0_s, lambda_m, ...
 };
 

@@ -1,6 +1,7 @@
 #include "analysis/erosion.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numeric>
 
@@ -80,6 +81,26 @@ Width collapse_width(const std::vector<double>& x, const std::vector<double>& re
   return w;
 }
 
+double cavity_top(const std::vector<double>& z, const std::vector<double>& ref, const std::vector<double>& now,
+                  double cover_height, const CavityRule& rule) {
+  const std::size_t n = std::min({z.size(), ref.size(), now.size()});
+  double sum = 0.0;
+  std::size_t count = 0, first = n;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (z[k] < 0.0) continue;
+    first = std::min(first, k);
+    if (z[k] < cover_height) sum += ref[k], ++count;
+  }
+  if (count == 0 || !(sum > 0.0)) return 0.0;
+  const double limit = rule.void_fraction * sum / double(count);
+  auto is_void = [&](std::size_t k) { return k < n && now[k] < limit; };
+  if (!is_void(first)) return 0.0;
+  std::size_t top = first;
+  while (is_void(top + 1) || (top + 2 < n && is_void(top + 2))) top += is_void(top + 1) ? 1 : 2;
+  const double bin = n > 1 ? z[1] - z[0] : 0.0;
+  return z[top] + 0.5 * bin;
+}
+
 const char* regime_name(Regime r) {
   switch (r) {
     case Regime::stable_cavity: return "stable cavity";
@@ -92,8 +113,8 @@ const char* regime_name(Regime r) {
 
 RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& rule) {
   RegimeCall c;
-  const std::size_t n = std::min({h.time.size(), h.surface.size(), h.front.size(), h.eroded.size()});
-  char buf[512];
+  const std::size_t n = std::min({h.time.size(), h.surface.size(), h.cavity.size(), h.front.size(), h.eroded.size()});
+  char buf[640];
   if (n < 2) {
     c.evidence = "fewer than two samples: nothing to classify";
     return c;
@@ -103,6 +124,8 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   c.onset = detect_onset(h.time, h.surface, d, rule.onset);
   for (std::size_t k = 0; k < n; ++k) {
     c.max_front = std::max(c.max_front, h.front[k]);
+    if (!c.onset.found || h.time[k] < c.onset.t0) c.max_cavity = std::max(c.max_cavity, h.cavity[k]);
+    if (std::isnan(c.t_first_break) && h.front[k] > 0.0) c.t_first_break = h.time[k];
     if (std::isnan(c.t_front) && h.front[k] > 0.0 && h.front[k] >= h.surface[k] - rule.front_margin_diameters * d)
       c.t_front = h.time[k];
   }
@@ -120,22 +143,24 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
       c.confidence = std::clamp(drop_margin, 0.0, 1.0);
       std::snprintf(buf, sizeof buf,
                     "no grain was eroded: the cover held intact (a cavity of zero size; final surface drop %.3g m, "
-                    "damage front at most %.3g m)",
+                    "highest broken bond %.3g m)",
                     c.onset.final_drop, c.max_front);
     } else if (c.late_erosion <= rule.late_erosion_fraction) {
       c.regime = Regime::stable_cavity;
       c.confidence = std::clamp(std::min(1.0 - c.late_erosion / rule.late_erosion_fraction, drop_margin), 0.0, 1.0);
       std::snprintf(buf, sizeof buf,
                     "the surface held (final drop %.3g m < %.3g m) and erosion stopped (%.1f %% of the eroded "
-                    "%.3g kg/m in the last %.0f %% of the run, limit %.0f %%); damage front at most %.3g m",
+                    "%.3g kg/m in the last %.0f %% of the run, limit %.0f %%); cavity top at most %.3g m, highest "
+                    "broken bond %.3g m",
                     c.onset.final_drop, rule.onset.threshold_diameters * d, 100 * c.late_erosion, m_end,
-                    100 * rule.late_window, 100 * rule.late_erosion_fraction, c.max_front);
+                    100 * rule.late_window, 100 * rule.late_erosion_fraction, c.max_cavity, c.max_front);
     } else {
       c.regime = Regime::undecided;
       std::snprintf(buf, sizeof buf,
                     "the surface held (final drop %.3g m) but erosion is still going (%.1f %% of the eroded mass "
-                    "in the last %.0f %% of the run): run longer to tell a stable cavity from a late collapse",
-                    c.onset.final_drop, 100 * c.late_erosion, 100 * rule.late_window);
+                    "in the last %.0f %% of the run; cavity top at most %.3g m): run longer to tell a stable "
+                    "cavity from a late collapse",
+                    c.onset.final_drop, 100 * c.late_erosion, 100 * rule.late_window, c.max_cavity);
     }
     c.evidence = buf;
     return c;
@@ -143,15 +168,10 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   const double t0 = c.onset.t0;
   const double gap = std::isnan(c.t_front) ? t_end - t0 : c.t_front - t0;  // > 0: the surface sank first
   const double min_gap = rule.min_gap_samples * dt_sample;
-  c.confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
-  if (gap < -min_gap) {
-    c.regime = Regime::dropout;
-    std::snprintf(buf, sizeof buf,
-                  "the damage front reached the surface (within %.3g m) at t_f = %.4g s, before the surface caved "
-                  "in at t0 = %.4g s (by %.3g s)",
-                  rule.front_margin_diameters * d, c.t_front, t0, -gap);
-  } else if (gap > min_gap) {
+  const double order_confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
+  if (gap > min_gap) {
     c.regime = Regime::subsidence;
+    c.confidence = order_confidence;
     if (std::isnan(c.t_front))
       std::snprintf(buf, sizeof buf,
                     "the surface caved in at t0 = %.4g s and the damage front never reached it (at most %.3g m "
@@ -161,6 +181,36 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
       std::snprintf(buf, sizeof buf,
                     "the surface caved in at t0 = %.4g s, before the damage front reached it at t_f = %.4g s",
                     t0, c.t_front);
+  } else if (gap < -min_gap) {
+    const double climb = c.t_front - c.t_first_break, caving = t0 - c.t_front;
+    const double ratio = climb / caving;
+    const double ratio_margin = std::min(1.0, std::abs(std::log(std::max(ratio, 1e-12))) /
+                                                  std::log(rule.progressive_ratio * rule.progressive_ratio));
+    c.confidence = std::min(order_confidence, ratio_margin);
+    if (ratio >= rule.progressive_ratio) {
+      c.regime = Regime::dropout;
+      std::snprintf(buf, sizeof buf,
+                    "the damage front climbed from the orifice (first broken bond at %.4g s) to the surface "
+                    "(within %.3g m at t_f = %.4g s) in %.3g s while the surface held, %.3g times the %.3g s the "
+                    "surface then took to cave in (t0 = %.4g s): a progressive failure, then collapse",
+                    c.t_first_break, rule.front_margin_diameters * d, c.t_front, climb, ratio, caving, t0);
+    } else if (ratio <= 1.0 / rule.progressive_ratio) {
+      c.regime = Regime::subsidence;
+      std::snprintf(buf, sizeof buf,
+                    "the cover broke through at once (first broken bond at %.4g s, the front at the surface at "
+                    "t_f = %.4g s: %.3g s, %s), then the surface sank from t0 = %.4g s, %.3g s later: the cover "
+                    "drained downward",
+                    c.t_first_break, c.t_front, climb, climb > 0.0 ? "at most half the caving-in" : "in one sample",
+                    t0, caving);
+    } else {
+      c.regime = Regime::undecided;
+      c.confidence = 0.0;
+      std::snprintf(buf, sizeof buf,
+                    "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
+                    "s later (t0 = %.4g s): a ratio of %.3g, between 1/%.3g (a cover broken through at once: "
+                    "subsidence) and %.3g (a progressive failure: dropout)",
+                    climb, c.t_front, caving, t0, ratio, rule.progressive_ratio, rule.progressive_ratio);
+    }
   } else {
     c.regime = Regime::undecided;
     c.confidence = 0.0;

@@ -2,7 +2,8 @@
 // The erosion analysis of a sinkhole run (issue 5; physics.md section 6), done by the program where the
 // paper's authors used ImageJ and their eyes:
 //   - the onset t0 of the surface's collapse, from the surface-level series;
-//   - the collapse width lambda, from the horizontal solid-fraction profile at t0;
+//   - the collapse width lambda, from a horizontal profile at t0;
+//   - the top of the cavity over the orifice, from the central column's solid-fraction profile;
 //   - the regime (stable cavity, dropout, subsidence, or undecided) with its evidence and a confidence.
 // Each rule is a plain function of plain series, so that tests can feed it synthetic histories whose answer
 // is known. Lengths in m, times in s.
@@ -54,30 +55,61 @@ struct Width {
 Width collapse_width(const std::vector<double>& x, const std::vector<double>& reference,
                      const std::vector<double>& profile, double centre, const WidthRule& rule = {});
 
+// ---- the cavity ----
+// The top of the void over the orifice, in m above the floor: scanning the central column's solid fraction
+// up from the floor (z = 0), the highest bin reached through bins whose fraction is below `void_fraction` of
+// the undisturbed cover's mean (bins 0 <= z < cover_height of the reference frame), bridging gaps of one
+// bin (a grain falling through the void); 0 when the bin at the floor is not void. A third of the packing's
+// fraction is well below a dilated, flowing packing (about 0.5-0.6 of it where a cover drains as through an
+// hourglass) and well above an open vault (under 0.1).
+struct CavityRule {
+  double void_fraction = 1.0 / 3.0;
+};
+
+double cavity_top(const std::vector<double>& z, const std::vector<double>& reference,
+                  const std::vector<double>& profile, double cover_height, const CavityRule& rule = {});
+
 // ---- regime ----
 enum class Regime { stable_cavity, dropout, subsidence, undecided };
 const char* regime_name(Regime r);
 
 // The series a classification reads (samples at the same times).
 struct ErosionHistory {
-  std::vector<double> time, surface, front, eroded;  // s, m above the floor, m above the floor, kg/m
+  std::vector<double> time;     // s
+  std::vector<double> surface;  // m above the floor, over the orifice zone
+  std::vector<double> cavity;   // m above the floor: cavity_top of the column profile
+  std::vector<double> front;    // m above the floor: the highest broken bond over the orifice (0: none)
+  std::vector<double> eroded;   // kg/m
 };
 
-// Rules (physics.md section 6):
+// Rules (physics.md section 6). The damage front is the highest broken bond over the orifice: the paper's
+// spatio-temporal diagrams are of force-network images, where a broken, unloaded zone goes dark, and both of
+// its regimes break bonds up to the surface before the surface moves. What tells them apart is how: in a
+// dropout "bonds progressively break from the orifice to the surface" while the surface holds, then the roof
+// falls (its Fig. 9); in a subsidence the fracture "propagates rapidly almost throughout the granular
+// sample" and then the surface sinks steadily as the cover drains (its Fig. 10). So the rule compares the
+// front's climb, from the first broken bond (t_1) to the surface (t_f), with the time the surface then takes
+// to cave in (t0 - t_f):
 //   the surface has not caved in (no t0):
 //     erosion has stopped (less than late_erosion_fraction of the eroded mass in the last late_window of
 //     the run)                                            -> stable cavity
 //     erosion still going                                 -> undecided (run longer)
-//   the surface has caved in at t0; t_f is the first time the damage front (highest broken bond) comes
-//   within front_margin_diameters of the surface:
-//     t_f before t0 by more than min_gap_samples samples  -> dropout (the front broke through, then collapse)
-//     t_f after t0 by more, or never                      -> subsidence (the surface sank first)
-//     otherwise                                           -> undecided (the two are too close to order)
-// Confidence in [0, 1]: for dropout / subsidence, |t0 - t_f| over ten sample intervals (capped at 1); for a
-// stable cavity, the smaller of the margins 1 - late erosion / its limit and 1 - final drop / the onset
-// threshold.
+//   the surface has caved in at t0; t_f is the first time the damage front comes within
+//   front_margin_diameters of the surface:
+//     t_f after t0 by more than min_gap_samples samples, or never
+//                                                         -> subsidence (the surface sank first)
+//     t_f before t0 by more, and the climb t_f - t_1 at least progressive_ratio times t0 - t_f
+//                                                         -> dropout (progressive, then collapse)
+//     the climb at most 1/progressive_ratio of t0 - t_f  -> subsidence (broken through at once, then drained)
+//     otherwise                                           -> undecided (the two too close to order, or the
+//                                                            climb and the caving-in of comparable length)
+// Confidence in [0, 1]: when t_f comes after t0, |t0 - t_f| over ten sample intervals; when before, the same
+// times the margin of the climb-to-caving ratio, |ln ratio| / ln(progressive_ratio^2) (both capped at 1); for
+// a stable cavity, the smaller of the margins 1 - late erosion / its limit and 1 - final drop / the onset
+// threshold. The cavity top (cavity_top above) is reported as evidence: a vault's height for a cavity.
 struct RegimeRule {
   double front_margin_diameters = 2.0;
+  double progressive_ratio = 2.0;
   double late_window = 0.2;
   double late_erosion_fraction = 0.05;
   double min_gap_samples = 2.0;
@@ -88,9 +120,11 @@ struct RegimeCall {
   Regime regime = Regime::undecided;
   double confidence = 0.0;
   Onset onset;
-  double t_front = NAN;        // s, front within the margin of the surface; NaN: never
+  double t_first_break = NAN;  // s, t_1: the first broken bond over the orifice; NaN: none
+  double t_front = NAN;        // s, t_f: the front within the margin of the surface; NaN: never
   double late_erosion = 0.0;   // fraction of the eroded mass eroded in the last window
-  double max_front = 0.0;      // m
+  double max_cavity = 0.0;     // m, the highest cavity top (before t0 when there is one)
+  double max_front = 0.0;      // m, the highest broken bond
   std::string evidence;        // the rule that decided, with its numbers
 };
 

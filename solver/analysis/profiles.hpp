@@ -1,10 +1,13 @@
 #pragma once
-// Solid-fraction profiles of a cover (issue 5): the quantity behind the spatio-temporal diagrams and the
-// collapse width. Solid fraction rather than intact-bond density, because it is what the paper's images
-// show (where the grains are), it is defined for cohesionless covers too, and a cavity is a plain void in it
-// whether its walls broke or not.
+// Profiles of a cover (issue 5): the quantities behind the spatio-temporal diagrams and the collapse width.
+//   - Solid fraction: where the grains are. Defined for cohesionless covers too, and a cavity is a plain
+//     void in it whether its walls broke or not; but a cover that has cracked and not yet moved looks intact.
+//   - Intact-bond density (bonds per m^2, a bond counted at the midpoint of its grains' centres): where the
+//     cover is still cemented. It shows the damage zone before anything moves, which is what the paper's
+//     force-network images show at t0 (a broken, unloaded zone draws no force lines), so the collapse width
+//     of a bonded cover is read from it (data/analysis/sinkhole_analysis.hpp).
 //
-// Computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies inside a grain
+// The solid fraction is computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies inside a grain
 // (the full radius, not the hydraulic one). With bins of one grain radius a grain spans 16 cells across,
 // and a disk's sampled area is within about 1 % of pi r^2 (the test on a square packing of disks of 8 cells
 // in radius checks 3 %).
@@ -29,8 +32,9 @@ struct ProfileGeometry {
 struct Profiles {
   std::vector<double> column;  // solid fraction of the central column, per height bin from z_min up
   std::vector<double> across;  // solid fraction of the layer 0 <= z < H, per x bin from x = 0
+  std::vector<double> column_bonds, across_bonds;  // intact bonds per m^2, same bins
 };
 
-Profiles sample_profiles(const dem::Grains& grains, const ProfileGeometry& geometry);
+Profiles sample_profiles(const dem::Grains& grains, const dem::Bonds& bonds, const ProfileGeometry& geometry);
 
 }  // namespace suffosion::analysis

@@ -11,7 +11,9 @@ namespace suffosion {
 
 namespace {
 constexpr char magic[8] = {'S', 'U', 'F', 'F', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t format_version = 3;  // 2: bodies carry their hydraulic radius; 3: the coupler where it painted each grain
+// 2: bodies carry their hydraulic radius; 3: the coupler where it painted each grain; 4: the profile files
+// of the run carry the intact-bond density (a resumed run appends rows of the new width)
+constexpr std::uint32_t format_version = 4;
 
 std::uint64_t fnv1a(const std::string& s) {
   std::uint64_t h = 1469598103934665603ull;

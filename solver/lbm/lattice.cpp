@@ -74,7 +74,10 @@ Lattice<T>::Lattice(const LatticeConfig& config)
                      "coarsen the resolution");
   n_ = (frame + 15) / 16 * 16;
   for (int i = 0; i < 9; ++i) offset_[i] = cx[i] + std::ptrdiff_t(cy[i]) * sx_;
-  rates_ = {T(config.omega_plus), T(config.omega_minus)};
+  if (!(config.smagorinsky >= 0.0 && config.smagorinsky <= 1.0))
+    throw SceneError("lattice.smagorinsky", "the Smagorinsky constant must lie in [0, 1], got " + std::to_string(config.smagorinsky),
+                     "use 0 (no subgrid viscosity) or a value near 0.1 to 0.2");
+  rates_ = trt_rates<T>(config.omega_plus, config.omega_minus, config.smagorinsky);
   f_.reset(allocate_aligned<T>(9 * n_));
   for (std::size_t k = 0; k < 9 * n_; ++k) f_[k] = T(0);
   flags_.assign(n_, ghost_flag);
@@ -613,7 +616,7 @@ void Lattice<T>::zou_he(const PressureNode& p, bool odd) {
 }
 
 template <class T>
-template <bool Odd, bool Force>
+template <bool Odd, bool Force, bool Les>
 bool Lattice<T>::sweep() {
   T* __restrict f = f_.get();
   const std::ptrdiff_t n = std::ptrdiff_t(n_);
@@ -659,7 +662,7 @@ bool Lattice<T>::sweep() {
             for (int i = 0; i < 9; ++i) g[i] = f[i * n + nd];
           }
           T ux, uy;
-          const T rho = collide_trt<T, Force>(g, r, fx, fy, ux, uy);
+          const T rho = collide_trt<T, Force, Les>(g, r, fx, fy, ux, uy);
           // Counted in T with selects (a short-circuit &&, a bool or an integer counter stops GCC's
           // vectorisation); NaN fails both comparisons. A float count saturates at 2^24 but never returns to 0.
           bad += (rho > T(0) ? T(0) : T(1)) + (ux * ux + uy * uy < u2_max ? T(0) : T(1));
@@ -708,10 +711,16 @@ void Lattice<T>::step() {
   const bool odd = next_odd();
   const bool force = config_.force_x != 0.0 || config_.force_y != 0.0;
   bool bad;
-  if (odd)
-    bad = force ? sweep<true, true>() : sweep<true, false>();
-  else
-    bad = force ? sweep<false, true>() : sweep<false, false>();
+  if (config_.smagorinsky > 0.0) {
+    if (odd)
+      bad = force ? sweep<true, true, true>() : sweep<true, false, true>();
+    else
+      bad = force ? sweep<false, true, true>() : sweep<false, false, true>();
+  } else if (odd) {
+    bad = force ? sweep<true, true, false>() : sweep<true, false, false>();
+  } else {
+    bad = force ? sweep<false, true, false>() : sweep<false, false, false>();
+  }
   if (odd) copy_back_periodic();
   if (bad) {
     check_stability();         // throws for a fluid node; else it cleared the slots of swept solid nodes
@@ -766,8 +775,11 @@ void Lattice<T>::check_stability() {
         what << "the lattice velocity |u| = " << speed << " exceeded the hard limit " << u_max;
       throw InstabilityError(steps_, "lattice node (" + std::to_string(x) + ", " + std::to_string(y) + ")",
                              what.str(),
-                             "raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), "
-                             "use the magic parameter 1/4, or lower the driving pressure or force");
+                             std::string("raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), ") +
+                                 (config_.smagorinsky > 0.0 ? ""
+                                                            : "add a subgrid viscosity for jets the grid does not resolve "
+                                                              "(lattice.smagorinsky = 0.1), ") +
+                                 "use the magic parameter 1/4, or lower the driving pressure or force");
     }
   for (std::size_t nd = 0; nd < flags_.size(); ++nd)
     if (flags_[nd] == solid_flag)

@@ -61,6 +61,7 @@ struct LatticeConfig {
   std::array<SideCondition, 4> sides{};    // indexed by Side
   double max_lattice_velocity = 0.4;       // |u| above this is reported as an instability
   bool interpolated_bounce_back = false;   // Bouzidi on the links into bodies with a radius (see above)
+  double smagorinsky = 0.0;                // C_s of the subgrid viscosity (lbm/trt.hpp); 0: none
 };
 
 struct Moments {
@@ -187,7 +188,7 @@ class Lattice {
   std::size_t incoming_slot(std::size_t nd, int i, bool odd) const;
   bool next_odd() const { return (steps_ & 1) != 0; }
 
-  template <bool Odd, bool Force>
+  template <bool Odd, bool Force, bool Les>
   bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
   void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
   void partition_rows(int threads);                 // row blocks of equal work, one per thread

@@ -26,8 +26,9 @@ void ReferenceLattice::initialise(double rho, double ux, double uy) {
 
 void ReferenceLattice::step() {
   const int nx = config_.nx, ny = config_.ny;
-  const double op = config_.omega_plus, om = config_.omega_minus;
   const double Fx = config_.force_x, Fy = config_.force_y;
+  const double tau0 = 1.0 / config_.omega_plus;
+  const double magic = (tau0 - 0.5) * (1.0 / config_.omega_minus - 0.5);
   // Collision: f* = f - op (f+ - feq+) - om (f- - feq-) + (1 - op/2) S+ + (1 - om/2) S-.
   for (std::size_t k = 0; k < n_; ++k) {
     if (solid_[k]) continue;
@@ -44,6 +45,21 @@ void ReferenceLattice::step() {
       const double cu = cx[i] * ux + cy[i] * uy, cf = cx[i] * Fx + cy[i] * Fy;
       feq[i] = w[i] * rho * (1 + 3 * cu + 4.5 * cu * cu - 1.5 * (ux * ux + uy * uy));
       src[i] = w[i] * (3 * cf + 9 * cu * cf - 3 * (ux * Fx + uy * Fy));
+    }
+    double op = config_.omega_plus, om = config_.omega_minus;
+    if (config_.smagorinsky > 0.0) {
+      // Smagorinsky (Hou et al. 1996): tau = (tau0 + sqrt(tau0^2 + 18 sqrt(2) C^2 |Pi| / rho)) / 2 with
+      // Pi_ab = sum_i c_ia c_ib (f_i - feq_i); omega- from the magic parameter.
+      double pxx = 0, pyy = 0, pxy = 0;
+      for (int i = 0; i < 9; ++i) {
+        const double d = f[i] - feq[i];
+        pxx += cx[i] * cx[i] * d, pyy += cy[i] * cy[i] * d, pxy += cx[i] * cy[i] * d;
+      }
+      const double pi_norm = std::sqrt(pxx * pxx + pyy * pyy + 2 * pxy * pxy);
+      const double c = config_.smagorinsky;
+      const double tau = 0.5 * (tau0 + std::sqrt(tau0 * tau0 + 18 * std::sqrt(2.0) * c * c * pi_norm / rho));
+      op = 1 / tau;
+      om = 1 / (0.5 + magic / (tau - 0.5));
     }
     for (int i = 0; i < 9; ++i) {
       const int o = opposite[i];

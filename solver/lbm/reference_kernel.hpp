@@ -1,7 +1,8 @@
 #pragma once
 // A plain D2Q9 TRT solver for testing the optimised Lattice against (architecture.md rule 11): unshifted
 // populations in double, two copies (collide, then push-stream), a flag test at every link, and the same
-// boundary models (half-way bounce-back with moving walls, Zou-He density sides, periodic sides, Guo force).
+// boundary models (half-way bounce-back with moving walls, Zou-He density sides, periodic sides, Guo force)
+// and the Smagorinsky subgrid viscosity, written from the full sums over the nine populations.
 #include <vector>
 
 #include "lbm/lattice.hpp"

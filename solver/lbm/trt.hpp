@@ -12,19 +12,41 @@
 //   S_i = w_i [3 c.F + 9 (c.u)(c.F) - 3 u.F] is split into S+ = w_i [9 (c.u)(c.F) - 3 u.F], S- = 3 w_i c.F,
 //   added as (1 - omega+/2) S+ + (1 - omega-/2) S-.
 // Everything is in lattice units.
+#include <cmath>
+
 #include "lbm/d2q9.hpp"
 
 namespace suffosion::lbm {
 
+// Optional Smagorinsky subgrid viscosity (Hou, Sterling, Chen & Doolen 1996), for jets and gaps the lattice
+// does not resolve (grid Reynolds number U dx / nu well above 10): nu_t = (C_s dx)^2 |S| with
+// |S| = sqrt(2 S:S), the strain rate read locally from the non-equilibrium momentum flux
+// Pi_ab = sum_i c_ia c_ib (f_i - f_i^eq) (S = -3 Pi / (2 rho tau) in lattice units). Then
+//   tau = tau0 + 3 nu_t  gives  tau = (tau0 + sqrt(tau0^2 + 18 sqrt(2) C_s^2 |Pi| / rho)) / 2,  |Pi| = sqrt(Pi:Pi),
+// and omega- follows from the magic parameter, 1/omega- = 1/2 + Lambda / (tau - 1/2), so that TRT keeps its
+// wall placement. Only Pi's symmetric (+) part is non-zero: each opposite pair adds 2 c_a c_b (g+ - g^eq+).
 template <class T>
 struct TrtRates {
   T omega_plus;
   T omega_minus;
+  T tau0 = T(0);       // 1 / omega_plus, the molecular relaxation time (LES only)
+  T magic = T(0);      // Lambda = (1/omega+ - 1/2)(1/omega- - 1/2) (LES only)
+  T smagorinsky = T(0);  // 18 sqrt(2) C_s^2 (LES only)
 };
 
+template <class T>
+inline TrtRates<T> trt_rates(double omega_plus, double omega_minus, double smagorinsky_constant) {
+  TrtRates<T> r{T(omega_plus), T(omega_minus)};
+  r.tau0 = T(1.0 / omega_plus);
+  r.magic = T((1.0 / omega_plus - 0.5) * (1.0 / omega_minus - 0.5));
+  r.smagorinsky = T(18.0 * std::sqrt(2.0) * smagorinsky_constant * smagorinsky_constant);
+  return r;
+}
+
 // One TRT collision of the nine shifted populations g[] in place. Returns rho; writes u (the
-// force-corrected velocity). With HasForce false the force terms vanish at compile time.
-template <class T, bool HasForce>
+// force-corrected velocity). With HasForce false the force terms vanish at compile time; with Les the rates
+// come from the local strain rate (above), otherwise they are r's constants.
+template <class T, bool HasForce, bool Les = false>
 inline T collide_trt(T (&g)[9], const TrtRates<T>& r, T fx, T fy, T& ux_out, T& uy_out) {
   constexpr T w0 = T(4.0 / 9), w1 = T(1.0 / 9), w5 = T(1.0 / 36);
   const T drho = g[0] + g[1] + g[2] + g[3] + g[4] + g[5] + g[6] + g[7] + g[8];
@@ -40,7 +62,24 @@ inline T collide_trt(T (&g)[9], const TrtRates<T>& r, T fx, T fy, T& ux_out, T& 
   ux_out = ux;
   uy_out = uy;
   const T usq = T(1.5) * (ux * ux + uy * uy);
-  const T op = r.omega_plus, om = r.omega_minus;
+  // The four opposite pairs (a, b = opposite(a)): projection cu = c_a.u, cf = c_a.F, weight wi.
+  constexpr int pa[4] = {1, 2, 5, 6}, pb[4] = {3, 4, 7, 8};
+  const T cu[4] = {ux, uy, ux + uy, uy - ux};
+  const T cf[4] = {fx, fy, fx + fy, fy - fx};
+  constexpr T wp[4] = {w1, w1, w5, w5};
+  T neq_plus[4];  // g+ - g^eq+ of each pair
+  for (int k = 0; k < 4; ++k)
+    neq_plus[k] = T(0.5) * (g[pa[k]] + g[pb[k]]) - wp[k] * (drho + rho * (T(4.5) * cu[k] * cu[k] - usq));
+  T op = r.omega_plus, om = r.omega_minus;
+  if constexpr (Les) {
+    const T pxx = T(2) * (neq_plus[0] + neq_plus[2] + neq_plus[3]);
+    const T pyy = T(2) * (neq_plus[1] + neq_plus[2] + neq_plus[3]);
+    const T pxy = T(2) * (neq_plus[2] - neq_plus[3]);
+    const T pi_norm = std::sqrt(pxx * pxx + pyy * pyy + T(2) * pxy * pxy);
+    const T tau = T(0.5) * (r.tau0 + std::sqrt(r.tau0 * r.tau0 + r.smagorinsky * pi_norm * inv_rho));
+    op = T(1) / tau;
+    om = T(1) / (T(0.5) + r.magic / (tau - T(0.5)));
+  }
   const T fp = T(1) - T(0.5) * op, fm = T(1) - T(0.5) * om;  // Guo prefactors
 
   // Rest population: purely symmetric.
@@ -50,26 +89,20 @@ inline T collide_trt(T (&g)[9], const TrtRates<T>& r, T fx, T fy, T& ux_out, T& 
     if constexpr (HasForce) src = fp * w0 * (T(-3) * (ux * fx + uy * fy));
     g[0] = g[0] - op * (g[0] - eq) + src;
   }
-  // One opposite pair (a, b = opposite(a)) with projection cu = c_a.u, cf = c_a.F and weight wi.
-  auto pair = [&](int a, int b, T cu, T cf, T wi) {
-    const T gp = T(0.5) * (g[a] + g[b]);
+  for (int k = 0; k < 4; ++k) {
+    const int a = pa[k], b = pb[k];
     const T gm = T(0.5) * (g[a] - g[b]);
-    const T eqp = wi * (drho + rho * (T(4.5) * cu * cu - usq));
-    const T eqm = wi * rho * T(3) * cu;
-    const T dp = op * (gp - eqp);
+    const T eqm = wp[k] * rho * T(3) * cu[k];
+    const T dp = op * neq_plus[k];
     const T dm = om * (gm - eqm);
     T sp = T(0), sm = T(0);
     if constexpr (HasForce) {
-      sp = fp * wi * (T(9) * cu * cf - T(3) * (ux * fx + uy * fy));
-      sm = fm * wi * T(3) * cf;
+      sp = fp * wp[k] * (T(9) * cu[k] * cf[k] - T(3) * (ux * fx + uy * fy));
+      sm = fm * wp[k] * T(3) * cf[k];
     }
     g[a] = g[a] - dp - dm + sp + sm;
     g[b] = g[b] - dp + dm + sp - sm;
-  };
-  pair(1, 3, ux, fx, w1);
-  pair(2, 4, uy, fy, w1);
-  pair(5, 7, ux + uy, fx + fy, w5);
-  pair(6, 8, uy - ux, fy - fx, w5);
+  }
   return rho;
 }
 

@@ -74,6 +74,7 @@ FluidScene read_fluid_scene(const std::string& toml_text, const std::string& sou
   s.units.magic = lat.number("magic", 3.0 / 16.0, 1e-4, 10.0);
   s.precision = lat.text("precision", "double", {"double", "float"});
   s.raise_speed = lat.boolean("raise_speed", false);
+  s.smagorinsky = lat.number("smagorinsky", 0.0, 0.0, 1.0);
   s.limits.max_lattice_velocity = lat.number("max_lattice_velocity", 0.1, 1e-4, 0.5);
   s.limits.max_compressibility = lat.number("max_compressibility", 0.05, 1e-4, 1.0);
   lat.finish();
@@ -248,6 +249,7 @@ lbm::LatticeConfig lattice_config(const FluidScene& scene, const units::UnitSyst
   c.ny = ny;
   c.omega_plus = u.omega_plus();
   c.omega_minus = u.omega_minus();
+  c.smagorinsky = scene.smagorinsky;
   c.force_x = u.acceleration_to_lattice(scene.acceleration_si[0]);
   c.force_y = u.acceleration_to_lattice(scene.acceleration_si[1]);
   for (std::size_t k = 0; k < 4; ++k) {
@@ -269,7 +271,7 @@ std::string FluidScene::resolved_toml() const {
                                   {"lattice_speed", units.lattice_speed_si},
                                   {"magic", units.magic},
                                   {"precision", precision},
-                                  {"raise_speed", raise_speed},
+                                  {"raise_speed", raise_speed}, {"smagorinsky", smagorinsky},
                                   {"max_lattice_velocity", limits.max_lattice_velocity},
                                   {"max_compressibility", limits.max_compressibility}});
   t.insert("fluid", toml::table{{"viscosity", units.viscosity_si},

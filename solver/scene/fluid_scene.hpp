@@ -44,6 +44,7 @@ struct FluidScene {
   units::UnitInputs units;
   units::UnitLimits limits;
   bool raise_speed = false;
+  double smagorinsky = 0.0;  // C_s of the subgrid viscosity (lbm::LatticeConfig); 0: none
   std::string precision = "double";  // "double" or "float" storage
   std::array<SideSpec, 4> sides;     // indexed by lbm::Side
   std::array<double, 2> acceleration_si{0, 0};  // m/s^2 body acceleration on the fluid (Guo force)

@@ -74,6 +74,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.units.magic = lat.number("magic", 3.0 / 16.0, 1e-4, 10.0);
   s.precision = lat.text("precision", "double", {"double", "float"});
   s.raise_speed = lat.boolean("raise_speed", false);
+  s.smagorinsky = lat.number("smagorinsky", 0.0, 0.0, 1.0);
   s.interpolated_bounce_back = lat.boolean("interpolated_bounce_back", false);
   s.limits.max_lattice_velocity = lat.number("max_lattice_velocity", 0.1, 1e-4, 0.5);
   s.limits.max_compressibility = lat.number("max_compressibility", 0.05, 1e-4, 1.0);
@@ -124,7 +125,7 @@ std::string SinkholeScene::resolved_toml() const {
                                 {"velocity_scale", units.velocity_scale_si}});
   t.insert("lattice", toml::table{{"nodes_per_diameter", units.nodes_per_diameter},
                                   {"lattice_speed", units.lattice_speed_si}, {"magic", units.magic},
-                                  {"precision", precision}, {"raise_speed", raise_speed},
+                                  {"precision", precision}, {"raise_speed", raise_speed}, {"smagorinsky", smagorinsky},
                                   {"interpolated_bounce_back", interpolated_bounce_back},
                                   {"max_lattice_velocity", limits.max_lattice_velocity},
                                   {"max_compressibility", limits.max_compressibility}});

@@ -31,6 +31,7 @@ struct SinkholeScene {
   units::UnitInputs units;
   units::UnitLimits limits;
   bool raise_speed = false;
+  double smagorinsky = 0.0;  // C_s of the subgrid viscosity (lbm::LatticeConfig); 0: none
   std::string precision = "double";  // lattice storage: "double" or "float"
   bool interpolated_bounce_back = false;  // Bouzidi on the links into grains (lbm::LatticeConfig)
   // grains

@@ -82,9 +82,17 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   if (!resume)
     for (double& y : grains.y) y += floor_y_;
   left_ = 0.5 * (s.length - s.orifice), right_ = 0.5 * (s.length + s.orifice);
-  std::vector<dem::Wall> walls = {{0.0, floor_y_, left_, floor_y_},          {right_, floor_y_, s.length, floor_y_},
-                                  {left_, s.conduit_height, left_, floor_y_}, {right_, s.conduit_height, right_, floor_y_},
-                                  {0.0, 0.0, 0.0, top},                      {s.length, 0.0, s.length, top}};
+  // The floor slab (top, the orifice's two sides, and its underside: grains swept sideways in the conduit
+  // would otherwise rise into the slab the fluid sees as solid, squeezing the fluid out at many m/s) and the
+  // side walls.
+  std::vector<dem::Wall> walls = {{0.0, floor_y_, left_, floor_y_},
+                                  {right_, floor_y_, s.length, floor_y_},
+                                  {left_, s.conduit_height, left_, floor_y_},
+                                  {right_, s.conduit_height, right_, floor_y_},
+                                  {0.0, s.conduit_height, left_, s.conduit_height},
+                                  {right_, s.conduit_height, s.length, s.conduit_height},
+                                  {0.0, 0.0, 0.0, top},
+                                  {s.length, 0.0, s.length, top}};
   dc.fluid_density = s.fluid ? s.units.fluid_density_si : 0.0;
   dem_ = std::make_unique<dem::DemSystem>(std::move(grains), walls, dc);
   if (resume) {
@@ -108,6 +116,7 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   lc.omega_plus = units_->omega_plus();
   lc.omega_minus = units_->omega_minus();
   lc.interpolated_bounce_back = s.interpolated_bounce_back;
+  lc.smagorinsky = s.smagorinsky;
   lc.sides[3].type = lbm::SideType::pressure;
   lc.sides[3].density = inlet_density(0.0);
   lc.sides[2].type = lbm::SideType::pressure;

@@ -67,7 +67,7 @@ class Outputs {
   Outputs(const SinkholeModel<T>& model, const std::string& dir, const OutputProgress* resumed)
       : m_(model), dir_(dir) {
     const scene::SinkholeScene& sc = m_.scene();
-    // Solid-fraction profiles for the erosion analysis: the central column from the conduit's bottom to
+    // Solid-fraction and intact-bond profiles for the erosion analysis: the central column from the conduit's bottom to
     // two grain radii above the cover, and across the whole cover; bins of one grain radius.
     pg_.length = sc.length;
     pg_.column_x0 = m_.orifice_left(), pg_.column_x1 = m_.orifice_right();
@@ -97,8 +97,8 @@ class Outputs {
     } else {
       series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
                  "grain_kinetic_energy_j_m,grains,wall_s\n";
-      column_ << "time_s,height_m,solid_fraction\n";
-      across_ << "time_s,x_m,solid_fraction\n";
+      column_ << "time_s,height_m,solid_fraction,bond_density_per_m2\n";
+      across_ << "time_s,x_m,solid_fraction,bond_density_per_m2\n";
     }
     series_ << std::setprecision(8);
     column_ << std::setprecision(8);
@@ -113,11 +113,13 @@ class Outputs {
     series_ << t << "," << m_.eroded_mass() << "," << dem.bonds().size() - dem.intact_bonds() << ","
             << m_.surface_level() << "," << m_.damage_front() << "," << m_.orifice_flux() << ","
             << dem.kinetic_energy() << "," << dem.grains().size() << "," << wall_s << "\n";
-    const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), pg_);
+    const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), dem.bonds(), pg_);
     for (std::size_t b = 0; b < prof.column.size(); ++b)
-      column_ << t << "," << pg_.z_min + (double(b) + 0.5) * pg_.bin << "," << prof.column[b] << "\n";
+      column_ << t << "," << pg_.z_min + (double(b) + 0.5) * pg_.bin << "," << prof.column[b] << ","
+              << prof.column_bonds[b] << "\n";
     for (std::size_t b = 0; b < prof.across.size(); ++b)
-      across_ << t << "," << (double(b) + 0.5) * pg_.bin - 0.5 * pg_.length << "," << prof.across[b] << "\n";
+      across_ << t << "," << (double(b) + 0.5) * pg_.bin - 0.5 * pg_.length << "," << prof.across[b] << ","
+              << prof.across_bonds[b] << "\n";
     series_.flush();
     column_.flush();
     across_.flush();

@@ -187,33 +187,43 @@ TEST_CASE("without relaxation the packed cover is stable when the bounce-back se
   CHECK(mean.bonds_broken == 0);
 }
 
-TEST_CASE("the small scene's regimes: a weak cover under a low load drops out, a strong one under a high "
-          "load leaves a stable cavity", "[regression][sinkhole][regime]") {
+TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity at 1 kPa and drains as a "
+          "subsidence at 4 kPa", "[regression][sinkhole][regime]") {
   std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/small_sinkhole.toml");
   std::stringstream text;
   text << in.rdbuf();
   scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), "small_sinkhole.toml");
   s.write_png = s.write_vtk = false;
-  const fs::path weak = fs::temp_directory_path() / "suffosion_test_regime_weak";
-  REQUIRE(run(s, weak.filename().string()).status == "finished");
+  s.cohesion_number = 30.0;
+  s.smagorinsky = 0.1;          // the jet through the orifice once the cover has failed (README, fluid solver)
+  s.series_interval = 0.001;    // t_1, t_f and t0 of a fast failure are a few ms apart
   std::ostringstream log;
-  const auto a = data::analyse_sinkhole_run(weak.string(), log);
-  INFO(a.regime.evidence);
-  CHECK(a.regime.regime == analysis::Regime::dropout);
-  CHECK(a.regime.onset.found);
-  CHECK(a.lambda.found);
 
-  // Coh = 95 at 4 kPa: bonds break over the orifice at 0.25 s, grains leave until 0.4 s, then nothing.
-  s.cohesion_number = 95.0;
-  s.inlet_pressure = 4000.0;
-  s.units.velocity_scale_si = 3.0;  // the jet through the orifice: c is raised to 30 m/s
+  // 1 kPa: bonds break over the orifice, 12 grains leave in the first 0.1 s, then nothing to 0.5 s.
+  s.inlet_pressure = 1000.0;
+  s.units.velocity_scale_si = 1.5;
   s.duration = 0.5;
-  const fs::path strong = fs::temp_directory_path() / "suffosion_test_regime_strong";
-  const auto r = run(s, strong.filename().string());
+  const fs::path low = fs::temp_directory_path() / "suffosion_test_regime_low";
+  const auto r = run(s, low.filename().string());
   REQUIRE(r.status == "finished");
   CHECK(r.eroded_mass > 0.0);
-  const auto b = data::analyse_sinkhole_run(strong.string(), log);
+  const auto a = data::analyse_sinkhole_run(low.string(), log);
+  INFO(a.regime.evidence);
+  CHECK(a.regime.regime == analysis::Regime::stable_cavity);
+  CHECK_FALSE(a.regime.onset.found);
+
+  // 4 kPa: the bonds break up to the surface within about 10 ms, then the cover drains through the orifice
+  // and the surface sinks from about 40 ms.
+  s.inlet_pressure = 4000.0;
+  s.units.velocity_scale_si = 3.0;  // c is raised to 30 m/s
+  s.duration = 0.3;
+  const fs::path high = fs::temp_directory_path() / "suffosion_test_regime_high";
+  REQUIRE(run(s, high.filename().string()).status == "finished");
+  const auto b = data::analyse_sinkhole_run(high.string(), log);
   INFO(b.regime.evidence);
-  CHECK(b.regime.regime == analysis::Regime::stable_cavity);
-  CHECK_FALSE(b.regime.onset.found);
+  CHECK(b.regime.regime == analysis::Regime::subsidence);
+  CHECK(b.regime.onset.found);
+  CHECK(b.regime.max_front > 0.8 * s.height);  // the bonds broke through: the climb's speed decided
+  CHECK(b.lambda_from_bonds());
+  CHECK(b.lambda().found);
 }

@@ -85,33 +85,38 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
   ErosionHistory h;
   h.time = t;
 
-  SECTION("stable cavity: erosion stops, the front stops at mid-height, the surface holds") {
+  SECTION("stable cavity: erosion stops, the cavity stops at a third of the cover, the surface holds") {
     h.surface = surface(t, 10.0, 0.0);
     for (double ti : t) {
       h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
+      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
       h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
     }
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::stable_cavity);
     CHECK(c.confidence > 0.5);
     CHECK_FALSE(c.onset.found);
+    CHECK(c.max_cavity == Approx(0.045).margin(1e-4));
   }
-  SECTION("dropout: the front climbs to the surface at 0.6 s, the roof falls at 0.75 s") {
+  SECTION("dropout: the front climbs from the orifice to the surface by 0.6 s, the roof falls at 0.75 s") {
     h.surface = surface(t, 0.75, 0.2);
     for (double ti : t) {
       h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(std::min(0.5 * H, H * ti / 0.6));
       h.front.push_back(std::min(H - d, H * ti / 0.6));
     }
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::dropout);
+    CHECK(c.t_first_break == Approx(0.005));
     CHECK(c.t_front == Approx(0.6 * (H - 2 * d) / H).margin(0.006));
     CHECK(c.onset.t0 == Approx(0.75 + 0.5 * d / 0.2).margin(0.006));
-    CHECK(c.confidence == Approx(1.0));
+    CHECK(c.confidence > 0.5);  // climb / caving = 0.57 / 0.19 = 3.0: ln 3 / ln 4 = 0.79
   }
   SECTION("subsidence: the surface sinks from 0.1 s, the front stays low") {
     h.surface = surface(t, 0.1, 0.02);
     for (double ti : t) {
       h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(std::min(0.01, 0.1 * ti));
       h.front.push_back(std::min(0.03, 0.1 * ti));
     }
     const RegimeCall c = classify_regime(h, d);
@@ -119,9 +124,33 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(std::isnan(c.t_front));
     CHECK(c.onset.t0 == Approx(0.1 + 0.5 * d / 0.02).margin(0.006));
   }
+  SECTION("subsidence: the cover breaks through in one sample at 0.02 s, the surface sinks from 0.2 s") {
+    h.surface = surface(t, 0.2, 0.02);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(0.0);
+      h.front.push_back(ti >= 0.02 ? H - d : 0.0);
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::subsidence);
+    CHECK(c.t_front == Approx(0.02));
+    CHECK(c.evidence.find("broke through at once") != std::string::npos);
+    CHECK(c.confidence == Approx(1.0));
+  }
+  SECTION("a climb as long as the caving-in: undecided") {
+    h.surface = surface(t, 0.4, 0.2);  // t0 = 0.4075
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(0.0);
+      h.front.push_back(ti < 0.1 ? 0.0 : std::min(H - d, 0.02 + (H - 0.02) * (ti - 0.1) / 0.15));  // 0.1 to 0.24 s
+    }
+    const RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::undecided);  // climb 0.14 s, caving 0.17 s
+    CHECK(c.evidence.find("ratio") != std::string::npos);
+  }
   SECTION("nothing eroded: stable, and the evidence says the cover held intact") {
     h.surface = surface(t, 10.0, 0.0);
-    for (std::size_t k = 0; k < t.size(); ++k) h.eroded.push_back(0.0), h.front.push_back(0.01);
+    for (std::size_t k = 0; k < t.size(); ++k) h.eroded.push_back(0.0), h.cavity.push_back(0.0), h.front.push_back(0.01);
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::stable_cavity);
     CHECK(c.evidence.find("held intact") != std::string::npos);
@@ -130,6 +159,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     h.surface = surface(t, 10.0, 0.0);
     for (double ti : t) {
       h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(0.03 * ti);
       h.front.push_back(0.04 * ti);
     }
     const RegimeCall c = classify_regime(h, d);
@@ -140,12 +170,43 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     h.surface = surface(t, 0.7, 1.0);
     for (double ti : t) {
       h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(ti >= 0.7 ? H : 0.02);
       h.front.push_back(ti >= 0.7 ? H : 0.02);
     }
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::undecided);
     CHECK(c.confidence == 0.0);
   }
+}
+
+TEST_CASE("the cavity's top is the highest void bin reached from the floor", "[unit][analysis]") {
+  // A column of 1.5 mm bins from 2 cm below the floor to the top of a 13.5 cm cover, undisturbed at 0.82.
+  const double bin = 1.5e-3;
+  std::vector<double> z, ref;
+  for (int b = 0; b < 103; ++b) {
+    z.push_back(-0.02 + (b + 0.5) * bin);
+    ref.push_back(z.back() >= 0.0 && z.back() < H ? 0.82 : 0.0);
+  }
+  auto column = [&](double void_top, double void_value, double rest) {
+    std::vector<double> c = ref;
+    for (std::size_t b = 0; b < z.size(); ++b)
+      if (z[b] >= 0.0 && z[b] < H) c[b] = z[b] < void_top ? void_value : rest;
+    return c;
+  };
+  // an open vault to 6 cm with a grain falling through it at 3 cm (one bin at 0.5): the top is 6 cm
+  std::vector<double> vault = column(0.06, 0.05, 0.82);
+  for (std::size_t b = 0; b < z.size(); ++b)
+    if (std::abs(z[b] - 0.03) < 0.5 * bin) vault[b] = 0.5;
+  CHECK(cavity_top(z, ref, vault, H) == Approx(0.06).margin(bin));
+  // a cover draining as through an hourglass: dilated to 0.5, no void
+  CHECK(cavity_top(z, ref, column(0.06, 0.5, 0.82), H) == 0.0);
+  // intact
+  CHECK(cavity_top(z, ref, ref, H) == 0.0);
+  // two dense bins in a row close the void: the top is the lower part
+  std::vector<double> plugged = column(0.06, 0.05, 0.82);
+  for (std::size_t b = 0; b < z.size(); ++b)
+    if (z[b] > 0.02 && z[b] < 0.02 + 2 * bin) plugged[b] = 0.8;
+  CHECK(cavity_top(z, ref, plugged, H) == Approx(0.02).margin(bin));
 }
 
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
@@ -160,11 +221,40 @@ TEST_CASE("the solid-fraction profiles of a square packing of touching disks are
   p.cover_height = 0.04;
   p.z_min = -0.01, p.z_max = 0.05;
   p.bin = 2 * r;  // one disk per bin
-  const Profiles prof = sample_profiles(g, p);
+  const Profiles prof = sample_profiles(g, dem::Bonds{}, p);
   REQUIRE(prof.column.size() == 30);
   REQUIRE(prof.across.size() == 40);
   CHECK(prof.column[0] == 0.0);   // the conduit, below the floor
   CHECK(prof.column[29] == 0.0);  // above the packing
   for (int b = 5; b < 25; ++b) CHECK(prof.column[std::size_t(b)] == Approx(M_PI / 4).margin(0.03));
   for (double v : prof.across) CHECK(v == Approx(M_PI / 4).margin(0.03));
+}
+
+TEST_CASE("the intact-bond profiles count each unbroken bond at its midpoint, per unit area", "[unit][analysis]") {
+  // The square packing of the test above (disks of r = 1 mm touching in rows of 40, 20 rows from y = 1 cm);
+  // bonds between disk pairs (i, i + 1) with i even, so that on bins of 4 r each midpoint lies inside a bin:
+  // 20 bonds per row. The upper half of the rows (j >= 10) of the left half of the cover (i < 20) is broken.
+  dem::Grains g;
+  dem::Bonds bonds;
+  const double r = 1e-3;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 40; ++i) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 40; i += 2) {
+      bonds.add(j * 40 + i, j * 40 + i + 1, 2 * r);
+      bonds.broken.back() = j >= 10 && i < 20;
+    }
+  ProfileGeometry p;
+  p.length = 0.08;
+  p.column_x0 = 0.02, p.column_x1 = 0.06;  // midpoints of i = 10, 12, ..., 28: 10 per row, 5 of them left
+  p.floor_y = 0.01;
+  p.cover_height = 0.04;
+  p.z_min = 0.0, p.z_max = 0.04;
+  p.bin = 4 * r;  // two rows per column bin; one bond per row in each x bin
+  const Profiles prof = sample_profiles(g, bonds, p);
+  REQUIRE(prof.column_bonds.size() == 10);
+  REQUIRE(prof.across_bonds.size() == 20);
+  const double column_area = p.bin * (p.column_x1 - p.column_x0), across_area = p.bin * p.cover_height;
+  for (std::size_t b = 0; b < 10; ++b) CHECK(prof.column_bonds[b] * column_area == Approx(b < 5 ? 20.0 : 10.0));
+  for (std::size_t b = 0; b < 20; ++b) CHECK(prof.across_bonds[b] * across_area == Approx(b < 10 ? 10.0 : 20.0));
 }

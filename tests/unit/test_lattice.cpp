@@ -77,6 +77,8 @@ double compare_with_reference(LatticeConfig c, int steps, std::uint64_t seed) {
 TEST_CASE("collide and stream conserve mass and momentum on a periodic box", "[unit][lbm]") {
   LatticeConfig c = config(37, 23, 0.7);
   for (auto& s : c.sides) s.type = SideType::periodic;
+  SECTION("molecular viscosity") {}
+  SECTION("with the Smagorinsky subgrid viscosity") { c.smagorinsky = 0.3; }
   Lattice<double> lat(c);
   lat.initialise(1.0, 0.0, 0.0);
   std::mt19937_64 rng(3);
@@ -143,6 +145,31 @@ TEST_CASE("the AA-pattern lattice equals the plain reference on a random solid m
     c.sides[2].density = 0.995;
     c.sides[0].wall_ux = 0.0;
     CHECK(compare_with_reference<double>(c, 40, 13) < 1e-13);
+  }
+  SECTION("Smagorinsky subgrid viscosity, Zou-He north/south, a body force, double: to round-off") {
+    // C = 0.5 on the random 1 % non-equilibrium moves tau by a few hundredths: the local rates matter.
+    LatticeConfig c = config(22, 30, 0.54);
+    c.smagorinsky = 0.5;
+    c.sides[3].type = SideType::pressure;
+    c.sides[3].density = 1.01;
+    c.sides[2].type = SideType::pressure;
+    c.sides[2].density = 0.995;
+    c.force_x = 1e-5;
+    CHECK(compare_with_reference<double>(c, 40, 15) < 1e-13);
+    LatticeConfig molecular = c;
+    molecular.smagorinsky = 0.0;
+    CHECK(compare_with_reference<double>(molecular, 40, 15) < 1e-13);
+    // and the subgrid viscosity does change the flow (the comparison above is not blind to it)
+    Lattice<double> les(c), plain(molecular);
+    les.initialise(1.0, 0.0, 0.0), plain.initialise(1.0, 0.0, 0.0);
+    std::mt19937_64 a(16), b(16);
+    randomise(les, c.nx, c.ny, a);
+    randomise(plain, c.nx, c.ny, b);
+    for (int k = 0; k < 10; ++k) les.step(), plain.step();
+    double diff = 0;
+    for (int y = 0; y < c.ny; ++y)
+      for (int x = 0; x < c.nx; ++x) diff = std::max(diff, std::abs(les.population(x, y, 5) - plain.population(x, y, 5)));
+    CHECK(diff > 1e-6);
   }
   SECTION("Zou-He west/east with periodic south/north, float storage: to float round-off") {
     LatticeConfig c = config(26, 14, 0.7);

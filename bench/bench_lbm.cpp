@@ -3,11 +3,14 @@
 // sample's height; each figure against its roofline = in-place bandwidth / bytes per fluid-node update.
 // MFLUPS counts fluid nodes, the work the physics needs; "domain MLUPS" counts every node of the domain
 // (the step rate times its size), the figure plain kernels that sweep solid nodes too are quoted in.
-// Prints a table and writes the figures as JSON (--json FILE, default bench_lbm.json).
+// --smagorinsky C adds the packing cases with the Smagorinsky subgrid viscosity (its cost: a square root
+// and two divisions per node). Prints a table and writes the figures as JSON (--json FILE, default
+// bench_lbm.json).
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -52,6 +55,7 @@ std::vector<std::uint8_t> packing_mask(double& sample_solid_fraction) {
 
 struct Figure {
   std::string precision, mask;
+  double smagorinsky;
   int threads;
   double mflups;        // fluid-node updates per second / 1e6
   double mlups_domain;  // all nodes of the domain per second / 1e6 (the step rate x domain size)
@@ -62,13 +66,14 @@ struct Figure {
 };
 
 template <class T>
-Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_place_gb_s) {
+Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_place_gb_s, double smagorinsky = 0.0) {
   omp_set_num_threads(threads);
   lbm::LatticeConfig c;
   c.nx = nx;
   c.ny = ny;
   c.omega_plus = 1.0 / 0.54;
   c.omega_minus = lbm::omega_minus_from_magic(c.omega_plus, 3.0 / 16.0);
+  c.smagorinsky = smagorinsky;
   for (auto& s : c.sides) s.type = lbm::SideType::periodic;
   lbm::Lattice<T> lat(c);
   if (mask)
@@ -87,6 +92,7 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
   Figure f;
   f.precision = sizeof(T) == 4 ? "float" : "double";
   f.mask = mask ? "packing" : "empty";
+  f.smagorinsky = smagorinsky;
   f.threads = threads;
   f.mflups = double(lat.fluid_nodes()) / best / 1e6;
   f.mlups_domain = double(nx) * ny / best / 1e6;
@@ -101,8 +107,11 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
 
 int main(int argc, char** argv) {
   std::string json_path = "bench_lbm.json";
-  for (int i = 1; i + 1 < argc; ++i)
+  double smagorinsky = 0.0;
+  for (int i = 1; i + 1 < argc; ++i) {
     if (std::strcmp(argv[i], "--json") == 0) json_path = argv[i + 1];
+    if (std::strcmp(argv[i], "--smagorinsky") == 0) smagorinsky = std::atof(argv[i + 1]);
+  }
   double solid_fraction = 0;
   const std::vector<std::uint8_t> mask = packing_mask(solid_fraction);
   std::printf("LBM bench: %d x %d nodes; packing mask solid fraction %.3f over the sample's 450 rows, %.3f overall\n",
@@ -117,13 +126,17 @@ int main(int argc, char** argv) {
     figures.push_back(measure<double>(threads, &mask, bw.in_place_gb_s));
     figures.push_back(measure<float>(threads, nullptr, bw.in_place_gb_s));
     figures.push_back(measure<float>(threads, &mask, bw.in_place_gb_s));
+    if (smagorinsky > 0.0) {
+      figures.push_back(measure<double>(threads, &mask, bw.in_place_gb_s, smagorinsky));
+      figures.push_back(measure<float>(threads, &mask, bw.in_place_gb_s, smagorinsky));
+    }
   }
-  std::printf("\n%8s %8s %8s %10s %12s %10s %14s %10s %10s\n", "storage", "mask", "threads", "MFLUPS", "roofline",
-              "fraction", "domain MLUPS", "fraction", "links");
+  std::printf("\n%8s %8s %6s %8s %10s %12s %10s %14s %10s %10s\n", "storage", "mask", "C_s", "threads", "MFLUPS",
+              "roofline", "fraction", "domain MLUPS", "fraction", "links");
   for (const auto& f : figures)
-    std::printf("%8s %8s %8d %10.1f %12.1f %9.1f%% %14.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(),
-                f.threads, f.mflups, f.roofline_mflups, 100 * f.fraction, f.mlups_domain, 100 * f.domain_fraction,
-                f.links);
+    std::printf("%8s %8s %6.2f %8d %10.1f %12.1f %9.1f%% %14.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(),
+                f.smagorinsky, f.threads, f.mflups, f.roofline_mflups, 100 * f.fraction, f.mlups_domain,
+                100 * f.domain_fraction, f.links);
   std::ofstream js(json_path);
   js << "{\n  \"domain\": [" << nx << ", " << ny << "],\n  \"packing_solid_fraction\": " << solid_fraction
      << ",\n  \"bandwidth\": [";
@@ -133,7 +146,8 @@ int main(int argc, char** argv) {
   js << "],\n  \"figures\": [\n";
   for (std::size_t k = 0; k < figures.size(); ++k) {
     const auto& f = figures[k];
-    js << "    {\"precision\": \"" << f.precision << "\", \"mask\": \"" << f.mask << "\", \"threads\": " << f.threads
+    js << "    {\"precision\": \"" << f.precision << "\", \"mask\": \"" << f.mask << "\", \"smagorinsky\": " << f.smagorinsky
+       << ", \"threads\": " << f.threads
        << ", \"mflups\": " << f.mflups << ", \"domain_mlups\": " << f.mlups_domain
        << ", \"roofline_mflups\": " << f.roofline_mflups << ", \"fraction\": " << f.fraction
        << ", \"domain_fraction\": " << f.domain_fraction

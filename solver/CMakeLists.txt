@@ -1,5 +1,9 @@
 # The solver library: lattice units, lattice Boltzmann, scenes, outputs. It knows nothing of SQLite,
 # NLopt or reports (architecture.md).
+# The lattice reads no errno after a math function: without it, the square root of the Smagorinsky viscosity
+# (lbm/trt.hpp) is one instruction and the sweep still vectorises (8x faster with C_s > 0). Only there: the
+# grains' arithmetic, and so the shipped virtual labs made with it, stay as they were.
+set_source_files_properties(lbm/lattice.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 add_library(suffosion_solver STATIC
   core/error.cpp
   core/checkpoint.cpp

@@ -82,7 +82,7 @@ Lattice<T>::Lattice(const LatticeConfig& config)
   for (std::size_t k = 0; k < 9 * n_; ++k) f_[k] = T(0);
   flags_.assign(n_, ghost_flag);
   rows_.resize(std::size_t(ny_));
-  dirty_cols_.assign(std::size_t(ny_), {0, nx_ - 1});
+  dirty_cols_.assign(std::size_t(ny_), DirtyColumns{});
   for (int y = 0; y < ny_; ++y)
     for (int x = 0; x < nx_; ++x) flags_[node(x, y)] = fluid_flag;
 }
@@ -247,15 +247,17 @@ void Lattice<T>::update_topology() {
   const bool everything = all_dirty_;
   std::vector<int> rebuilt;
   for (int y = 0; y < ny_; ++y) {
-    if (everything) dirty_cols_[std::size_t(y)] = {0, nx_ - 1};
-    if (dirty_cols_[std::size_t(y)][0] <= dirty_cols_[std::size_t(y)][1]) rebuilt.push_back(y);
+    DirtyColumns& d = dirty_cols_[std::size_t(y)];
+    if (everything) d.count = 1, d.interval[0] = {0, nx_ - 1};
+    if (d.count > 0) rebuilt.push_back(y);
   }
   const auto count = std::ptrdiff_t(rebuilt.size());
 #pragma omp parallel for schedule(dynamic, 8) if (count > 16)
   for (std::ptrdiff_t k = 0; k < count; ++k) {  // rows are independent
     const int y = rebuilt[std::size_t(k)];
-    rebuild_row(y, dirty_cols_[std::size_t(y)][0], dirty_cols_[std::size_t(y)][1]);
-    dirty_cols_[std::size_t(y)] = {nx_, -1};
+    const DirtyColumns& d = dirty_cols_[std::size_t(y)];
+    rebuild_spans(y);
+    for (int c = 0; c < d.count; ++c) rebuild_links(y, d.interval[std::size_t(c)][0], d.interval[std::size_t(c)][1]);
   }
   fluid_count_ = 0;
   moving_count_ = 0;
@@ -284,28 +286,63 @@ void Lattice<T>::update_topology() {
   }
   all_dirty_ = false;
   dirty_ = false;
+  auto clear_dirty = [&] {
+    for (int y : rebuilt) dirty_cols_[std::size_t(y)].count = 0;
+  };
   if (everything) {
+    clear_dirty();
     apply_boundaries(odd);
     return;
   }
-  // Links of unchanged rows were set at the end of the last step; only the rebuilt rows' need setting
-  // (copying from the fluid side again is idempotent), then the cheap edge passes.
-  // The moving links take the bodies' velocities of the last sweep, as the links set at its end did.
+  // Links outside the changed neighbourhoods were set at the end of the last step and kept their entries;
+  // only the rebuilt intervals' links need setting (setting one again is idempotent), then the cheap edge
+  // passes. The moving links take the bodies' velocities of the last sweep, as the links set at its end did.
   if (swept_bodies_.size() < bodies_.size()) swept_bodies_.resize(bodies_.size(), Body{});
-  for (int y : rebuilt) bounce_rows(y, y + 1, odd);
+  for (int y : rebuilt) {
+    const DirtyColumns& d = dirty_cols_[std::size_t(y)];
+    for (int c = 0; c < d.count; ++c) bounce_span(y, d.interval[std::size_t(c)][0], d.interval[std::size_t(c)][1], odd);
+  }
   // Moving links of different rows write different slots and read none that a link writes: in parallel
   // (with the interpolated rule, each link computes its q).
   const auto rows_rebuilt = std::ptrdiff_t(rebuilt.size());
 #pragma omp parallel for schedule(dynamic, 8) if (rows_rebuilt > 16)
   for (std::ptrdiff_t k = 0; k < rows_rebuilt; ++k) {
     const int y = rebuilt[std::size_t(k)];
-    moving_rows(y, y + 1, odd, nullptr, swept_bodies_);
+    const DirtyColumns& d = dirty_cols_[std::size_t(y)];
+    for (int c = 0; c < d.count; ++c) moving_span(y, d.interval[std::size_t(c)][0], d.interval[std::size_t(c)][1], odd);
   }
+  clear_dirty();
   apply_edges(odd);
 }
 
 template <class T>
-void Lattice<T>::rebuild_row(int y, int x0, int x1) {
+void Lattice<T>::DirtyColumns::add(int lo, int hi) {
+  // insert in column order, then join neighbours closer than join_gap, then the closest pair while too many
+  int k = count;
+  while (k > 0 && interval[std::size_t(k - 1)][0] > lo) interval[std::size_t(k)] = interval[std::size_t(k - 1)], --k;
+  interval[std::size_t(k)] = {lo, hi};
+  ++count;
+  auto join = [&](int a) {  // interval a absorbs a + 1
+    interval[std::size_t(a)][1] = std::max(interval[std::size_t(a)][1], interval[std::size_t(a + 1)][1]);
+    for (int m = a + 1; m + 1 < count; ++m) interval[std::size_t(m)] = interval[std::size_t(m + 1)];
+    --count;
+  };
+  for (int a = 0; a + 1 < count;) {
+    if (interval[std::size_t(a + 1)][0] - interval[std::size_t(a)][1] <= join_gap) join(a);
+    else ++a;
+  }
+  while (count > capacity) {
+    int best = 0;
+    for (int a = 1; a + 1 < count; ++a)
+      if (interval[std::size_t(a + 1)][0] - interval[std::size_t(a)][1] <
+          interval[std::size_t(best + 1)][0] - interval[std::size_t(best)][1])
+        best = a;
+    join(best);
+  }
+}
+
+template <class T>
+void Lattice<T>::rebuild_spans(int y) {
   Row& row = rows_[std::size_t(y)];
   // Sweep spans: runs of fluid nodes, where runs separated by a solid gap of at most merge_gap nodes are
   // joined across it. Skipping a gap shorter than a couple of cache lines saves almost no memory traffic,
@@ -329,7 +366,11 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
       row.spans.push_back({std::int32_t(node(begin, y)), std::int32_t(node(x - 1, y) + 1)});
     open_end = x;
   }
+}
 
+template <class T>
+void Lattice<T>::rebuild_links(int y, int x0, int x1) {
+  Row& row = rows_[std::size_t(y)];
   // Where does the link into fluid node (x, y) along c_i come from?  Periodic sides wrap first; a source
   // still outside the box belongs to a side: a pressure side where one is involved (its corners too), else
   // a wall side (the y side at a corner of two walls).
@@ -352,7 +393,7 @@ void Lattice<T>::rebuild_row(int y, int x0, int x1) {
   out.pressure.clear();
   out.dead_ends.clear();
   Row& row_out = out;
-  for (x = x0; x <= x1; ++x) {
+  for (int x = x0; x <= x1; ++x) {
     const std::size_t nd = node(x, y);
     if (flags_[nd] != fluid_flag) continue;
     int pressure_side = -1;
@@ -428,9 +469,7 @@ void Lattice<T>::mark_rows(int x, int y) {
     int r = y + d;
     if (config_.sides[2].type == SideType::periodic) r = (r % ny_ + ny_) % ny_;
     if (r < 0 || r >= ny_) continue;
-    auto& cols = dirty_cols_[std::size_t(r)];
-    cols[0] = std::min(cols[0], lo);
-    cols[1] = std::max(cols[1], hi);
+    dirty_cols_[std::size_t(r)].add(lo, hi);
   }
 }
 
@@ -471,45 +510,78 @@ void Lattice<T>::apply_edges(bool odd) {
 
 template <class T>
 void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
+  for (int y = y0; y < y1; ++y)
+    for (const MovingLink& l : rows_[std::size_t(y)].moving) moving_link(l, next_odd, acc, bodies);
+}
+
+// The links of row y's nodes x0 .. x1 in a list kept in node order.
+template <class T>
+template <class List, class NodeOf>
+std::pair<typename List::const_iterator, typename List::const_iterator> Lattice<T>::node_range(
+    const List& list, int y, int x0, int x1, NodeOf node_of) const {
+  const std::size_t first = node(x0, y), last = node(x1, y);
+  const auto lo = std::lower_bound(list.begin(), list.end(), first, [&](const auto& e, std::size_t v) { return node_of(e) < v; });
+  const auto hi = std::upper_bound(lo, list.end(), last, [&](std::size_t v, const auto& e) { return v < node_of(e); });
+  return {lo, hi};
+}
+
+template <class T>
+void Lattice<T>::bounce_span(int y, int x0, int x1, bool next_odd) {
+  T* f = f_.get();
+  const std::size_t n = n_;
+  const auto [lo, hi] = node_range(rows_[std::size_t(y)].links, y, x0, x1, [n](const Link& l) { return std::size_t(l.here) % n; });
+  for (auto l = lo; l != hi; ++l) {
+    if (next_odd) f[l->there] = f[l->here];
+    else f[l->here] = f[l->there];
+  }
+}
+
+template <class T>
+void Lattice<T>::moving_span(int y, int x0, int x1, bool next_odd) {
+  const std::size_t n = n_;
+  const auto [lo, hi] =
+      node_range(rows_[std::size_t(y)].moving, y, x0, x1, [n](const MovingLink& l) { return std::size_t(l.here) % n; });
+  for (auto l = lo; l != hi; ++l) moving_link(*l, next_odd, nullptr, swept_bodies_);
+}
+
+template <class T>
+void Lattice<T>::moving_link(const MovingLink& l, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
   T* f = f_.get();
   const auto nbodies = std::int32_t(bodies.size());
-  for (int y = y0; y < y1; ++y)
-    for (const MovingLink& l : rows_[std::size_t(y)].moving) {
-      const int i = l.dir;
-      double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
-      const Body* b = l.body < nbodies ? &bodies[std::size_t(l.body)] : nullptr;
-      if (b) {
-        wx = b->ux - b->omega * (double(l.by) - b->y);
-        wy = b->uy + b->omega * (double(l.bx) - b->x);
-      }
-      const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
-      const std::uint32_t from = next_odd ? l.here : l.there, to = next_odd ? l.there : l.here;
-      const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
-      // Shifted populations (f - w) interpolate as the populations do: the weights of a rule sum to 1.
-      double returned = double(f[from]) + term;
-      if (b && b->radius > 0.0 && config_.interpolated_bounce_back) {
-        const double q = wall_fraction(l, *b);
-        // After a sweep of parity p = !next_odd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
-        // f_o*(x + c_i) and f_i*(x) are the two slots of direction i and o at x and x + c_i.
-        const std::size_t x_node = std::size_t(l.here) - std::size_t(i) * n_;
-        const std::size_t at_x = std::size_t(opposite[i]) * n_ + x_node;
-        const std::size_t ahead = std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(x_node) + offset_[i]);
-        const std::size_t f_o_behind = next_odd ? ahead : at_x, f_i_here = next_odd ? at_x : ahead;
-        if (q < 0.5 && l.behind_fluid)
-          returned = 2.0 * q * double(f[from]) + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
-        else if (q >= 0.5)
-          returned = (double(f[from]) + term) / (2.0 * q) + (1.0 - 0.5 / q) * double(f[f_i_here]);
-      }
-      f[to] = T(returned);
-      if (!acc || !b) continue;
-      // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i: -c_i (f_o* + f_i) + u_w (f_i - f_o*).
-      const double in = returned + d2q9::w[i];
-      const double fx = -cx[i] * (out + in) + wx * (in - out), fy = -cy[i] * (out + in) + wy * (in - out);
-      BodyLoad& load = acc[l.body];
-      load.fx += fx;
-      load.fy += fy;
-      load.torque += (double(l.bx) - b->x) * fy - (double(l.by) - b->y) * fx;
-    }
+  const int i = l.dir;
+  double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
+  const Body* b = l.body < nbodies ? &bodies[std::size_t(l.body)] : nullptr;
+  if (b) {
+    wx = b->ux - b->omega * (double(l.by) - b->y);
+    wy = b->uy + b->omega * (double(l.bx) - b->x);
+  }
+  const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
+  const std::uint32_t from = next_odd ? l.here : l.there, to = next_odd ? l.there : l.here;
+  const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
+  // Shifted populations (f - w) interpolate as the populations do: the weights of a rule sum to 1.
+  double returned = double(f[from]) + term;
+  if (b && b->radius > 0.0 && config_.interpolated_bounce_back) {
+    const double q = wall_fraction(l, *b);
+    // After a sweep of parity p = !next_odd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
+    // f_o*(x + c_i) and f_i*(x) are the two slots of direction i and o at x and x + c_i.
+    const std::size_t x_node = std::size_t(l.here) - std::size_t(i) * n_;
+    const std::size_t at_x = std::size_t(opposite[i]) * n_ + x_node;
+    const std::size_t ahead = std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(x_node) + offset_[i]);
+    const std::size_t f_o_behind = next_odd ? ahead : at_x, f_i_here = next_odd ? at_x : ahead;
+    if (q < 0.5 && l.behind_fluid)
+      returned = 2.0 * q * double(f[from]) + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
+    else if (q >= 0.5)
+      returned = (double(f[from]) + term) / (2.0 * q) + (1.0 - 0.5 / q) * double(f[f_i_here]);
+  }
+  f[to] = T(returned);
+  if (!acc || !b) return;
+  // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i: -c_i (f_o* + f_i) + u_w (f_i - f_o*).
+  const double in = returned + d2q9::w[i];
+  const double fx = -cx[i] * (out + in) + wx * (in - out), fy = -cy[i] * (out + in) + wy * (in - out);
+  BodyLoad& load = acc[l.body];
+  load.fx += fx;
+  load.fy += fy;
+  load.torque += (double(l.bx) - b->x) * fy - (double(l.by) - b->y) * fx;
 }
 
 template <class T>

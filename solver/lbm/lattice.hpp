@@ -197,9 +197,17 @@ class Lattice {
   // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and (acc non-null) the
   // momentum exchanged, added to acc[body].
   void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  void moving_link(const MovingLink& l, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  // The inner and the moving links of row y's nodes x0 .. x1 only (after a partial rebuild).
+  void bounce_span(int y, int x0, int x1, bool next_odd);
+  void moving_span(int y, int x0, int x1, bool next_odd);
+  template <class List, class NodeOf>
+  std::pair<typename List::const_iterator, typename List::const_iterator> node_range(const List& list, int y, int x0,
+                                                                                      int x1, NodeOf node_of) const;
   // q of a link into body b: the fraction of the link from its fluid node to b's disk (0.5 where unknown).
   double wall_fraction(const MovingLink& l, const Body& b) const;
-  void rebuild_row(int y, int x0, int x1);  // spans of row y; links and pressure nodes of its nodes x0 .. x1
+  void rebuild_spans(int y);                // the sweep spans of row y
+  void rebuild_links(int y, int x0, int x1);  // links and pressure nodes of row y's nodes x0 .. x1
   void mark_rows(int x, int y);             // node (x, y) changed: its neighbourhood needs rebuilding
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images
@@ -227,7 +235,16 @@ class Lattice {
     std::uint32_t fluid = 0;
   };
   std::vector<Row> rows_;
-  std::vector<std::array<int, 2>> dirty_cols_;  // per row, the columns whose links need rebuilding ({nx, -1}: none)
+  // The columns of a row whose links need rebuilding: a few disjoint intervals in column order, so that two
+  // changes far apart in a row rebuild their own neighbourhoods and not the stretch between them. Intervals
+  // closer than join_gap are joined; past `capacity` the two closest are.
+  struct DirtyColumns {
+    static constexpr int capacity = 4, join_gap = 8;
+    std::array<std::array<int, 2>, capacity + 1> interval{};
+    int count = 0;
+    void add(int lo, int hi);
+  };
+  std::vector<DirtyColumns> dirty_cols_;
   bool all_dirty_ = true;
   std::vector<std::int32_t> owner_;           // body of each node (-1 none); empty until set_owner is used
   std::vector<Body> bodies_;

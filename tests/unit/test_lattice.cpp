@@ -271,3 +271,54 @@ TEST_CASE("renumbered bodies keep their own velocities in the links rebuilt afte
   REQUIRE(one->body_loads().size() == 1);
   CHECK(one->body_loads()[0].fx == Approx(two->body_loads()[0].fx).margin(1e-15));
 }
+
+TEST_CASE("rebuilding only the changed neighbourhoods of rows gives the links of a full rebuild", "[unit][lbm]") {
+  // Lattice a starts from a random mask and then has nodes turned solid, scattered along every row (up to
+  // seven changes a row, more than the dirty intervals a row keeps, and a pair two columns apart); lattice b
+  // is built with the final mask from the start. With a's populations copied into b (a round trip through
+  // the shifted storage: 1e-16), both must evolve alike: a's partially rebuilt rows hold the links and
+  // pressure nodes of b's full build (rebuilding only the first interval of each row fails the link count).
+  LatticeConfig c = config(80, 26, 0.6);
+  c.sides[3].type = SideType::pressure;
+  c.sides[3].density = 1.01;
+  c.sides[2].type = SideType::pressure;
+  c.sides[2].density = 1.0;
+  std::mt19937_64 rng(21);
+  std::bernoulli_distribution solid(0.2);
+  std::vector<char> mask(std::size_t(c.nx * c.ny)), extra(std::size_t(c.nx * c.ny), 0);
+  for (auto& m : mask) m = solid(rng);
+  for (int y = 0; y < c.ny; ++y) {
+    const int changes = 1 + y % 7;
+    for (int k = 0; k < changes; ++k) extra[std::size_t(y * c.nx + (3 + 11 * k + y) % c.nx)] = 1;
+    extra[std::size_t(y * c.nx + 40)] = extra[std::size_t(y * c.nx + 42)] = 1;
+  }
+  Lattice<double> a(c), b(c);
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x) {
+      const std::size_t k = std::size_t(y * c.nx + x);
+      if (mask[k]) a.set_solid(x, y, true);
+      if (mask[k] || extra[k]) b.set_solid(x, y, true);
+    }
+  a.initialise(1.0, 0.0, 0.0);
+  b.initialise(1.0, 0.0, 0.0);
+  std::mt19937_64 noise(22);
+  randomise(a, c.nx, c.ny, noise);
+  for (int s = 0; s < 3; ++s) a.step(), b.step();
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (extra[std::size_t(y * c.nx + x)] && !a.is_solid(x, y)) a.set_solid(x, y, true);
+  a.update_topology();
+  REQUIRE(a.boundary_links() == b.boundary_links());
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (!b.is_solid(x, y))
+        for (int i = 0; i < 9; ++i) b.set_population(x, y, i, a.population(x, y, i));
+  for (int s = 0; s < 6; ++s) a.step(), b.step();
+  double worst = 0.0;
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (!b.is_solid(x, y))
+        for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.population(x, y, i) - b.population(x, y, i)));
+  INFO("worst difference " << worst);
+  CHECK(worst < 1e-14);
+}

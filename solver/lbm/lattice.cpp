@@ -436,14 +436,11 @@ void Lattice<T>::rebuild_links(int y, int x0, int x1) {
   }
   if (&out == &row) return;
   // Partial rebuild: the entries of nodes x0 .. x1 replace theirs (each list is in node order).
-  const std::size_t first = node(x0, y), last = node(x1, y);
   auto splice = [&](auto& list, const auto& replacement, auto node_of) {
-    auto lo = std::lower_bound(list.begin(), list.end(), first, [&](const auto& e, std::size_t v) { return node_of(e) < v; });
-    auto hi = std::upper_bound(lo, list.end(), last, [&](std::size_t v, const auto& e) { return v < node_of(e); });
+    const auto [lo, hi] = node_range(list, y, x0, x1, node_of);
     list.insert(list.erase(lo, hi), replacement.begin(), replacement.end());
   };
-  const std::size_t n = n_;
-  auto link_node = [n](const auto& e) { return std::size_t(e.here) % n; };
+  auto link_node = [this](const auto& e) { return this->link_node(e); };
   splice(row.links, fresh.links, link_node);
   splice(row.edges, fresh.edges, link_node);
   splice(row.moving, fresh.moving, link_node);
@@ -514,7 +511,7 @@ void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const
     for (const MovingLink& l : rows_[std::size_t(y)].moving) moving_link(l, next_odd, acc, bodies);
 }
 
-// The links of row y's nodes x0 .. x1 in a list kept in node order.
+// The entries of row y's nodes x0 .. x1 in a list kept in node order.
 template <class T>
 template <class List, class NodeOf>
 std::pair<typename List::const_iterator, typename List::const_iterator> Lattice<T>::node_range(
@@ -528,8 +525,7 @@ std::pair<typename List::const_iterator, typename List::const_iterator> Lattice<
 template <class T>
 void Lattice<T>::bounce_span(int y, int x0, int x1, bool next_odd) {
   T* f = f_.get();
-  const std::size_t n = n_;
-  const auto [lo, hi] = node_range(rows_[std::size_t(y)].links, y, x0, x1, [n](const Link& l) { return std::size_t(l.here) % n; });
+  const auto [lo, hi] = node_range(rows_[std::size_t(y)].links, y, x0, x1, [this](const Link& l) { return link_node(l); });
   for (auto l = lo; l != hi; ++l) {
     if (next_odd) f[l->there] = f[l->here];
     else f[l->here] = f[l->there];
@@ -538,9 +534,8 @@ void Lattice<T>::bounce_span(int y, int x0, int x1, bool next_odd) {
 
 template <class T>
 void Lattice<T>::moving_span(int y, int x0, int x1, bool next_odd) {
-  const std::size_t n = n_;
   const auto [lo, hi] =
-      node_range(rows_[std::size_t(y)].moving, y, x0, x1, [n](const MovingLink& l) { return std::size_t(l.here) % n; });
+      node_range(rows_[std::size_t(y)].moving, y, x0, x1, [this](const MovingLink& l) { return link_node(l); });
   for (auto l = lo; l != hi; ++l) moving_link(*l, next_odd, nullptr, swept_bodies_);
 }
 

@@ -204,6 +204,8 @@ class Lattice {
   template <class List, class NodeOf>
   std::pair<typename List::const_iterator, typename List::const_iterator> node_range(const List& list, int y, int x0,
                                                                                       int x1, NodeOf node_of) const;
+  template <class L>
+  std::size_t link_node(const L& l) const { return std::size_t(l.here) % n_; }  // the fluid node of a link
   // q of a link into body b: the fraction of the link from its fluid node to b's disk (0.5 where unknown).
   double wall_fraction(const MovingLink& l, const Body& b) const;
   void rebuild_spans(int y);                // the sweep spans of row y

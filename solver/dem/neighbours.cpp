@@ -33,6 +33,7 @@ PairList build_pairs(const Grains& g, double skin) {
   std::vector<std::uint64_t> keys;
   keys.reserve(4 * n);
   for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t first = keys.size();  // k's pairs: a short run, sorted on its own below
     const std::size_t c = cell_of[k], ix = c % cx, iy = c / cx;
     for (std::size_t jy = iy == 0 ? 0 : iy - 1; jy <= std::min(cy - 1, iy + 1); ++jy)
       for (std::size_t jx = ix == 0 ? 0 : ix - 1; jx <= std::min(cx - 1, ix + 1); ++jx) {
@@ -44,8 +45,8 @@ PairList build_pairs(const Grains& g, double skin) {
           if (dx * dx + dy * dy < reach * reach) keys.push_back((std::uint64_t(k) << 32) | m);
         }
       }
+    std::sort(keys.begin() + std::ptrdiff_t(first), keys.end());  // k ascends: the whole list ends sorted
   }
-  std::sort(keys.begin(), keys.end());
   out.i.resize(keys.size());
   out.j.resize(keys.size());
   for (std::size_t p = 0; p < keys.size(); ++p) {

@@ -149,19 +149,40 @@ void DemSystem::rebuild_neighbours() {
   pairs_ = std::move(fresh);
   pair_xi_ = std::move(xi);
   pair_bond_.assign(pairs_.size(), -1);
-  if (!bond_keys_.empty())
-    for (std::size_t p = 0; p < pairs_.size(); ++p) {
-      const std::uint64_t key = pair_key(pairs_.i[p], pairs_.j[p]);
-      const auto it = std::lower_bound(bond_keys_.begin(), bond_keys_.end(), key);
-      if (it != bond_keys_.end() && *it == key) pair_bond_[p] = bond_order_[std::size_t(it - bond_keys_.begin())];
-    }
+  std::size_t b = 0;  // the bonds' keys are sorted too: one merge
+  for (std::size_t p = 0; p < pairs_.size() && b < bond_keys_.size(); ++p) {
+    const std::uint64_t key = pair_key(pairs_.i[p], pairs_.j[p]);
+    while (b < bond_keys_.size() && bond_keys_[b] < key) ++b;
+    if (b < bond_keys_.size() && bond_keys_[b] == key) pair_bond_[p] = bond_order_[b];
+  }
   const std::size_t np = pairs_.size();
   pair_fx_.assign(np, 0.0), pair_fy_.assign(np, 0.0), pair_ti_.assign(np, 0.0), pair_tj_.assign(np, 0.0);
   pair_fn_.assign(np, 0.0);
   x_at_build_ = g_.x;
   y_at_build_ = g_.y;
+  walls_at_build_ = walls_;
+  build_wall_lists();
   build_incidence();
   ++rebuilds_;
+}
+
+void DemSystem::build_wall_lists() {
+  // Until the next rebuild no grain moves more than skin/2 and no wall more than skin/2 (step() checks
+  // both), so a grain that touches a wall before then (distance < r) was closer than r + skin at the build.
+  // A grain left out cannot be touching: its tangential spring is released, as compute_forces would do.
+  const std::size_t n = g_.size(), nw = walls_.size();
+  wall_near_begin_.assign(n + 1, 0);
+  wall_near_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t w = 0; w < nw; ++w) {
+      const auto [px, py] = nearest_point(walls_at_build_[w], x_at_build_[k], y_at_build_[k]);
+      const double dx = x_at_build_[k] - px, dy = y_at_build_[k] - py, reach = g_.r[k] + skin_;
+      if (dx * dx + dy * dy < reach * reach) wall_near_.push_back(std::int32_t(w));
+      else wall_xi_[k * nw + w] = 0.0;
+    }
+    wall_near_begin_[k + 1] = std::int32_t(wall_near_.size());
+  }
+  wall_load_.assign(2 * wall_near_.size(), 0.0);
 }
 
 void DemSystem::build_incidence() {
@@ -193,8 +214,6 @@ void DemSystem::compute_forces(double dt) {
   const auto nw = std::ptrdiff_t(walls_.size());
   const double gfac = effective_gravity_factor();
   const bool has_external = !g_.ext_fx.empty();
-  // Force of each grain on each wall, summed in grain order afterwards: deterministic at any thread count.
-  wall_load_.assign(2 * g_.size() * walls_.size(), 0.0);
 #pragma omp parallel if (n >= parallel_grains)
   {
     // Pass 1a: contacts. Bonded pairs interact through their bond only.
@@ -279,14 +298,19 @@ void DemSystem::compute_forces(double dt) {
       };
       gather(inc_begin_, inc_, pair_fx_, pair_fy_, pair_ti_, pair_tj_);
       if (nb > 0) gather(bond_inc_begin_, bond_inc_, bond_fx_, bond_fy_, bond_ti_, bond_tj_);
-      // Walls: the grain (as j) against the nearest point of each segment (as a fixed, infinitely heavy i).
-      for (std::ptrdiff_t w = 0; w < nw; ++w) {
-        const Wall& wl = walls_[std::size_t(w)];
+      // Walls near the grain: the grain (as j) against the nearest point of each segment (as a fixed,
+      // infinitely heavy i). Its force on the wall goes to the entry's slot, summed in entry order afterwards
+      // (deterministic at any thread count).
+      for (std::int32_t e = wall_near_begin_[k]; e < wall_near_begin_[k + 1]; ++e) {
+        const auto w = std::size_t(wall_near_[std::size_t(e)]);
+        const Wall& wl = walls_[w];
         const auto [px, py] = nearest_point(wl, g_.x[k], g_.y[k]);
         const double dx = g_.x[k] - px, dy = g_.y[k] - py, d2 = dx * dx + dy * dy;
-        double& xi = wall_xi_[k * std::size_t(nw) + std::size_t(w)];
+        double& xi = wall_xi_[k * std::size_t(nw) + w];
+        double* load = &wall_load_[2 * std::size_t(e)];
         if (d2 >= g_.r[k] * g_.r[k] || d2 == 0.0) {
           xi = 0.0;
+          load[0] = load[1] = 0.0;
           continue;
         }
         const double d = std::sqrt(d2), nxw = dx / d, nyw = dy / d, txw = -nyw, tyw = nxw;
@@ -297,8 +321,8 @@ void DemSystem::compute_forces(double dt) {
         const double ft = tangential_force(c, fn, vt, dt, xi);
         const double gx = fn * nxw + ft * txw, gy = fn * nyw + ft * tyw;
         fx += gx, fy += gy, tq += -g_.r[k] * ft;
-        wall_load_[2 * (k * std::size_t(nw) + std::size_t(w))] = -gx;
-        wall_load_[2 * (k * std::size_t(nw) + std::size_t(w)) + 1] = -gy;
+        load[0] = -gx;
+        load[1] = -gy;
       }
       if (has_external) fx += g_.ext_fx[k], fy += g_.ext_fy[k], tq += g_.ext_torque[k];
       g_.fx[k] = fx + g_.mass[k] * gfac * config_.gravity[0];
@@ -307,11 +331,11 @@ void DemSystem::compute_forces(double dt) {
     }
   }
   for (auto& wl : walls_) wl.fx = wl.fy = 0.0;
-  for (std::size_t k = 0; k < g_.size(); ++k)
-    for (std::size_t w = 0; w < walls_.size(); ++w) {
-      walls_[w].fx += wall_load_[2 * (k * walls_.size() + w)];
-      walls_[w].fy += wall_load_[2 * (k * walls_.size() + w) + 1];
-    }
+  for (std::size_t e = 0; e < wall_near_.size(); ++e) {
+    Wall& wl = walls_[std::size_t(wall_near_[e])];
+    wl.fx += wall_load_[2 * e];
+    wl.fy += wall_load_[2 * e + 1];
+  }
 }
 
 void DemSystem::half_kick(std::size_t k, double half) {
@@ -325,8 +349,7 @@ void DemSystem::half_kick(std::size_t k, double half) {
 void DemSystem::step() {
   const double dt = config_.time_step, half = 0.5 * dt;
   const auto n = std::ptrdiff_t(g_.size());
-  const double limit = 0.25 * skin_ * skin_;  // (skin / 2)^2
-  double moved2 = 0.0;
+  double moved2 = 0.0;  // the largest displacement of a grain since the lists were built, squared
 #pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= parallel_grains)
   for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
     const auto k = std::size_t(kk);
@@ -336,11 +359,18 @@ void DemSystem::step() {
     const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
     moved2 = std::max(moved2, dx * dx + dy * dy);
   }
-  for (auto& w : walls_) {
-    w.x0 += dt * w.vx, w.x1 += dt * w.vx;
-    w.y0 += dt * w.vy, w.y1 += dt * w.vy;
+  double wall_moved2 = 0.0;  // the same for the walls' ends
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    Wall& wl = walls_[w];
+    wl.x0 += dt * wl.vx, wl.x1 += dt * wl.vx;
+    wl.y0 += dt * wl.vy, wl.y1 += dt * wl.vy;
+    const Wall& b = walls_at_build_[w];
+    for (const auto& [ex, ey] : {std::pair{wl.x0 - b.x0, wl.y0 - b.y0}, std::pair{wl.x1 - b.x1, wl.y1 - b.y1}})
+      wall_moved2 = std::max(wall_moved2, ex * ex + ey * ey);
   }
-  if (moved2 > limit) rebuild_neighbours();
+  // The lists hold every pair closer than r_i + r_j + skin and every grain closer than r + skin to a wall
+  // at the build: complete while no grain and no wall has moved by skin/2.
+  if (std::max(moved2, wall_moved2) > 0.25 * skin_ * skin_) rebuild_neighbours();
   compute_forces(dt);
   double speed2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_grains)
@@ -378,7 +408,7 @@ void DemSystem::save(CheckpointWriter& out) const {
   put(walls_), put(bond_keys_), put(bond_order_), put(skin_), put(min_radius_);
   put(pairs_.i), put(pairs_.j), put(pair_xi_), put(pair_bond_), put(pair_fx_), put(pair_fy_), put(pair_ti_);
   put(pair_tj_), put(pair_fn_), put(bond_fx_), put(bond_fy_), put(bond_ti_), put(bond_tj_), put(wall_xi_);
-  put(wall_load_), put(inc_begin_), put(inc_), put(bond_inc_begin_), put(bond_inc_), put(x_at_build_);
+  put(walls_at_build_), put(inc_begin_), put(inc_), put(bond_inc_begin_), put(bond_inc_), put(x_at_build_);
   put(y_at_build_), put(steps_), put(std::uint64_t(rebuilds_));
 }
 
@@ -394,11 +424,12 @@ void DemSystem::load(CheckpointReader& in) {
   get(bond_keys_), get(bond_order_), get(skin_), get(min_radius_);
   get(pairs_.i), get(pairs_.j), get(pair_xi_), get(pair_bond_), get(pair_fx_), get(pair_fy_), get(pair_ti_);
   get(pair_tj_), get(pair_fn_), get(bond_fx_), get(bond_fy_), get(bond_ti_), get(bond_tj_), get(wall_xi_);
-  get(wall_load_), get(inc_begin_), get(inc_), get(bond_inc_begin_), get(bond_inc_), get(x_at_build_);
+  get(walls_at_build_), get(inc_begin_), get(inc_), get(bond_inc_begin_), get(bond_inc_), get(x_at_build_);
   get(y_at_build_), get(steps_);
   std::uint64_t rebuilds = 0;
   get(rebuilds);
   rebuilds_ = std::size_t(rebuilds);
+  build_wall_lists();  // the lists of the last build, as the uninterrupted run has them
 }
 
 std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {

@@ -93,6 +93,9 @@ class DemSystem {
 
  private:
   void rebuild_neighbours();
+  // wall_near_ from the positions of the grains and walls at a neighbour build (x_at_build_, y_at_build_,
+  // walls_at_build_); clears the tangential history of the walls left out.
+  void build_wall_lists();
   void build_incidence();
   void half_kick(std::size_t k, double half);
   // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the
@@ -114,8 +117,12 @@ class DemSystem {
   std::vector<std::int32_t> pair_bond_;     // bond of the pair, or -1
   std::vector<double> pair_fx_, pair_fy_, pair_ti_, pair_tj_, pair_fn_;
   std::vector<double> bond_fx_, bond_fy_, bond_ti_, bond_tj_;
-  std::vector<double> wall_xi_;             // tangential history per (grain, wall)
-  std::vector<double> wall_load_;           // force of grain k on wall w: [2 (k W + w)], [.. + 1]
+  std::vector<double> wall_xi_;             // tangential history per (grain, wall): [k W + w]
+  // Walls near each grain, built with the pair list: wall_near_[wall_near_begin_[k] .. [k + 1]) are the
+  // walls closer than r_k + skin to grain k's centre (in wall order); only they are tested in a step.
+  std::vector<std::int32_t> wall_near_begin_, wall_near_;
+  std::vector<double> wall_load_;           // force of the grain on the wall of each wall_near_ entry: [2e], [2e + 1]
+  std::vector<Wall> walls_at_build_;        // the walls when the lists were built (moving walls: rebuild trigger)
   // Incidence: interactions of grain k are inc_[inc_begin_[k] .. inc_begin_[k+1]); an entry e >= 0 is
   // pair e with k = j, e < 0 is pair -e-1 with k = i; bonds follow in bond_inc_ the same way.
   std::vector<std::int32_t> inc_begin_, inc_, bond_inc_begin_, bond_inc_;

@@ -362,7 +362,8 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
      << " grains) |\n"
      << "| broken bonds | " << result.bonds_broken << " of " << result.bonds_initial << " |\n"
      << "| surface over the orifice | " << result.surface_initial << " -> " << result.surface_final << " m |\n"
-     << "| highest broken bond over the orifice | " << result.front_height << " m |\n";
+     << "| highest broken bond over the orifice | " << result.front_height << " m |\n"
+     << "| DEM neighbour-list rebuilds | " << dem.neighbour_rebuilds() << " in " << dem.steps() << " DEM steps |\n";
   if (model.coupler())
     md << "| time split | mapping " << result.timing.mapping << " s, topology " << result.timing.topology
        << " s, fluid " << result.timing.fluid << " s, grains " << result.timing.grains << " s |\n"

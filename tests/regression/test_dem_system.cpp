@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "core/error.hpp"
 #include "dem/system.hpp"
@@ -117,6 +118,40 @@ TEST_CASE("same seed, same sample, and the same result at 1 and 2 threads, to th
   CHECK(a.bonds().size() == b.bonds().size());
   DemSystem other = scene::make_packing(small_sample(12));
   CHECK(other.grains().x != a.grains().x);
+}
+
+TEST_CASE("the neighbour lists change no result: any skin gives the same bits", "[regression][dem]") {
+  // With the default skin the pair and wall lists are rebuilt many times; with a skin of 10 cm every pair
+  // and every wall is listed at once and never dropped. Trajectories and wall loads must be the same bits.
+  // (a) grains falling onto the floor (the grains trigger the rebuilds); (b) weightless grains at rest and
+  // a platen coming down onto them (only the platen does, until it touches them).
+  const Grains start = grid(6, 6, 1.3, 5);
+  const double L = 6 * 1.3 * 2 * r0, H = 6 * 1.3 * 2 * r0 + 0.01;
+  auto run = [&](double skin, bool gravity, double platen_speed) {
+    DemConfig c = laws();
+    c.skin = skin;
+    if (!gravity) c.gravity = {0.0, 0.0};
+    DemSystem s(start, {{0, 0, L, 0}, {0, 0, 0, H}, {L, 0, L, H}, {0, H, L, H, 0.0, -platen_speed}}, c);
+    double platen_peak = 0.0;
+    for (int k = 0; k < 3000; ++k) {
+      s.step();
+      platen_peak = std::max(platen_peak, s.walls()[3].fy);
+    }
+    return std::tuple{s.grains().x, s.grains().omega, s.walls()[0].fy, platen_peak, s.neighbour_rebuilds()};
+  };
+  for (const auto& [gravity, platen_speed] : {std::pair{true, 0.0}, std::pair{false, 0.5}}) {
+    INFO((gravity ? "falling grains" : "moving platen"));
+    const auto [x_a, w_a, floor_a, platen_a, rebuilds_a] = run(0.0, gravity, platen_speed);
+    const auto [x_b, w_b, floor_b, platen_b, rebuilds_b] = run(0.1, gravity, platen_speed);
+    CHECK(rebuilds_a > 10);
+    CHECK(rebuilds_b == 1);  // the build at construction only
+    if (!gravity) CHECK(platen_a > 1.0);  // the platen did press on the grains (N/m)
+    else CHECK(floor_a < -1.0);           // the grains did land (they push the floor down)
+    CHECK(x_a == x_b);
+    CHECK(w_a == w_b);
+    CHECK(floor_a == floor_b);
+    CHECK(platen_a == platen_b);
+  }
 }
 
 TEST_CASE("deposition gives a dense 2D polydisperse packing", "[regression][dem]") {

@@ -259,7 +259,7 @@ int verify_calibration(bool long_form) {
     const auto fit = calibration::calibrate(lab, spec);
     char size[32], rate[32], stresses[32] = "-";
     std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 50 * c.length);
-    std::snprintf(rate, sizeof rate, shear ? "I=%.0e" : "%.0f pass", c.rate);
+    std::snprintf(rate, sizeof rate, shear ? "I=%.2g" : "%.0f pass", c.rate);
     if (shear) std::snprintf(stresses, sizeof stresses, "%.0f-%.0f", c.stresses.front() / 1e3, c.stresses.back() / 1e3);
     std::printf("%9s %10s %7zu %6d %9s %11s %5s %9.5g %8.2f %8.3g %6.2f %8.4g %8.2f %6zu %8.1f\n", c.test, size, grains,
                 c.seeds, rate, stresses, c.fit_friction ? "C,mu" : "C", fit.c, 100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd,

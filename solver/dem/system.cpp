@@ -22,6 +22,20 @@ std::uint64_t pair_key(std::int32_t a, std::int32_t b) { return (std::uint64_t(a
 // Below this many grains a step is shorter than the cost of starting threads: run it on one.
 constexpr std::ptrdiff_t parallel_grains = 1000;
 
+// The largest f(k) over the grains k < n: on the threads for a large system, else on this thread without
+// entering an OpenMP region (see compute_forces).
+template <class F>
+double max_over_grains(std::ptrdiff_t n, F&& f) {
+  double m = 0.0;
+  if (n >= parallel_grains) {
+#pragma omp parallel for schedule(static) reduction(max : m)
+    for (std::ptrdiff_t k = 0; k < n; ++k) m = std::max(m, f(std::size_t(k)));
+  } else {
+    for (std::ptrdiff_t k = 0; k < n; ++k) m = std::max(m, f(std::size_t(k)));
+  }
+  return m;
+}
+
 // The point of a wall segment nearest to (x, y).
 std::pair<double, double> nearest_point(const Wall& w, double x, double y) {
   const double ex = w.x1 - w.x0, ey = w.y1 - w.y0, len2 = ex * ex + ey * ey;
@@ -130,6 +144,7 @@ std::size_t DemSystem::bond_contacts(double gap_fraction) {
     for (std::size_t b = 0; b < bonds_.size(); ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
     std::sort(keyed.begin(), keyed.end());
     for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
+    set_bond_coefficients();
     rebuild_neighbours();
     compute_forces(0.0);
   }
@@ -185,6 +200,19 @@ void DemSystem::build_wall_lists() {
   wall_load_.assign(2 * wall_near_.size(), 0.0);
 }
 
+void DemSystem::set_bond_coefficients() {
+  const BondLaw& bl = config_.bond;
+  bond_coef_.resize(bonds_.size());
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    const auto i = std::size_t(bonds_.i[b]), j = std::size_t(bonds_.j[b]);
+    const double m_star = g_.mass[i] * g_.mass[j] / (g_.mass[i] + g_.mass[j]);
+    const double I_star = g_.inertia[i] * g_.inertia[j] / (g_.inertia[i] + g_.inertia[j]);
+    const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * g_.r[i] * g_.r[j];  // default: a bond as wide as the grains
+    bond_coef_[b] = {kr, 2.0 * bl.zeta * std::sqrt(m_star * bl.kn), 2.0 * bl.zeta * std::sqrt(m_star * bl.kt),
+                     2.0 * bl.zeta * std::sqrt(I_star * kr)};
+  }
+}
+
 void DemSystem::build_incidence() {
   const std::size_t n = g_.size();
   auto build = [n](const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b,
@@ -214,121 +242,131 @@ void DemSystem::compute_forces(double dt) {
   const auto nw = std::ptrdiff_t(walls_.size());
   const double gfac = effective_gravity_factor();
   const bool has_external = !g_.ext_fx.empty();
-#pragma omp parallel if (n >= parallel_grains)
-  {
-    // Pass 1a: contacts. Bonded pairs interact through their bond only.
-#pragma omp for schedule(static)
-    for (std::ptrdiff_t p = 0; p < np; ++p) {
-      const auto up = std::size_t(p);
-      pair_fx_[up] = pair_fy_[up] = pair_ti_[up] = pair_tj_[up] = pair_fn_[up] = 0.0;
-      const std::int32_t b = pair_bond_[up];
-      if (b >= 0 && !bonds_.broken[std::size_t(b)]) continue;
-      const std::int32_t i = pairs_.i[up], j = pairs_.j[up];
-      const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
-      const double dx = g_.x[std::size_t(j)] - g_.x[std::size_t(i)], dy = g_.y[std::size_t(j)] - g_.y[std::size_t(i)];
-      const double reach = ri + rj;
-      if (dx * dx + dy * dy >= reach * reach) {
-        pair_xi_[up] = 0.0;  // out of contact: the tangential spring is released
+  // Pass 1a: contacts. Bonded pairs interact through their bond only.
+  auto contact = [&](std::ptrdiff_t p) {
+    const auto up = std::size_t(p);
+    pair_fx_[up] = pair_fy_[up] = pair_ti_[up] = pair_tj_[up] = pair_fn_[up] = 0.0;
+    const std::int32_t b = pair_bond_[up];
+    if (b >= 0 && !bonds_.broken[std::size_t(b)]) return;
+    const std::int32_t i = pairs_.i[up], j = pairs_.j[up];
+    const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
+    const double dx = g_.x[std::size_t(j)] - g_.x[std::size_t(i)], dy = g_.y[std::size_t(j)] - g_.y[std::size_t(i)];
+    const double reach = ri + rj;
+    if (dx * dx + dy * dy >= reach * reach) {
+      pair_xi_[up] = 0.0;  // out of contact: the tangential spring is released
+      return;
+    }
+    const Kinematics k = kinematics(g_, i, j);
+    const double mi = g_.mass[std::size_t(i)], mj = g_.mass[std::size_t(j)];
+    const double m_star = mi * mj / (mi + mj);
+    const double fn = normal_force(c, reach - k.dist, k.vn, m_star);
+    const double ft = tangential_force(c, fn, k.vt, dt, pair_xi_[up]);
+    pair_fx_[up] = fn * k.nx - ft * k.ny;  // force on j: fn n + ft t, t = (-n_y, n_x)
+    pair_fy_[up] = fn * k.ny + ft * k.nx;
+    pair_ti_[up] = -ri * ft;
+    pair_tj_[up] = -rj * ft;
+    pair_fn_[up] = fn;
+  };
+  // Pass 1b: bonds.
+  auto bond = [&](std::ptrdiff_t b) {
+    const auto ub = std::size_t(b);
+    bond_fx_[ub] = bond_fy_[ub] = bond_ti_[ub] = bond_tj_[ub] = 0.0;
+    if (bonds_.broken[ub]) return;
+    const std::int32_t i = bonds_.i[ub], j = bonds_.j[ub];
+    const Kinematics k = kinematics(g_, i, j);
+    const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
+    const BondCoefficients& co = bond_coef_[ub];
+    // Normal: tension positive, T = kn (d - d0) + gamma v_n. (The three sums are written dashpot first: so
+    // GCC fuses them into the same multiply-adds as before the coefficients were stored, and the brittle,
+    // chaotic peaks of the shipped virtual labs stay the bits they were made with.)
+    const double tension = co.gamma_n * k.vn + bl.kn * (k.dist - bonds_.rest_length[ub]);
+    // Tangential spring and rotation, each with its dashpot.
+    bonds_.xi[ub] += k.vt * dt;
+    const double ft = -(co.gamma_t * k.vt + bl.kt * bonds_.xi[ub]);
+    const double w_rel = g_.omega[std::size_t(j)] - g_.omega[std::size_t(i)];
+    bonds_.theta[ub] += w_rel * dt;
+    const double moment = -(co.gamma_r * w_rel + co.kr * bonds_.theta[ub]);
+    bonds_.fn[ub] = tension;
+    bonds_.ft[ub] = ft;
+    bonds_.moment[ub] = moment;
+    if (bl.damage_rate > 0.0)
+      bonds_.damage[ub] = std::min(1.0, bonds_.damage[ub] + dt * damage_rate(bl, tension, ft, moment));
+    if (bond_yield(bl, tension, ft, moment, bonds_.damage[ub]) >= 0.0 || bonds_.damage[ub] >= 1.0) {
+      bonds_.broken[ub] = 1;  // irreversible: from the next evaluation on, a frictional contact
+      return;
+    }
+    bond_fx_[ub] = -tension * k.nx - ft * k.ny;  // force on j
+    bond_fy_[ub] = -tension * k.ny + ft * k.nx;
+    bond_ti_[ub] = -ri * ft - moment;
+    bond_tj_[ub] = -rj * ft + moment;
+  };
+  // Pass 2: each grain sums its interactions in a fixed order, then walls and weight.
+  auto sum = [&](std::ptrdiff_t kk) {
+    const auto k = std::size_t(kk);
+    double fx = 0.0, fy = 0.0, tq = 0.0;
+    // Interactions in their slots: entry e >= 0 is slot e with k as j, e < 0 slot -e-1 with k as i.
+    auto gather = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& inc,
+                      const std::vector<double>& sx, const std::vector<double>& sy, const std::vector<double>& ti,
+                      const std::vector<double>& tj) {
+      for (std::int32_t e = begin[k]; e < begin[k + 1]; ++e) {
+        const std::int32_t id = inc[std::size_t(e)];
+        if (id >= 0) {
+          fx += sx[std::size_t(id)], fy += sy[std::size_t(id)], tq += tj[std::size_t(id)];
+        } else {
+          const auto q = std::size_t(-id - 1);
+          fx -= sx[q], fy -= sy[q], tq += ti[q];
+        }
+      }
+    };
+    gather(inc_begin_, inc_, pair_fx_, pair_fy_, pair_ti_, pair_tj_);
+    if (nb > 0) gather(bond_inc_begin_, bond_inc_, bond_fx_, bond_fy_, bond_ti_, bond_tj_);
+    // Walls near the grain: the grain (as j) against the nearest point of each segment (as a fixed,
+    // infinitely heavy i). Its force on the wall goes to the entry's slot, summed in entry order afterwards
+    // (deterministic at any thread count).
+    for (std::int32_t e = wall_near_begin_[k]; e < wall_near_begin_[k + 1]; ++e) {
+      const auto w = std::size_t(wall_near_[std::size_t(e)]);
+      const Wall& wl = walls_[w];
+      const auto [px, py] = nearest_point(wl, g_.x[k], g_.y[k]);
+      const double dx = g_.x[k] - px, dy = g_.y[k] - py, d2 = dx * dx + dy * dy;
+      double& xi = wall_xi_[k * std::size_t(nw) + w];
+      double* load = &wall_load_[2 * std::size_t(e)];
+      if (d2 >= g_.r[k] * g_.r[k] || d2 == 0.0) {
+        xi = 0.0;
+        load[0] = load[1] = 0.0;
         continue;
       }
-      const Kinematics k = kinematics(g_, i, j);
-      const double mi = g_.mass[std::size_t(i)], mj = g_.mass[std::size_t(j)];
-      const double m_star = mi * mj / (mi + mj);
-      const double fn = normal_force(c, reach - k.dist, k.vn, m_star);
-      const double ft = tangential_force(c, fn, k.vt, dt, pair_xi_[up]);
-      pair_fx_[up] = fn * k.nx - ft * k.ny;  // force on j: fn n + ft t, t = (-n_y, n_x)
-      pair_fy_[up] = fn * k.ny + ft * k.nx;
-      pair_ti_[up] = -ri * ft;
-      pair_tj_[up] = -rj * ft;
-      pair_fn_[up] = fn;
+      const double d = std::sqrt(d2), nxw = dx / d, nyw = dy / d, txw = -nyw, tyw = nxw;
+      const double dvx = g_.vx[k] - wl.vx, dvy = g_.vy[k] - wl.vy;
+      const double vn = dvx * nxw + dvy * nyw;
+      const double vt = dvx * txw + dvy * tyw - g_.omega[k] * g_.r[k];
+      const double fn = normal_force(c, g_.r[k] - d, vn, g_.mass[k]);
+      const double ft = tangential_force(c, fn, vt, dt, xi);
+      const double gx = fn * nxw + ft * txw, gy = fn * nyw + ft * tyw;
+      fx += gx, fy += gy, tq += -g_.r[k] * ft;
+      load[0] = -gx;
+      load[1] = -gy;
     }
-    // Pass 1b: bonds.
+    if (has_external) fx += g_.ext_fx[k], fy += g_.ext_fy[k], tq += g_.ext_torque[k];
+    g_.fx[k] = fx + g_.mass[k] * gfac * config_.gravity[0];
+    g_.fy[k] = fy + g_.mass[k] * gfac * config_.gravity[1];
+    g_.torque[k] = tq;
+  };
+  // A small system runs on this thread without entering an OpenMP region (entering one costs a futex wake
+  // per region even for a team of one: a tenth of a 365-grain shear test).
+  if (n >= parallel_grains) {
+#pragma omp parallel
+    {
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t b = 0; b < nb; ++b) {
-      const auto ub = std::size_t(b);
-      bond_fx_[ub] = bond_fy_[ub] = bond_ti_[ub] = bond_tj_[ub] = 0.0;
-      if (bonds_.broken[ub]) continue;
-      const std::int32_t i = bonds_.i[ub], j = bonds_.j[ub];
-      const Kinematics k = kinematics(g_, i, j);
-      const double ri = g_.r[std::size_t(i)], rj = g_.r[std::size_t(j)];
-      const double mi = g_.mass[std::size_t(i)], mj = g_.mass[std::size_t(j)];
-      const double Ii = g_.inertia[std::size_t(i)], Ij = g_.inertia[std::size_t(j)];
-      const double m_star = mi * mj / (mi + mj), I_star = Ii * Ij / (Ii + Ij);
-      const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * ri * rj;  // default: a bond as wide as the grains
-      // Normal: tension positive, T = kn (d - d0) + gamma v_n.
-      const double tension = bl.kn * (k.dist - bonds_.rest_length[ub]) + 2.0 * bl.zeta * std::sqrt(m_star * bl.kn) * k.vn;
-      // Tangential spring and rotation, each with its dashpot.
-      bonds_.xi[ub] += k.vt * dt;
-      const double ft = -(bl.kt * bonds_.xi[ub] + 2.0 * bl.zeta * std::sqrt(m_star * bl.kt) * k.vt);
-      const double w_rel = g_.omega[std::size_t(j)] - g_.omega[std::size_t(i)];
-      bonds_.theta[ub] += w_rel * dt;
-      const double moment = -(kr * bonds_.theta[ub] + 2.0 * bl.zeta * std::sqrt(I_star * kr) * w_rel);
-      bonds_.fn[ub] = tension;
-      bonds_.ft[ub] = ft;
-      bonds_.moment[ub] = moment;
-      if (bl.damage_rate > 0.0)
-        bonds_.damage[ub] = std::min(1.0, bonds_.damage[ub] + dt * damage_rate(bl, tension, ft, moment));
-      if (bond_yield(bl, tension, ft, moment, bonds_.damage[ub]) >= 0.0 || bonds_.damage[ub] >= 1.0) {
-        bonds_.broken[ub] = 1;  // irreversible: from the next evaluation on, a frictional contact
-        continue;
-      }
-      bond_fx_[ub] = -tension * k.nx - ft * k.ny;  // force on j
-      bond_fy_[ub] = -tension * k.ny + ft * k.nx;
-      bond_ti_[ub] = -ri * ft - moment;
-      bond_tj_[ub] = -rj * ft + moment;
-    }
-    // Pass 2: each grain sums its interactions in a fixed order, then walls and weight.
+      for (std::ptrdiff_t p = 0; p < np; ++p) contact(p);
 #pragma omp for schedule(static)
-    for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
-      const auto k = std::size_t(kk);
-      double fx = 0.0, fy = 0.0, tq = 0.0;
-      // Interactions in their slots: entry e >= 0 is slot e with k as j, e < 0 slot -e-1 with k as i.
-      auto gather = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& inc,
-                        const std::vector<double>& sx, const std::vector<double>& sy, const std::vector<double>& ti,
-                        const std::vector<double>& tj) {
-        for (std::int32_t e = begin[k]; e < begin[k + 1]; ++e) {
-          const std::int32_t id = inc[std::size_t(e)];
-          if (id >= 0) {
-            fx += sx[std::size_t(id)], fy += sy[std::size_t(id)], tq += tj[std::size_t(id)];
-          } else {
-            const auto q = std::size_t(-id - 1);
-            fx -= sx[q], fy -= sy[q], tq += ti[q];
-          }
-        }
-      };
-      gather(inc_begin_, inc_, pair_fx_, pair_fy_, pair_ti_, pair_tj_);
-      if (nb > 0) gather(bond_inc_begin_, bond_inc_, bond_fx_, bond_fy_, bond_ti_, bond_tj_);
-      // Walls near the grain: the grain (as j) against the nearest point of each segment (as a fixed,
-      // infinitely heavy i). Its force on the wall goes to the entry's slot, summed in entry order afterwards
-      // (deterministic at any thread count).
-      for (std::int32_t e = wall_near_begin_[k]; e < wall_near_begin_[k + 1]; ++e) {
-        const auto w = std::size_t(wall_near_[std::size_t(e)]);
-        const Wall& wl = walls_[w];
-        const auto [px, py] = nearest_point(wl, g_.x[k], g_.y[k]);
-        const double dx = g_.x[k] - px, dy = g_.y[k] - py, d2 = dx * dx + dy * dy;
-        double& xi = wall_xi_[k * std::size_t(nw) + w];
-        double* load = &wall_load_[2 * std::size_t(e)];
-        if (d2 >= g_.r[k] * g_.r[k] || d2 == 0.0) {
-          xi = 0.0;
-          load[0] = load[1] = 0.0;
-          continue;
-        }
-        const double d = std::sqrt(d2), nxw = dx / d, nyw = dy / d, txw = -nyw, tyw = nxw;
-        const double dvx = g_.vx[k] - wl.vx, dvy = g_.vy[k] - wl.vy;
-        const double vn = dvx * nxw + dvy * nyw;
-        const double vt = dvx * txw + dvy * tyw - g_.omega[k] * g_.r[k];
-        const double fn = normal_force(c, g_.r[k] - d, vn, g_.mass[k]);
-        const double ft = tangential_force(c, fn, vt, dt, xi);
-        const double gx = fn * nxw + ft * txw, gy = fn * nyw + ft * tyw;
-        fx += gx, fy += gy, tq += -g_.r[k] * ft;
-        load[0] = -gx;
-        load[1] = -gy;
-      }
-      if (has_external) fx += g_.ext_fx[k], fy += g_.ext_fy[k], tq += g_.ext_torque[k];
-      g_.fx[k] = fx + g_.mass[k] * gfac * config_.gravity[0];
-      g_.fy[k] = fy + g_.mass[k] * gfac * config_.gravity[1];
-      g_.torque[k] = tq;
+      for (std::ptrdiff_t b = 0; b < nb; ++b) bond(b);
+#pragma omp for schedule(static)
+      for (std::ptrdiff_t k = 0; k < n; ++k) sum(k);
     }
+  } else {
+    for (std::ptrdiff_t p = 0; p < np; ++p) contact(p);
+    for (std::ptrdiff_t b = 0; b < nb; ++b) bond(b);
+    for (std::ptrdiff_t k = 0; k < n; ++k) sum(k);
   }
   for (auto& wl : walls_) wl.fx = wl.fy = 0.0;
   for (std::size_t e = 0; e < wall_near_.size(); ++e) {
@@ -349,16 +387,14 @@ void DemSystem::half_kick(std::size_t k, double half) {
 void DemSystem::step() {
   const double dt = config_.time_step, half = 0.5 * dt;
   const auto n = std::ptrdiff_t(g_.size());
-  double moved2 = 0.0;  // the largest displacement of a grain since the lists were built, squared
-#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= parallel_grains)
-  for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
-    const auto k = std::size_t(kk);
+  // The largest displacement of a grain since the lists were built, squared.
+  const double moved2 = max_over_grains(n, [&](std::size_t k) {
     half_kick(k, half);
     g_.x[k] += dt * g_.vx[k];
     g_.y[k] += dt * g_.vy[k];
     const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
-    moved2 = std::max(moved2, dx * dx + dy * dy);
-  }
+    return dx * dx + dy * dy;
+  });
   double wall_moved2 = 0.0;  // the same for the walls' ends
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wl = walls_[w];
@@ -372,13 +408,10 @@ void DemSystem::step() {
   // at the build: complete while no grain and no wall has moved by skin/2.
   if (std::max(moved2, wall_moved2) > 0.25 * skin_ * skin_) rebuild_neighbours();
   compute_forces(dt);
-  double speed2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : speed2) if (n >= parallel_grains)
-  for (std::ptrdiff_t kk = 0; kk < n; ++kk) {
-    const auto k = std::size_t(kk);
+  const double speed2 = max_over_grains(n, [&](std::size_t k) {
     half_kick(k, half);
-    speed2 = std::max(speed2, g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k]);
-  }
+    return g_.vx[k] * g_.vx[k] + g_.vy[k] * g_.vy[k];
+  });
   ++steps_;
   // A grain that crosses a quarter of the smallest radius in one step has left the model's validity
   // (contacts would be missed or met at huge overlaps): this is how an unstable step shows first.
@@ -430,6 +463,7 @@ void DemSystem::load(CheckpointReader& in) {
   get(rebuilds);
   rebuilds_ = std::size_t(rebuilds);
   build_wall_lists();  // the lists of the last build, as the uninterrupted run has them
+  set_bond_coefficients();
 }
 
 std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
@@ -463,6 +497,7 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   bond_keys_.resize(keyed.size());
   bond_order_.resize(keyed.size());
   for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
+  set_bond_coefficients();
   pairs_ = {};
   pair_xi_.clear();
   rebuild_neighbours();
@@ -492,7 +527,7 @@ double DemSystem::elastic_energy() const {
     if (bonds_.broken[b]) continue;
     const std::size_t i = std::size_t(bonds_.i[b]), j = std::size_t(bonds_.j[b]);
     const double ext = std::hypot(g_.x[j] - g_.x[i], g_.y[j] - g_.y[i]) - bonds_.rest_length[b];
-    const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * g_.r[i] * g_.r[j];
+    const double kr = bond_coef_[b].kr;
     e += 0.5 * bl.kn * ext * ext + 0.5 * bl.kt * bonds_.xi[b] * bonds_.xi[b] + 0.5 * kr * bonds_.theta[b] * bonds_.theta[b];
   }
   for (std::size_t k = 0; k < g_.size(); ++k)

@@ -97,6 +97,7 @@ class DemSystem {
   // walls_at_build_); clears the tangential history of the walls left out.
   void build_wall_lists();
   void build_incidence();
+  void set_bond_coefficients();  // bond_coef_ of the present bonds
   void half_kick(std::size_t k, double half);
   // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the
   // forces are only re-evaluated, as after a change made from outside).
@@ -117,6 +118,12 @@ class DemSystem {
   std::vector<std::int32_t> pair_bond_;     // bond of the pair, or -1
   std::vector<double> pair_fx_, pair_fy_, pair_ti_, pair_tj_, pair_fn_;
   std::vector<double> bond_fx_, bond_fy_, bond_ti_, bond_tj_;
+  // Per bond, fixed by its grains and the law: the rotational stiffness and the three dashpots
+  // (gamma = 2 zeta sqrt(m* k), m* or I* the reduced mass or inertia of the pair).
+  struct BondCoefficients {
+    double kr, gamma_n, gamma_t, gamma_r;
+  };
+  std::vector<BondCoefficients> bond_coef_;
   std::vector<double> wall_xi_;             // tangential history per (grain, wall): [k W + w]
   // Walls near each grain, built with the pair list: wall_near_[wall_near_begin_[k] .. [k + 1]) are the
   // walls closer than r_k + skin to grain k's centre (in wall order); only they are tested in a step.

@@ -71,6 +71,10 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   if (!std::isnan(regime.t_front)) m["t_front_s"] = regime.t_front;
   m["cavity_top_max_m"] = regime.max_cavity;
   m["broken_bond_max_m"] = regime.max_front;
+  if (!std::isnan(regime.ageing_bonds)) {  // recorded since session 6; a bond life of +inf is stored as absent
+    m["ageing_bonds_end"] = regime.ageing_bonds;
+    if (std::isfinite(regime.bond_life)) m["bond_life_end_s"] = regime.bond_life;
+  }
   m["surface_drop_final_m"] = regime.onset.final_drop;
   m["late_erosion_fraction"] = regime.late_erosion;
   m["lambda_from_bonds"] = lambda_from_bonds() ? 1.0 : 0.0;
@@ -175,6 +179,8 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     h.eroded.push_back(r[1]);
     h.surface.push_back(r[3]);
     h.front.push_back(r[4]);
+    h.ageing_bonds.push_back(r[9]);
+    h.failure_rate.push_back(r[10]);
     const std::size_t k = frame_at(column, r[0]);  // the profiles are written with the series rows
     // a void above the surface is the open air of a column that has drained, not a cavity
     h.cavity.push_back(std::min(r[3], analysis::cavity_top(column.positions, column_reference,

@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <sstream>
@@ -227,7 +228,7 @@ std::map<std::string, double> ResultsStore::results(std::int64_t id) const {
 const std::vector<std::string>& sinkhole_series_columns() {
   static const std::vector<std::string> names = {"time_s", "eroded_mass_kg_m", "broken_bonds", "surface_level_m",
                                                  "damage_front_m", "orifice_flux_m2_s", "grain_kinetic_energy_j_m",
-                                                 "grains", "wall_s"};
+                                                 "grains", "wall_s", "ageing_bonds", "bond_failure_rate_per_s"};
   return names;
 }
 
@@ -236,14 +237,15 @@ void read_series_csv(const std::string& path, std::vector<std::string>& quantiti
   quantities = sinkhole_series_columns();
   rows.clear();
   const auto& n = quantities;
+  constexpr std::size_t required = 9;  // the last two came in session 6: NaN in the runs made before
   try {
-    io::CSVReader<9, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow> in(path);
-    in.read_header(io::ignore_no_column, n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8]);
-    for (const auto& name : n)
-      if (!in.has_column(name))
-        throw IoError(path + ":1", "column " + name + " is missing", "this is not a sinkhole time series of this version");
-    std::vector<double> r(9);
-    while (in.read_row(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8])) rows.push_back(r);
+    io::CSVReader<11, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow> in(path);
+    in.read_header(io::ignore_missing_column, n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8], n[9], n[10]);
+    for (std::size_t c = 0; c < required; ++c)
+      if (!in.has_column(n[c]))
+        throw IoError(path + ":1", "column " + n[c] + " is missing", "this is not a sinkhole time series of this version");
+    std::vector<double> r(11, NAN);
+    while (in.read_row(r[0], r[1], r[2], r[3], r[4], r[5], r[6], r[7], r[8], r[9], r[10])) rows.push_back(r);
   } catch (const io::error::base& e) {
     // fast-cpp-csv-parser's message names the file, the line and the column.
     throw IoError(path, std::string("malformed time series: ") + e.what(), "fix or remove that line");

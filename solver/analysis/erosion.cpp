@@ -136,24 +136,53 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   while (k_late + 1 < n && h.time[k_late] < t_late) ++k_late;
   c.late_erosion = m_end > 0.0 ? (m_end - h.eroded[k_late]) / m_end : 0.0;
 
+  if (!h.failure_rate.empty() && std::isfinite(h.failure_rate[n - 1])) {
+    c.ageing_bonds = h.ageing_bonds[n - 1];
+    c.bond_life = h.failure_rate[n - 1] > 0.0 ? 1.0 / h.failure_rate[n - 1] : INFINITY;
+  }
+
   if (!c.onset.found) {
     const double drop_margin = 1.0 - c.onset.final_drop / (rule.onset.threshold_diameters * d);
+    const double horizon = rule.stability_horizon * (t_end - t_begin);
+    if ((m_end <= 0.0 || c.late_erosion <= rule.late_erosion_fraction) && c.bond_life <= horizon) {
+      c.regime = Regime::undecided;
+      std::snprintf(buf, sizeof buf,
+                    "the surface held (final drop %.3g m) and erosion %s (%.3g kg/m, %.1f %% of it in the last "
+                    "%.0f %% of the run), but %.0f bonds near the orifice still age: at its present load the "
+                    "weakest fails in %.3g s, within %.3g run lengths: run longer to tell a stable cavity from a "
+                    "pause before a collapse",
+                    c.onset.final_drop, m_end > 0.0 ? "stopped" : "never started", m_end, 100 * c.late_erosion,
+                    100 * rule.late_window, c.ageing_bonds, c.bond_life, rule.stability_horizon);
+      c.evidence = buf;
+      return c;
+    }
+    // 1 when no bond ages or the record predates the ageing columns (then the evidence says so)
+    const double life_margin = std::isnan(c.bond_life) ? 1.0 : 1.0 - horizon / c.bond_life;
+    char ageing[160];
+    if (std::isnan(c.bond_life))
+      std::snprintf(ageing, sizeof ageing, "; bond ageing not recorded (a run made before session 6)");
+    else if (std::isinf(c.bond_life))
+      std::snprintf(ageing, sizeof ageing, "; no bond near the orifice ages");
+    else
+      std::snprintf(ageing, sizeof ageing, "; %.0f bonds near the orifice age, the weakest with %.3g s left",
+                    c.ageing_bonds, c.bond_life);
     if (m_end <= 0.0) {  // the degenerate stable case: said as it is
       c.regime = Regime::stable_cavity;
-      c.confidence = std::clamp(drop_margin, 0.0, 1.0);
+      c.confidence = std::clamp(std::min(drop_margin, life_margin), 0.0, 1.0);
       std::snprintf(buf, sizeof buf,
                     "no grain was eroded: the cover held intact (a cavity of zero size; final surface drop %.3g m, "
-                    "highest broken bond %.3g m)",
-                    c.onset.final_drop, c.max_front);
+                    "highest broken bond %.3g m%s)",
+                    c.onset.final_drop, c.max_front, ageing);
     } else if (c.late_erosion <= rule.late_erosion_fraction) {
       c.regime = Regime::stable_cavity;
-      c.confidence = std::clamp(std::min(1.0 - c.late_erosion / rule.late_erosion_fraction, drop_margin), 0.0, 1.0);
+      c.confidence = std::clamp(
+          std::min({1.0 - c.late_erosion / rule.late_erosion_fraction, drop_margin, life_margin}), 0.0, 1.0);
       std::snprintf(buf, sizeof buf,
                     "the surface held (final drop %.3g m < %.3g m) and erosion stopped (%.1f %% of the eroded "
                     "%.3g kg/m in the last %.0f %% of the run, limit %.0f %%); cavity top at most %.3g m, highest "
-                    "broken bond %.3g m",
+                    "broken bond %.3g m%s",
                     c.onset.final_drop, rule.onset.threshold_diameters * d, 100 * c.late_erosion, m_end,
-                    100 * rule.late_window, 100 * rule.late_erosion_fraction, c.max_cavity, c.max_front);
+                    100 * rule.late_window, 100 * rule.late_erosion_fraction, c.max_cavity, c.max_front, ageing);
     } else {
       c.regime = Regime::undecided;
       std::snprintf(buf, sizeof buf,

@@ -80,6 +80,9 @@ struct ErosionHistory {
   std::vector<double> cavity;   // m above the floor: cavity_top of the column profile
   std::vector<double> front;    // m above the floor: the highest broken bond over the orifice (0: none)
   std::vector<double> eroded;   // kg/m
+  // Optional (empty, or NaN, for runs recorded before session 6): the intact bonds near the orifice that
+  // still age under subcritical damage, and 1 / the shortest remaining life among them (1/s; 0: none ages).
+  std::vector<double> ageing_bonds, failure_rate;
 };
 
 // Rules (physics.md section 6). The damage front is the highest broken bond over the orifice: the paper's
@@ -92,8 +95,11 @@ struct ErosionHistory {
 // to cave in (t0 - t_f):
 //   the surface has not caved in (no t0):
 //     erosion has stopped (less than late_erosion_fraction of the eroded mass in the last late_window of
-//     the run)                                            -> stable cavity
-//     erosion still going                                 -> undecided (run longer)
+//     the run), and no bond near the orifice would fail within stability_horizon run lengths at its present
+//     load (a vault whose bonds age is only pausing: the paper's cavity case paused 1.4 s at a 6.9 cm
+//     vault, then dropped out at 3 s)                    -> stable cavity
+//     erosion stopped but such a bond ages, or erosion still going
+//                                                         -> undecided (run longer)
 //   the surface has caved in at t0; t_f is the first time the damage front comes within
 //   front_margin_diameters of the surface:
 //     t_f after t0 by more than min_gap_samples samples, or never
@@ -105,14 +111,15 @@ struct ErosionHistory {
 //                                                            climb and the caving-in of comparable length)
 // Confidence in [0, 1]: when t_f comes after t0, |t0 - t_f| over ten sample intervals; when before, the same
 // times the margin of the climb-to-caving ratio, |ln ratio| / ln(progressive_ratio^2) (both capped at 1); for
-// a stable cavity, the smaller of the margins 1 - late erosion / its limit and 1 - final drop / the onset
-// threshold. The cavity top (cavity_top above) is reported as evidence: a vault's height for a cavity.
+// a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
+// threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as evidence: a vault's height for a cavity.
 struct RegimeRule {
   double front_margin_diameters = 2.0;
   double progressive_ratio = 2.0;
   double late_window = 0.2;
   double late_erosion_fraction = 0.05;
   double min_gap_samples = 2.0;
+  double stability_horizon = 1.0;  // run lengths
   OnsetRule onset;
 };
 
@@ -125,6 +132,8 @@ struct RegimeCall {
   double late_erosion = 0.0;   // fraction of the eroded mass eroded in the last window
   double max_cavity = 0.0;     // m, the highest cavity top (before t0 when there is one)
   double max_front = 0.0;      // m, the highest broken bond
+  double ageing_bonds = NAN;   // at the end of the run (NaN: not recorded)
+  double bond_life = NAN;      // s, the shortest remaining life of those bonds at the end (inf: none ages)
   std::string evidence;        // the rule that decided, with its numbers
 };
 

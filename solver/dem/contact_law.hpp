@@ -110,4 +110,23 @@ inline double damage_rate(const BondLaw& b, double fn_tension, double ft, double
   return b.damage_rate * std::pow((eta - b.damage_threshold) / (1.0 - b.damage_threshold), b.damage_exponent);
 }
 
+// Time (s) an intact bond has left at its present loads held: D grows at damage_rate until the shrunken
+// yield surface meets the load, at the D_c that solves F_n s + (F_t^2 + (M/l)^2) s^2 = 1 for s = 1/(C (1 - D_c))
+// (D_c = 1 when no such s exists, as under pure compression). +inf when the bond does not age, 0 when it is
+// already at its limit. This is what makes a quiet cavity stable or not under subcritical damage: a vault
+// whose bonds still age fails later, however still it looks now.
+inline double bond_remaining_life(const BondLaw& b, double fn_tension, double ft, double m, double damage) {
+  const double rate = damage_rate(b, fn_tension, ft, m);
+  if (!(rate > 0.0)) return INFINITY;
+  const double a = ft * ft + (m / b.moment_arm) * (m / b.moment_arm);
+  double d_crit = 1.0;
+  if (a > 0.0) {
+    const double s = (-fn_tension + std::sqrt(fn_tension * fn_tension + 4.0 * a)) / (2.0 * a);
+    d_crit = std::clamp(1.0 - 1.0 / (s * b.strength), 0.0, 1.0);
+  } else if (fn_tension > 0.0) {
+    d_crit = std::clamp(1.0 - fn_tension / b.strength, 0.0, 1.0);
+  }
+  return std::max(0.0, d_crit - damage) / rate;
+}
+
 }  // namespace suffosion::dem

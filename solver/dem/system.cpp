@@ -505,6 +505,22 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   return removed;
 }
 
+DemSystem::BondAgeing DemSystem::bond_ageing(double x_min, double x_max) const {
+  BondAgeing a;
+  const BondLaw& bl = config_.bond;
+  if (!(bl.damage_rate > 0.0)) return a;
+  for (std::size_t b = 0; b < bonds_.size(); ++b) {
+    if (bonds_.broken[b]) continue;
+    const double mx = 0.5 * (g_.x[std::size_t(bonds_.i[b])] + g_.x[std::size_t(bonds_.j[b])]);
+    if (!(mx > x_min && mx < x_max)) continue;
+    const double life = bond_remaining_life(bl, bonds_.fn[b], bonds_.ft[b], bonds_.moment[b], bonds_.damage[b]);
+    if (std::isinf(life)) continue;
+    ++a.bonds;
+    a.failure_rate = std::max(a.failure_rate, 1.0 / std::max(life, config_.time_step));  // 0: fails this step
+  }
+  return a;
+}
+
 double DemSystem::kinetic_energy() const {
   double e = 0.0;
   for (std::size_t k = 0; k < g_.size(); ++k)

@@ -75,6 +75,13 @@ class DemSystem {
   double time() const { return double(steps_) * config_.time_step; }
   std::int64_t steps() const { return steps_; }
 
+  // Intact bonds that age (subcritical damage) with their midpoint in x_min < x < x_max, and the largest
+  // 1 / bond_remaining_life among them (1/s; 0 when none ages): the pace at which the next one fails.
+  struct BondAgeing {
+    std::size_t bonds = 0;
+    double failure_rate = 0.0;
+  };
+  BondAgeing bond_ageing(double x_min, double x_max) const;
   double kinetic_energy() const;     // J/m, translation + rotation
   double elastic_energy() const;     // J/m, in contact and bond springs
   double gravity_energy() const;     // J/m, of the effective weight, zero at y = 0

@@ -56,6 +56,12 @@ class SinkholeModel {
   double surface_level() const;   // top of the grains
   double damage_front() const;    // highest broken bond
   double orifice_flux() const;    // fluid through the orifice, downwards positive (0 when dry)
+  // The ageing bonds of the zone a sinkhole over this orifice could take: within orifice/2 + H of its axis
+  // (the paper's widest collapses are about H wide).
+  dem::DemSystem::BondAgeing bond_ageing() const {
+    const double reach = 0.5 * (right_ - left_) + scene_.height;
+    return dem_->bond_ageing(0.5 * (left_ + right_) - reach, 0.5 * (left_ + right_) + reach);
+  }
   double eroded_mass() const { return eroded_mass_; }
   std::size_t bonds_initial() const { return bonds_initial_; }
   std::size_t grains_initial() const { return grains_initial_; }

@@ -96,7 +96,7 @@ class Outputs {
       run_pvd_ = resumed->run_pvd;
     } else {
       series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
-                 "grain_kinetic_energy_j_m,grains,wall_s\n";
+                 "grain_kinetic_energy_j_m,grains,wall_s,ageing_bonds,bond_failure_rate_per_s\n";
       column_ << "time_s,height_m,solid_fraction,bond_density_per_m2\n";
       across_ << "time_s,x_m,solid_fraction,bond_density_per_m2\n";
     }
@@ -110,9 +110,11 @@ class Outputs {
   void record(double wall_s) {
     const double t = m_.time();
     const dem::DemSystem& dem = m_.dem();
+    const dem::DemSystem::BondAgeing ageing = m_.bond_ageing();
     series_ << t << "," << m_.eroded_mass() << "," << dem.bonds().size() - dem.intact_bonds() << ","
             << m_.surface_level() << "," << m_.damage_front() << "," << m_.orifice_flux() << ","
-            << dem.kinetic_energy() << "," << dem.grains().size() << "," << wall_s << "\n";
+            << dem.kinetic_energy() << "," << dem.grains().size() << "," << wall_s << "," << ageing.bonds << ","
+            << ageing.failure_rate << "\n";
     const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), dem.bonds(), pg_);
     for (std::size_t b = 0; b < prof.column.size(); ++b)
       column_ << t << "," << pg_.z_min + (double(b) + 0.5) * pg_.bin << "," << prof.column[b] << ","

@@ -127,10 +127,15 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   CHECK(second.surface_final == whole.surface_final);  // exact: the same operations in the same order
 
   // The series and profiles, every column but the wall time, are the same to the last digit written.
-  auto without_wall = [](const fs::path& p) {
+  auto without_wall = [](const fs::path& p) {  // the ninth column, wall_s
     std::ifstream in(p);
     std::string line, all;
-    while (std::getline(in, line)) all += line.substr(0, line.rfind(',')) + "\n";
+    while (std::getline(in, line)) {
+      std::size_t start = 0;
+      for (int c = 0; c < 8; ++c) start = line.find(',', start) + 1;
+      const std::size_t end = line.find(',', start);
+      all += line.substr(0, start) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
+    }
     return all;
   };
   auto text = [](const fs::path& p) {

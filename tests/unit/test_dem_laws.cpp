@@ -163,6 +163,12 @@ TEST_CASE("subcritical damage: a bond held at 0.8 C fails at the time the law pr
   s.moved();
   // dD/dt = ((0.8 - 0.5) / 0.5)^2 = 0.36 /s; the surface shrunk by (1 - D) meets the load at D = 0.2:
   // failure at t = 0.2 / 0.36 = 0.556 s.
+  // The remaining life the law predicts before the first step, from the bond's own loads.
+  CHECK(bond_remaining_life(c.bond, 8.0, 0.0, 0.0, 0.0) == Approx(0.2 / 0.36));
+  const DemSystem::BondAgeing start = s.bond_ageing(-1.0, 1.0);
+  CHECK(start.bonds == 1);
+  CHECK(start.failure_rate == Approx(0.36 / 0.2).epsilon(1e-3));
+  CHECK(s.bond_ageing(1.0, 2.0).bonds == 0);  // outside the zone asked for
   for (int k = 0; k < 70000 && !s.bonds().broken[0]; ++k) s.step();
   REQUIRE(s.bonds().broken[0]);
   CHECK(s.time() == Approx(0.2 / 0.36).epsilon(2e-3));
@@ -173,6 +179,15 @@ TEST_CASE("subcritical damage: a bond held at 0.8 C fails at the time the law pr
   held.run(10000);
   CHECK(held.bonds().damage[0] == 0.0);
   CHECK(held.intact_bonds() == 1);
+  CHECK(held.bond_ageing(-1.0, 1.0).bonds == 0);
+  CHECK(held.bond_ageing(-1.0, 1.0).failure_rate == 0.0);
+  CHECK(std::isinf(bond_remaining_life(c.bond, 4.0, 0.0, 0.0, 0.0)));
+  // Tension and shear (0.3 C and 0.5 C: load ratio 0.55, dD/dt = 0.01 /s): the life ends where the shrunken
+  // surface meets the load, D_c = 1 - 1/u with 0.3 u + 0.25 u^2 = 1.
+  const double u = (-0.3 + std::sqrt(0.09 + 1.0)) / 0.5, d_c = 1.0 - 1.0 / u;
+  const double life = bond_remaining_life(c.bond, 3.0, 5.0, 0.0, 0.1);
+  CHECK(life == Approx((d_c - 0.1) / 0.01));
+  CHECK(bond_yield(c.bond, 3.0, 5.0, 0.0, d_c) == Approx(0.0).margin(1e-12));
 }
 
 TEST_CASE("a time step above the critical one is refused with the largest allowed step", "[unit][dem]") {

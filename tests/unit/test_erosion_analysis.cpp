@@ -2,6 +2,7 @@
 // profile with a known width, three regime histories, and the solid-fraction sampler on a known packing.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -154,6 +155,30 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::stable_cavity);
     CHECK(c.evidence.find("held intact") != std::string::npos);
+  }
+  SECTION("erosion stopped, but a bond near the orifice ages and would fail within a run length: undecided") {
+    h.surface = surface(t, 10.0, 0.0);
+    for (double ti : t) {
+      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
+      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
+      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
+      h.ageing_bonds.push_back(12.0);
+      h.failure_rate.push_back(1.0 / 1.5);  // the weakest has 1.5 s left; the run lasted 2 s
+    }
+    RegimeCall c = classify_regime(h, d);
+    CHECK(c.regime == Regime::undecided);
+    CHECK(c.bond_life == Approx(1.5));
+    CHECK(c.evidence.find("still age") != std::string::npos);
+    // With 8 s left (4 run lengths) the same history is a stable cavity, its confidence 1 - 2/8.
+    std::fill(h.failure_rate.begin(), h.failure_rate.end(), 1.0 / 8.0);
+    c = classify_regime(h, d);
+    CHECK(c.regime == Regime::stable_cavity);
+    CHECK(c.confidence == Approx(0.75).margin(1e-6));
+    // No bond ages: stable, and the evidence says so.
+    std::fill(h.failure_rate.begin(), h.failure_rate.end(), 0.0);
+    c = classify_regime(h, d);
+    CHECK(c.regime == Regime::stable_cavity);
+    CHECK(c.evidence.find("no bond near the orifice ages") != std::string::npos);
   }
   SECTION("still eroding at the end with the surface intact: undecided, not a stable cavity") {
     h.surface = surface(t, 10.0, 0.0);

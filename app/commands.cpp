@@ -56,7 +56,9 @@ int run_demo(const std::string& out_dir) {
 }
 
 std::string default_store(const std::string& out_dir) {
-  const std::filesystem::path parent = std::filesystem::path(out_dir).parent_path();
+  std::filesystem::path dir = std::filesystem::path(out_dir).lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // "runs/a/" is the folder a, as "runs/a"
+  const std::filesystem::path parent = dir.parent_path();
   return ((parent.empty() ? std::filesystem::path(".") : parent) / "suffosion.sqlite").string();
 }
 
@@ -163,9 +165,9 @@ int run_scene(const std::string& scene_path, const std::string& out_dir, const s
 }
 
 int analyse_run(const std::string& run, const std::string& store_path) {
-  data::ResultsStore store(store_path);
-  std::error_code same_error;  // a stored folder that is gone is simply not this one
   const bool is_id = !run.empty() && run.find_first_not_of("0123456789") == std::string::npos;
+  data::ResultsStore store(!store_path.empty() ? store_path : is_id ? "out/suffosion.sqlite" : default_store(run));
+  std::error_code same_error;  // a stored folder that is gone is simply not this one
   for (const auto& row : store.runs())
     if ((is_id && std::to_string(row.id) == run) || (!is_id && std::filesystem::equivalent(row.out_dir, run, same_error))) {
       if (row.kind != "sinkhole")

@@ -32,10 +32,12 @@ int main(int argc, char** argv) {
   auto* runs = app.add_subcommand("runs", "List the runs of a results store");
   runs->add_option("--store", runs_store, "Results store")->capture_default_str()->check(CLI::ExistingFile);
 
-  std::string analyse_target, analyse_store = "out/suffosion.sqlite";
+  std::string analyse_target, analyse_store;
   auto* analyse = app.add_subcommand("analyse", "Erosion analysis of a sinkhole run: regime, t0, collapse width");
   analyse->add_option("run", analyse_target, "Run id in the store, or a run folder")->required();
-  analyse->add_option("--store", analyse_store, "Results store")->capture_default_str();
+  analyse->add_option("--store", analyse_store,
+                      "Results store (default: for a run folder, suffosion.sqlite beside it, as `run` writes it; for "
+                      "an id, out/suffosion.sqlite)");
 
   auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
   validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);

@@ -133,6 +133,10 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   const Outcome again = run("analyse 1 --store " + (dir / "suffosion.sqlite").string());
   CHECK(again.code == 0);
   CHECK_THAT(again.output, Catch::Contains("run 1 (demo_sinkhole, finished)"));
+  // A run folder without --store: the store beside it, where `run` put it (a trailing slash changes nothing).
+  const Outcome by_folder = run("analyse " + (dir / "demo").string() + "/");
+  CHECK(by_folder.code == 0);
+  CHECK_THAT(by_folder.output, Catch::Contains("run 1 (demo_sinkhole, finished)"));
   const Outcome checked = run("validate " + short_scene.string());
   CHECK(checked.code == 0);
   CHECK_THAT(checked.output, Catch::Contains("200 x 200 nodes") && Catch::Contains("scene ok"));

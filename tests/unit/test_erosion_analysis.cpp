@@ -85,14 +85,18 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
   const auto t = times(2.0, 0.005);
   ErosionHistory h;
   h.time = t;
-
-  SECTION("stable cavity: erosion stops, the cavity stops at a third of the cover, the surface holds") {
+  // Erosion that stops: the eroded mass, the cavity (a third of the cover) and the front settle within 0.3 s.
+  const auto settling_cavity = [&] {
     h.surface = surface(t, 10.0, 0.0);
     for (double ti : t) {
       h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
       h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
       h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
     }
+  };
+
+  SECTION("stable cavity: erosion stops, the cavity stops at a third of the cover, the surface holds") {
+    settling_cavity();
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::stable_cavity);
     CHECK(c.confidence > 0.5);
@@ -157,14 +161,9 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.evidence.find("held intact") != std::string::npos);
   }
   SECTION("erosion stopped, but a bond near the orifice ages and would fail within a run length: undecided") {
-    h.surface = surface(t, 10.0, 0.0);
-    for (double ti : t) {
-      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
-      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
-      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
-      h.ageing_bonds.push_back(12.0);
-      h.failure_rate.push_back(1.0 / 1.5);  // the weakest has 1.5 s left; the run lasted 2 s
-    }
+    settling_cavity();
+    h.ageing_bonds.assign(t.size(), 12.0);
+    h.failure_rate.assign(t.size(), 1.0 / 1.5);  // the weakest has 1.5 s left; the run lasted 2 s
     RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::undecided);
     CHECK(c.bond_life == Approx(1.5));

@@ -86,6 +86,14 @@ int main(int argc, char** argv) {
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();
   const double fluid_only = clock.seconds() / steps;
+  const std::size_t links = lattice.boundary_links();
+  // The same mask as fixed solids (no body owns a node): what the moving links cost over plain bounce-back.
+  for (int y = 0; y < lc.ny; ++y)
+    for (int x = 0; x < lc.nx; ++x) lattice.set_owner(x, y, -1);
+  lattice.update_topology();
+  clock.restart();
+  for (int s = 0; s < steps; ++s) lattice.step();
+  const double fixed_mask = clock.seconds() / steps;
   const double per_second = 1.0 / u.dt_si();
   std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads, %s bounce-back\n", lc.nx,
               lc.ny, dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads(),
@@ -98,11 +106,12 @@ int main(int argc, char** argv) {
               dem.grains().size());
   std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
               coupled / fluid_only);
+  std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(json_path);
   js << "{\n  \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
-     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only
+     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask << ", \"boundary_links\": " << links
      << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
      << ", \"fluid_s\": " << t.fluid / steps
      << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps

@@ -167,10 +167,19 @@ void Coupler<T>::paint_grain(std::size_t k) {
     }
   // Margin: nodes farther than rh + 1 from the centre along x or y are more than one node from the circle,
   // and the margin is capped at one node; the lattice's edges need no clipping here (no cover is read).
-  double margin = 1.0;
+  // min |sqrt(r2) - rh| over the nodes is that of the nearest node outside (smallest r2 >= rh^2) or of the
+  // farthest inside (largest r2 < rh^2): two square roots, not one per node (sqrt is monotonic).
+  const double rh2 = rh * rh;
+  double nearest_outside = INFINITY, farthest_inside = -INFINITY;
   for (int y = int(std::ceil(cy - rh - 1.0)); y <= int(std::floor(cy + rh + 1.0)); ++y)
-    for (int x = int(std::ceil(cx - rh - 1.0)); x <= int(std::floor(cx + rh + 1.0)); ++x)
-      margin = std::min(margin, std::abs(std::sqrt((x - cx) * (x - cx) + (y - cy) * (y - cy)) - rh));
+    for (int x = int(std::ceil(cx - rh - 1.0)); x <= int(std::floor(cx + rh + 1.0)); ++x) {
+      const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+      if (r2 >= rh2) nearest_outside = std::min(nearest_outside, r2);
+      else farthest_inside = std::max(farthest_inside, r2);
+    }
+  double margin = 1.0;
+  if (nearest_outside < INFINITY) margin = std::min(margin, std::abs(std::sqrt(nearest_outside) - rh));
+  if (farthest_inside >= 0.0) margin = std::min(margin, std::abs(rh - std::sqrt(farthest_inside)));
   painted_x_[k] = cx, painted_y_[k] = cy, margin_[k] = margin;
 }
 

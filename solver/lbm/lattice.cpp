@@ -32,6 +32,22 @@ void free_aligned(T* p) {
   std::free(p);
 }
 
+// The velocity set as doubles for the moving links, derived from d2q9: c_i, and 6 w_i c_i of the
+// moving-wall term 6 w_i (c_i . u_w). (Converting the int tables per link, with the body reloaded after
+// every store, was a fifth of a link's instructions; cachegrind, small sinkhole scene.)
+template <class F>
+constexpr std::array<double, 9> per_direction(F value) {
+  std::array<double, 9> a{};
+  for (int i = 0; i < 9; ++i) a[std::size_t(i)] = value(i);
+  return a;
+}
+constexpr auto cx_real = per_direction([](int i) { return double(cx[i]); });
+constexpr auto cy_real = per_direction([](int i) { return double(cy[i]); });
+constexpr auto wall_cx = per_direction([](int i) { return 6.0 * d2q9::w[i] * cx[i]; });
+constexpr auto wall_cy = per_direction([](int i) { return 6.0 * d2q9::w[i] * cy[i]; });
+// A body a link names but `bodies` lacks: at rest, half-way; its load is dropped.
+constexpr Body resting_body{};
+
 // Inward normal and tangent of each side, indexed by Side.
 constexpr int normal_x[4] = {1, -1, 0, 0};
 constexpr int normal_y[4] = {0, 0, 1, -1};
@@ -83,6 +99,7 @@ Lattice<T>::Lattice(const LatticeConfig& config)
   flags_.assign(n_, ghost_flag);
   rows_.resize(std::size_t(ny_));
   dirty_cols_.assign(std::size_t(ny_), DirtyColumns{});
+  spans_dirty_.assign(std::size_t(ny_), 0);
   for (int y = 0; y < ny_; ++y)
     for (int x = 0; x < nx_; ++x) flags_[node(x, y)] = fluid_flag;
 }
@@ -127,6 +144,7 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
   else turned_solid_.push_back(nd);
   flags_[nd] = want;
   dirty_ = true;
+  spans_dirty_[std::size_t(y)] = 1;
   mark_rows(x, y);
 }
 
@@ -256,7 +274,7 @@ void Lattice<T>::update_topology() {
   for (std::ptrdiff_t k = 0; k < count; ++k) {  // rows are independent
     const int y = rebuilt[std::size_t(k)];
     const DirtyColumns& d = dirty_cols_[std::size_t(y)];
-    rebuild_spans(y);
+    if (everything || spans_dirty_[std::size_t(y)]) rebuild_spans(y);
     for (int c = 0; c < d.count; ++c) rebuild_links(y, d.interval[std::size_t(c)][0], d.interval[std::size_t(c)][1]);
   }
   fluid_count_ = 0;
@@ -287,7 +305,7 @@ void Lattice<T>::update_topology() {
   all_dirty_ = false;
   dirty_ = false;
   auto clear_dirty = [&] {
-    for (int y : rebuilt) dirty_cols_[std::size_t(y)].count = 0;
+    for (int y : rebuilt) dirty_cols_[std::size_t(y)].count = 0, spans_dirty_[std::size_t(y)] = 0;
   };
   if (everything) {
     clear_dirty();
@@ -311,8 +329,9 @@ void Lattice<T>::update_topology() {
     const DirtyColumns& d = dirty_cols_[std::size_t(y)];
     for (int c = 0; c < d.count; ++c) moving_span(y, d.interval[std::size_t(c)][0], d.interval[std::size_t(c)][1], odd);
   }
+  // The edge links and pressure nodes of the rebuilt rows: the others are as the last step left them.
+  apply_edges(odd, &rebuilt);
   clear_dirty();
-  apply_edges(odd);
 }
 
 template <class T>
@@ -384,8 +403,10 @@ void Lattice<T>::rebuild_links(int y, int x0, int x1) {
     if (syi >= 0 && config_.sides[std::size_t(syi)].type == SideType::pressure) return syi;
     return syi >= 0 ? syi : sxi;
   };
-  // Links and pressure nodes of the fluid nodes x0 .. x1, in node order, into `out`.
-  Row fresh;
+  // Links and pressure nodes of the fluid nodes x0 .. x1, in node order, into `out`: the row itself, or for
+  // a partial rebuild a scratch row kept per thread (a fresh one allocated its six lists at every call,
+  // thousands of times a step in a coupled run).
+  thread_local Row fresh;
   Row& out = (x0 == 0 && x1 == nx_ - 1) ? row : fresh;
   out.links.clear();
   out.edges.clear();
@@ -489,26 +510,56 @@ void Lattice<T>::bounce_rows(int y0, int y1, bool next_odd) {
 }
 
 template <class T>
-void Lattice<T>::apply_edges(bool odd) {
+void Lattice<T>::apply_edges(bool odd, const std::vector<int>* only_rows) {
   T* f = f_.get();
   // Periodic images first: an edge link or a Zou-He node may read or write a ghost slot.
   if (odd)
     for (const PeriodicPair& p : periodic_) f[p.ghost_slot] = f[p.interior_slot];
-  for (const Row& row : rows_)
+  auto edges_of = [&](const Row& row) {
     for (const EdgeLink& b : row.edges) {
       if (odd)
         f[b.there] = f[b.here] + b.wall_term;
       else
         f[b.here] = f[b.there] + b.wall_term;
     }
+  };
+  if (only_rows) {
+    for (int y : *only_rows) edges_of(rows_[std::size_t(y)]);
+    for (int y : *only_rows)
+      for (const PressureNode& p : rows_[std::size_t(y)].pressure) zou_he(p, odd);
+    return;
+  }
+  for (const Row& row : rows_) edges_of(row);
   for (const Row& row : rows_)
     for (const PressureNode& p : row.pressure) zou_he(p, odd);
 }
 
 template <class T>
 void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
-  for (int y = y0; y < y1; ++y)
-    for (const MovingLink& l : rows_[std::size_t(y)].moving) moving_link(l, next_odd, acc, bodies);
+  // The links of a row are in node order, so the links into one body come in runs: a run's load is summed
+  // in registers and added to acc once. (Adding every link to acc[body] chained each link on the memory
+  // round trip of the one before.)
+  const auto nbodies = std::int32_t(bodies.size());
+  for (int y = y0; y < y1; ++y) {
+    // The body is copied: through a reference, every store into f (which may alias it as far as the
+    // compiler knows) reloaded it.
+    std::int32_t body = -1;
+    Body b = resting_body;
+    BodyLoad run;
+    auto flush = [&] {
+      if (body >= 0 && body < nbodies) acc[body].fx += run.fx, acc[body].fy += run.fy, acc[body].torque += run.torque;
+    };
+    for (const MovingLink& l : rows_[std::size_t(y)].moving) {
+      if (l.body != body) {
+        flush();
+        body = l.body, run = BodyLoad{};
+        b = body < nbodies ? bodies[std::size_t(body)] : resting_body;
+      }
+      const BodyLoad link = moving_link(l, next_odd, b);
+      run.fx += link.fx, run.fy += link.fy, run.torque += link.torque;
+    }
+    flush();
+  }
 }
 
 // The entries of row y's nodes x0 .. x1 in a list kept in node order.
@@ -536,27 +587,25 @@ template <class T>
 void Lattice<T>::moving_span(int y, int x0, int x1, bool next_odd) {
   const auto [lo, hi] =
       node_range(rows_[std::size_t(y)].moving, y, x0, x1, [this](const MovingLink& l) { return link_node(l); });
-  for (auto l = lo; l != hi; ++l) moving_link(*l, next_odd, nullptr, swept_bodies_);
+  const auto nbodies = std::int32_t(swept_bodies_.size());
+  for (auto l = lo; l != hi; ++l)  // the load was counted in the sweep already
+    moving_link(*l, next_odd, l->body < nbodies ? swept_bodies_[std::size_t(l->body)] : resting_body);
 }
 
 template <class T>
-void Lattice<T>::moving_link(const MovingLink& l, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
+BodyLoad Lattice<T>::moving_link(const MovingLink& l, bool next_odd, const Body& b) {
   T* f = f_.get();
-  const auto nbodies = std::int32_t(bodies.size());
   const int i = l.dir;
-  double wx = 0.0, wy = 0.0;  // surface velocity at the midpoint
-  const Body* b = l.body < nbodies ? &bodies[std::size_t(l.body)] : nullptr;
-  if (b) {
-    wx = b->ux - b->omega * (double(l.by) - b->y);
-    wy = b->uy + b->omega * (double(l.bx) - b->x);
-  }
-  const double term = 6.0 * d2q9::w[i] * (cx[i] * wx + cy[i] * wy);
+  const double rx = double(l.bx) - b.x, ry = double(l.by) - b.y;  // the midpoint from the body centre
+  const double wx = b.ux - b.omega * ry, wy = b.uy + b.omega * rx;  // the surface velocity there
+  const auto k = std::size_t(i);
+  const double term = wall_cx[k] * wx + wall_cy[k] * wy;  // 6 w_i (c_i . u_w)
   const std::uint32_t from = next_odd ? l.here : l.there, to = next_odd ? l.there : l.here;
-  const double out = double(f[from]) + d2q9::w[i];  // f_o*, unshifted (w_o = w_i)
+  const double sent = double(f[from]);  // f_o* - w_o, shifted (w_o = w_i)
   // Shifted populations (f - w) interpolate as the populations do: the weights of a rule sum to 1.
-  double returned = double(f[from]) + term;
-  if (b && b->radius > 0.0 && config_.interpolated_bounce_back) {
-    const double q = wall_fraction(l, *b);
+  double returned = sent + term;
+  if (b.radius > 0.0 && config_.interpolated_bounce_back) {
+    const double q = wall_fraction(l, b);
     // After a sweep of parity p = !next_odd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
     // f_o*(x + c_i) and f_i*(x) are the two slots of direction i and o at x and x + c_i.
     const std::size_t x_node = std::size_t(l.here) - std::size_t(i) * n_;
@@ -564,19 +613,16 @@ void Lattice<T>::moving_link(const MovingLink& l, bool next_odd, BodyLoad* acc, 
     const std::size_t ahead = std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(x_node) + offset_[i]);
     const std::size_t f_o_behind = next_odd ? ahead : at_x, f_i_here = next_odd ? at_x : ahead;
     if (q < 0.5 && l.behind_fluid)
-      returned = 2.0 * q * double(f[from]) + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
+      returned = 2.0 * q * sent + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
     else if (q >= 0.5)
-      returned = (double(f[from]) + term) / (2.0 * q) + (1.0 - 0.5 / q) * double(f[f_i_here]);
+      returned = (sent + term) / (2.0 * q) + (1.0 - 0.5 / q) * double(f[f_i_here]);
   }
   f[to] = T(returned);
-  if (!acc || !b) return;
-  // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i: -c_i (f_o* + f_i) + u_w (f_i - f_o*).
-  const double in = returned + d2q9::w[i];
-  const double fx = -cx[i] * (out + in) + wx * (in - out), fy = -cy[i] * (out + in) + wy * (in - out);
-  BodyLoad& load = acc[l.body];
-  load.fx += fx;
-  load.fy += fy;
-  load.torque += (double(l.bx) - b->x) * fy - (double(l.by) - b->y) * fx;
+  // F = (c_o - u_w) f_o* - (c_i - u_w) f_i with c_o = -c_i: -c_i (f_o* + f_i) + u_w (f_i - f_o*), where
+  // f_o* + f_i = sent + returned + 2 w_i and f_i - f_o* = returned - sent (unshifted).
+  const double sum = sent + returned + 2.0 * d2q9::w[i], difference = returned - sent;
+  const double fx = -cx_real[k] * sum + wx * difference, fy = -cy_real[k] * sum + wy * difference;
+  return {fx, fy, rx * fy - ry * fx};
 }
 
 template <class T>
@@ -776,6 +822,11 @@ template <class T>
 void Lattice<T>::step() {
   update_topology();
   const bool odd = next_odd();
+  if (pressure_changed_) {  // the new density acts from this sweep on
+    for (const Row& row : rows_)
+      for (const PressureNode& p : row.pressure) zou_he(p, odd);
+    pressure_changed_ = false;
+  }
   const bool force = config_.force_x != 0.0 || config_.force_y != 0.0;
   bool bad;
   if (config_.smagorinsky > 0.0) {

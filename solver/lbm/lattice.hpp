@@ -93,7 +93,10 @@ class Lattice {
   const LatticeConfig& config() const { return config_; }
 
   // The density held on a pressure side, from the next step on (a pressure ramped in time).
-  void set_side_density(Side side, double density) { config_.sides[std::size_t(side)].density = density; }
+  void set_side_density(Side side, double density) {
+    double& held = config_.sides[std::size_t(side)].density;
+    if (held != density) held = density, pressure_changed_ = true;
+  }
 
   // Solid mask. Changes take effect at the next step() or update_topology().
   void set_solid(int x, int y, bool solid);
@@ -192,12 +195,16 @@ class Lattice {
   bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
   void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
   void partition_rows(int threads);                 // row blocks of equal work, one per thread
-  void apply_edges(bool odd);        // periodic fills, edge links, then Zou-He, for the next sweep
+  // Periodic fills, edge links, then Zou-He, for the next sweep: of every row, or (only_rows) of those
+  // rows only (each pass is idempotent: after a partial rebuild, the other rows' are as they were).
+  void apply_edges(bool odd, const std::vector<int>* only_rows = nullptr);
   void apply_moving_links(bool odd);  // bounce-back from bodies in every row, and the loads on them
-  // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and (acc non-null) the
-  // momentum exchanged, added to acc[body].
+  // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and the momentum exchanged,
+  // added to acc[body].
   void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
-  void moving_link(const MovingLink& l, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  // One link's bounce-back from body b (the link's body, in the state the bounce-back is to see); returns
+  // the load it puts on b.
+  BodyLoad moving_link(const MovingLink& l, bool next_odd, const Body& b);
   // The inner and the moving links of row y's nodes x0 .. x1 only (after a partial rebuild).
   void bounce_span(int y, int x0, int x1, bool next_odd);
   void moving_span(int y, int x0, int x1, bool next_odd);
@@ -247,6 +254,9 @@ class Lattice {
     void add(int lo, int hi);
   };
   std::vector<DirtyColumns> dirty_cols_;
+  // Rows whose solid mask changed: their spans are rebuilt. (A change of owner, or in a neighbouring row,
+  // changes links only, and a span rebuild scans the whole row.)
+  std::vector<std::uint8_t> spans_dirty_;
   bool all_dirty_ = true;
   std::vector<std::int32_t> owner_;           // body of each node (-1 none); empty until set_owner is used
   std::vector<Body> bodies_;
@@ -260,6 +270,7 @@ class Lattice {
   std::size_t fluid_count_ = 0;
   std::int64_t steps_ = 0;
   bool dirty_ = true;
+  bool pressure_changed_ = false;  // a side's density changed: its Zou-He nodes are set again before the sweep
 };
 
 template <class T>

@@ -322,3 +322,30 @@ TEST_CASE("rebuilding only the changed neighbourhoods of rows gives the links of
   INFO("worst difference " << worst);
   CHECK(worst < 1e-14);
 }
+
+TEST_CASE("a side density set between steps acts in the next sweep, whatever the mask did", "[unit][lbm]") {
+  // Lattice a holds 1.01 at the top from its start; lattice b starts at 1.0 and is set to 1.01 before its
+  // first step, with no change of mask (nothing else sets the pressure nodes again). Both must step alike
+  // to the bit. (Before session 7 the new density reached b's Zou-He nodes only after its first sweep.)
+  LatticeConfig c = config(40, 20, 0.6);
+  c.sides[3].type = SideType::pressure;
+  c.sides[2].type = SideType::pressure;
+  c.sides[2].density = 1.0;
+  LatticeConfig held = c, ramped = c;
+  held.sides[3].density = 1.01;
+  ramped.sides[3].density = 1.0;
+  Lattice<double> a(held), b(ramped);
+  for (Lattice<double>* l : {&a, &b}) {
+    for (int x = 5; x < 35; x += 6) l->set_solid(x, 10, true);
+    l->initialise(1.0, 0.0, 0.0);
+  }
+  b.set_side_density(Side::north, 1.01);
+  for (int s = 0; s < 5; ++s) a.step(), b.step();
+  double worst = 0.0;
+  for (int y = 0; y < c.ny; ++y)
+    for (int x = 0; x < c.nx; ++x)
+      if (!a.is_solid(x, y))
+        for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.population(x, y, i) - b.population(x, y, i)));
+  CHECK(worst == 0.0);
+  CHECK(std::abs(a.moments(20, 19).rho - 1.0) > 1e-3);  // the pressure has reached the nodes below the side
+}

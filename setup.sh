@@ -54,6 +54,7 @@ case "$action" in
   run)   "$build_dir/app/suffosion" demo --out out/demo ;;
   test)  ctest --test-dir "$build_dir" -L 'unit|regression|validation' -LE long --output-on-failure -j "$jobs" ;;
   long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
-  bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json) ;;
+  bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json &&
+           ./bench_coupled --json bench_coupled.json) ;;
   build) ;;
 esac

@@ -1,8 +1,9 @@
 // Coupled LBM-DEM throughput on the paper's full scene: 40 cm x 25 cm at dx = 0.3 mm (1333 x 833 nodes),
 // a bonded sample of about 6300 grains (40 cm x 13.5 cm, r = 1.2-1.8 mm) on a bottom wall with a 4.5 cm
 // orifice above a 6 cm conduit, 1 kPa at the top and 0 at the conduit's bottom. Prints LBM steps per second,
-// the split between mapping, fluid, forces and grains, and the ratio to the pure-fluid step with the same
-// (frozen) solid mask; JSON with --json FILE (default bench_coupled.json). --interpolated: Bouzidi
+// the split between mapping, fluid, forces and grains, the ratio to the pure-fluid step with the same
+// (frozen) solid mask, and that mask's step as fixed solids (what the grains' moving links cost); JSON with
+// --json FILE (default bench_coupled.json). --interpolated: Bouzidi
 // bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back).
 #include <omp.h>
 

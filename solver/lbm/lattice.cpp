@@ -523,13 +523,20 @@ void Lattice<T>::apply_edges(bool odd, const std::vector<int>* only_rows) {
         f[b.here] = f[b.there] + b.wall_term;
     }
   };
-  if (only_rows) {
+  if (only_rows)
     for (int y : *only_rows) edges_of(rows_[std::size_t(y)]);
+  else
+    for (const Row& row : rows_) edges_of(row);
+  apply_pressure(odd, only_rows);
+}
+
+template <class T>
+void Lattice<T>::apply_pressure(bool odd, const std::vector<int>* only_rows) {
+  if (only_rows) {
     for (int y : *only_rows)
       for (const PressureNode& p : rows_[std::size_t(y)].pressure) zou_he(p, odd);
     return;
   }
-  for (const Row& row : rows_) edges_of(row);
   for (const Row& row : rows_)
     for (const PressureNode& p : row.pressure) zou_he(p, odd);
 }
@@ -822,11 +829,7 @@ template <class T>
 void Lattice<T>::step() {
   update_topology();
   const bool odd = next_odd();
-  if (pressure_changed_) {  // the new density acts from this sweep on
-    for (const Row& row : rows_)
-      for (const PressureNode& p : row.pressure) zou_he(p, odd);
-    pressure_changed_ = false;
-  }
+  if (pressure_changed_) apply_pressure(odd), pressure_changed_ = false;  // the new density acts from this sweep on
   const bool force = config_.force_x != 0.0 || config_.force_y != 0.0;
   bool bad;
   if (config_.smagorinsky > 0.0) {

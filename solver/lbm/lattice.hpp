@@ -198,6 +198,7 @@ class Lattice {
   // Periodic fills, edge links, then Zou-He, for the next sweep: of every row, or (only_rows) of those
   // rows only (each pass is idempotent: after a partial rebuild, the other rows' are as they were).
   void apply_edges(bool odd, const std::vector<int>* only_rows = nullptr);
+  void apply_pressure(bool odd, const std::vector<int>* only_rows = nullptr);  // the Zou-He nodes alone
   void apply_moving_links(bool odd);  // bounce-back from bodies in every row, and the loads on them
   // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and the momentum exchanged,
   // added to acc[body].

@@ -37,8 +37,9 @@ void randomise(L& lat, int nx, int ny, std::mt19937_64& rng) {
     }
 }
 
-template <class T>
-double max_difference(const Lattice<T>& a, const ReferenceLattice& b, int nx, int ny) {
+// The largest population difference between two lattices (or a lattice and the reference) over a's fluid nodes.
+template <class A, class B>
+double max_difference(const A& a, const B& b, int nx, int ny) {
   double worst = 0;
   for (int y = 0; y < ny; ++y)
     for (int x = 0; x < nx; ++x) {
@@ -314,11 +315,7 @@ TEST_CASE("rebuilding only the changed neighbourhoods of rows gives the links of
       if (!b.is_solid(x, y))
         for (int i = 0; i < 9; ++i) b.set_population(x, y, i, a.population(x, y, i));
   for (int s = 0; s < 6; ++s) a.step(), b.step();
-  double worst = 0.0;
-  for (int y = 0; y < c.ny; ++y)
-    for (int x = 0; x < c.nx; ++x)
-      if (!b.is_solid(x, y))
-        for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.population(x, y, i) - b.population(x, y, i)));
+  const double worst = max_difference(a, b, c.nx, c.ny);  // a and b have the same mask now
   INFO("worst difference " << worst);
   CHECK(worst < 1e-14);
 }
@@ -341,11 +338,6 @@ TEST_CASE("a side density set between steps acts in the next sweep, whatever the
   }
   b.set_side_density(Side::north, 1.01);
   for (int s = 0; s < 5; ++s) a.step(), b.step();
-  double worst = 0.0;
-  for (int y = 0; y < c.ny; ++y)
-    for (int x = 0; x < c.nx; ++x)
-      if (!a.is_solid(x, y))
-        for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(a.population(x, y, i) - b.population(x, y, i)));
-  CHECK(worst == 0.0);
+  CHECK(max_difference(a, b, c.nx, c.ny) == 0.0);
   CHECK(std::abs(a.moments(20, 19).rho - 1.0) > 1e-3);  // the pressure has reached the nodes below the side
 }

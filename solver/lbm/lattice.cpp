@@ -297,7 +297,7 @@ void Lattice<T>::update_topology() {
   fluid_count_ = 0;
   moving_count_ = 0;
   for (const Row& r : rows_) fluid_count_ += r.fluid, moving_count_ += r.moving.size();
-  block_begin_.clear();
+  row_work_.clear();
 
   // Periodic images: every ghost slot that an interior node reads and writes (slot(j, g) is owned by
   // node g - c_j), paired with the same slot of the wrapped ghost position.
@@ -631,30 +631,53 @@ void Lattice<T>::apply_pressure(bool odd, const std::vector<int>* only_rows) {
 }
 
 template <class T>
-void Lattice<T>::moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies) {
-  // The links of a row are in node order, so the links into one body come in runs: a run's load is summed
-  // in registers and added to acc once. (Adding every link to acc[body] chained each link on the memory
-  // round trip of the one before.)
-  const auto nbodies = std::int32_t(bodies.size());
-  for (int y = y0; y < y1; ++y) {
-    // The body is copied: through a reference, every store into f (which may alias it as far as the
-    // compiler knows) reloaded it.
-    std::int32_t body = -1;
-    Body b = resting_body;
-    BodyLoad run;
-    auto flush = [&] {
-      if (body >= 0 && body < nbodies) acc[body].fx += run.fx, acc[body].fy += run.fy, acc[body].torque += run.torque;
-    };
-    for (const MovingLink& l : rows_[std::size_t(y)].moving) {
-      if (l.body != body) {
-        flush();
-        body = l.body, run = BodyLoad{};
-        b = body < nbodies ? bodies[std::size_t(body)] : resting_body;
-      }
-      const BodyLoad link = moving_link(l, y, next_odd, b);
-      run.fx += link.fx, run.fy += link.fy, run.torque += link.torque;
+void Lattice<T>::moving_row(int y, bool next_odd, ThreadLoads& sums, const std::vector<Body>& bodies) {
+  const int block = y / load_block_rows;
+  BlockLoadSum* sum = &sums.held;
+  if (block != sums.held_block) {
+    if (block != sums.rolling_block) {
+      if (sums.rolling_block >= 0) sums.rolling.emit(block_partials_[std::size_t(sums.rolling_block)]);
+      sums.rolling_block = block;
     }
-    flush();
+    sum = &sums.rolling;
+  }
+  const BlockPart part = block_part(y, ny_);
+  // The links of a row are in node order, so the links into one body come in runs: a run's load is summed
+  // in registers and added to the block's sums once. (Adding every link to the sum in memory chained each
+  // link on the round trip of the one before.)
+  const auto nbodies = std::int32_t(bodies.size());
+  // The body is copied: through a reference, every store into f (which may alias it as far as the compiler
+  // knows) reloaded it.
+  std::int32_t body = -1;
+  Body b = resting_body;
+  BodyLoad run;
+  auto flush = [&] {
+    if (body >= 0 && body < nbodies) sum->add(part, body, run);
+  };
+  for (const MovingLink& l : rows_[std::size_t(y)].moving) {
+    if (l.body != body) {
+      flush();
+      body = l.body, run = BodyLoad{};
+      b = body < nbodies ? bodies[std::size_t(body)] : resting_body;
+    }
+    run += moving_link(l, y, next_odd, b);
+  }
+  flush();
+}
+
+template <class T>
+void Lattice<T>::emit_loads(ThreadLoads& sums) {
+  if (sums.held_block >= 0) sums.held.emit(block_partials_[std::size_t(sums.held_block)]);
+  if (sums.rolling_block >= 0) sums.rolling.emit(block_partials_[std::size_t(sums.rolling_block)]);
+  sums.held_block = sums.rolling_block = -1;
+}
+
+template <class T>
+void Lattice<T>::sum_block_partials() {
+  loads_.assign(bodies_.size(), BodyLoad{});
+  for (std::vector<BodyPartial>& partials : block_partials_) {
+    for (const BodyPartial& p : partials) loads_[std::size_t(p.body)] += p.load;
+    partials.clear();
   }
 }
 
@@ -679,8 +702,11 @@ void Lattice<T>::moving_new(int y, bool next_odd) {
   }
 }
 
+// Inlined by force: since the loads went into the block sums (body_loads.hpp), GCC 12 called it out of line
+// from moving_row, and the moving links took 60 % longer (perf, the paper dropout's collapse at 2 threads).
 template <class T>
-BodyLoad Lattice<T>::moving_link(const MovingLink& l, int y, bool next_odd, const Body& b) {
+[[gnu::always_inline]] inline BodyLoad Lattice<T>::moving_link(const MovingLink& l, int y, bool next_odd,
+                                                               const Body& b) {
   T* f = f_.get();
   const int i = l.dir;
   const auto k = std::size_t(i);
@@ -732,8 +758,14 @@ double Lattice<T>::wall_fraction(const MovingLink& l, int y, const Body& b) cons
 
 template <class T>
 void Lattice<T>::apply_moving_links(bool odd) {
-  loads_.assign(bodies_.size(), BodyLoad{});
-  moving_rows(0, ny_, odd, loads_.data(), bodies_);
+  // One pass over the rows in order, with the sums of the sweep (body_loads.hpp): the same loads.
+  block_partials_.resize(std::size_t((ny_ + load_block_rows - 1) / load_block_rows));
+  thread_loads_.resize(std::max<std::size_t>(thread_loads_.size(), 1));
+  ThreadLoads& sums = thread_loads_[0];
+  sums.held.resize(bodies_.size()), sums.rolling.resize(bodies_.size());
+  for (int y = 0; y < ny_; ++y) moving_row(y, odd, sums, bodies_);
+  emit_loads(sums);
+  sum_block_partials();
   swept_bodies_ = bodies_;
 }
 
@@ -746,28 +778,61 @@ void Lattice<T>::apply_boundaries(bool odd) {
 
 template <class T>
 void Lattice<T>::partition_rows(int threads) {
-  // Work of a row: the nodes its spans sweep, plus the bounce-back links it fixes (each moves one value
-  // between two scattered slots: counted as half a node update).
-  std::vector<double> work(std::size_t(ny_) + 1, 0.0);
-  for (int y = 0; y < ny_; ++y) {
-    const Row& row = rows_[std::size_t(y)];
-    double w = 8.0;  // per-row overhead
-    for (const Span& sp : row.spans) w += double(sp.end - sp.begin);
-    w += 0.5 * double(row.links.size());
-    // A moving link also computes the surface velocity and its load; the interpolated rule adds q (a
-    // square root) and two more reads: counted as 1 and 3 node updates (estimates; with them the paper
-    // scene's interpolated fluid step went from 8.3 to 7.0 ms at 2 threads).
-    w += (config_.interpolated_bounce_back ? 3.0 : 1.0) * double(row.moving.size());
-    work[std::size_t(y) + 1] = work[std::size_t(y)] + w;
+  if (row_work_.empty()) {
+    // Modelled work of a row: the nodes its spans sweep, plus the bounce-back links it fixes (each moves
+    // one value between two scattered slots: counted as half a node update); a moving link also computes
+    // the surface velocity and its load, the interpolated rule adds q (a square root) and two more reads:
+    // counted as 1 and 3 node updates. Estimates: the measured sweep times correct them (rebalance).
+    row_work_.assign(std::size_t(ny_) + 1, 0.0);
+    for (int y = 0; y < ny_; ++y) {
+      const Row& row = rows_[std::size_t(y)];
+      double w = 8.0;  // per-row overhead
+      for (const Span& sp : row.spans) w += double(sp.end - sp.begin);
+      w += 0.5 * double(row.links.size());
+      w += (config_.interpolated_bounce_back ? 3.0 : 1.0) * double(row.moving.size());
+      row_work_[std::size_t(y) + 1] = row_work_[std::size_t(y)] + w;
+    }
   }
+  if (int(shares_.size()) != threads) shares_.assign(std::size_t(threads), 1.0 / threads);
+  // Thread t starts at the block boundary nearest to where the shares of threads 0 .. t-1 end.
+  const int blocks = (ny_ + load_block_rows - 1) / load_block_rows;
+  auto boundary_work = [&](int k) { return row_work_[std::size_t(std::min(ny_, k * load_block_rows))]; };
   block_begin_.assign(std::size_t(threads) + 1, ny_);
   block_begin_[0] = 0;
-  int y = 0;
+  double before = 0.0;
+  int k = 0;
   for (int t = 1; t < threads; ++t) {
-    const double target = work[std::size_t(ny_)] * t / threads;
-    while (y < ny_ && work[std::size_t(y)] < target) ++y;
-    block_begin_[std::size_t(t)] = y;
+    before += shares_[std::size_t(t - 1)];
+    const double target = before * row_work_[std::size_t(ny_)];
+    while (k < blocks && boundary_work(k + 1) < target) ++k;
+    if (k < blocks && boundary_work(k + 1) - target < target - boundary_work(k)) ++k;
+    block_begin_[std::size_t(t)] = std::min(ny_, k * load_block_rows);
   }
+}
+
+template <class T>
+void Lattice<T>::rebalance() {
+  // A thread that took longer per unit of modelled work gets less of it: shares towards the measured
+  // speeds, a tenth of the way each sweep and by at most a fifth of a share (one slow sweep, a thread
+  // that the host stole, moves the boundary little). The shares change only where rows are swept, never
+  // a result (body_loads.hpp).
+  const std::size_t threads = shares_.size();
+  if (threads < 2 || thread_busy_.size() != threads) return;
+  std::vector<double> speed(threads);
+  double total = 0.0;
+  for (std::size_t t = 0; t < threads; ++t) {
+    const double work = row_work_[std::size_t(block_begin_[t + 1])] - row_work_[std::size_t(block_begin_[t])];
+    if (work <= 0.0 || thread_busy_[t] <= 0.0) return;
+    speed[t] = work / thread_busy_[t];
+    total += speed[t];
+  }
+  double sum = 0.0;
+  for (std::size_t t = 0; t < threads; ++t) {
+    const double wanted = std::clamp(speed[t] / total, 0.8 * shares_[t], 1.25 * shares_[t]);
+    shares_[t] += 0.1 * (wanted - shares_[t]);
+    sum += shares_[t];
+  }
+  for (double& s : shares_) s /= sum;
 }
 
 template <class T>
@@ -829,12 +894,14 @@ bool Lattice<T>::sweep() {
   const T u2_max = T(config_.max_lattice_velocity * config_.max_lattice_velocity);
   const Row* rows = rows_.data();
   const int threads = omp_get_max_threads();
-  if (int(block_begin_.size()) != threads + 1) partition_rows(threads);
+  partition_rows(threads);
   const int* block = block_begin_.data();
+  thread_busy_.assign(std::size_t(threads), 0.0);
   const bool moving = moving_count_ > 0;
+  thread_loads_.resize(std::size_t(threads));
   if (moving) {
-    thread_loads_.resize(std::size_t(threads));
-    for (auto& acc : thread_loads_) acc.assign(bodies_.size(), BodyLoad{});
+    for (ThreadLoads& sums : thread_loads_) sums.held.resize(bodies_.size()), sums.rolling.resize(bodies_.size());
+    block_partials_.resize(std::size_t((ny_ + load_block_rows - 1) / load_block_rows));
   }
   T bad = 0;
   // Each thread sweeps a block of rows and, one row behind, fixes the bounce-back links of the rows whose
@@ -844,6 +911,9 @@ bool Lattice<T>::sweep() {
   {
     const int t = omp_get_thread_num();
     const int y0 = block[t], y1 = block[t + 1];
+    ThreadLoads& sums = thread_loads_[std::size_t(t)];
+    sums.held_block = y1 > y0 ? y0 / load_block_rows : -1;
+    const double started = omp_get_wtime();
     for (int y = y0; y < y1; ++y) {
       for (const Span& span : rows[y].spans) {
         const std::ptrdiff_t b = span.begin, e = span.end;
@@ -886,23 +956,23 @@ bool Lattice<T>::sweep() {
       }
       if (y >= y0 + 2) {
         bounce_rows(y - 1, y, !Odd);
-        if (moving) moving_rows(y - 1, y, !Odd, thread_loads_[std::size_t(t)].data(), bodies_);
+        if (moving) moving_row(y - 1, !Odd, sums, bodies_);
       }
     }
+    thread_busy_[std::size_t(t)] = omp_get_wtime() - started;
 #pragma omp barrier
     auto fix_row = [&](int yr) {
       bounce_rows(yr, yr + 1, !Odd);
-      if (moving) moving_rows(yr, yr + 1, !Odd, thread_loads_[std::size_t(t)].data(), bodies_);
+      if (moving) moving_row(yr, !Odd, sums, bodies_);
     };
     if (y1 > y0) fix_row(y0);
     if (y1 - 1 > y0) fix_row(y1 - 1);
+    if (moving) emit_loads(sums);
   }
-  if (moving) swept_bodies_ = bodies_;
-  if (moving) {  // loads summed over the threads in order: deterministic at a fixed thread count
-    loads_.assign(bodies_.size(), BodyLoad{});
-    for (const auto& acc : thread_loads_)
-      for (std::size_t b = 0; b < acc.size(); ++b)
-        loads_[b].fx += acc[b].fx, loads_[b].fy += acc[b].fy, loads_[b].torque += acc[b].torque;
+  rebalance();
+  if (moving) {  // the same sums whichever thread swept which rows (body_loads.hpp)
+    swept_bodies_ = bodies_;
+    sum_block_partials();
   }
   return bad > T(0);
 }

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "core/checkpoint.hpp"
+#include "lbm/body_loads.hpp"
 #include "lbm/trt.hpp"
 
 namespace suffosion::lbm {
@@ -75,11 +76,6 @@ struct Moments {
 struct Body {
   double x = 0, y = 0, ux = 0, uy = 0, omega = 0;
   double radius = 0;
-};
-
-// Force (lattice momentum per step) and torque (about the body centre) exerted by the fluid on a body.
-struct BodyLoad {
-  double fx = 0, fy = 0, torque = 0;
 };
 
 template <class T>
@@ -197,15 +193,26 @@ class Lattice {
   template <bool Odd, bool Force, bool Les>
   bool sweep();  // sweep fused with the inner bounce-back links; true when some node went unstable
   void bounce_rows(int y0, int y1, bool next_odd);  // inner links of rows [y0, y1)
-  void partition_rows(int threads);                 // row blocks of equal work, one per thread
+  // Rows of each thread: whole load blocks (body_loads.hpp), split by the modelled work of the rows
+  // (row_work_) in the shares that the measured sweep times call for (rebalance).
+  void partition_rows(int threads);
+  void rebalance();  // after a sweep: shares_ moved towards equal sweep times
   // Periodic fills, edge links, then Zou-He, for the next sweep: of every row, or (only_rows) of those
   // rows only (each pass is idempotent: after a partial rebuild, the other rows' are as they were).
   void apply_edges(bool odd, const std::vector<int>* only_rows = nullptr);
   void apply_pressure(bool odd, const std::vector<int>* only_rows = nullptr);  // the Zou-He nodes alone
   void apply_moving_links(bool odd);  // bounce-back from bodies in every row, and the loads on them
-  // Moving links of rows [y0, y1): the bounce-back with the surface velocity, and the momentum exchanged,
-  // added to acc[body].
-  void moving_rows(int y0, int y1, bool next_odd, BodyLoad* acc, const std::vector<Body>& bodies);
+  // The sums of the loads a thread's moving links put on the bodies (body_loads.hpp): the first block of its
+  // rows apart, since that block's first row is fixed last; the other blocks one after the other.
+  struct ThreadLoads {
+    BlockLoadSum held, rolling;
+    int held_block = -1, rolling_block = -1;
+  };
+  // Moving links of row y: the bounce-back with the surface velocity, and the momentum exchanged, added to
+  // the sums of the row's load block in `sums` (emitting the block before when the row starts another).
+  void moving_row(int y, bool next_odd, ThreadLoads& sums, const std::vector<Body>& bodies);
+  void emit_loads(ThreadLoads& sums);  // the blocks still held, into block_partials_
+  void sum_block_partials();          // loads_ from block_partials_, block by block
   // One link's bounce-back from body b (the link's body, in the state the bounce-back is to see); returns
   // the load it puts on b.
   BodyLoad moving_link(const MovingLink& l, int y, bool next_odd, const Body& b);
@@ -280,9 +287,13 @@ class Lattice {
   std::vector<BodyLoad> loads_;
   std::vector<Body> swept_bodies_;            // the bodies as the last sweep's links saw them
   std::vector<BodyLoad> pending_;             // momentum handed over by the mapping since the last step
-  std::vector<std::vector<BodyLoad>> thread_loads_;  // per-thread sums of the sweep's moving links
+  std::vector<ThreadLoads> thread_loads_;     // per thread, the sums of the sweep's moving links
+  std::vector<std::vector<BodyPartial>> block_partials_;  // per load block, its L_k of each body
   std::size_t moving_count_ = 0;
   std::vector<int> block_begin_;              // rows of thread t: [block_begin_[t], block_begin_[t+1])
+  std::vector<double> row_work_;              // modelled work of rows [0, y), y = 0 .. ny_; empty: stale
+  std::vector<double> shares_;                // fraction of the modelled work given to each thread
+  std::vector<double> thread_busy_;           // seconds each thread spent on its rows in the last sweep
   std::vector<PeriodicPair> periodic_;
   std::size_t fluid_count_ = 0;
   std::int64_t steps_ = 0;

@@ -1,6 +1,7 @@
 // The coupled sinkhole run end to end, on the small demo scene: outputs written and consistent; a weak
 // cover under a strong load breaks and erodes, a strong one holds.
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <filesystem>
 #include <fstream>
@@ -173,6 +174,42 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
     f.put('\x5a');
   }
   CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
+}
+
+TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {
+  // The fluid's loads on the grains are summed in an order the lattice fixes (lbm/body_loads.hpp), so the
+  // rows each thread sweeps, which follow the measured sweep times, change no result. (Summed per thread,
+  // the loads of grains cut by a thread boundary differed in their last bits: the grain frame of this run
+  // came out different at 1 and 2 threads.)
+  scene::SinkholeScene s = demo();
+  s.duration = 0.012;  // 400 steps
+  s.output_interval = 0.012;
+  s.series_interval = 0.001;
+  s.checkpoint_interval = 0.0;
+  s.write_png = false;
+  const int threads = omp_get_max_threads();
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  std::vector<std::string> grains, fluid;
+  for (int t : {1, 2, 3}) {
+    omp_set_num_threads(t);
+    const std::string name = "suffosion_test_threads_" + std::to_string(t);
+    const auto result = run(s, name);
+    REQUIRE(result.status == "finished");
+    const fs::path out = fs::temp_directory_path() / name;
+    grains.push_back(text(out / "grains_000001.vtp"));  // every grain's position, velocity and stress
+    fluid.push_back(text(out / "fluid_000001.vti"));
+  }
+  omp_set_num_threads(threads);
+  REQUIRE_FALSE(grains[0].empty());
+  CHECK(grains[1] == grains[0]);
+  CHECK(grains[2] == grains[0]);
+  CHECK(fluid[1] == fluid[0]);
+  CHECK(fluid[2] == fluid[0]);
 }
 
 TEST_CASE("a resumed run's time spent on outputs includes the time before its checkpoint", "[regression][sinkhole][checkpoint]") {

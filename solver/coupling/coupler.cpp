@@ -23,6 +23,9 @@ Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const Couplin
                      "set the DEM time step to the LBM step divided by the number of sub-steps");
   cover_.assign(std::size_t(lattice_.nx()) * std::size_t(lattice_.ny()), -1);
   dem::Grains& g = dem_.grains();
+  body_of_.resize(g.size());
+  for (std::size_t k = 0; k < g.size(); ++k) body_of_[k] = std::int32_t(k);
+  lattice_.bodies().assign(g.size(), lbm::Body{});
   g.ext_fx.assign(g.size(), 0.0);
   g.ext_fy.assign(g.size(), 0.0);
   g.ext_torque.assign(g.size(), 0.0);
@@ -33,7 +36,8 @@ Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const Couplin
 
 template <class T>
 void Coupler<T>::save(CheckpointWriter& out) const {
-  out.put(cover_), out.put(pockets_), out.put(painted_x_), out.put(painted_y_), out.put(margin_), out.put(timing_);
+  out.put(cover_), out.put(pockets_), out.put(body_of_), out.put(painted_x_), out.put(painted_y_), out.put(margin_);
+  out.put(timing_);
   out.put(wall_vx_), out.put(wall_vy_), out.put(wall_omega_), out.put(last_vx_), out.put(last_vy_), out.put(last_omega_);
   // The fluid loads held on the grains (the relaxation's memory), which the constructor resets.
   const dem::Grains& g = dem_.grains();
@@ -43,7 +47,8 @@ void Coupler<T>::save(CheckpointWriter& out) const {
 template <class T>
 void Coupler<T>::load(CheckpointReader& in) {
   const std::size_t nodes = cover_.size();
-  in.get(cover_), in.get(pockets_), in.get(painted_x_), in.get(painted_y_), in.get(margin_), in.get(timing_);
+  in.get(cover_), in.get(pockets_), in.get(body_of_), in.get(painted_x_), in.get(painted_y_), in.get(margin_);
+  in.get(timing_);
   in.get(wall_vx_), in.get(wall_vy_), in.get(wall_omega_), in.get(last_vx_), in.get(last_vy_), in.get(last_omega_);
   dem::Grains& g = dem_.grains();
   in.get(g.ext_fx), in.get(g.ext_fy), in.get(g.ext_torque);
@@ -59,12 +64,11 @@ void Coupler<T>::update_bodies() {
   // velocities the fluid is to see (wall_vx_ ..., set by advance_wall_velocities).
   const dem::Grains& g = dem_.grains();
   std::vector<lbm::Body>& bodies = lattice_.bodies();
-  bodies.resize(g.size());
   const double dx = config_.dx_si, to_lattice_velocity = config_.dt_si / dx;
   for (std::size_t k = 0; k < g.size(); ++k)
-    bodies[k] = {(g.x[k] - config_.origin_x_si) / dx, (g.y[k] - config_.origin_y_si) / dx,
-                 wall_vx_[k] * to_lattice_velocity, wall_vy_[k] * to_lattice_velocity, wall_omega_[k] * config_.dt_si,
-                 config_.hydraulic_ratio * g.r[k] / dx};
+    bodies[std::size_t(body_of_[k])] = {(g.x[k] - config_.origin_x_si) / dx, (g.y[k] - config_.origin_y_si) / dx,
+                                        wall_vx_[k] * to_lattice_velocity, wall_vy_[k] * to_lattice_velocity,
+                                        wall_omega_[k] * config_.dt_si, config_.hydraulic_ratio * g.r[k] / dx};
 }
 
 template <class T>
@@ -95,7 +99,7 @@ void Coupler<T>::map_grains() {
   const bool periodic_x = sides[0].type == lbm::SideType::periodic, periodic_y = sides[2].type == lbm::SideType::periodic;
   std::vector<std::size_t> moved;
   for (std::size_t k = 0; k < n; ++k) {
-    const lbm::Body& b = bodies[k];
+    const lbm::Body& b = bodies[std::size_t(body_of_[k])];
     // A grain cut by a periodic side would see the fluid on one side only: the unbalanced pressure would
     // fling it. Periodic images of grains are not mapped (yet): stop with the reason.
     if ((periodic_x && (b.x - b.radius < 0.0 || b.x + b.radius > nx - 1)) ||
@@ -107,7 +111,7 @@ void Coupler<T>::map_grains() {
     const double sx = b.x - painted_x_[k], sy = b.y - painted_y_[k];
     if (margin_[k] < 0.0 || sx * sx + sy * sy >= margin_[k] * margin_[k]) moved.push_back(k);
   }
-  // The pockets, and the nodes that a moved grain's disk leaves, are tagged -2 - grain: released at the end
+  // The pockets, and the nodes that a moved grain's disk leaves, are tagged -2 - body: released at the end
   // unless painted (or filled) again. The nodes inside both its old and its new disk keep their cover (its
   // painting skips them): most of a disk, when a grain moves by a fraction of a node. The lattice changes
   // only where the cover does.
@@ -118,10 +122,12 @@ void Coupler<T>::map_grains() {
   }
   for (std::size_t k : moved)
     if (margin_[k] >= 0.0) {
-      const double cx = bodies[k].x, cy = bodies[k].y, rh = bodies[k].radius;
-      for_painted_nodes(k, std::int32_t(k), [&](std::size_t idx, int x, int y) {
+      const std::int32_t body = body_of_[k];
+      const double cx = bodies[std::size_t(body)].x, cy = bodies[std::size_t(body)].y;
+      const double rh = bodies[std::size_t(body)].radius;
+      for_painted_nodes(k, body, [&](std::size_t idx, int x, int y) {
         if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) return;  // paint_grain's test: still inside
-        cover_[idx] = -2 - std::int32_t(k);
+        cover_[idx] = -2 - body;
         released.push_back(std::int32_t(idx));
       });
     }
@@ -152,23 +158,23 @@ void Coupler<T>::map_grains() {
 template <class T>
 void Coupler<T>::paint_grain(std::size_t k) {
   const int nx = lattice_.nx(), ny = lattice_.ny();
-  const lbm::Body& b = lattice_.bodies()[k];
+  const std::int32_t body = body_of_[k];
+  const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
   const double cx = b.x, cy = b.y, rh = b.radius;
   const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
   const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
-  const auto grain = std::int32_t(k);
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > rh * rh) continue;
       const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
       const std::int32_t before = cover_[idx];
       if (before >= 0) continue;                                 // another grain's (overlapping disks)
-      if (before != -2 - grain) {
+      if (before != -2 - body) {
         if (before == -1 && lattice_.is_solid(x, y)) continue;   // a fixed solid of the scene
         if (before == -1) lattice_.set_solid(x, y, true);
-        lattice_.set_owner(x, y, grain);
+        lattice_.set_owner(x, y, body);
       }
-      cover_[idx] = grain;
+      cover_[idx] = body;
     }
   // Margin: nodes farther than rh + 1 from the centre along x or y are more than one node from the circle,
   // and the margin is capped at one node; the lattice's edges need no clipping here (no cover is read).
@@ -192,7 +198,7 @@ template <class T>
 template <class F>
 void Coupler<T>::for_painted_nodes(std::size_t k, std::int32_t value, F&& f) const {
   const int nx = lattice_.nx(), ny = lattice_.ny();
-  const double cx = painted_x_[k], cy = painted_y_[k], rh = lattice_.bodies()[k].radius;
+  const double cx = painted_x_[k], cy = painted_y_[k], rh = lattice_.bodies()[std::size_t(body_of_[k])].radius;
   const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
   const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
   for (int y = y0; y <= y1; ++y)
@@ -250,10 +256,11 @@ void Coupler<T>::apply_fluid_loads() {
   const double fs = force_scale(), ts = fs * config_.dx_si;
   const double a = config_.force_relaxation, keep = 1.0 - a;
   for (std::size_t k = 0; k < g.size(); ++k) {
-    const bool has = k < loads.size();
-    g.ext_fx[k] = keep * g.ext_fx[k] + a * (has ? loads[k].fx * fs : 0.0);
-    g.ext_fy[k] = keep * g.ext_fy[k] + a * (has ? loads[k].fy * fs : 0.0);
-    g.ext_torque[k] = keep * g.ext_torque[k] + a * (has ? loads[k].torque * ts : 0.0);
+    const auto b = std::size_t(body_of_[k]);
+    const bool has = b < loads.size();
+    g.ext_fx[k] = keep * g.ext_fx[k] + a * (has ? loads[b].fx * fs : 0.0);
+    g.ext_fy[k] = keep * g.ext_fy[k] + a * (has ? loads[b].fy * fs : 0.0);
+    g.ext_torque[k] = keep * g.ext_torque[k] + a * (has ? loads[b].torque * ts : 0.0);
   }
 }
 
@@ -278,48 +285,32 @@ void Coupler<T>::step() {
 
 template <class T>
 std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
+  Stopwatch clock;
   const std::size_t n = dem_.grains().size();
-  std::vector<std::int32_t> renumber(n, -1);
-  std::int32_t next = 0;
+  std::vector<std::uint8_t> body_gone(lattice_.bodies().size(), 0);
   for (std::size_t k = 0; k < n; ++k)
-    if (keep[k]) renumber[k] = next++;
-  if (std::size_t(next) == n) return 0;
-  const int nx = lattice_.nx();
-  auto at = [nx](std::size_t idx) { return std::pair<int, int>{int(idx % std::size_t(nx)), int(idx / std::size_t(nx))}; };
-  // The nodes of every grain whose number changes (its disk's nodes and its pockets), collected before any
-  // changes: new numbers alias old ones.
+    if (!keep[k]) body_gone[std::size_t(body_of_[k])] = 1;
+  if (std::find(body_gone.begin(), body_gone.end(), 1) == body_gone.end()) return 0;
+  // The removed grains' nodes (their disks and their pockets) turn fluid, refilled at those grains' velocity.
   std::vector<std::size_t> gone;
-  std::vector<std::pair<std::size_t, std::int32_t>> renamed;
-  auto note = [&](std::size_t idx, std::int32_t to) {
-    if (to < 0) gone.push_back(idx);
-    else renamed.push_back({idx, to});
-  };
   for (std::size_t k = 0; k < n; ++k)
-    if (renumber[k] != std::int32_t(k) && margin_[k] >= 0.0)
-      for_painted_nodes(k, std::int32_t(k), [&](std::size_t idx, int, int) { note(idx, renumber[k]); });
+    if (!keep[k] && margin_[k] >= 0.0)
+      for_painted_nodes(k, body_of_[k], [&](std::size_t idx, int, int) { gone.push_back(idx); });
   std::vector<std::int32_t> kept_pockets;
   for (std::int32_t idx : pockets_) {
-    const std::int32_t to = renumber[std::size_t(cover_[std::size_t(idx)])];
-    if (to != cover_[std::size_t(idx)]) note(std::size_t(idx), to);
-    if (to >= 0) kept_pockets.push_back(idx);
+    if (body_gone[std::size_t(cover_[std::size_t(idx)])]) gone.push_back(std::size_t(idx));
+    else kept_pockets.push_back(idx);
   }
   pockets_ = std::move(kept_pockets);
-  // 1. The removed grains' nodes turn fluid, refilled at those grains' velocity (old numbering).
+  const int nx = lattice_.nx();
   for (std::size_t idx : gone) {
-    const auto [x, y] = at(idx);
     cover_[idx] = -1;
-    lattice_.set_solid(x, y, false);
+    lattice_.set_solid(int(idx % std::size_t(nx)), int(idx / std::size_t(nx)), false);
   }
   lattice_.update_topology();
-  // 2. The others take their new numbers, in the lattice and in the DEM; then the bodies follow.
-  for (const auto& [idx, to] : renamed) {
-    const auto [x, y] = at(idx);
-    lattice_.set_owner(x, y, to);
-    cover_[idx] = to;
-  }
-  // The lattice's per-body memory follows the new numbers: without it the links rebuilt below took the
-  // velocity of another grain (the one that had the number before) for a step after every removal.
-  lattice_.renumber_bodies(renumber);
+  std::vector<lbm::Body>& bodies = lattice_.bodies();
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    if (body_gone[b]) bodies[b] = lbm::Body{};  // no node is its any more, no link reads it
   const std::size_t removed = dem_.remove_grains(keep);
   for (auto* v : {&wall_vx_, &wall_vy_, &wall_omega_, &last_vx_, &last_vy_, &last_omega_, &painted_x_, &painted_y_,
                   &margin_}) {
@@ -328,8 +319,12 @@ std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
       if (keep[k]) (*v)[to++] = (*v)[k];
     v->resize(to);
   }
-  update_bodies();
-  lattice_.update_topology();
+  std::size_t to = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) body_of_[to++] = body_of_[k];
+  body_of_.resize(to);
+  timing_.removal += clock.seconds();
+  timing_.removals += 1.0;
   return removed;
 }
 

@@ -46,6 +46,8 @@ struct CouplingTiming {
   double topology = 0;  // the lattice's spans and links of changed rows, refill
   double fluid = 0, forces = 0, grains = 0;
   double repainted = 0;  // grains repainted (moved by their margin), summed over the steps
+  double removal = 0;    // eroded grains taken out: the lattice's nodes renamed, the DEM's arrays compacted
+  double removals = 0;   // how many times grains were taken out
 };
 
 template <class T>
@@ -55,9 +57,11 @@ class Coupler {
   Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config);
 
   void step();
-  // Removes the grains whose flag is 0 (eroded): their nodes turn fluid, the others keep their nodes under
-  // their new numbers. Returns the number removed.
+  // Removes the grains whose flag is 0 (eroded): their nodes turn fluid; the others keep their nodes and
+  // their bodies. Returns the number removed.
   std::size_t remove_grains(const std::vector<std::uint8_t>& keep);
+  // The lattice body of grain k (its index in the DEM): the grain's number at the start, kept for its life.
+  std::int32_t body_of(std::size_t k) const { return body_of_[k]; }
   const CouplingTiming& timing() const { return timing_; }
   // Checkpoints: the cover of every node, the fluid loads held on the grains, the timing; the lattice and
   // the grains save their own (load the grains first: this constructor resets the loads).
@@ -83,7 +87,12 @@ class Coupler {
   lbm::Lattice<T>& lattice_;
   dem::DemSystem& dem_;
   CouplingConfig config_;
-  std::vector<std::int32_t> cover_;    // grain covering each interior node (y * nx + x), or -1
+  std::vector<std::int32_t> cover_;    // body covering each interior node (y * nx + x), or -1
+  // Body of each grain. The DEM renumbers its grains when some are removed, the lattice's bodies keep their
+  // numbers: a removal then changes only the removed grains' nodes. (Until session 9 every grain after a
+  // removed one took a new number, and its nodes and links in the lattice with it: in the paper dropout's
+  // collapse, grains leave every few steps, and each time most of the cover's links were rebuilt.)
+  std::vector<std::int32_t> body_of_;
   std::vector<std::int32_t> pockets_;  // covered nodes outside every disk: dead ends filled by fill_dead_ends
   // Per grain, in lattice units: the centre where its disk was last painted, and its margin, the smallest
   // distance from a node of its bounding box (grown by one) to its circle. While the grain stays closer

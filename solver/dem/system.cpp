@@ -498,8 +498,18 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   bond_order_.resize(keyed.size());
   for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
   set_bond_coefficients();
-  pairs_ = {};
-  pair_xi_.clear();
+  // The pairs of the kept grains, renumbered, keep their tangential springs through the new list (the
+  // numbering keeps the order, so the list stays sorted by (i, j)). Until session 9 the list was dropped,
+  // and every removal released the tangential spring of every contact in the sample.
+  PairList kept_pairs;
+  std::vector<double> kept_xi;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const std::int32_t i = new_index[std::size_t(pairs_.i[p])], j = new_index[std::size_t(pairs_.j[p])];
+    if (i < 0 || j < 0) continue;
+    kept_pairs.i.push_back(i), kept_pairs.j.push_back(j), kept_xi.push_back(pair_xi_[p]);
+  }
+  pairs_ = std::move(kept_pairs);
+  pair_xi_ = std::move(kept_xi);
   rebuild_neighbours();
   compute_forces(0.0);
   return removed;

@@ -188,24 +188,6 @@ void Lattice<T>::add_mapping_momentum(std::size_t nd, double sign, bool odd) {
 }
 
 template <class T>
-void Lattice<T>::renumber_bodies(const std::vector<std::int32_t>& renumber) {
-  auto remap = [&](auto& per_body) {
-    using V = typename std::decay_t<decltype(per_body)>::value_type;
-    std::vector<V> out;
-    out.reserve(per_body.size());
-    for (std::size_t b = 0; b < per_body.size() && b < renumber.size(); ++b)
-      if (renumber[b] >= 0) {
-        if (out.size() <= std::size_t(renumber[b])) out.resize(std::size_t(renumber[b]) + 1);
-        out[std::size_t(renumber[b])] = per_body[b];
-      }
-    per_body = std::move(out);
-  };
-  remap(swept_bodies_);
-  remap(pending_);
-  remap(loads_);
-}
-
-template <class T>
 void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
   if (owner_.empty()) {
     if (body < 0) return;

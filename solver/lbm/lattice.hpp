@@ -115,10 +115,6 @@ class Lattice {
   std::vector<Body>& bodies() { return bodies_; }
   // Loads of the last step, one per body (bodies().size() entries).
   const std::vector<BodyLoad>& body_loads() const { return loads_; }
-  // Bodies renumbered (some removed): body b becomes renumber[b] (-1: gone). Call after the owners are
-  // set to the new numbers and before the next topology update; remaps what the lattice keeps per body
-  // (the velocities its links last used, the pending mapping momentum) and drops the removed ones'.
-  void renumber_bodies(const std::vector<std::int32_t>& renumber);
   // Drops the momentum the mapping has handed over since the last step: for the first mapping of bodies
   // into a fluid at set-up, which is not a physical exchange.
   void forget_mapping_momentum() { pending_.clear(); }

@@ -377,7 +377,8 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
      << "| DEM neighbour-list rebuilds | " << dem.neighbour_rebuilds() << " in " << dem.steps() << " DEM steps |\n";
   if (model.coupler())
     md << "| time split | mapping " << result.timing.mapping << " s, topology " << result.timing.topology
-       << " s, fluid " << result.timing.fluid << " s, grains " << result.timing.grains << " s |\n"
+       << " s, fluid " << result.timing.fluid << " s, grains " << result.timing.grains
+       << " s, taking out eroded grains " << result.timing.removal << " s (" << result.timing.removals << " times) |\n"
        << "| grains repainted per step | " << result.timing.repainted / double(std::max<std::int64_t>(1, result.steps))
        << " of " << result.grains_initial << " (the others stayed within their margin) |\n";
   md << "| time writing outputs | series and profiles " << result.output_timing.series << " s, frames "

@@ -103,6 +103,33 @@ TEST_CASE("a settled bonded packing stays at rest", "[regression][dem]") {
   CHECK(s.intact_bonds() == s.bonds().size());
 }
 
+TEST_CASE("removing a grain that touches nothing changes no other grain's motion", "[regression][dem]") {
+  // A pile settled under gravity with friction loads the contacts' tangential springs; a grain falling far
+  // above it, number 0 so that every other grain is renumbered, is removed from one copy of the system,
+  // and the other copy only rebuilds its lists and forces (moved()). Both must go on the same to the bit.
+  // (Until session 9 a removal dropped every tangential spring of the sample.)
+  DemConfig c = laws();
+  Grains g;
+  g.add(4 * r0, 0.2, r0, 2500.0);  // far above the pile
+  const Grains pile = grid(8, 6, 1.3, 3);
+  for (std::size_t k = 0; k < pile.size(); ++k) g.add(pile.x[k], pile.y[k], pile.r[k], 2500.0);
+  DemSystem removed(g, scene::box_walls(8 * 1.3 * 2 * r0, 0.5), c);
+  removed.run(8000);  // 0.12 s: the pile has settled
+  REQUIRE(removed.grains().y[0] > 0.05);  // still falling, touching nothing
+  DemSystem kept = removed;
+  std::vector<std::uint8_t> keep(removed.grains().size(), 1);
+  keep[0] = 0;
+  REQUIRE(removed.remove_grains(keep) == 1);
+  kept.moved();
+  CHECK(removed.elastic_energy() == kept.elastic_energy());
+  removed.run(500);
+  kept.run(500);
+  const std::vector<double> x_kept(kept.grains().x.begin() + 1, kept.grains().x.end());
+  const std::vector<double> vy_kept(kept.grains().vy.begin() + 1, kept.grains().vy.end());
+  CHECK(removed.grains().x == x_kept);
+  CHECK(removed.grains().vy == vy_kept);
+}
+
 TEST_CASE("same seed, same sample, and the same result at 1 and 2 threads, to the bit", "[regression][dem]") {
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);

@@ -126,7 +126,10 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   REQUIRE(fs::exists(out / "checkpoint.bin"));
   opt.stop_at_step = -1;
   opt.resume = true;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(threads == 1 ? 2 : 1);  // resumed at another thread count: no result depends on it
   const auto second = sim::run_sinkhole_scene(s, opt, log);
+  omp_set_num_threads(threads);
   REQUIRE(second.status == "finished");
   CHECK_FALSE(fs::exists(out / "checkpoint.bin"));  // finished: nothing left to resume
   CHECK(second.steps == whole.steps);
@@ -230,7 +233,10 @@ TEST_CASE("a resumed run's time spent on outputs includes the time before its ch
   CHECK(first.output_timing.checkpoints > 0.0);  // the checkpoint written on the stop
   opt.stop_at_step = -1;
   opt.resume = true;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(threads == 1 ? 2 : 1);  // resumed at another thread count: no result depends on it
   const auto second = sim::run_sinkhole_scene(s, opt, log);
+  omp_set_num_threads(threads);
   REQUIRE(second.status == "finished");
   // The first leg wrote 7 series rows and 2 frames before its checkpoint, the second 1 and 1: without the
   // carried time the second leg's figures would be a fraction of the first's.

@@ -126,7 +126,8 @@ TEST_CASE("grains left unpainted while within their margin keep the nodes a fres
     for (int j = 0; j < lc.ny; ++j)
       for (int i = 0; i < lc.nx; ++i) {
         const std::int32_t w = want[std::size_t(j * lc.nx + i)];
-        const bool same = lattice.is_solid(i, j) == (w >= 0) && (w < 0 || lattice.owner(i, j) == w);
+        const bool same =
+            lattice.is_solid(i, j) == (w >= 0) && (w < 0 || lattice.owner(i, j) == coupler.body_of(std::size_t(w)));
         mismatches += !same;
       }
     if (!last.empty())

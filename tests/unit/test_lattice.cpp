@@ -230,53 +230,6 @@ TEST_CASE("adjacent pressure sides, bad rates and a lattice too wide for the lin
   CHECK_NOTHROW(Lattice<float>(config(65535, 1, 0.8)));
 }
 
-TEST_CASE("renumbered bodies keep their own velocities in the links rebuilt after a removal", "[unit][lattice]") {
-  // Two disks, one at rest (A) and one moving (B). Lattice 1 numbers them A = 0, B = 1, lattice 2 the other
-  // way; both then lose A. Lattice 1 must renumber B from 1 to 0, lattice 2 need not: afterwards both hold
-  // the same populations. Without renumber_bodies, lattice 1's rebuilt links took A's velocity for B.
-  LatticeConfig c;
-  c.nx = c.ny = 40;
-  c.omega_plus = c.omega_minus = 1.2;
-  for (auto& side : c.sides) side.type = SideType::periodic;
-  const Body a{12.0, 20.0, 0.0, 0.0, 0.0}, b{28.3, 19.6, 0.01, -0.004, 0.002};
-  auto inside = [](const Body& d, int x, int y) { return (x - d.x) * (x - d.x) + (y - d.y) * (y - d.y) <= 16.0; };
-  auto make = [&](bool a_first) {
-    auto lat = std::make_unique<Lattice<double>>(c);
-    for (int y = 0; y < c.ny; ++y)
-      for (int x = 0; x < c.nx; ++x)
-        if (inside(a, x, y) || inside(b, x, y)) {
-          lat->set_solid(x, y, true);
-          lat->set_owner(x, y, inside(a, x, y) == a_first ? 0 : 1);
-        }
-    lat->bodies() = a_first ? std::vector<Body>{a, b} : std::vector<Body>{b, a};
-    lat->initialise(1.0, 0.0, 0.0);
-    for (int s = 0; s < 5; ++s) lat->step();
-    for (int y = 0; y < c.ny; ++y)  // A leaves
-      for (int x = 0; x < c.nx; ++x)
-        if (inside(a, x, y)) lat->set_solid(x, y, false);
-    lat->update_topology();
-    if (a_first) {
-      for (int y = 0; y < c.ny; ++y)
-        for (int x = 0; x < c.nx; ++x)
-          if (inside(b, x, y)) lat->set_owner(x, y, 0);
-      lat->renumber_bodies({-1, 0});
-    }
-    lat->bodies() = {b};
-    lat->update_topology();
-    for (int s = 0; s < 3; ++s) lat->step();
-    return lat;
-  };
-  const auto one = make(true), two = make(false);
-  double worst = 0.0;
-  for (int y = 0; y < c.ny; ++y)
-    for (int x = 0; x < c.nx; ++x)
-      if (!one->is_solid(x, y))
-        for (int i = 0; i < 9; ++i) worst = std::max(worst, std::abs(one->population(x, y, i) - two->population(x, y, i)));
-  CHECK(worst < 1e-15);
-  REQUIRE(one->body_loads().size() == 1);
-  CHECK(one->body_loads()[0].fx == Approx(two->body_loads()[0].fx).margin(1e-15));
-}
-
 TEST_CASE("rebuilding only the changed neighbourhoods of rows gives the links of a full rebuild", "[unit][lbm]") {
   // Lattice a starts from a random mask and then has nodes turned solid, scattered along every row (up to
   // seven changes a row, and a pair two columns apart); lattice b

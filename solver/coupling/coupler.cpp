@@ -1,6 +1,9 @@
 #include "coupling/coupler.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
@@ -120,18 +123,60 @@ void Coupler<T>::map_grains() {
     cover_[std::size_t(idx)] = -2 - cover_[std::size_t(idx)];
     released.push_back(idx);
   }
-  for (std::size_t k : moved)
-    if (margin_[k] >= 0.0) {
-      const std::int32_t body = body_of_[k];
-      const double cx = bodies[std::size_t(body)].x, cy = bodies[std::size_t(body)].y;
-      const double rh = bodies[std::size_t(body)].radius;
-      for_painted_nodes(k, body, [&](std::size_t idx, int x, int y) {
-        if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) return;  // paint_grain's test: still inside
-        cover_[idx] = -2 - body;
-        released.push_back(std::int32_t(idx));
-      });
+  // Each moved grain gets room for its bounding box, for the nodes it releases, then for those it paints.
+  // Both passes run in parallel (serial, they were a tenth of the step in the paper dropout's collapse) and
+  // give what one pass in the grains' order gives:
+  // - releasing, a grain touches its own nodes only;
+  // - painting, two grains touch the same node only where their new disks overlap (the first to paint keeps
+  //   it). The grains wholly below the median row of the moved grains' centres paint in one thread, those
+  //   wholly above it in another, then those across it; each set in the grains' order. (Only overlapping
+  //   disks across the median would be painted in another order than the grains': rare, and the same at
+  //   every thread count.) The lattice's changes are then made in the grains' order.
+  const auto m = std::ptrdiff_t(moved.size());
+  std::vector<std::size_t> room(std::size_t(m) + 1, 0);
+  for (std::ptrdiff_t i = 0; i < m; ++i)
+    room[std::size_t(i) + 1] = room[std::size_t(i)] + box_nodes(moved[std::size_t(i)]);
+  std::vector<std::size_t> count(std::size_t(m), 0);
+  {
+    std::vector<std::int32_t> left(room[std::size_t(m)]);
+#pragma omp parallel for schedule(dynamic, 16) if (m >= 64)
+    for (std::ptrdiff_t i = 0; i < m; ++i)
+      if (margin_[moved[std::size_t(i)]] >= 0.0)
+        count[std::size_t(i)] = release_grain(moved[std::size_t(i)], left.data() + room[std::size_t(i)]);
+    for (std::ptrdiff_t i = 0; i < m; ++i)
+      released.insert(released.end(), left.begin() + std::ptrdiff_t(room[std::size_t(i)]),
+                      left.begin() + std::ptrdiff_t(room[std::size_t(i)] + count[std::size_t(i)]));
+  }
+  std::vector<PaintedNode> changes(room[std::size_t(m)]);
+  std::vector<double> centre_rows(moved.size());
+  for (std::ptrdiff_t i = 0; i < m; ++i)
+    centre_rows[std::size_t(i)] = bodies[std::size_t(body_of_[moved[std::size_t(i)]])].y;
+  double median = 0.0;
+  if (m > 0) {
+    std::nth_element(centre_rows.begin(), centre_rows.begin() + m / 2, centre_rows.end());
+    median = centre_rows[std::size_t(m / 2)];
+  }
+  std::vector<std::size_t> band[3];  // below the median row, above it, across it: positions in `moved`
+  for (std::ptrdiff_t i = 0; i < m; ++i) {
+    const lbm::Body& b = bodies[std::size_t(body_of_[moved[std::size_t(i)]])];
+    const double top = std::floor(b.y + b.radius), bottom = std::ceil(b.y - b.radius);  // rows of its disk
+    band[top < std::floor(median) ? 0 : bottom > std::floor(median) ? 1 : 2].push_back(std::size_t(i));
+  }
+  auto paint_band = [&](const std::vector<std::size_t>& positions) {
+    for (std::size_t i : positions) count[i] = paint_grain(moved[i], changes.data() + room[i]);
+  };
+#pragma omp parallel for schedule(static, 1) num_threads(std::min(2, omp_get_max_threads())) if (m >= 64)
+  for (int half = 0; half < 2; ++half) paint_band(band[half]);
+  paint_band(band[2]);
+  for (std::ptrdiff_t i = 0; i < m; ++i) {
+    const std::int32_t body = body_of_[moved[std::size_t(i)]];
+    for (std::size_t c = 0; c < count[std::size_t(i)]; ++c) {
+      const PaintedNode& p = changes[room[std::size_t(i)] + c];
+      const int x = p.idx % nx, y = p.idx / nx;
+      if (p.turns_solid) lattice_.set_solid(x, y, true);
+      lattice_.set_owner(x, y, body);
     }
-  for (std::size_t k : moved) paint_grain(k);
+  }
   timing_.repainted += double(moved.size());
   if (config_.fill_dead_ends) fill_dead_ends();
   else pockets_.clear();
@@ -156,13 +201,45 @@ void Coupler<T>::map_grains() {
 }
 
 template <class T>
-void Coupler<T>::paint_grain(std::size_t k) {
+std::size_t Coupler<T>::box_nodes(std::size_t k) const {
+  // A bounding box spans at most floor(2 rh) + 1 nodes a side (ceil(c - rh) to floor(c + rh)).
+  const auto side = std::size_t(2.0 * lattice_.bodies()[std::size_t(body_of_[k])].radius) + 1;
+  return side * side;
+}
+
+template <class T>
+std::size_t Coupler<T>::release_grain(std::size_t k, std::int32_t* left) {
+  // Run for many grains at once: the box of the disk it was painted at holds other grains' nodes, which
+  // their threads may be tagging, so the cover is read and written atomically (relaxed: plain moves on x86).
+  // Another grain's node reads as its body or as its tag, never as this grain's body.
+  const int nx = lattice_.nx(), ny = lattice_.ny();
+  const std::int32_t body = body_of_[k];
+  const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
+  const double cx = b.x, cy = b.y, rh = b.radius, px = painted_x_[k], py = painted_y_[k];
+  const int x0 = std::max(0, int(std::ceil(px - rh))), x1 = std::min(nx - 1, int(std::floor(px + rh)));
+  const int y0 = std::max(0, int(std::ceil(py - rh))), y1 = std::min(ny - 1, int(std::floor(py + rh)));
+  std::size_t n = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
+      std::atomic_ref<std::int32_t> cover(cover_[idx]);
+      if (cover.load(std::memory_order_relaxed) != body) continue;
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) continue;  // paint_grain's test: still inside
+      cover.store(-2 - body, std::memory_order_relaxed);
+      left[n++] = std::int32_t(idx);
+    }
+  return n;
+}
+
+template <class T>
+std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
   const int nx = lattice_.nx(), ny = lattice_.ny();
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
   const double cx = b.x, cy = b.y, rh = b.radius;
   const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
   const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
+  std::size_t n = 0;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > rh * rh) continue;
@@ -171,8 +248,7 @@ void Coupler<T>::paint_grain(std::size_t k) {
       if (before >= 0) continue;                                 // another grain's (overlapping disks)
       if (before != -2 - body) {
         if (before == -1 && lattice_.is_solid(x, y)) continue;   // a fixed solid of the scene
-        if (before == -1) lattice_.set_solid(x, y, true);
-        lattice_.set_owner(x, y, body);
+        changes[n++] = {std::int32_t(idx), before == -1};
       }
       cover_[idx] = body;
     }
@@ -192,6 +268,7 @@ void Coupler<T>::paint_grain(std::size_t k) {
   if (nearest_outside < INFINITY) margin = std::min(margin, std::abs(std::sqrt(nearest_outside) - rh));
   if (farthest_inside >= 0.0) margin = std::min(margin, std::abs(rh - std::sqrt(farthest_inside)));
   painted_x_[k] = cx, painted_y_[k] = cy, margin_[k] = margin;
+  return n;
 }
 
 template <class T>

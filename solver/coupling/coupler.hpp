@@ -74,9 +74,21 @@ class Coupler {
   void update_bodies();
   void advance_wall_velocities();  // once per step, before the mapping
   void map_grains();
-  // Paints grain k's hydraulic disk at its body position (the nodes it left released beforehand) and records
+  // Tags the nodes that grain k's disk leaves (its own nodes outside its new disk) -2 - body, into `left`
+  // (room for its bounding box); returns how many.
+  std::size_t release_grain(std::size_t k, std::int32_t* left);
+  // What painting a node asks of the lattice: turn it solid (it was fluid) and give it to the grain's body,
+  // or only give it to the body. Kept until every grain has painted, then done in the grains' order (the
+  // lattice's changes are not made from two threads).
+  struct PaintedNode {
+    std::int32_t idx;
+    bool turns_solid;
+  };
+  // Paints grain k's hydraulic disk at its body position (the nodes it left released beforehand) into the
+  // cover, the lattice's changes into `changes` (room for its bounding box; returns how many), and records
   // where it was painted and how far it may move before its node set can change.
-  void paint_grain(std::size_t k);
+  std::size_t paint_grain(std::size_t k, PaintedNode* changes);
+  std::size_t box_nodes(std::size_t k) const;  // nodes of grain k's bounding box, at most
   // Calls f(index, x, y) for every node of grain k's bounding box (at the position of its last painting)
   // that holds the value `value` in cover_.
   template <class F>

@@ -1,6 +1,9 @@
 // The coupler's mapping: dead-end nodes (a pocket between a grain and a wall) are found by the lattice and
 // join the grain beside them; open fluid nodes do not.
 #include <catch2/catch.hpp>
+#include <omp.h>
+
+#include <cmath>
 
 #include "coupling/coupler.hpp"
 
@@ -136,4 +139,49 @@ TEST_CASE("grains left unpainted while within their margin keep the nodes a fres
   }
   CHECK(mismatches == 0);
   CHECK(moved_nodes > 100);  // the grains did cross nodes: the comparison tested repainting, not only skipping
+}
+
+TEST_CASE("many grains moving at once are mapped as one grain at a time would be", "[unit][coupling]") {
+  // 196 grains at 0.15 to 0.45 m/s (up to 0.045 node per step) in a closed 172 x 172 box: most repaint often,
+  // so the mapping's passes run in parallel (from 64 moved grains on), at 2 threads here. After every step
+  // the mask and owners must equal a fresh painting of every disk.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(2);
+  lbm::LatticeConfig lc;
+  lc.nx = lc.ny = 172;
+  lbm::Lattice<double> lattice(lc);
+  dem::Grains g;
+  for (int j = 0; j < 14; ++j)
+    for (int i = 0; i < 14; ++i) {
+      const int k = j * 14 + i;
+      g.add((12.0 + 11.0 * i + 0.13 * (k % 7)) * dx, (12.0 + 11.0 * j + 0.29 * (k % 5)) * dx,
+            (3.9 + 0.02 * (k % 11)) * dx, 2500.0);
+      const double speed = 0.15 + 0.3 * double(k % 13) / 12.0, angle = 0.7 * k;
+      g.vx.back() = speed * std::cos(angle), g.vy.back() = speed * std::sin(angle);
+    }
+  dem::DemConfig dc;
+  dc.gravity = {0.0, 0.0};
+  dc.time_step = dt / 2;
+  dem::DemSystem dem(std::move(g), {}, dc);
+  coupling::CouplingConfig cc;
+  cc.dx_si = dx, cc.dt_si = dt;
+  cc.fill_dead_ends = false;  // pockets are not part of a fresh painting
+  coupling::Coupler<double> coupler(lattice, dem, cc);
+  const double repainted_at_start = coupler.timing().repainted;
+  int mismatches = 0;
+  const int steps = 40;
+  for (int step = 0; step < steps; ++step) {
+    const dem::Grains& now = dem.grains();
+    const auto want = painted_afresh(now.x, now.y, now.r, lc.nx, lc.ny, cc.hydraulic_ratio);
+    coupler.step();
+    for (int j = 0; j < lc.ny; ++j)
+      for (int i = 0; i < lc.nx; ++i) {
+        const std::int32_t w = want[std::size_t(j * lc.nx + i)];
+        mismatches += lattice.is_solid(i, j) != (w >= 0) ||
+                      (w >= 0 && lattice.owner(i, j) != coupler.body_of(std::size_t(w)));
+      }
+  }
+  omp_set_num_threads(threads);
+  CHECK(mismatches == 0);
+  CHECK((coupler.timing().repainted - repainted_at_start) / steps > 64.0);  // the parallel passes ran
 }

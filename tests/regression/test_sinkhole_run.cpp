@@ -21,6 +21,22 @@ scene::SinkholeScene demo() {
   s << in.rdbuf();
   return scene::read_sinkhole_scene(s.str(), "demo_sinkhole.toml");
 }
+// The demo cut to 400 steps, its series every 1 ms and its frames every `frame_interval`, no pictures.
+scene::SinkholeScene short_demo(double frame_interval) {
+  scene::SinkholeScene s = demo();
+  s.duration = 0.012;
+  s.output_interval = frame_interval;
+  s.series_interval = 0.001;
+  s.checkpoint_interval = 0.0;
+  s.write_png = false;
+  return s;
+}
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 sim::SinkholeRunResult run(scene::SinkholeScene s, const std::string& name) {
   const fs::path out = fs::temp_directory_path() / name;
   fs::remove_all(out);
@@ -106,12 +122,7 @@ TEST_CASE("a dry scene allocates no lattice, and a cohesionless one creates no b
 
 TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit",
           "[regression][sinkhole][checkpoint]") {
-  scene::SinkholeScene s = demo();
-  s.duration = 0.012;  // 400 steps
-  s.output_interval = 0.006;
-  s.series_interval = 0.001;
-  s.checkpoint_interval = 0.0;
-  s.write_png = false;
+  scene::SinkholeScene s = short_demo(0.006);
   const auto whole = run(s, "suffosion_test_whole");
   REQUIRE(whole.status == "finished");
 
@@ -148,12 +159,6 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
     }
     return all;
   };
-  auto text = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   const fs::path ref = fs::temp_directory_path() / "suffosion_test_whole";
   CHECK(without_wall(out / "timeseries.csv") == without_wall(ref / "timeseries.csv"));
   CHECK(text(out / "profiles_column.csv") == text(ref / "profiles_column.csv"));
@@ -184,19 +189,8 @@ TEST_CASE("a coupled run gives the same result to the bit at one to three thread
   // rows each thread sweeps, which follow the measured sweep times, change no result. (Summed per thread,
   // the loads of grains cut by a thread boundary differed in their last bits: the grain frame of this run
   // came out different at 1 and 2 threads.)
-  scene::SinkholeScene s = demo();
-  s.duration = 0.012;  // 400 steps
-  s.output_interval = 0.012;
-  s.series_interval = 0.001;
-  s.checkpoint_interval = 0.0;
-  s.write_png = false;
+  const scene::SinkholeScene s = short_demo(0.012);
   const int threads = omp_get_max_threads();
-  auto text = [](const fs::path& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
   std::vector<std::string> grains, fluid;
   for (int t : {1, 2, 3}) {
     omp_set_num_threads(t);

@@ -12,6 +12,13 @@ using namespace suffosion;
 namespace {
 constexpr double dx = 3e-4, dt = 3e-5;
 
+dem::DemConfig weightless() {  // two DEM steps per LBM step, no gravity
+  dem::DemConfig d;
+  d.gravity = {0.0, 0.0};
+  d.time_step = dt / 2;
+  return d;
+}
+
 // A 20 x 30 box with walls at west and east, pressure sides south and north, and one grain whose hydraulic
 // disk (radius 3.24 nodes) reaches the last column at row 15: nodes (19, 14) and (19, 16) are then pockets
 // with one open neighbour each (above or below).
@@ -19,7 +26,7 @@ struct Pocket {
   lbm::Lattice<double> lattice;
   dem::DemSystem dem;
   Pocket(double grain_x_nodes, bool fill)
-      : lattice(config()), dem(grains(grain_x_nodes), {}, dem_config()), coupler(lattice, dem, coupling(fill)) {}
+      : lattice(config()), dem(grains(grain_x_nodes), {}, weightless()), coupler(lattice, dem, coupling(fill)) {}
   coupling::Coupler<double> coupler;
 
   static lbm::LatticeConfig config() {
@@ -32,12 +39,6 @@ struct Pocket {
     dem::Grains g;
     g.add(x_nodes * dx, 15.0 * dx, 4.05 * dx, 2500.0);  // node (i, j) sits at (i, j) dx
     return g;
-  }
-  static dem::DemConfig dem_config() {
-    dem::DemConfig d;
-    d.gravity = {0.0, 0.0};
-    d.time_step = dt / 2;
-    return d;
   }
   static coupling::CouplingConfig coupling(bool fill) {
     coupling::CouplingConfig c;
@@ -92,47 +93,68 @@ std::vector<std::int32_t> painted_afresh(const std::vector<double>& x, const std
   }
   return owner;
 }
+
+// Weightless grains in a closed box of n x n nodes, mapped without dead-end filling (pockets are not
+// part of a fresh painting).
+struct FreeGrains {
+  lbm::Lattice<double> lattice;
+  dem::DemSystem dem;
+  coupling::Coupler<double> coupler;
+  FreeGrains(int n, dem::Grains g)
+      : lattice(box(n)), dem(std::move(g), {}, weightless()), coupler(lattice, dem, unfilled()) {}
+
+  // One coupled step; returns how many nodes then differ, in mask or owner, from a fresh painting of every
+  // disk at the positions the step mapped.
+  int step_and_compare() {
+    const dem::Grains& now = dem.grains();
+    const int nx = lattice.nx(), ny = lattice.ny();
+    const auto want = painted_afresh(now.x, now.y, now.r, nx, ny, unfilled().hydraulic_ratio);
+    coupler.step();
+    int mismatches = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::int32_t w = want[std::size_t(j * nx + i)];
+        mismatches += lattice.is_solid(i, j) != (w >= 0) ||
+                      (w >= 0 && lattice.owner(i, j) != coupler.body_of(std::size_t(w)));
+      }
+    return mismatches;
+  }
+  static lbm::LatticeConfig box(int n) {
+    lbm::LatticeConfig c;
+    c.nx = c.ny = n;
+    return c;
+  }
+  static coupling::CouplingConfig unfilled() {
+    coupling::CouplingConfig c;
+    c.dx_si = dx, c.dt_si = dt;
+    c.fill_dead_ends = false;
+    return c;
+  }
+};
 }  // namespace
 
 TEST_CASE("grains left unpainted while within their margin keep the nodes a fresh painting gives", "[unit][coupling]") {
   // Five grains in a closed 48 x 48 box, from nearly at rest (1e-4 m/s: 1e-5 node per step, inside the
   // margin for many steps) to fast (0.6 m/s: 0.06 node per step); one is removed half-way. After every
   // step the mask and owners must equal a fresh painting of every disk at the positions the step mapped.
-  lbm::LatticeConfig lc;
-  lc.nx = lc.ny = 48;
-  lbm::Lattice<double> lattice(lc);
   dem::Grains g;
   const double speeds[] = {1e-4, 3e-3, 0.05, 0.2, 0.6};
   for (int k = 0; k < 5; ++k) {
     g.add((8.0 + 8.0 * k + 0.37 * k) * dx, (10.0 + 7.0 * k + 0.21 * k) * dx, (3.9 + 0.2 * k) * dx, 2500.0);
     g.vx.back() = speeds[k] * std::cos(1.3 * k), g.vy.back() = speeds[k] * std::sin(1.3 * k);
   }
-  dem::DemConfig dc;
-  dc.gravity = {0.0, 0.0};
-  dc.time_step = dt / 2;
-  dem::DemSystem dem(std::move(g), {}, dc);
-  coupling::CouplingConfig cc;
-  cc.dx_si = dx, cc.dt_si = dt;
-  cc.fill_dead_ends = false;  // pockets are not part of a fresh painting
-  coupling::Coupler<double> coupler(lattice, dem, cc);
+  FreeGrains box(48, std::move(g));
   int mismatches = 0, moved_nodes = 0;
   std::vector<std::int32_t> last;
   for (int step = 0; step < 300; ++step) {
     if (step == 150) {
-      std::vector<std::uint8_t> keep(dem.grains().size(), 1);
+      std::vector<std::uint8_t> keep(box.dem.grains().size(), 1);
       keep[2] = 0;
-      REQUIRE(coupler.remove_grains(keep) == 1);
+      REQUIRE(box.coupler.remove_grains(keep) == 1);
     }
-    const dem::Grains& now = dem.grains();
-    const auto want = painted_afresh(now.x, now.y, now.r, lc.nx, lc.ny, cc.hydraulic_ratio);
-    coupler.step();
-    for (int j = 0; j < lc.ny; ++j)
-      for (int i = 0; i < lc.nx; ++i) {
-        const std::int32_t w = want[std::size_t(j * lc.nx + i)];
-        const bool same =
-            lattice.is_solid(i, j) == (w >= 0) && (w < 0 || lattice.owner(i, j) == coupler.body_of(std::size_t(w)));
-        mismatches += !same;
-      }
+    const dem::Grains& now = box.dem.grains();
+    const auto want = painted_afresh(now.x, now.y, now.r, 48, 48, FreeGrains::unfilled().hydraulic_ratio);
+    mismatches += box.step_and_compare();
     if (!last.empty())
       for (std::size_t n = 0; n < want.size(); ++n) moved_nodes += want[n] != last[n];
     last = want;
@@ -147,9 +169,6 @@ TEST_CASE("many grains moving at once are mapped as one grain at a time would be
   // the mask and owners must equal a fresh painting of every disk.
   const int threads = omp_get_max_threads();
   omp_set_num_threads(2);
-  lbm::LatticeConfig lc;
-  lc.nx = lc.ny = 172;
-  lbm::Lattice<double> lattice(lc);
   dem::Grains g;
   for (int j = 0; j < 14; ++j)
     for (int i = 0; i < 14; ++i) {
@@ -159,29 +178,12 @@ TEST_CASE("many grains moving at once are mapped as one grain at a time would be
       const double speed = 0.15 + 0.3 * double(k % 13) / 12.0, angle = 0.7 * k;
       g.vx.back() = speed * std::cos(angle), g.vy.back() = speed * std::sin(angle);
     }
-  dem::DemConfig dc;
-  dc.gravity = {0.0, 0.0};
-  dc.time_step = dt / 2;
-  dem::DemSystem dem(std::move(g), {}, dc);
-  coupling::CouplingConfig cc;
-  cc.dx_si = dx, cc.dt_si = dt;
-  cc.fill_dead_ends = false;  // pockets are not part of a fresh painting
-  coupling::Coupler<double> coupler(lattice, dem, cc);
-  const double repainted_at_start = coupler.timing().repainted;
+  FreeGrains box(172, std::move(g));
+  const double repainted_at_start = box.coupler.timing().repainted;
   int mismatches = 0;
   const int steps = 40;
-  for (int step = 0; step < steps; ++step) {
-    const dem::Grains& now = dem.grains();
-    const auto want = painted_afresh(now.x, now.y, now.r, lc.nx, lc.ny, cc.hydraulic_ratio);
-    coupler.step();
-    for (int j = 0; j < lc.ny; ++j)
-      for (int i = 0; i < lc.nx; ++i) {
-        const std::int32_t w = want[std::size_t(j * lc.nx + i)];
-        mismatches += lattice.is_solid(i, j) != (w >= 0) ||
-                      (w >= 0 && lattice.owner(i, j) != coupler.body_of(std::size_t(w)));
-      }
-  }
+  for (int step = 0; step < steps; ++step) mismatches += box.step_and_compare();
   omp_set_num_threads(threads);
   CHECK(mismatches == 0);
-  CHECK((coupler.timing().repainted - repainted_at_start) / steps > 64.0);  // the parallel passes ran
+  CHECK((box.coupler.timing().repainted - repainted_at_start) / steps > 64.0);  // the parallel passes ran
 }

@@ -209,25 +209,15 @@ std::size_t Coupler<T>::box_nodes(std::size_t k) const {
 
 template <class T>
 std::size_t Coupler<T>::release_grain(std::size_t k, std::int32_t* left) {
-  // Run for many grains at once: the box of the disk it was painted at holds other grains' nodes, which
-  // their threads may be tagging, so the cover is read and written atomically (relaxed: plain moves on x86).
-  // Another grain's node reads as its body or as its tag, never as this grain's body.
-  const int nx = lattice_.nx(), ny = lattice_.ny();
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
-  const double cx = b.x, cy = b.y, rh = b.radius, px = painted_x_[k], py = painted_y_[k];
-  const int x0 = std::max(0, int(std::ceil(px - rh))), x1 = std::min(nx - 1, int(std::floor(px + rh)));
-  const int y0 = std::max(0, int(std::ceil(py - rh))), y1 = std::min(ny - 1, int(std::floor(py + rh)));
+  const double cx = b.x, cy = b.y, rh = b.radius;
   std::size_t n = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
-      std::atomic_ref<std::int32_t> cover(cover_[idx]);
-      if (cover.load(std::memory_order_relaxed) != body) continue;
-      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) continue;  // paint_grain's test: still inside
-      cover.store(-2 - body, std::memory_order_relaxed);
-      left[n++] = std::int32_t(idx);
-    }
+  for_painted_nodes(k, body, [&](std::size_t idx, int x, int y) {
+    if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) return;  // paint_grain's test: still inside
+    std::atomic_ref<std::int32_t>(cover_[idx]).store(-2 - body, std::memory_order_relaxed);
+    left[n++] = std::int32_t(idx);
+  });
   return n;
 }
 
@@ -273,7 +263,7 @@ std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
 
 template <class T>
 template <class F>
-void Coupler<T>::for_painted_nodes(std::size_t k, std::int32_t value, F&& f) const {
+void Coupler<T>::for_painted_nodes(std::size_t k, std::int32_t value, F&& f) {
   const int nx = lattice_.nx(), ny = lattice_.ny();
   const double cx = painted_x_[k], cy = painted_y_[k], rh = lattice_.bodies()[std::size_t(body_of_[k])].radius;
   const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
@@ -281,7 +271,7 @@ void Coupler<T>::for_painted_nodes(std::size_t k, std::int32_t value, F&& f) con
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
       const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
-      if (cover_[idx] == value) f(idx, x, y);
+      if (std::atomic_ref<std::int32_t>(cover_[idx]).load(std::memory_order_relaxed) == value) f(idx, x, y);
     }
 }
 

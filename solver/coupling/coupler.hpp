@@ -90,9 +90,11 @@ class Coupler {
   std::size_t paint_grain(std::size_t k, PaintedNode* changes);
   std::size_t box_nodes(std::size_t k) const;  // nodes of grain k's bounding box, at most
   // Calls f(index, x, y) for every node of grain k's bounding box (at the position of its last painting)
-  // that holds the value `value` in cover_.
+  // that holds the value `value` in cover_. The cover is read atomically (relaxed: a plain move on x86):
+  // release_grain runs it for many grains at once, and a box holds other grains' nodes, which their
+  // threads may be tagging; such a node reads as its grain's body or tag, never as `value`.
   template <class F>
-  void for_painted_nodes(std::size_t k, std::int32_t value, F&& f) const;
+  void for_painted_nodes(std::size_t k, std::int32_t value, F&& f);
   void apply_fluid_loads();
   void fill_dead_ends();  // during map_grains: pockets join their grain
 

@@ -30,6 +30,8 @@ struct BodyLoad {
 
 inline constexpr int load_block_rows = 8;
 
+inline int load_blocks(int rows) { return (rows + load_block_rows - 1) / load_block_rows; }
+
 // Where a row's runs go in its block's sum.
 enum class BlockPart : std::uint8_t { inner, first, last };
 

@@ -741,7 +741,7 @@ double Lattice<T>::wall_fraction(const MovingLink& l, int y, const Body& b) cons
 template <class T>
 void Lattice<T>::apply_moving_links(bool odd) {
   // One pass over the rows in order, with the sums of the sweep (body_loads.hpp): the same loads.
-  block_partials_.resize(std::size_t((ny_ + load_block_rows - 1) / load_block_rows));
+  block_partials_.resize(std::size_t(load_blocks(ny_)));
   thread_loads_.resize(std::max<std::size_t>(thread_loads_.size(), 1));
   ThreadLoads& sums = thread_loads_[0];
   sums.held.resize(bodies_.size()), sums.rolling.resize(bodies_.size());
@@ -777,7 +777,7 @@ void Lattice<T>::partition_rows(int threads) {
   }
   if (int(shares_.size()) != threads) shares_.assign(std::size_t(threads), 1.0 / threads);
   // Thread t starts at the block boundary nearest to where the shares of threads 0 .. t-1 end.
-  const int blocks = (ny_ + load_block_rows - 1) / load_block_rows;
+  const int blocks = load_blocks(ny_);
   auto boundary_work = [&](int k) { return row_work_[std::size_t(std::min(ny_, k * load_block_rows))]; };
   block_begin_.assign(std::size_t(threads) + 1, ny_);
   block_begin_[0] = 0;
@@ -883,7 +883,7 @@ bool Lattice<T>::sweep() {
   thread_loads_.resize(std::size_t(threads));
   if (moving) {
     for (ThreadLoads& sums : thread_loads_) sums.held.resize(bodies_.size()), sums.rolling.resize(bodies_.size());
-    block_partials_.resize(std::size_t((ny_ + load_block_rows - 1) / load_block_rows));
+    block_partials_.resize(std::size_t(load_blocks(ny_)));
   }
   T bad = 0;
   // Each thread sweeps a block of rows and, one row behind, fixes the bounce-back links of the rows whose

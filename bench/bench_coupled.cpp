@@ -4,7 +4,8 @@
 // the split between mapping, fluid, forces and grains, the ratio to the pure-fluid step with the same
 // (frozen) solid mask, and that mask's step as fixed solids (what the grains' moving links cost); JSON with
 // --json FILE (default bench_coupled.json). --interpolated: Bouzidi
-// bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back).
+// bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back). --float: float storage
+// of the populations (the scenes' lattice.precision = "float"; the grains stay in double).
 #include <omp.h>
 
 #include <cmath>
@@ -20,13 +21,11 @@
 
 using namespace suffosion;
 
-int main(int argc, char** argv) {
-  std::string json_path = "bench_coupled.json";
-  bool interpolated = false;
-  for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) json_path = argv[i + 1];
-    if (std::strcmp(argv[i], "--interpolated") == 0) interpolated = true;
-  }
+namespace {
+
+template <class T>
+void bench(bool interpolated, const std::string& json_path) {
+  const char* precision = sizeof(T) == sizeof(float) ? "float" : "double";
   units::UnitInputs in;  // the paper's: d = 3 mm at 10 nodes, c = 10 m/s, nu = 4e-5 m^2/s
   in.pressure_scale_si = 1000.0;
   in.velocity_scale_si = 0.5;
@@ -61,7 +60,7 @@ int main(int argc, char** argv) {
   lc.sides[3].density = 1.0 + u.pressure_to_density(1000.0);
   lc.sides[2].type = lbm::SideType::pressure;
   lc.sides[2].density = 1.0;
-  lbm::Lattice<double> lattice(lc);
+  lbm::Lattice<T> lattice(lc);
   const int wall_row0 = int(conduit / u.dx_si()), wall_row1 = int(floor_y / u.dx_si());
   for (int y = wall_row0; y < wall_row1; ++y)
     for (int x = 0; x < lc.nx; ++x) {
@@ -73,7 +72,7 @@ int main(int argc, char** argv) {
   cc.dx_si = u.dx_si();
   cc.dt_si = u.dt_si();
   cc.origin_x_si = cc.origin_y_si = 0.5 * u.dx_si();
-  coupling::Coupler<double> coupler(lattice, dem, cc);
+  coupling::Coupler<T> coupler(lattice, dem, cc);
   for (int s = 0; s < 20; ++s) coupler.step();  // warm-up
   const coupling::CouplingTiming before = coupler.timing();
   const int steps = 100;
@@ -96,9 +95,9 @@ int main(int argc, char** argv) {
   for (int s = 0; s < steps; ++s) lattice.step();
   const double fixed_mask = clock.seconds() / steps;
   const double per_second = 1.0 / u.dt_si();
-  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads, %s bounce-back\n", lc.nx,
-              lc.ny, dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads(),
-              interpolated ? "interpolated" : "half-way");
+  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads, %s bounce-back, %s\n",
+              lc.nx, lc.ny, dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads(),
+              interpolated ? "interpolated" : "half-way", precision);
   std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
               "grains %.3f ms\n",
               1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
@@ -111,7 +110,7 @@ int main(int argc, char** argv) {
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(json_path);
-  js << "{\n  \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
+  js << "{\n  \"precision\": \"" << precision << "\", \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
      << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask << ", \"boundary_links\": " << links
      << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
      << ", \"fluid_s\": " << t.fluid / steps
@@ -119,5 +118,21 @@ int main(int argc, char** argv) {
      << ", \"repainted_per_step\": " << t.repainted / steps
      << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
   std::printf("JSON: %s\n", json_path.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string json_path = "bench_coupled.json";
+  bool interpolated = false, single = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) json_path = argv[i + 1];
+    if (std::strcmp(argv[i], "--interpolated") == 0) interpolated = true;
+    if (std::strcmp(argv[i], "--float") == 0) single = true;
+  }
+  if (single)
+    bench<float>(interpolated, json_path);
+  else
+    bench<double>(interpolated, json_path);
   return 0;
 }

@@ -63,6 +63,10 @@ struct Figure {
   double fraction;          // fluid-node updates against the roofline (the honest measure)
   double domain_fraction;   // all domain nodes per second against the roofline
   std::size_t links;  // bounce-back links handled apart from the sweep
+  // Nodes the sweep reads and writes (Lattice::swept_nodes), as a fraction of the domain. Each moves
+  // bytes_per_update(), so this sweep reaches at most roofline x fluid / swept fluid-node updates per second:
+  // with swept near 1, the domain fraction is the fraction of that bound.
+  double swept;
 };
 
 template <class T>
@@ -100,6 +104,7 @@ Figure measure(int threads, const std::vector<std::uint8_t>* mask, double in_pla
   f.fraction = f.mflups / f.roofline_mflups;
   f.domain_fraction = f.mlups_domain / f.roofline_mflups;
   f.links = lat.boundary_links();
+  f.swept = double(lat.swept_nodes()) / (double(nx) * ny);
   return f;
 }
 
@@ -131,12 +136,14 @@ int main(int argc, char** argv) {
       figures.push_back(measure<float>(threads, &mask, bw.in_place_gb_s, smagorinsky));
     }
   }
-  std::printf("\n%8s %8s %6s %8s %10s %12s %10s %14s %10s %10s\n", "storage", "mask", "C_s", "threads", "MFLUPS",
-              "roofline", "fraction", "domain MLUPS", "fraction", "links");
+  std::printf("\n%8s %8s %6s %8s %10s %12s %10s %14s %10s %10s %8s\n", "storage", "mask", "C_s", "threads", "MFLUPS",
+              "roofline", "fraction", "domain MLUPS", "fraction", "links", "swept");
   for (const auto& f : figures)
-    std::printf("%8s %8s %6.2f %8d %10.1f %12.1f %9.1f%% %14.1f %9.1f%% %10zu\n", f.precision.c_str(), f.mask.c_str(),
-                f.smagorinsky, f.threads, f.mflups, f.roofline_mflups, 100 * f.fraction, f.mlups_domain,
-                100 * f.domain_fraction, f.links);
+    std::printf("%8s %8s %6.2f %8d %10.1f %12.1f %9.1f%% %14.1f %9.1f%% %10zu %7.1f%%\n", f.precision.c_str(),
+                f.mask.c_str(), f.smagorinsky, f.threads, f.mflups, f.roofline_mflups, 100 * f.fraction,
+                f.mlups_domain, 100 * f.domain_fraction, f.links, 100 * f.swept);
+  std::printf("\nswept: the nodes the sweep reads and writes (the fluid ones and the solid gaps its spans are joined "
+              "across), of the domain; at most roofline x fluid / swept fluid-node updates per second are possible\n");
   std::ofstream js(json_path);
   js << "{\n  \"domain\": [" << nx << ", " << ny << "],\n  \"packing_solid_fraction\": " << solid_fraction
      << ",\n  \"bandwidth\": [";
@@ -151,7 +158,7 @@ int main(int argc, char** argv) {
        << ", \"mflups\": " << f.mflups << ", \"domain_mlups\": " << f.mlups_domain
        << ", \"roofline_mflups\": " << f.roofline_mflups << ", \"fraction\": " << f.fraction
        << ", \"domain_fraction\": " << f.domain_fraction
-       << ", \"bounce_back_links\": " << f.links << "}"
+       << ", \"bounce_back_links\": " << f.links << ", \"swept_fraction\": " << f.swept << "}"
        << (k + 1 < figures.size() ? ",\n" : "\n");
   }
   js << "  ]\n}\n";

@@ -103,6 +103,15 @@ class Lattice {
     for (const Row& r : rows_) n += r.links.size() + r.edges.size() + r.moving.size();
     return n;
   }
+  // Nodes the sweep reads and writes per step: the fluid nodes and the solid gaps its spans are joined across
+  // (rebuild_spans). With a mask finer than a couple of cache lines (a grain packing) it is nearly every node
+  // of those rows, so bytes_per_update() x swept_nodes() is the sweep's traffic, not x fluid_nodes().
+  std::size_t swept_nodes() const {
+    std::size_t n = 0;
+    for (const Row& r : rows_)
+      for (const Span& s : r.spans) n += std::size_t(s.end - s.begin);
+    return n;
+  }
   void update_topology();  // rebuild spans and links, refill uncovered nodes, set the boundary slots
   // Fluid nodes with at most one fluid (or pressure-side) neighbour among their eight, as of the last
   // topology update: dead ends that carry no flow (the coupling fills those beside a grain, see Coupler).

@@ -614,6 +614,15 @@ void Lattice<T>::apply_pressure(bool odd, const std::vector<int>* only_rows) {
 
 template <class T>
 void Lattice<T>::moving_row(int y, bool next_odd, ThreadLoads& sums, const std::vector<Body>& bodies) {
+  if (config_.interpolated_bounce_back)
+    next_odd ? moving_row_links<true, true>(y, sums, bodies) : moving_row_links<false, true>(y, sums, bodies);
+  else
+    next_odd ? moving_row_links<true, false>(y, sums, bodies) : moving_row_links<false, false>(y, sums, bodies);
+}
+
+template <class T>
+template <bool NextOdd, bool Interpolated>
+void Lattice<T>::moving_row_links(int y, ThreadLoads& sums, const std::vector<Body>& bodies) {
   const int block = y / load_block_rows;
   BlockLoadSum* sum = &sums.held;
   if (block != sums.held_block) {
@@ -626,23 +635,26 @@ void Lattice<T>::moving_row(int y, bool next_odd, ThreadLoads& sums, const std::
   const BlockPart part = block_part(y, ny_);
   // The links of a row are in node order, so the links into one body come in runs: a run's load is summed
   // in registers and added to the block's sums once. (Adding every link to the sum in memory chained each
-  // link on the round trip of the one before.)
+  // link on the round trip of the one before.) The run's sums are three scalars whose address is never
+  // taken: a BodyLoad handed to add() by reference was kept on the stack and stored at every link.
   const auto nbodies = std::int32_t(bodies.size());
   // The body is copied: through a reference, every store into f (which may alias it as far as the compiler
   // knows) reloaded it.
   std::int32_t body = -1;
   Body b = resting_body;
-  BodyLoad run;
+  double run_fx = 0.0, run_fy = 0.0, run_torque = 0.0;
   auto flush = [&] {
-    if (body >= 0 && body < nbodies) sum->add(part, body, run);
+    if (body >= 0 && body < nbodies) sum->add(part, body, BodyLoad{run_fx, run_fy, run_torque});
   };
+  T* f = f_.get();
   for (const MovingLink& l : rows_[std::size_t(y)].moving) {
     if (l.body != body) {
       flush();
-      body = l.body, run = BodyLoad{};
+      body = l.body, run_fx = run_fy = run_torque = 0.0;
       b = body < nbodies ? bodies[std::size_t(body)] : resting_body;
     }
-    run += moving_link(l, y, next_odd, b);
+    const BodyLoad load = moving_link<NextOdd, Interpolated>(f, l, y, b);
+    run_fx += load.fx, run_fy += load.fy, run_torque += load.torque;
   }
   flush();
 }
@@ -678,18 +690,22 @@ template <class T>
 void Lattice<T>::moving_new(int y, bool next_odd) {
   const Row& row = rows_[std::size_t(y)];
   const auto nbodies = std::int32_t(swept_bodies_.size());
+  T* f = f_.get();
   for (std::uint32_t k : row.new_moving) {  // its load was counted in the sweep already
     const MovingLink& l = row.moving[k];
-    moving_link(l, y, next_odd, l.body < nbodies ? swept_bodies_[std::size_t(l.body)] : resting_body);
+    const Body& b = l.body < nbodies ? swept_bodies_[std::size_t(l.body)] : resting_body;
+    if (config_.interpolated_bounce_back)
+      next_odd ? moving_link<true, true>(f, l, y, b) : moving_link<false, true>(f, l, y, b);
+    else
+      next_odd ? moving_link<true, false>(f, l, y, b) : moving_link<false, false>(f, l, y, b);
   }
 }
 
 // Inlined by force: since the loads went into the block sums (body_loads.hpp), GCC 12 called it out of line
 // from moving_row, and the moving links took 60 % longer (perf, the paper dropout's collapse at 2 threads).
 template <class T>
-[[gnu::always_inline]] inline BodyLoad Lattice<T>::moving_link(const MovingLink& l, int y, bool next_odd,
-                                                               const Body& b) {
-  T* f = f_.get();
+template <bool NextOdd, bool Interpolated>
+[[gnu::always_inline]] inline BodyLoad Lattice<T>::moving_link(T* f, const MovingLink& l, int y, const Body& b) {
   const int i = l.dir;
   const auto k = std::size_t(i);
   // The midpoint x - c_i / 2 from the body centre, and the surface velocity there.
@@ -697,18 +713,18 @@ template <class T>
   const double wx = b.ux - b.omega * ry, wy = b.uy + b.omega * rx;
   const double term = wall_cx[k] * wx + wall_cy[k] * wy;  // 6 w_i (c_i . u_w)
   const std::uint32_t there = there_of(l);
-  const std::uint32_t from = next_odd ? l.here : there, to = next_odd ? there : l.here;
+  const std::uint32_t from = NextOdd ? l.here : there, to = NextOdd ? there : l.here;
   const double sent = double(f[from]);  // f_o* - w_o, shifted (w_o = w_i)
   // Shifted populations (f - w) interpolate as the populations do: the weights of a rule sum to 1.
   double returned = sent + term;
-  if (b.radius > 0.0 && config_.interpolated_bounce_back) {
+  if (Interpolated && b.radius > 0.0) {
     const double q = wall_fraction(l, y, b);
-    // After a sweep of parity p = !next_odd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
+    // After a sweep of parity p = !NextOdd, f_j*(y) is in slot(j, y + c_j) (p odd) or slot(opp(j), y):
     // f_o*(x + c_i) and f_i*(x) are the two slots of direction i and o at x and x + c_i.
     const std::size_t x_node = std::size_t(l.here) - std::size_t(i) * n_;
     const std::size_t at_x = std::size_t(opposite[i]) * n_ + x_node;
     const std::size_t ahead = std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(x_node) + offset_[i]);
-    const std::size_t f_o_behind = next_odd ? ahead : at_x, f_i_here = next_odd ? at_x : ahead;
+    const std::size_t f_o_behind = NextOdd ? ahead : at_x, f_i_here = NextOdd ? at_x : ahead;
     if (q < 0.5 && l.behind_fluid)
       returned = 2.0 * q * sent + (1.0 - 2.0 * q) * double(f[f_o_behind]) + term;
     else if (q >= 0.5)

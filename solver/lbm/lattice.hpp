@@ -215,12 +215,18 @@ class Lattice {
   };
   // Moving links of row y: the bounce-back with the surface velocity, and the momentum exchanged, added to
   // the sums of the row's load block in `sums` (emitting the block before when the row starts another).
+  // The parity and the rule are template arguments of the row's loop, so that the loop holds neither test
+  // (before, every link tested both).
   void moving_row(int y, bool next_odd, ThreadLoads& sums, const std::vector<Body>& bodies);
+  template <bool NextOdd, bool Interpolated>
+  void moving_row_links(int y, ThreadLoads& sums, const std::vector<Body>& bodies);
   void emit_loads(ThreadLoads& sums);  // the blocks still held, into block_partials_
   void sum_block_partials();          // loads_ from block_partials_, block by block
-  // One link's bounce-back from body b (the link's body, in the state the bounce-back is to see); returns
-  // the load it puts on b.
-  BodyLoad moving_link(const MovingLink& l, int y, bool next_odd, const Body& b);
+  // One link's bounce-back from body b (the link's body, in the state the bounce-back is to see), before a
+  // sweep of parity NextOdd, with the interpolated rule or half-way, on the populations f (f_.get(), read
+  // once by the caller); returns the load it puts on b.
+  template <bool NextOdd, bool Interpolated>
+  BodyLoad moving_link(T* f, const MovingLink& l, int y, const Body& b);
   std::uint32_t there_of(const MovingLink& l) const {
     return std::uint32_t(std::ptrdiff_t(l.here) + there_shift_[l.dir]);
   }

@@ -42,6 +42,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.solid_density = sample.number("solid_density", 2500.0, 1.0, 1e5);
   s.seed = std::uint64_t(sample.integer("seed", 1, 0, INT64_MAX));
   s.cohesion_number = sample.number("cohesion_number", 95.0, 0.0, 1e9);
+  s.deposition_step = sample.number("deposition_step", 1.5e-5, 1e-9, 1.0);
   sample.finish();
 
   TableReader geo = root.table("geometry");
@@ -117,7 +118,8 @@ std::string SinkholeScene::resolved_toml() const {
   t.insert("physics", toml::table{{"fluid", fluid}, {"bonds", bonds}});
   t.insert("sample", toml::table{{"length", length}, {"height", height}, {"mean_radius", mean_radius},
                                  {"radius_spread", radius_spread}, {"solid_density", solid_density},
-                                 {"seed", std::int64_t(seed)}, {"cohesion_number", cohesion_number}});
+                                 {"seed", std::int64_t(seed)}, {"cohesion_number", cohesion_number},
+                                 {"deposition_step", deposition_step}});
   t.insert("geometry", toml::table{{"orifice", orifice}, {"conduit_height", conduit_height},
                                    {"wall_thickness", wall_thickness}, {"water_height", water_height}});
   t.insert("fluid", toml::table{{"viscosity", units.viscosity_si}, {"density", units.fluid_density_si},

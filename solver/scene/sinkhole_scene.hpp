@@ -22,6 +22,11 @@ struct SinkholeScene {
   double solid_density = 2500.0;
   std::uint64_t seed = 1;
   double cohesion_number = 95.0;  // Coh = C / ((rho_s - rho_f) g pi r^2); sets the bond strength C
+  // s, DEM step of the dry deposition that makes the sample. Its own step, not the run's: the packing
+  // depends on the step it was deposited with, and a resolution ladder or a raised lattice speed must
+  // compare runs on one packing. 1.5e-5 s is the run's DEM step at the paper's c = 10 m/s, 10 nodes per
+  // 3 mm grain and 2 sub-steps, so those scenes deposit as they did before it was a key of its own.
+  double deposition_step = 1.5e-5;
   // geometry
   double orifice = 0.045, conduit_height = 0.06, wall_thickness = 0.003, water_height = 0.052;
   // fluid

@@ -43,6 +43,11 @@ std::unique_ptr<units::UnitSystem> check_sinkhole_scene(scene::SinkholeScene& s,
                      s.fluid ? "raise dem.substeps to at least " + std::to_string(int(std::ceil(dt / dt_max))) +
                                    " or lower dem.normal_stiffness"
                              : "lower dem.time_step to " + std::to_string(dt_max) + " s or less");
+  if (s.deposition_step > dt_max)
+    throw SceneError(s.source + ": sample.deposition_step",
+                     "the deposition's DEM step " + std::to_string(s.deposition_step) + " s exceeds the largest stable " +
+                         std::to_string(dt_max) + " s for the lightest grain",
+                     "lower sample.deposition_step to " + std::to_string(dt_max) + " s or less");
   return u;
 }
 
@@ -69,8 +74,12 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
   dc.solid_density = s.solid_density;
   dc.time_step = dt_ / s.dem_substeps;
 
-  // The sample: deposited dry, trimmed to H, bonded, then placed on the floor (and immersed).
-  const scene::PackingSpec ps = scene::unbonded_sample(s.length, s.height, s.mean_radius, s.radius_spread, s.seed, dc);
+  // The sample: deposited dry with its own step (the same packing whatever the lattice), trimmed to H,
+  // bonded, then placed on the floor (and immersed).
+  dem::DemConfig deposition = dc;
+  deposition.time_step = s.deposition_step;
+  const scene::PackingSpec ps =
+      scene::unbonded_sample(s.length, s.height, s.mean_radius, s.radius_spread, s.seed, deposition);
   dem::Grains grains;  // a resumed run takes its grains from the checkpoint
   if (resume)
     resume->get(packing_), resume->get(steps_), resume->get(eroded_mass_), resume->get(bonds_initial_),

@@ -3,12 +3,14 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include "analysis/sinkhole_analysis.hpp"
 #include "scene/sinkhole_scene.hpp"
+#include "sim/sinkhole_model.hpp"
 #include "sim/sinkhole_run.hpp"
 
 using namespace suffosion;
@@ -118,6 +120,31 @@ TEST_CASE("a dry scene allocates no lattice, and a cohesionless one creates no b
   REQUIRE(w.status == "finished");
   CHECK(w.lattice_nodes == 200u * 200u);
   CHECK(w.bonds_initial == 0);
+}
+
+TEST_CASE("the sample is the same packing at every lattice speed and resolution", "[regression][sinkhole]") {
+  // The deposition has its own DEM step (sample.deposition_step): before, it took the run's, so a raised
+  // lattice speed or another rung of the resolution ladder compared runs on different packings.
+  const auto grains_of = [](const scene::SinkholeScene& s) {
+    std::ostringstream log;
+    return sim::SinkholeModel<double>(s, log).dem().grains();
+  };
+  const scene::SinkholeScene base = demo();
+  const dem::Grains reference = grains_of(base);
+  scene::SinkholeScene faster = base, finer = base, other_step = base;
+  faster.units.lattice_speed_si = 2.0 * base.units.lattice_speed_si;  // half the run's DEM step
+  finer.units.nodes_per_diameter = 13.0;                               // 10/13 of it
+  other_step.deposition_step = 0.5 * base.deposition_step;
+  for (const scene::SinkholeScene* s : {&faster, &finer}) {
+    const dem::Grains g = grains_of(*s);
+    REQUIRE(g.size() == reference.size());
+    CHECK(g.x == reference.x);
+    CHECK(g.y == reference.y);
+    CHECK(g.r == reference.r);
+  }
+  // The control: the deposition's step does change the packing, which is why it is the scene's own.
+  const dem::Grains g = grains_of(other_step);
+  CHECK((g.size() != reference.size() || g.x != reference.x));
 }
 
 TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit",
@@ -273,21 +300,24 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   s.series_interval = 0.001;    // t_1, t_f and t0 of a fast failure are a few ms apart
   std::ostringstream log;
 
-  // 1 kPa: bonds break over the orifice, 12 grains leave in the first 0.1 s, then nothing to 0.5 s.
+  // 1 kPa: the cover holds to 0.5 s (a few bonds over the orifice break, no grain leaves, the bonds there
+  // age slowly): a stable cavity of no size. (Session 11, seeds 1-3 agree; 1.5 kPa already subsides on two
+  // of them, so the window where a cavity opens and stops is narrower than this small cover can show.)
   s.inlet_pressure = 1000.0;
   s.units.velocity_scale_si = 1.5;
   s.duration = 0.5;
   const fs::path low = fs::temp_directory_path() / "suffosion_test_regime_low";
   const auto r = run(s, low.filename().string());
   REQUIRE(r.status == "finished");
-  CHECK(r.eroded_mass > 0.0);
+  CHECK(r.grains_final == r.grains_initial);
+  CHECK(std::abs(r.surface_final - r.surface_initial) < 1e-4);
   const auto a = data::analyse_sinkhole_run(low.string(), log);
   INFO(a.regime.evidence);
   CHECK(a.regime.regime == analysis::Regime::stable_cavity);
   CHECK_FALSE(a.regime.onset.found);
 
-  // 4 kPa: the bonds break up to the surface within about 10 ms, then the cover drains through the orifice
-  // and the surface sinks from about 40 ms.
+  // 4 kPa: the bonds break up to the surface within about 20 ms, then the cover drains through the orifice
+  // and the surface sinks from about 40 ms (subsidence on seeds 1-3).
   s.inlet_pressure = 4000.0;
   s.units.velocity_scale_si = 3.0;  // c is raised to 30 m/s
   s.duration = 0.3;

@@ -25,7 +25,8 @@ struct SinkholeScene {
   // s, DEM step of the dry deposition that makes the sample. Its own step, not the run's: the packing
   // depends on the step it was deposited with, and a resolution ladder or a raised lattice speed must
   // compare runs on one packing. 1.5e-5 s is the run's DEM step at the paper's c = 10 m/s, 10 nodes per
-  // 3 mm grain and 2 sub-steps, so those scenes deposit as they did before it was a key of its own.
+  // 3 mm grain and 2 sub-steps, though not to the bit (that was dx / c / 2 in floating point, one bit
+  // more), and the deposition is chaotic: another packing. The paper scenes pin the old bits.
   double deposition_step = 1.5e-5;
   // geometry
   double orifice = 0.045, conduit_height = 0.06, wall_thickness = 0.003, water_height = 0.052;

@@ -301,8 +301,9 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   std::ostringstream log;
 
   // 1 kPa: the cover holds to 0.5 s (a few bonds over the orifice break, no grain leaves, the bonds there
-  // age slowly): a stable cavity of no size. (Session 11, seeds 1-3 agree; 1.5 kPa already subsides on two
-  // of them, so the window where a cavity opens and stops is narrower than this small cover can show.)
+  // age slowly): a stable cavity of no size. (Session 11: seeds 1-3 agree. At 1.5 kPa one of them leaves a
+  // cavity whose bonds still age, one subsides and one breaks through; at 2 kPa two subside. The window
+  // where a cavity opens and then stops is narrower than this small cover can show robustly.)
   s.inlet_pressure = 1000.0;
   s.units.velocity_scale_si = 1.5;
   s.duration = 0.5;

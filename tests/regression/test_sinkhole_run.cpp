@@ -145,6 +145,12 @@ TEST_CASE("the sample is the same packing at every lattice speed and resolution"
   // The control: the deposition's step does change the packing, which is why it is the scene's own.
   const dem::Grains g = grains_of(other_step);
   CHECK((g.size() != reference.size() || g.x != reference.x));
+  // A deposition step above the lightest grain's stable step (1.6e-5 s here) is refused with its key.
+  scene::SinkholeScene unstable = base;
+  unstable.deposition_step = 1e-4;
+  std::ostringstream log;
+  CHECK_THROWS_WITH(sim::check_sinkhole_scene(unstable, log), Catch::Contains("sample.deposition_step") &&
+                                                                  Catch::Contains("lower sample.deposition_step"));
 }
 
 TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit",

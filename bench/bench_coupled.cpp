@@ -2,30 +2,113 @@
 // a bonded sample of about 6300 grains (40 cm x 13.5 cm, r = 1.2-1.8 mm) on a bottom wall with a 4.5 cm
 // orifice above a 6 cm conduit, 1 kPa at the top and 0 at the conduit's bottom. Prints LBM steps per second,
 // the split between mapping, fluid, forces and grains, the ratio to the pure-fluid step with the same
-// (frozen) solid mask, and that mask's step as fixed solids (what the grains' moving links cost); JSON with
-// --json FILE (default bench_coupled.json). --interpolated: Bouzidi
-// bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back). --float: float storage
-// of the populations (the scenes' lattice.precision = "float"; the grains stay in double).
+// (frozen) solid mask, and that mask's step as fixed solids (what the grains' moving links cost); beside
+// them this machine's in-place bandwidth measured in the same run and the pure-fluid step's fraction of its
+// roofline (bandwidth / bytes per swept node), so that a slow spell of the shared machine shows as such.
+// JSON with --json FILE (default bench_coupled.json).
+//   --interpolated: Bouzidi bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back).
+//   --float: float storage of the populations (the scenes' lattice.precision = "float"; grains in double).
+//   --scene FILE [--checkpoint FILE]: the run's own model instead of the built-in replica: the scene as
+//     `suffosion run` makes it (its pressure ramp, erosion, precision and link scheme), from its start or from
+//     a checkpoint a run of that scene wrote (out_dir/checkpoint.bin): the state of an eroding cover.
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 #include <string>
 
+#include "bandwidth.hpp"
+#include "core/error.hpp"
 #include "core/timer.hpp"
 #include "coupling/coupler.hpp"
 #include "scene/packing.hpp"
+#include "sim/sinkhole_run.hpp"
 #include "units/unit_system.hpp"
 
 using namespace suffosion;
 
 namespace {
 
-template <class T>
-void bench(bool interpolated, const std::string& json_path) {
+struct Options {
+  std::string json_path = "bench_coupled.json", scene, checkpoint;
+  bool interpolated = false, single = false;
+};
+
+// Times `step` (one coupled step of `coupler` on `lattice`) over 100 steps after 20 of warm-up, then the
+// lattice alone with the mask it was left with, then that mask as fixed solids; prints and writes the figures.
+template <class T, class Step>
+void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler, lbm::Lattice<T>& lattice,
+             std::size_t grains, std::size_t bonds, double dt_si, bool interpolated, const Options& opt) {
   const char* precision = sizeof(T) == sizeof(float) ? "float" : "double";
+  const int threads = omp_get_max_threads();
+  for (int s = 0; s < 20; ++s) step();  // warm-up
+  const coupling::CouplingTiming before = coupler.timing();
+  const int steps = 100;
+  Stopwatch clock;
+  for (int s = 0; s < steps; ++s) step();
+  const double coupled = clock.seconds() / steps;
+  coupling::CouplingTiming t = coupler.timing();
+  t.mapping -= before.mapping, t.topology -= before.topology, t.fluid -= before.fluid;
+  t.forces -= before.forces, t.grains -= before.grains, t.repainted -= before.repainted;
+  // The pure-fluid step with the same mask, frozen.
+  clock.restart();
+  for (int s = 0; s < steps; ++s) lattice.step();
+  const double fluid_only = clock.seconds() / steps;
+  const std::size_t links = lattice.boundary_links(), swept = lattice.swept_nodes();
+  // The same mask as fixed solids (no body owns a node): what the moving links cost over plain bounce-back.
+  for (int y = 0; y < lattice.ny(); ++y)
+    for (int x = 0; x < lattice.nx(); ++x) lattice.set_owner(x, y, -1);
+  lattice.update_topology();
+  clock.restart();
+  for (int s = 0; s < steps; ++s) lattice.step();
+  const double fixed_mask = clock.seconds() / steps;
+  // The machine's limit in this run: the sweep moves 2 x 9 values per swept node (AA pattern, in place).
+  const bench::Bandwidth bw = bench::measure_bandwidth(threads);
+  const double bytes_per_node = 18.0 * sizeof(T);
+  const double roofline_step = double(swept) * bytes_per_node / (bw.in_place_gb_s * 1e9);
+  const double per_second = 1.0 / dt_si;
+  std::printf("scene: %s; %d x %d nodes, %zu grains, %zu intact bonds, %zu fluid nodes (%zu swept), threads: %d, "
+              "%s bounce-back, %s\n",
+              what, lattice.nx(), lattice.ny(), grains, bonds, lattice.fluid_nodes(), swept, threads,
+              interpolated ? "interpolated" : "half-way", precision);
+  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
+              "grains %.3f ms\n",
+              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
+              1e3 * t.forces / steps, 1e3 * t.grains / steps);
+  std::printf("grains repainted per step: %.0f of %zu (the others stayed within their margin)\n", t.repainted / steps,
+              grains);
+  std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
+              coupled / fluid_only);
+  std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);
+  std::printf("this machine now: in-place bandwidth %.1f GB/s (triad %.1f) at %d threads: the pure-fluid step's "
+              "roofline %.3f ms (%.0f B per swept node), the step at %.0f %% of it\n",
+              bw.in_place_gb_s, bw.triad_gb_s, threads, 1e3 * roofline_step, bytes_per_node,
+              100.0 * roofline_step / fluid_only);
+  std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
+              per_second * coupled);
+  std::ofstream js(opt.json_path);
+  js << "{\n  \"scene\": \"" << what << "\", \"precision\": \"" << precision << "\", \"interpolated\": "
+     << (interpolated ? "true" : "false") << ", \"grains\": " << grains << ", \"bonds\": " << bonds
+     << ", \"threads\": " << threads
+     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask << ", \"boundary_links\": " << links
+     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
+     << ", \"fluid_s\": " << t.fluid / steps
+     << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
+     << ", \"repainted_per_step\": " << t.repainted / steps
+     << ",\n  \"in_place_gb_s\": " << bw.in_place_gb_s << ", \"triad_gb_s\": " << bw.triad_gb_s
+     << ", \"swept_nodes\": " << swept << ", \"fluid_only_roofline_fraction\": " << roofline_step / fluid_only
+     << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
+  std::printf("JSON: %s\n", opt.json_path.c_str());
+}
+
+// The built-in replica of the paper's dropout scene: its sample, walls and pressures, held at 1 kPa from
+// the first step (no ramp), so the timed steps fall in the start's pressure transient.
+template <class T>
+void bench_replica(const Options& opt) {
   units::UnitInputs in;  // the paper's: d = 3 mm at 10 nodes, c = 10 m/s, nu = 4e-5 m^2/s
   in.pressure_scale_si = 1000.0;
   in.velocity_scale_si = 0.5;
@@ -55,7 +138,7 @@ void bench(bool interpolated, const std::string& json_path) {
   lc.ny = 833;
   lc.omega_plus = u.omega_plus();
   lc.omega_minus = u.omega_minus();
-  lc.interpolated_bounce_back = interpolated;
+  lc.interpolated_bounce_back = opt.interpolated;
   lc.sides[3].type = lbm::SideType::pressure;
   lc.sides[3].density = 1.0 + u.pressure_to_density(1000.0);
   lc.sides[2].type = lbm::SideType::pressure;
@@ -73,66 +156,76 @@ void bench(bool interpolated, const std::string& json_path) {
   cc.dt_si = u.dt_si();
   cc.origin_x_si = cc.origin_y_si = 0.5 * u.dx_si();
   coupling::Coupler<T> coupler(lattice, dem, cc);
-  for (int s = 0; s < 20; ++s) coupler.step();  // warm-up
-  const coupling::CouplingTiming before = coupler.timing();
-  const int steps = 100;
-  Stopwatch clock;
-  for (int s = 0; s < steps; ++s) coupler.step();
-  const double coupled = clock.seconds() / steps;
-  coupling::CouplingTiming t = coupler.timing();
-  t.mapping -= before.mapping, t.topology -= before.topology, t.fluid -= before.fluid;
-  t.forces -= before.forces, t.grains -= before.grains, t.repainted -= before.repainted;
-  // The pure-fluid step with the same mask, frozen.
-  clock.restart();
-  for (int s = 0; s < steps; ++s) lattice.step();
-  const double fluid_only = clock.seconds() / steps;
-  const std::size_t links = lattice.boundary_links();
-  // The same mask as fixed solids (no body owns a node): what the moving links cost over plain bounce-back.
-  for (int y = 0; y < lc.ny; ++y)
-    for (int x = 0; x < lc.nx; ++x) lattice.set_owner(x, y, -1);
-  lattice.update_topology();
-  clock.restart();
-  for (int s = 0; s < steps; ++s) lattice.step();
-  const double fixed_mask = clock.seconds() / steps;
-  const double per_second = 1.0 / u.dt_si();
-  std::printf("scene: %d x %d nodes, %zu grains, %zu bonds, %zu fluid nodes, %d threads, %s bounce-back, %s\n",
-              lc.nx, lc.ny, dem.grains().size(), bonds, lattice.fluid_nodes(), omp_get_max_threads(),
-              interpolated ? "interpolated" : "half-way", precision);
-  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
-              "grains %.3f ms\n",
-              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
-              1e3 * t.forces / steps, 1e3 * t.grains / steps);
-  std::printf("grains repainted per step: %.0f of %zu (the others stayed within their margin)\n", t.repainted / steps,
-              dem.grains().size());
-  std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
-              coupled / fluid_only);
-  std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);
-  std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
-              per_second * coupled);
-  std::ofstream js(json_path);
-  js << "{\n  \"precision\": \"" << precision << "\", \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << dem.grains().size() << ", \"bonds\": " << bonds << ", \"threads\": " << omp_get_max_threads()
-     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask << ", \"boundary_links\": " << links
-     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
-     << ", \"fluid_s\": " << t.fluid / steps
-     << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
-     << ", \"repainted_per_step\": " << t.repainted / steps
-     << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
-  std::printf("JSON: %s\n", json_path.c_str());
+  measure("built-in replica, from its start", [&] { coupler.step(); }, coupler, lattice, dem.grains().size(), bonds,
+          u.dt_si(), opt.interpolated, opt);
+}
+
+// The scene's own model, as `suffosion run` steps it, from its start or from a run's checkpoint.
+template <class T>
+void bench_scene(const scene::SinkholeScene& scene, const Options& opt) {
+  std::ostringstream log;
+  std::unique_ptr<sim::SinkholeModel<T>> model =
+      opt.checkpoint.empty() ? std::make_unique<sim::SinkholeModel<T>>(scene, log)
+                             : sim::model_from_checkpoint<T>(scene, opt.checkpoint, log);
+  if (!model->coupler())
+    throw SceneError(opt.scene, "a dry scene has no fluid to couple", "give a scene with physics.fluid = true");
+  char what[512];
+  std::snprintf(what, sizeof what, "%s at t = %.4f s (step %lld)%s", opt.scene.c_str(), model->time(),
+                static_cast<long long>(model->steps()), opt.checkpoint.empty() ? ", fresh" : ", from its checkpoint");
+  measure(what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem().grains().size(),
+          model->dem().intact_bonds(), model->dt(), model->scene().interpolated_bounce_back, opt);
+}
+
+void run(const Options& opt) {
+  if (opt.scene.empty()) {
+    if (opt.single)
+      bench_replica<float>(opt);
+    else
+      bench_replica<double>(opt);
+    return;
+  }
+  std::ifstream file(opt.scene);
+  if (!file) throw IoError(opt.scene, "cannot read the scene file", "give the path of a sinkhole scene (.toml)");
+  std::stringstream text;
+  text << file.rdbuf();
+  const scene::SinkholeScene scene = scene::read_sinkhole_scene(text.str(), opt.scene);
+  if (scene.precision == "float")
+    bench_scene<float>(scene, opt);
+  else
+    bench_scene<double>(scene, opt);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string json_path = "bench_coupled.json";
-  bool interpolated = false, single = false;
+  Options opt;
   for (int i = 1; i < argc; ++i) {
-    if (std::strcmp(argv[i], "--json") == 0 && i + 1 < argc) json_path = argv[i + 1];
-    if (std::strcmp(argv[i], "--interpolated") == 0) interpolated = true;
-    if (std::strcmp(argv[i], "--float") == 0) single = true;
+    const bool has_value = i + 1 < argc;
+    if (std::strcmp(argv[i], "--json") == 0 && has_value) opt.json_path = argv[++i];
+    else if (std::strcmp(argv[i], "--scene") == 0 && has_value) opt.scene = argv[++i];
+    else if (std::strcmp(argv[i], "--checkpoint") == 0 && has_value) opt.checkpoint = argv[++i];
+    else if (std::strcmp(argv[i], "--interpolated") == 0) opt.interpolated = true;
+    else if (std::strcmp(argv[i], "--float") == 0) opt.single = true;
+    else {
+      std::fprintf(stderr, "bench_coupled: unknown option %s (options: --json FILE, --interpolated, --float, "
+                           "--scene FILE, --checkpoint FILE)\n", argv[i]);
+      return 2;
+    }
   }
-  if (single)
-    bench<float>(interpolated, json_path);
-  else
-    bench<double>(interpolated, json_path);
+  if (!opt.checkpoint.empty() && opt.scene.empty()) {
+    std::fprintf(stderr, "bench_coupled: --checkpoint needs --scene, the scene file the run was made from\n");
+    return 2;
+  }
+  if (!opt.scene.empty() && (opt.interpolated || opt.single)) {
+    std::fprintf(stderr, "bench_coupled: with --scene, the scene's lattice.precision and "
+                         "lattice.interpolated_bounce_back apply; drop --float / --interpolated\n");
+    return 2;
+  }
+  try {
+    run(opt);
+  } catch (const std::exception& e) {  // suffosion::Error says where, what and the fix
+    std::fprintf(stderr, "bench_coupled: %s\n", e.what());
+    return 1;
+  }
   return 0;
 }

@@ -42,6 +42,9 @@ class SinkholeModel {
   const units::UnitSystem* units() const { return units_.get(); }  // null when dry
   const dem::DemSystem& dem() const { return *dem_; }
   const lbm::Lattice<T>* lattice() const { return lattice_.get(); }  // null when dry
+  // The lattice to step on its own (the coupled benchmark's pure-fluid step with the model's mask); the model
+  // is out of step with its fluid after that.
+  lbm::Lattice<T>* mutable_lattice() { return lattice_.get(); }
   const coupling::Coupler<T>* coupler() const { return coupler_.get(); }
   const scene::PackingReport& packing() const { return packing_; }
 

@@ -235,6 +235,39 @@ void write_checkpoint(const std::string& file, const SinkholeModel<T>& model, do
   w.save(file);
 }
 
+// The run's own records at the head of a checkpoint, before the model's state.
+struct CheckpointHead {
+  double wall_s = 0.0;  // wall time of the run up to its checkpoint
+  OutputTiming output_timing;
+  double surface_initial = 0.0;
+  OutputProgress progress;
+};
+
+// Opens the checkpoint `file` of a run of `scene` and reads its head; the reader is left at the model's
+// state. SceneError when the checkpoint was written for another scene (its resolved text differs).
+std::unique_ptr<CheckpointReader> open_checkpoint(const scene::SinkholeScene& scene, const std::string& file,
+                                                  CheckpointHead& head) {
+  auto in = std::make_unique<CheckpointReader>(file);
+  scene::SinkholeScene probe = scene;
+  std::ostringstream quiet;
+  check_sinkhole_scene(probe, quiet);
+  std::string text;
+  in->get(text);
+  if (text != probe.resolved_toml())
+    throw SceneError(scene.source, "the scene differs from the one the checkpoint " + file + " was written with",
+                     "use the same scene file (see scene.resolved.toml beside the checkpoint), or run without --resume");
+  in->get(head.wall_s);
+  in->get(head.output_timing);
+  in->get(head.surface_initial);
+  head.progress.load(*in);
+  return in;
+}
+
+void expect_end_of_checkpoint(const CheckpointReader& in, const std::string& file) {
+  if (!in.done())
+    throw IoError(file, "the checkpoint holds more than this scene's state", "run the scene again without --resume");
+}
+
 template <class T>
 SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRunOptions& opt, std::ostream& log) {
   SinkholeRunResult result;
@@ -242,26 +275,15 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   auto path = [&](const std::string& f) { return (fs::path(opt.out_dir) / f).string(); };
   const std::string checkpoint = path("checkpoint.bin");
   std::unique_ptr<CheckpointReader> resume;
-  OutputProgress resumed;
-  double wall_before = 0.0;  // wall time of the run up to its checkpoint
+  CheckpointHead head;  // wall time, output timing and progress of the run up to its checkpoint
   if (opt.resume) {
-    resume = std::make_unique<CheckpointReader>(checkpoint);
-    scene::SinkholeScene probe = scene;
-    std::ostringstream quiet;
-    check_sinkhole_scene(probe, quiet);
-    std::string text;
-    resume->get(text);
-    if (text != probe.resolved_toml())
-      throw SceneError(scene.source, "the scene differs from the one the checkpoint in " + opt.out_dir + " was written with",
-                       "resume with the same scene file (see scene.resolved.toml there), or run without --resume");
-    resume->get(wall_before);
-    resume->get(result.output_timing);
-    resume->get(result.surface_initial);
-    resumed.load(*resume);
+    resume = open_checkpoint(scene, checkpoint, head);
+    result.output_timing = head.output_timing;
+    result.surface_initial = head.surface_initial;
   }
+  const double wall_before = head.wall_s;
   SinkholeModel<T> model(scene, log, resume.get());
-  if (resume && !resume->done())
-    throw IoError(checkpoint, "the checkpoint holds more than this scene's state", "run the scene again without --resume");
+  if (resume) expect_end_of_checkpoint(*resume, checkpoint);
   const scene::SinkholeScene& sc = model.scene();
   io::write_file_atomic(path("scene.resolved.toml"), sc.resolved_toml());
   if (model.units()) io::write_file_atomic(path("units.txt"), model.units()->report(sc.limits));
@@ -270,7 +292,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   result.grains_initial = model.grains_initial();
   result.lattice_nodes = model.lattice() ? std::size_t(model.lattice()->nx()) * std::size_t(model.lattice()->ny()) : 0;
 
-  Outputs<T> out(model, opt.out_dir, resume ? &resumed : nullptr);
+  Outputs<T> out(model, opt.out_dir, resume ? &head.progress : nullptr);
   const double dt = model.dt();
   const auto total_steps = std::int64_t(std::ceil(sc.duration / dt - 1e-9));
   const auto interval =
@@ -392,6 +414,20 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
 }
 
 }  // namespace
+
+template <class T>
+std::unique_ptr<SinkholeModel<T>> model_from_checkpoint(const scene::SinkholeScene& scene, const std::string& file,
+                                                        std::ostream& log) {
+  CheckpointHead head;
+  const auto in = open_checkpoint(scene, file, head);
+  auto model = std::make_unique<SinkholeModel<T>>(scene, log, in.get());
+  expect_end_of_checkpoint(*in, file);
+  return model;
+}
+template std::unique_ptr<SinkholeModel<float>> model_from_checkpoint(const scene::SinkholeScene&, const std::string&,
+                                                                     std::ostream&);
+template std::unique_ptr<SinkholeModel<double>> model_from_checkpoint(const scene::SinkholeScene&, const std::string&,
+                                                                      std::ostream&);
 
 SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunOptions& opt, std::ostream& log) {
   return sc.precision == "float" ? run_model<float>(sc, opt, log) : run_model<double>(sc, opt, log);

@@ -6,10 +6,12 @@
 #include <atomic>
 #include <cstdint>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
 #include "coupling/coupler.hpp"
 #include "scene/sinkhole_scene.hpp"
+#include "sim/sinkhole_model.hpp"
 
 namespace suffosion::sim {
 
@@ -46,5 +48,12 @@ struct SinkholeRunResult {
 };
 
 SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene scene, const SinkholeRunOptions& options, std::ostream& log);
+
+// The model held in a run's checkpoint `file` (out_dir/checkpoint.bin), for a program that steps it on its
+// own (the coupled benchmark on a run's state); the run's own records at the file's head are read past.
+// SceneError when the checkpoint was written for another scene; T must be the scene's lattice precision.
+template <class T>
+std::unique_ptr<SinkholeModel<T>> model_from_checkpoint(const scene::SinkholeScene& scene, const std::string& file,
+                                                        std::ostream& log);
 
 }  // namespace suffosion::sim

@@ -217,6 +217,33 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
 }
 
+TEST_CASE("a run's checkpoint gives back its model for a program to step on its own",
+          "[regression][sinkhole][checkpoint]") {
+  scene::SinkholeScene s = short_demo(0.006);
+  const auto whole = run(s, "suffosion_test_model_whole");
+  REQUIRE(whole.status == "finished");
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_model_piece";
+  fs::remove_all(out);
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = out.string();
+  opt.stop_at_step = 157;
+  std::ostringstream log;
+  REQUIRE(sim::run_sinkhole_scene(s, opt, log).status == "interrupted");
+  const std::string checkpoint = (out / "checkpoint.bin").string();
+
+  // What bench_coupled --checkpoint does: the model at step 157, stepped to the end, is the whole run's.
+  const auto model = sim::model_from_checkpoint<double>(s, checkpoint, log);
+  CHECK(model->steps() == 157);
+  while (model->steps() < whole.steps) model->step();
+  CHECK(model->surface_level() == whole.surface_final);
+  CHECK(model->eroded_mass() == whole.eroded_mass);
+  CHECK(model->dem().grains().size() == whole.grains_final);
+
+  scene::SinkholeScene other = s;
+  other.inlet_pressure = 900.0;
+  CHECK_THROWS_WITH(sim::model_from_checkpoint<double>(other, checkpoint, log), Catch::Contains("differs"));
+}
+
 TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {
   // The fluid's loads on the grains are summed in an order the lattice fixes (lbm/body_loads.hpp), so the
   // rows each thread sweeps, which follow the measured sweep times, change no result. (Summed per thread,

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "analysis/ensemble.hpp"
 #include "analysis/sinkhole_analysis.hpp"
 #include "io/plot.hpp"
 #include "dem/stress.hpp"
@@ -65,15 +66,62 @@ std::string default_store(const std::string& out_dir) {
 namespace {
 
 // The erosion analysis of a run folder, stored with the run.
-void analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
-  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
+data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
+  data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
   store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.numbers());
   std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
+  return a;
 }
 
 // Set by SIGINT / SIGTERM while a run is going: the run stops after its step and is stored as interrupted.
 std::atomic<bool> stop_requested{false};
 extern "C" void request_stop(int) { stop_requested.store(true); }
+
+// A new run of sinkhole scene `s` in `dir`, in status running; returns its id.
+std::int64_t begin_sinkhole_run(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
+  return store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
+}
+
+// Runs (or, with `resume`, continues) sinkhole scene `s` in `dir` as run `id` of `store`, and stores how it
+// ended: its status, scalar results and time series. A run that throws is stored as failed before the
+// error goes on. Notes, and the progress bar on a terminal, go to standard output.
+sim::SinkholeRunResult run_into_store(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir,
+                                      std::int64_t id, bool resume) {
+  sim::SinkholeRunResult r;
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = dir;
+  opt.resume = resume;
+  opt.progress = true;
+  opt.stop = &stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    r = sim::run_sinkhole_scene(s, opt, std::cout);
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  if (r.status == "failed") {
+    store.end_run(id, "failed", r.message, r.wall_s, {});
+    return r;
+  }
+  std::vector<std::string> quantities;
+  std::vector<std::vector<double>> rows;
+  data::read_series_csv(dir + "/timeseries.csv", quantities, rows);
+  store.add_series(id, quantities, rows);
+  store.end_run(id, r.status, r.message, r.wall_s,
+                {{"eroded_mass_kg_m", r.eroded_mass},
+                 {"bonds_broken", double(r.bonds_broken)},
+                 {"bonds_initial", double(r.bonds_initial)},
+                 {"grains_initial", double(r.grains_initial)},
+                 {"grains_final", double(r.grains_final)},
+                 {"surface_initial_m", r.surface_initial},
+                 {"surface_final_m", r.surface_final},
+                 {"damage_front_m", r.front_height},
+                 {"bond_strength_n_m", r.bond_strength},
+                 {"simulated_s", r.simulated}});
+  return r;
+}
 
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, bool resume, const scene::Settings& settings) {
@@ -98,44 +146,15 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
                        "run the scene again without --resume");
     store.reopen_run(id);
   } else {
-    id = store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
+    id = begin_sinkhole_run(store, s, dir);
   }
   std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
             << store.path() << (resume ? " (resumed)" : "") << "\n";
-  sim::SinkholeRunOptions opt;
-  opt.out_dir = dir;
-  opt.resume = resume;
-  opt.progress = true;
-  opt.stop = &stop_requested;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  sim::SinkholeRunResult r;
-  try {
-    r = sim::run_sinkhole_scene(s, opt, std::cout);
-  } catch (const std::exception& e) {
-    store.end_run(id, "failed", e.what(), 0.0, {});
-    throw;
-  }
+  const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
   if (r.status == "failed") {
-    store.end_run(id, "failed", r.message, r.wall_s, {});
     std::cerr << "error: " << r.message << "\n";
     return 4;
   }
-  std::vector<std::string> quantities;
-  std::vector<std::vector<double>> rows;
-  data::read_series_csv(dir + "/timeseries.csv", quantities, rows);
-  store.add_series(id, quantities, rows);
-  store.end_run(id, r.status, r.message, r.wall_s,
-                {{"eroded_mass_kg_m", r.eroded_mass},
-                 {"bonds_broken", double(r.bonds_broken)},
-                 {"bonds_initial", double(r.bonds_initial)},
-                 {"grains_initial", double(r.grains_initial)},
-                 {"grains_final", double(r.grains_final)},
-                 {"surface_initial_m", r.surface_initial},
-                 {"surface_final_m", r.surface_final},
-                 {"damage_front_m", r.front_height},
-                 {"bond_strength_n_m", r.bond_strength},
-                 {"simulated_s", r.simulated}});
   std::printf("%s: %.4g s simulated in %.3g s wall (%lld steps)\n", r.status.c_str(), r.simulated, r.wall_s,
               (long long)r.steps);
   analyse_and_store(store, id, dir);
@@ -148,7 +167,115 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   return r.status == "finished" ? 0 : 5;
 }
 
+// One seed of an ensemble in `dir`: a finished run of the same scene there is kept (an ensemble run again
+// goes on where it stopped), an interrupted one with its checkpoint is resumed, any other run of this scene
+// there is run again; a folder holding another scene's run is refused. Returns the member with its
+// status: "finished", "failed" or "interrupted".
+struct Seeded {
+  data::EnsembleMember member;
+  std::string status, message;
+};
+Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
+  const std::string hash = data::ResultsStore::hash(s.resolved_toml());
+  std::error_code ec;
+  const data::RunRow* last = nullptr;
+  const std::vector<data::RunRow> rows = store.runs();
+  for (const auto& row : rows)
+    if (std::filesystem::equivalent(row.out_dir, dir, ec)) last = &row;
+  if (last && last->scene_hash != hash && last->status == "finished")
+    throw SceneError(dir, "holds run " + std::to_string(last->id) + " of another scene (its scene.resolved.toml)",
+                     "give the ensemble another --out, or move that folder away");
+  Seeded out;
+  std::int64_t id = -1;
+  if (last && last->scene_hash == hash && last->status == "finished") {
+    id = last->id;
+    out.status = "finished";
+    std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept\n";
+  } else {
+    const bool resume = last && last->scene_hash == hash && last->status == "interrupted" &&
+                        std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin");
+    if (resume) {
+      id = last->id;
+      store.reopen_run(id);
+    } else {
+      id = begin_sinkhole_run(store, s, dir);
+    }
+    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir << (resume ? " (resumed)" : "") << "\n";
+    const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
+    out.status = r.status, out.message = r.message;
+  }
+  const std::map<std::string, double> results = store.results(id);
+  auto result = [&](const char* key) {
+    const auto it = results.find(key);
+    return it == results.end() ? NAN : it->second;
+  };
+  data::EnsembleMember& m = out.member;
+  m.seed = s.seed;
+  m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
+  m.eroded_mass = result("eroded_mass_kg_m");
+  for (const auto& row : store.runs())
+    if (row.id == id) m.wall_s = row.wall_s;
+  if (out.status != "finished") return out;
+  const data::SinkholeAnalysis a = analyse_and_store(store, id, dir);
+  m.regime = a.regime.regime;
+  m.confidence = a.regime.confidence;
+  m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
+  m.lambda = a.regime.onset.found && a.lambda().found ? a.lambda().width : NAN;
+  return out;
+}
+
 }  // namespace
+
+int run_ensemble(const EnsembleOptions& o) {
+  std::ifstream in(o.scene_path);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (scene::scene_kind(text.str(), o.scene_path, o.settings) != "sinkhole")
+    throw SceneError(o.scene_path, "an ensemble runs a sinkhole scene on several packings",
+                     "give a scene with [scene] kind = \"sinkhole\"");
+  const scene::SinkholeScene base = scene::read_sinkhole_scene(text.str(), o.scene_path, o.settings);
+  const std::string root = o.out_dir.empty() ? "out/" + base.name + "_ensemble" : o.out_dir;
+  std::filesystem::create_directories(root);
+  data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
+  std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(),
+              o.scene_path.c_str(), (unsigned long long)o.first_seed,
+              (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1), root.c_str(), store.path().c_str());
+  std::vector<data::EnsembleMember> members;
+  std::vector<std::string> failed;
+  for (int k = 0; k < o.seeds; ++k) {
+    scene::SinkholeScene s = base;
+    s.seed = o.first_seed + std::uint64_t(k);
+    const std::string dir = (std::filesystem::path(root) / ("seed_" + std::to_string(s.seed))).string();
+    const Seeded r = run_seed(store, s, dir);
+    if (r.status == "interrupted") {
+      std::printf("interrupted at seed %llu: `suffosion ensemble` with the same arguments goes on from there\n",
+                  (unsigned long long)s.seed);
+      return 5;
+    }
+    if (r.status == "failed") {
+      failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message);
+      continue;
+    }
+    members.push_back(r.member);
+  }
+  const data::EnsembleSummary sum = data::summarise_ensemble(members);
+  data::write_ensemble_report(root, base.name, base.height, members, sum);
+  std::printf("\n%6s %7s %15s %10s %10s %10s %9s %12s %9s\n", "seed", "grains", "regime", "confidence", "t0 s",
+              "lambda m", "lambda/H", "eroded kg/m", "wall s");
+  for (const data::EnsembleMember& m : members)
+    std::printf("%6llu %7zu %15s %10.2f %10.4g %10.4g %9.3f %12.4g %9.1f\n", (unsigned long long)m.seed, m.grains,
+                analysis::regime_name(m.regime), m.confidence, m.t0, m.lambda, m.lambda / base.height, m.eroded_mass,
+                m.wall_s);
+  for (const std::string& f : failed) std::printf("failed, left out: %s\n", f.c_str());
+  std::printf("runs per regime:");
+  for (int r = 0; r < 4; ++r) std::printf("%s %s %zu", r ? "," : "", analysis::regime_name(analysis::Regime(r)), sum.count[r]);
+  if (sum.majority == analysis::Regime::undecided)
+    std::printf("; no regime has more than half of the %zu runs\n", sum.runs);
+  else
+    std::printf("; majority: %s (%.0f %%)\n", analysis::regime_name(sum.majority), 100.0 * sum.majority_share);
+  std::printf("report: %s/ensemble.md, %s/ensemble.csv\n", root.c_str(), root.c_str());
+  return failed.empty() ? 0 : 4;
+}
 
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
               const scene::Settings& settings) {

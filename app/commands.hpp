@@ -28,6 +28,17 @@ int verify_calibration(bool long_form);
 // t0, lambda and wall time. Default scene: data/scenes/small_sinkhole.toml, or paper_dropout.toml (--long).
 int verify_sinkhole(const std::string& scene_path, bool long_form);
 
+// An ensemble (data/analysis/ensemble.hpp): a sinkhole scene run on the packings of `seeds` seeds from
+// `first_seed`, into <out_dir>/seed_N, each run stored and analysed; ensemble.md and ensemble.csv in out_dir
+// give the regime per seed, the runs per regime and t0 and lambda over the seeds.
+struct EnsembleOptions {
+  std::string scene_path, out_dir, store_path;  // out_dir default: out/<scene name>_ensemble
+  int seeds = 4;
+  std::uint64_t first_seed = 1;
+  scene::Settings settings;
+};
+int run_ensemble(const EnsembleOptions& options);
+
 struct SampleOptions {
   double length = 0.40, height = 0.135, radius = 1.5e-3, strength = 10.0;
   std::uint64_t seed = 1;

@@ -65,6 +65,15 @@ int main(int argc, char** argv) {
   verify_sinkhole->add_flag("--long", long_form, "The paper's dropout scene (hours) instead of the small scene");
   verify_sinkhole->add_option("--scene", ladder_scene, "Another sinkhole scene")->check(CLI::ExistingFile);
 
+  suffosion::app::EnsembleOptions ens;
+  auto* ensemble = app.add_subcommand("ensemble", "Run a sinkhole scene on several packings (seeds): regime per seed and over them");
+  ensemble->add_option("scene", ens.scene_path, "Sinkhole scene file (TOML)")->required()->check(CLI::ExistingFile);
+  ensemble->add_option("--seeds", ens.seeds, "Number of packings")->capture_default_str()->check(CLI::Range(1, 1000));
+  ensemble->add_option("--first-seed", ens.first_seed, "sample.seed of the first packing")->capture_default_str();
+  ensemble->add_option("--out", ens.out_dir, "Output folder (default: out/<scene name>_ensemble), a seed_N folder per run");
+  ensemble->add_option("--store", ens.store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  ensemble->add_option("--set", ens.settings, "table.key=value over the scene file (as for run)");
+
   suffosion::app::SampleOptions sample_opt;
   auto* sample = app.add_subcommand("sample", "Deposit, trim and bond a cover-soil sample (DEM only: no fluid)");
   sample->add_option("--length", sample_opt.length, "Sample length L (m)")->capture_default_str()->check(CLI::PositiveNumber);
@@ -107,6 +116,7 @@ int main(int argc, char** argv) {
     if (*verify_calibration) return suffosion::app::verify_calibration(long_form);
     if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
+    if (*ensemble) return suffosion::app::run_ensemble(ens);
     if (*calibrate) return suffosion::app::calibrate(cal);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -266,3 +266,52 @@ TEST_CASE("suffosion run runs a traction test scene; a typo in a lab test scene 
   CHECK(refused.code == 2);
   CHECK_THAT(refused.output, Catch::Contains("shear.normal_stress"));
 }
+
+TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished seeds and refuses another scene's folder",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_ensemble";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  const std::string args = "ensemble " + scene + " --set run.duration=0.01 --out " + (dir / "e").string();
+  const Outcome first = run(args + " --seeds 2");
+  REQUIRE(first.code == 0);
+  CHECK_THAT(first.output, Catch::Contains("runs per regime:"));
+  auto rows = [&] {
+    std::ifstream in(dir / "e" / "ensemble.csv");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const std::vector<std::string> two = rows();
+  REQUIRE(two.size() == 3);  // the header and seeds 1 and 2
+  CHECK(two[1].rfind("1,", 0) == 0);
+  CHECK(two[2].rfind("2,", 0) == 0);
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string grains1 = text(dir / "e" / "seed_1" / "grains_000000.vtp");
+  CHECK(!grains1.empty());
+  CHECK(grains1 != text(dir / "e" / "seed_2" / "grains_000000.vtp"));  // two packings, not one twice
+  CHECK(fs::exists(dir / "e" / "ensemble.md"));
+  CHECK(fs::exists(dir / "e" / "seed_2" / "analysis.md"));
+
+  // Again with a third seed: the two finished runs are kept, not run again, and their rows are the same.
+  const Outcome again = run(args + " --seeds 3");
+  REQUIRE(again.code == 0);
+  CHECK_THAT(again.output, Catch::Contains("seed 1: run 1") && Catch::Contains("finished before; kept") &&
+                               Catch::Contains("seed 3: run 3 ->"));
+  const std::vector<std::string> three = rows();
+  REQUIRE(three.size() == 4);
+  CHECK(three[1].substr(0, three[1].rfind(',')) == two[1].substr(0, two[1].rfind(',')));  // all but the wall time
+  const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
+  CHECK_THAT(list.output, Catch::Contains("3 runs"));
+
+  // Another scene into the same folders is refused, and nothing there is overwritten.
+  const Outcome other = run(args + " --seeds 1 --set sample.cohesion_number=20");
+  CHECK(other.code == 2);
+  CHECK_THAT(other.output, Catch::Contains("another scene") && Catch::Contains("--out"));
+  CHECK(rows() == three);
+}

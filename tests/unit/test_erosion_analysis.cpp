@@ -1,11 +1,13 @@
 // The erosion analysis on synthetic inputs whose answer is known: a surface with a known break time, a
-// profile with a known width, three regime histories, and the solid-fraction sampler on a known packing.
+// profile with a known width, three regime histories, the solid-fraction sampler on a known packing, and an
+// ensemble's summary over runs whose regimes are given.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
+#include "analysis/ensemble.hpp"
 #include "analysis/erosion.hpp"
 #include "analysis/profiles.hpp"
 
@@ -281,4 +283,47 @@ TEST_CASE("the intact-bond profiles count each unbroken bond at its midpoint, pe
   const double column_area = p.bin * (p.column_x1 - p.column_x0), across_area = p.bin * p.cover_height;
   for (std::size_t b = 0; b < 10; ++b) CHECK(prof.column_bonds[b] * column_area == Approx(b < 5 ? 20.0 : 10.0));
   for (std::size_t b = 0; b < 20; ++b) CHECK(prof.across_bonds[b] * across_area == Approx(b < 10 ? 10.0 : 20.0));
+}
+
+TEST_CASE("an ensemble's summary counts the runs per regime and takes a majority only over half", "[unit][analysis]") {
+  using analysis::Regime;
+  auto member = [](std::uint64_t seed, Regime r, double t0, double lambda) {
+    data::EnsembleMember m;
+    m.seed = seed, m.regime = r, m.t0 = t0, m.lambda = lambda, m.eroded_mass = double(seed);
+    return m;
+  };
+  std::vector<data::EnsembleMember> runs = {member(1, Regime::dropout, 0.5, 0.18), member(2, Regime::dropout, 0.7, 0.14),
+                                            member(3, Regime::stable_cavity, NAN, NAN),
+                                            member(4, Regime::dropout, 0.6, NAN)};
+  const data::EnsembleSummary s = data::summarise_ensemble(runs);
+  CHECK(s.runs == 4);
+  CHECK(s.count[int(Regime::dropout)] == 3);
+  CHECK(s.count[int(Regime::stable_cavity)] == 1);
+  CHECK(s.majority == Regime::dropout);
+  CHECK(s.majority_share == Approx(0.75));
+  // t0 over the three that have one: mean 0.6, sample sd 0.1, range 0.5 to 0.7; lambda over two.
+  CHECK(s.t0.count == 3);
+  CHECK(s.t0.mean == Approx(0.6));
+  CHECK(s.t0.sd == Approx(0.1));
+  CHECK(s.t0.min == Approx(0.5));
+  CHECK(s.t0.max == Approx(0.7));
+  CHECK(s.lambda.count == 2);
+  CHECK(s.lambda.mean == Approx(0.16));
+  CHECK(s.eroded_mass.mean == Approx(2.5));
+
+  // Two against two: no majority.
+  runs[3].regime = Regime::stable_cavity;
+  const data::EnsembleSummary split = data::summarise_ensemble(runs);
+  CHECK(split.majority == Regime::undecided);
+  CHECK(split.majority_share == 0.0);
+  // A majority of undecided runs is no regime either, but is counted as what it is.
+  for (auto& m : runs) m.regime = Regime::undecided;
+  const data::EnsembleSummary unsure = data::summarise_ensemble(runs);
+  CHECK(unsure.count[int(Regime::undecided)] == 4);
+  CHECK(unsure.majority == Regime::undecided);
+  CHECK(unsure.majority_share == 0.0);
+  // One value: no spread; none: NaN.
+  CHECK(data::spread_of({2.0}).sd == 0.0);
+  CHECK(data::spread_of({NAN}).count == 0);
+  CHECK(std::isnan(data::spread_of({}).mean));
 }

@@ -1,0 +1,53 @@
+#pragma once
+// An ensemble: one sinkhole scene run on several packings (sample.seed = first .. first + n - 1, everything
+// else the same). The packing alone decides which side of a regime frontier a cover falls on (README, "The
+// paper's three cases", session 11: the paper's dropout scene drops out on one packing of four), so a
+// regime at a point of the parameter space is a distribution over packings, not one run's call. This
+// summarises the runs' own analyses (data/analysis/sinkhole_analysis.hpp): how many runs fell in each
+// regime, the regime of a strict majority, and t0 and lambda over the runs that have them.
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "analysis/erosion.hpp"
+
+namespace suffosion::data {
+
+// One run of an ensemble, as its analysis left it.
+struct EnsembleMember {
+  std::uint64_t seed = 0;
+  std::size_t grains = 0;  // of the packing, before any erosion
+  analysis::Regime regime = analysis::Regime::undecided;
+  double confidence = 0.0;
+  double t0 = NAN;      // s; NaN: the surface did not cave in
+  double lambda = NAN;  // m, at t0; NaN: no t0, or no zone over the threshold
+  double eroded_mass = 0.0;  // kg/m at the end
+  double wall_s = 0.0;
+};
+
+// Mean, sample standard deviation (0 for one value) and range of the values that are not NaN.
+struct SpreadOf {
+  std::size_t count = 0;
+  double mean = NAN, sd = NAN, min = NAN, max = NAN;
+};
+SpreadOf spread_of(const std::vector<double>& values);
+
+struct EnsembleSummary {
+  std::size_t runs = 0;
+  std::size_t count[4] = {0, 0, 0, 0};  // runs per analysis::Regime, in its order
+  // The regime of more than half of the runs; undecided when no regime has that (a split ensemble) or when
+  // undecided runs are the majority.
+  analysis::Regime majority = analysis::Regime::undecided;
+  double majority_share = 0.0;  // fraction of the runs in the majority regime (0 when split)
+  SpreadOf t0, lambda, eroded_mass;
+};
+
+EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members);
+
+// ensemble.md (the table per seed and the summary, with the scene and its cover height) and ensemble.csv
+// (one row per seed) in `dir`; written atomically.
+void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,
+                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary);
+
+}  // namespace suffosion::data

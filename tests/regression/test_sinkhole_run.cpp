@@ -153,7 +153,7 @@ TEST_CASE("the sample is the same packing at every lattice speed and resolution"
                                                                   Catch::Contains("lower sample.deposition_step"));
 }
 
-TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit",
+TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterrupted one bit for bit and so does its checkpoint's model",
           "[regression][sinkhole][checkpoint]") {
   scene::SinkholeScene s = short_demo(0.006);
   const auto whole = run(s, "suffosion_test_whole");
@@ -168,6 +168,21 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   const auto first = sim::run_sinkhole_scene(s, opt, log);
   REQUIRE(first.status == "interrupted");
   REQUIRE(fs::exists(out / "checkpoint.bin"));
+
+  // The checkpoint's model alone, as bench_coupled --checkpoint reads it: at step 157, and stepped to the
+  // end it is the whole run's; another scene's checkpoint is refused.
+  {
+    const std::string checkpoint = (out / "checkpoint.bin").string();
+    const auto model = sim::model_from_checkpoint<double>(s, checkpoint, log);
+    CHECK(model->steps() == 157);
+    while (model->steps() < whole.steps) model->step();
+    CHECK(model->surface_level() == whole.surface_final);
+    CHECK(model->eroded_mass() == whole.eroded_mass);
+    CHECK(model->dem().grains().size() == whole.grains_final);
+    scene::SinkholeScene changed = s;
+    changed.inlet_pressure = 900.0;
+    CHECK_THROWS_WITH(sim::model_from_checkpoint<double>(changed, checkpoint, log), Catch::Contains("differs"));
+  }
   opt.stop_at_step = -1;
   opt.resume = true;
   const int threads = omp_get_max_threads();
@@ -215,33 +230,6 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
     f.put('\x5a');
   }
   CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
-}
-
-TEST_CASE("a run's checkpoint gives back its model for a program to step on its own",
-          "[regression][sinkhole][checkpoint]") {
-  scene::SinkholeScene s = short_demo(0.006);
-  const auto whole = run(s, "suffosion_test_model_whole");
-  REQUIRE(whole.status == "finished");
-  const fs::path out = fs::temp_directory_path() / "suffosion_test_model_piece";
-  fs::remove_all(out);
-  sim::SinkholeRunOptions opt;
-  opt.out_dir = out.string();
-  opt.stop_at_step = 157;
-  std::ostringstream log;
-  REQUIRE(sim::run_sinkhole_scene(s, opt, log).status == "interrupted");
-  const std::string checkpoint = (out / "checkpoint.bin").string();
-
-  // What bench_coupled --checkpoint does: the model at step 157, stepped to the end, is the whole run's.
-  const auto model = sim::model_from_checkpoint<double>(s, checkpoint, log);
-  CHECK(model->steps() == 157);
-  while (model->steps() < whole.steps) model->step();
-  CHECK(model->surface_level() == whole.surface_final);
-  CHECK(model->eroded_mass() == whole.eroded_mass);
-  CHECK(model->dem().grains().size() == whole.grains_final);
-
-  scene::SinkholeScene other = s;
-  other.inlet_pressure = 900.0;
-  CHECK_THROWS_WITH(sim::model_from_checkpoint<double>(other, checkpoint, log), Catch::Contains("differs"));
 }
 
 TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {

@@ -168,8 +168,9 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 }
 
 // One seed of an ensemble in `dir`: a finished run of the same scene there is kept (an ensemble run again
-// goes on where it stopped), an interrupted one with its checkpoint is resumed, any other run of this scene
-// there is run again; a folder holding another scene's run is refused. Returns the member with its
+// goes on where it stopped), an interrupted or killed one with its checkpoint is resumed, any other run of
+// this scene there (failed, or without a checkpoint) is run again; a folder holding another scene's
+// finished run is refused. Returns the member with its
 // status: "finished", "failed" or "interrupted".
 struct Seeded {
   data::EnsembleMember member;
@@ -192,7 +193,9 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
     out.status = "finished";
     std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept\n";
   } else {
-    const bool resume = last && last->scene_hash == hash && last->status == "interrupted" &&
+    // Interrupted, or killed while running (its status never left "running"): on from its last checkpoint.
+    const bool resume = last && last->scene_hash == hash &&
+                        (last->status == "interrupted" || last->status == "running") &&
                         std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin");
     if (resume) {
       id = last->id;
@@ -259,7 +262,7 @@ int run_ensemble(const EnsembleOptions& o) {
     members.push_back(r.member);
   }
   const data::EnsembleSummary sum = data::summarise_ensemble(members);
-  data::write_ensemble_report(root, base.name, base.height, members, sum);
+  data::write_ensemble_report(root, base.name, base.height, members, sum, failed);
   std::printf("\n%6s %7s %15s %10s %10s %10s %9s %12s %9s\n", "seed", "grains", "regime", "confidence", "t0 s",
               "lambda m", "lambda/H", "eroded kg/m", "wall s");
   for (const data::EnsembleMember& m : members)

@@ -17,7 +17,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 

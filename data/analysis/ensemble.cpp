@@ -65,7 +65,8 @@ std::string spread_text(const SpreadOf& s, const char* unit) {
 }  // namespace
 
 void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,
-                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary) {
+                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
+                           const std::vector<std::string>& failed) {
   std::ostringstream csv;
   csv << "seed,grains,regime,confidence,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,wall_s\n";
   csv << std::setprecision(8);
@@ -97,6 +98,10 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
      << " |\n| t0 | " << spread_text(summary.t0, "s") << " |\n| lambda at t0 | " << spread_text(summary.lambda, "m")
      << (summary.lambda.count ? " = " + number(summary.lambda.mean / cover_height, 3) + " H" : std::string())
      << " |\n| eroded mass at the end | " << spread_text(summary.eroded_mass, "kg/m") << " |\n";
+  if (!failed.empty()) {
+    md << "\nLeft out, the run failed (its folder holds FAILED.txt):\n\n";
+    for (const std::string& f : failed) md << "- " << f << "\n";
+  }
   io::write_file_atomic(dir + "/ensemble.md", md.str());
 }
 

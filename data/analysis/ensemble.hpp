@@ -45,9 +45,10 @@ struct EnsembleSummary {
 
 EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members);
 
-// ensemble.md (the table per seed and the summary, with the scene and its cover height) and ensemble.csv
-// (one row per seed) in `dir`; written atomically.
+// ensemble.md (the table per seed and the summary, with the scene and its cover height, and the runs left
+// out: `failed`, one line each) and ensemble.csv (one row per seed) in `dir`; written atomically.
 void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,
-                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary);
+                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
+                           const std::vector<std::string>& failed);
 
 }  // namespace suffosion::data

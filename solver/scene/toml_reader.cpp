@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include "core/error.hpp"
@@ -27,11 +28,20 @@ namespace {
 constexpr const char* settings_source = "--set";
 
 std::string where(const std::string& source, const toml::node& node, const std::string& key) {
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict, its bug 105329) on string + string chains
+  // once this is inlined.
   const auto& src = node.source();
-  if (src.path && *src.path == settings_source) return std::string(settings_source) + " " + key;
-  std::string at = source;
-  if (src.begin.line > 0) at += ":" + std::to_string(src.begin.line);
-  return at + ": " + key;
+  std::string at;
+  if (src.path && *src.path == settings_source) {
+    at = settings_source;
+    at += ' ';
+  } else {
+    at = source;
+    if (src.begin.line > 0) at += ":" + std::to_string(src.begin.line);
+    at += ": ";
+  }
+  at += key;
+  return at;
 }
 std::string show(double v) {
   std::ostringstream s;
@@ -41,8 +51,16 @@ std::string show(double v) {
 }
 }  // namespace
 
-TableReader::TableReader(const toml::table* table, std::string path, std::string source)
-    : table_(table), path_(std::move(path)), source_(std::move(source)) {}
+// The first unknown key met, with the keys each table was read for (table path -> keys).
+struct KeyRegistry {
+  std::map<std::string, std::set<std::string>> read;
+  bool has_unknown = false;
+  std::string unknown_where, unknown_table, unknown_key;
+};
+
+TableReader::TableReader(const toml::table* table, std::string path, std::string source,
+                         std::shared_ptr<KeyRegistry> keys)
+    : table_(table), path_(std::move(path)), source_(std::move(source)), keys_(std::move(keys)) {}
 
 bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
 
@@ -169,7 +187,7 @@ TableReader TableReader::table(const std::string& key) {
   if (node && !node->is_table())
     throw SceneError(where(source_, *node, key_path(key)), "expected a table",
                      "write it as a [" + key_path(key) + "] section");
-  return TableReader(node ? node->as_table() : nullptr, key_path(key), source_);
+  return TableReader(node ? node->as_table() : nullptr, key_path(key), source_, keys_);
 }
 
 std::vector<TableReader> TableReader::array_of_tables(const std::string& key) {
@@ -186,20 +204,38 @@ std::vector<TableReader> TableReader::array_of_tables(const std::string& key) {
 }
 
 void TableReader::finish() const {
-  if (!table_) return;
-  for (const auto& [k, v] : *table_) {
-    const std::string key(k.str());
-    if (read_.count(key)) continue;
-    std::string nearest;
-    std::size_t best = 4;  // suggest only close matches
-    for (const auto& known : read_) {
-      const std::size_t d = edit_distance(key, known);
-      if (d < best) best = d, nearest = known;
-    }
-    throw SceneError(where(source_, v, key_path(key)), "unknown key",
-                     nearest.empty() ? "remove it (see the README for the keys of this table)"
-                                     : "did you mean " + key_path(nearest) + "?");
+  std::string unknown;  // the first key of this table nobody read
+  const toml::node* at = nullptr;
+  if (table_)
+    for (const auto& [k, v] : *table_)
+      if (!read_.count(std::string(k.str()))) {
+        unknown = std::string(k.str()), at = &v;
+        break;
+      }
+  KeyRegistry local;
+  KeyRegistry& keys = keys_ ? *keys_ : local;
+  keys.read[path_].insert(read_.begin(), read_.end());
+  if (at && !keys.has_unknown) {
+    keys.has_unknown = true;
+    keys.unknown_where = where(source_, *at, key_path(unknown));
+    keys.unknown_table = path_, keys.unknown_key = unknown;
   }
+  const bool last = !keys_ || path_.empty();  // a lone table, or the document's root: every table is known
+  if (!last || !keys.has_unknown) return;
+  auto path_of = [](const std::string& table, const std::string& key) { return table.empty() ? key : table + "." + key; };
+  // A key of that name in another table first (a key in the wrong table), then a close one in its own.
+  std::string fix = "remove it (see the README for the keys of this table)";
+  std::size_t best = 4;  // suggest only close matches
+  for (const auto& known : keys.read[keys.unknown_table]) {
+    const std::size_t d = edit_distance(keys.unknown_key, known);
+    if (d < best) best = d, fix = "did you mean " + path_of(keys.unknown_table, known) + "?";
+  }
+  for (const auto& [table, names] : keys.read)
+    if (table != keys.unknown_table && names.count(keys.unknown_key)) {
+      fix = "it is a key of the [" + table + "] table: write " + path_of(table, keys.unknown_key);
+      break;
+    }
+  throw SceneError(keys.unknown_where, "unknown key", fix);
 }
 
 Document::Document() = default;
@@ -256,6 +292,6 @@ Document Document::from_text(const std::string& text, const std::string& source_
   return d;
 }
 
-TableReader Document::root() { return TableReader(table_.get(), "", source_); }
+TableReader Document::root() { return TableReader(table_.get(), "", source_, std::make_shared<KeyRegistry>()); }
 
 }  // namespace suffosion::scene

@@ -14,11 +14,17 @@
 
 namespace suffosion::scene {
 
+// The keys every table of one document was read for, shared by its TableReaders, so that a key put in
+// the wrong table is pointed to the table it belongs to (toml_reader.cpp).
+struct KeyRegistry;
+
 // A view of one table of a scene file that remembers which keys were read, so that finish() can refuse
 // the keys nobody asked for (a typo must not be silently ignored).
 class TableReader {
  public:
-  TableReader(const toml::table* table, std::string path, std::string source);
+  // `keys`: the document's registry (Document::root passes it on to the tables); null for a lone table.
+  TableReader(const toml::table* table, std::string path, std::string source,
+              std::shared_ptr<KeyRegistry> keys = nullptr);
 
   bool has(const std::string& key) const;
   double number(const std::string& key, double fallback, double min, double max);
@@ -33,7 +39,9 @@ class TableReader {
   TableReader table(const std::string& key);  // a missing table reads as empty
   std::vector<TableReader> array_of_tables(const std::string& key);
 
-  // Throws SceneError for the first key of this table that was never read.
+  // Refuses the first key of this table that was never read (SceneError: the key, and the nearest key
+  // of its table or the table where a key of that name was read). The tables of a document defer it to
+  // the root's finish(), which readers call last, so that the hint knows every table's keys.
   void finish() const;
   const std::string& path() const { return path_; }
 
@@ -44,6 +52,7 @@ class TableReader {
   const toml::table* table_;
   std::string path_, source_;
   std::set<std::string> read_;
+  std::shared_ptr<KeyRegistry> keys_;
 };
 
 // A whole scene document, parsed from text (a file's contents or embedded defaults), settings applied.

@@ -48,4 +48,11 @@ TEST_CASE("a bad sinkhole scene is refused with its key", "[unit][scene]") {
   std::string floating = text;
   floating.replace(floating.find("density = 1000.0"), 16, "density = 3000.0");
   CHECK_THROWS_WITH(read_sinkhole_scene(floating, "f.toml"), Catch::Contains("float"));
+  // A key of another table, put in the wrong one (here by --set; the [dem] table is read after [sample]):
+  // the error says where it belongs.
+  CHECK_THROWS_WITH(read_sinkhole_scene(text, "m.toml", {"sample.moment_arm=0.35e-3"}),
+                    Catch::Contains("--set sample.moment_arm") && Catch::Contains("unknown key") &&
+                        Catch::Contains("it is a key of the [dem] table: write dem.moment_arm"));
+  // A typo after an unknown key of an earlier table: the first one is reported.
+  CHECK_THROWS_WITH(read_sinkhole_scene(typo, "t.toml", {"run.durration=1"}), Catch::Contains("geometry.orifise"));
 }

@@ -191,7 +191,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   if (last && last->scene_hash == hash && last->status == "finished") {
     id = last->id;
     out.status = "finished";
-    std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept\n";
+    std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
   } else {
     // Interrupted, or killed while running (its status never left "running"): on from its last checkpoint.
     const bool resume = last && last->scene_hash == hash &&
@@ -203,7 +203,8 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
     } else {
       id = begin_sinkhole_run(store, s, dir);
     }
-    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir << (resume ? " (resumed)" : "") << "\n";
+    // Flushed: an ensemble runs for hours, often into a log file, which should show where it is.
+    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir << (resume ? " (resumed)" : "") << std::endl;
     const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
     out.status = r.status, out.message = r.message;
   }
@@ -224,6 +225,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   m.confidence = a.regime.confidence;
   m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
   m.lambda = a.regime.onset.found && a.lambda().found ? a.lambda().width : NAN;
+  std::fflush(stdout);
   return out;
 }
 

@@ -191,6 +191,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   if (last && last->scene_hash == hash && last->status == "finished") {
     id = last->id;
     out.status = "finished";
+    out.member.wall_s = last->wall_s;
     std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
   } else {
     // Interrupted, or killed while running (its status never left "running"): on from its last checkpoint.
@@ -207,6 +208,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
     std::cout << "seed " << s.seed << ": run " << id << " -> " << dir << (resume ? " (resumed)" : "") << std::endl;
     const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
     out.status = r.status, out.message = r.message;
+    out.member.wall_s = r.wall_s;
   }
   const std::map<std::string, double> results = store.results(id);
   auto result = [&](const char* key) {
@@ -217,8 +219,6 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   m.seed = s.seed;
   m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
   m.eroded_mass = result("eroded_mass_kg_m");
-  for (const auto& row : store.runs())
-    if (row.id == id) m.wall_s = row.wall_s;
   if (out.status != "finished") return out;
   const data::SinkholeAnalysis a = analyse_and_store(store, id, dir);
   m.regime = a.regime.regime;

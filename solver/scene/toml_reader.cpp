@@ -199,7 +199,7 @@ std::vector<TableReader> TableReader::array_of_tables(const std::string& key) {
     throw SceneError(where(source_, *node, key_path(key)), "expected an array of tables",
                      "write each entry as a [[" + key_path(key) + "]] section");
   for (std::size_t k = 0; k < arr->size(); ++k)
-    out.emplace_back((*arr)[k].as_table(), key_path(key) + "[" + std::to_string(k) + "]", source_);
+    out.emplace_back((*arr)[k].as_table(), key_path(key) + "[" + std::to_string(k) + "]", source_, keys_);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <string>
@@ -11,6 +12,25 @@
 #include "core/timer.hpp"
 
 namespace suffosion::coupling {
+
+namespace {
+// The columns [first, last] of a row whose nodes pass `inside(x)`, a test on (x - cx)^2 + (the row's
+// dy^2) that holds on an interval of x around cx (the rounded sum grows with |x - cx|); first > last when
+// none passes. The interval is guessed from the circle's chord, half-width sqrt(chord2) with chord2 =
+// rh^2 - dy^2, then corrected at its ends with the test itself, so that it holds exactly the nodes the test
+// passes, as a test of every node of the row would find them.
+template <class Inside>
+std::array<int, 2> chord_columns(double cx, double chord2, Inside inside) {
+  if (chord2 < 0.0) return {1, 0};
+  const double half = std::sqrt(chord2);
+  int first = int(std::ceil(cx - half)), last = int(std::floor(cx + half));
+  while (inside(first - 1)) --first;
+  while (inside(last + 1)) ++last;
+  while (first <= last && !inside(first)) ++first;
+  while (first <= last && !inside(last)) --last;
+  return {first, last};
+}
+}  // namespace
 
 template <class T>
 Coupler<T>::Coupler(lbm::Lattice<T>& lattice, dem::DemSystem& dem, const CouplingConfig& config)
@@ -226,34 +246,48 @@ std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
   const int nx = lattice_.nx(), ny = lattice_.ny();
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
-  const double cx = b.x, cy = b.y, rh = b.radius;
+  const double cx = b.x, cy = b.y, rh = b.radius, rh2 = rh * rh;
   const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
   const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
   std::size_t n = 0;
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) > rh * rh) continue;
+  for (int y = y0; y <= y1; ++y) {
+    const double dy2 = (y - cy) * (y - cy);
+    auto [first, last] = chord_columns(cx, rh2 - dy2, [&](int x) { return (x - cx) * (x - cx) + dy2 <= rh2; });
+    first = std::max(first, x0), last = std::min(last, x1);
+    for (int x = first; x <= last; ++x) {
       const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
       const std::int32_t before = cover_[idx];
-      if (before >= 0) continue;                                 // another grain's (overlapping disks)
+      if (before >= 0) continue;                                 // another grain's (overlapping disks), or its own
       if (before != -2 - body) {
         if (before == -1 && lattice_.is_solid(x, y)) continue;   // a fixed solid of the scene
         changes[n++] = {std::int32_t(idx), before == -1};
       }
       cover_[idx] = body;
     }
+  }
   // Margin: nodes farther than rh + 1 from the centre along x or y are more than one node from the circle,
   // and the margin is capped at one node; the lattice's edges need no clipping here (no cover is read).
   // min |sqrt(r2) - rh| over the nodes is that of the nearest node outside (smallest r2 >= rh^2) or of the
-  // farthest inside (largest r2 < rh^2): two square roots, not one per node (sqrt is monotonic).
-  const double rh2 = rh * rh;
+  // farthest inside (largest r2 < rh^2): two square roots, not one per node (sqrt is monotonic). In a row,
+  // r2 grows with |x - cx|, so the farthest inside is an end of the row's chord and the nearest outside is
+  // beside one (or, in a row the disk misses, the node nearest the centre's column): four nodes a row.
   double nearest_outside = INFINITY, farthest_inside = -INFINITY;
-  for (int y = int(std::ceil(cy - rh - 1.0)); y <= int(std::floor(cy + rh + 1.0)); ++y)
-    for (int x = int(std::ceil(cx - rh - 1.0)); x <= int(std::floor(cx + rh + 1.0)); ++x) {
-      const double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy);
-      if (r2 >= rh2) nearest_outside = std::min(nearest_outside, r2);
-      else farthest_inside = std::max(farthest_inside, r2);
+  const int gx0 = int(std::ceil(cx - rh - 1.0)), gx1 = int(std::floor(cx + rh + 1.0));
+  for (int y = int(std::ceil(cy - rh - 1.0)); y <= int(std::floor(cy + rh + 1.0)); ++y) {
+    const double dy2 = (y - cy) * (y - cy);
+    auto r2 = [&](int x) { return (x - cx) * (x - cx) + dy2; };
+    auto [first, last] = chord_columns(cx, rh2 - dy2, [&](int x) { return r2(x) < rh2; });
+    first = std::max(first, gx0), last = std::min(last, gx1);
+    if (first <= last) {
+      farthest_inside = std::max({farthest_inside, r2(first), r2(last)});
+      if (first > gx0) nearest_outside = std::min(nearest_outside, r2(first - 1));
+      if (last < gx1) nearest_outside = std::min(nearest_outside, r2(last + 1));
+    } else {
+      const int near = std::clamp(int(std::floor(cx)), gx0, gx1);
+      nearest_outside = std::min(nearest_outside, r2(near));
+      if (near < gx1) nearest_outside = std::min(nearest_outside, r2(near + 1));
     }
+  }
   double margin = 1.0;
   if (nearest_outside < INFINITY) margin = std::min(margin, std::abs(std::sqrt(nearest_outside) - rh));
   if (farthest_inside >= 0.0) margin = std::min(margin, std::abs(rh - std::sqrt(farthest_inside)));

@@ -16,7 +16,10 @@ Error::Error(std::string where, std::string problem, std::string fix)
       problem_(std::move(problem)),
       fix_(std::move(fix)) {}
 
-InstabilityError::InstabilityError(std::int64_t step, std::string where, std::string problem, std::string fix)
-    : Error(std::move(where), "step " + std::to_string(step) + ": " + problem, std::move(fix)), step_(step) {}
+InstabilityError::InstabilityError(std::int64_t step, std::string where, std::string problem, std::string fix,
+                                   LatticeSpeedExcess excess)
+    : Error(std::move(where), "step " + std::to_string(step) + ": " + problem, std::move(fix)),
+      step_(step),
+      excess_(excess) {}
 
 }  // namespace suffosion

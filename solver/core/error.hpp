@@ -32,14 +32,25 @@ class UnitsError : public Error {
   using Error::Error;
 };
 
-// A run that went numerically unstable; `step` is the step at which it was detected.
+// The lattice velocity |u| a fluid node reached and the hard limit it passed (lattice units); reached = 0
+// when an instability is of another kind (NaN, non-positive density).
+struct LatticeSpeedExcess {
+  double reached = 0.0, limit = 0.0;
+};
+
+// A run that went numerically unstable; `step` is the step at which it was detected. A velocity excess
+// carries its numbers, so that a caller who knows the scene's units can name the lattice speed that would
+// have held it (units::UnitSystem::speed_advice).
 class InstabilityError : public Error {
  public:
-  InstabilityError(std::int64_t step, std::string where, std::string problem, std::string fix);
+  InstabilityError(std::int64_t step, std::string where, std::string problem, std::string fix,
+                   LatticeSpeedExcess excess = {});
   std::int64_t step() const noexcept { return step_; }
+  const LatticeSpeedExcess& speed_excess() const noexcept { return excess_; }
 
  private:
   std::int64_t step_;
+  LatticeSpeedExcess excess_;
 };
 
 // A file that cannot be written or read.

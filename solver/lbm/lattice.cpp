@@ -1038,19 +1038,23 @@ void Lattice<T>::check_stability() {
       if (rho > 0.0 && speed < u_max) continue;
       std::ostringstream what;
       what.precision(6);
-      if (!std::isfinite(rho) || !std::isfinite(speed))
+      LatticeSpeedExcess excess;
+      if (!std::isfinite(rho) || !std::isfinite(speed)) {
         what << "the fluid state became NaN or infinite";
-      else if (!(rho > 0.0))
+      } else if (!(rho > 0.0)) {
         what << "the fluid density became non-positive (rho = " << rho << ")";
-      else
+      } else {
         what << "the lattice velocity |u| = " << speed << " exceeded the hard limit " << u_max;
+        excess = {speed, u_max};
+      }
       throw InstabilityError(steps_, "lattice node (" + std::to_string(x) + ", " + std::to_string(y) + ")",
                              what.str(),
                              std::string("raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), ") +
                                  (config_.smagorinsky > 0.0 ? ""
                                                             : "add a subgrid viscosity for jets the grid does not resolve "
                                                               "(lattice.smagorinsky = 0.1), ") +
-                                 "use the magic parameter 1/4, or lower the driving pressure or force");
+                                 "use the magic parameter 1/4, or lower the driving pressure or force",
+                             excess);
     }
   for (std::size_t nd = 0; nd < flags_.size(); ++nd)
     if (flags_[nd] == solid_flag)

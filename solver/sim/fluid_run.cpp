@@ -76,7 +76,7 @@ class FluidRun {
       }
     } catch (const InstabilityError& e) {
       if (show_progress) std::fprintf(stderr, "\n");
-      fail(e.what());
+      fail(units::describe_instability(e, units_, scene_.limits));
       result_.steps = lattice_->steps();
       result_.wall_s = clock.seconds();
       return result_;

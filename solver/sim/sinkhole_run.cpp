@@ -348,7 +348,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   } catch (const InstabilityError& e) {
     if (show) std::fprintf(stderr, "\n");
     result.status = "failed";
-    result.message = e.what();
+    result.message = model.units() ? units::describe_instability(e, *model.units(), sc.limits) : e.what();
     out.close();
     const fs::path partial = fs::path(opt.out_dir) / "failed_partial";
     fs::create_directories(partial);

@@ -113,6 +113,51 @@ UnitSystem UnitSystem::with_raised_speed(const UnitLimits& limits, std::string& 
   return out;
 }
 
+std::string UnitSystem::speed_advice(const LatticeSpeedExcess& excess, const UnitLimits& limits) const {
+  if (!(excess.reached > 0.0 && excess.limit > 0.0)) return "";
+  const double c = in_.lattice_speed_si, reached_si = velocity_to_si(excess.reached);
+  // u = U/c: the speed U reached sits at limit / 1.5 at c' = 1.5 U / limit, rounded up to 0.5 m/s. (The
+  // flow at the higher c is not the same flow, and a jet may grow further: hence the margin.)
+  const double wanted = std::ceil(2.0 * 1.5 * reached_si / excess.limit) / 2.0;
+  const double c_max = max_lattice_speed_si(limits.tau_warning);
+  std::string text = "the fluid reached ";
+  text += fmt(reached_si, 3);
+  text += " m/s there (c = ";
+  text += fmt(c);
+  text += " m/s): ";
+  if (wanted <= c_max) {
+    text += "set ";
+    text += keys_.speed;
+    text += " = ";
+    text += fmt(wanted);
+    text += " (";
+    text += fmt(wanted / c, 3);
+    text += "x the steps per simulated second)";
+    return text;
+  }
+  text += keys_.speed;
+  text += " would need ";
+  text += fmt(wanted);
+  text += " m/s, above the ";
+  text += fmt(c_max);
+  text += " m/s where tau falls to ";
+  text += fmt(limits.tau_warning);
+  text += ": raise ";
+  text += keys_.dx;
+  text += " (a finer lattice keeps tau at a higher c), or add lattice.smagorinsky";
+  return text;
+}
+
+std::string describe_instability(const InstabilityError& e, const UnitSystem& units, const UnitLimits& limits) {
+  std::string text = e.what();
+  const std::string advice = units.speed_advice(e.speed_excess(), limits);
+  if (!advice.empty()) {
+    text += "\n  for this scene: ";
+    text += advice;
+  }
+  return text;
+}
+
 std::string UnitSystem::report(const UnitLimits& limits) const {
   std::ostringstream s;
   s.precision(6);

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace suffosion::units {
 
 // The scene keys the unit checks talk about; a scene reader may rename them.
@@ -67,6 +69,11 @@ class UnitSystem {
   // `note` says what was chosen and what it costs in steps.
   UnitSystem with_raised_speed(const UnitLimits& limits, std::string& note) const;
 
+  // What to change after a run passed the lattice's hard velocity limit (excess.reached > 0): the speed the
+  // fluid reached in m/s, and the lattice speed that keeps it at 1/1.5 of the limit with what that costs in
+  // steps, or, when that speed would push tau below limits.tau_warning, a finer resolution instead.
+  std::string speed_advice(const LatticeSpeedExcess& excess, const UnitLimits& limits = {}) const;
+
   std::vector<std::string> warnings(const UnitLimits& limits = {}) const;
   std::string report(const UnitLimits& limits = {}) const;  // human-readable table
 
@@ -98,5 +105,8 @@ class UnitSystem {
   UnitKeys keys_;
   double dx_si_, dt_si_, nu_lb_, tau_;
 };
+
+// An instability's message, followed for a velocity excess by the scene's own fix (speed_advice).
+std::string describe_instability(const InstabilityError& e, const UnitSystem& units, const UnitLimits& limits = {});
 
 }  // namespace suffosion::units

@@ -97,6 +97,8 @@ TEST_CASE("a run that goes unstable leaves FAILED.txt and no result that looks v
   const sim::FluidRunResult r = sim::run_fluid_scene(s, opt, log);
   CHECK(r.status == "failed");
   CHECK_THAT(r.message, Catch::Contains("step") && Catch::Contains("lattice node"));
+  // The velocity excess names the scene's lattice speed that would hold the speed reached.
+  CHECK_THAT(r.message, Catch::Contains("for this scene") && Catch::Contains("set lattice.lattice_speed = "));
   CHECK(fs::exists(out / "FAILED.txt"));
   CHECK_FALSE(fs::exists(out / "summary.md"));
   CHECK_FALSE(fs::exists(out / "fluid.pvd"));

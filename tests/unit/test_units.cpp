@@ -108,3 +108,16 @@ TEST_CASE("non-positive inputs are refused with their key", "[unit][units]") {
     CHECK(e.where() == "fluid.viscosity");
   }
 }
+
+TEST_CASE("a run past the hard velocity limit is told the lattice speed that would hold it", "[unit][units]") {
+  const UnitSystem u(paper());  // c = 10 m/s; tau = 0.51 at c = 3 nu / (0.01 dx) = 40 m/s
+  // |u| = 0.41 against 0.4: 4.1 m/s; 1.5 x 4.1 / 0.4 = 15.375, rounded up to 15.5 m/s.
+  const std::string held = u.speed_advice({0.41, 0.4});
+  CHECK_THAT(held, Catch::Contains("reached 4.1 m/s") && Catch::Contains("set lattice.lattice_speed = 15.5") &&
+                       Catch::Contains("1.55x the steps"));
+  // 1.2 (12 m/s) would need 45 m/s, past the 40 m/s where tau reaches 0.51: a finer lattice instead.
+  const std::string finer = u.speed_advice({1.2, 0.4});
+  CHECK_THAT(finer, Catch::Contains("would need 45 m/s") && Catch::Contains("above the 40 m/s") &&
+                        Catch::Contains("raise lattice.nodes_per_diameter"));
+  CHECK(u.speed_advice({}).empty());  // NaN or negative density: no speed to name
+}

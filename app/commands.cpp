@@ -1,6 +1,8 @@
 #include "commands.hpp"
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -10,6 +12,7 @@
 #include <sstream>
 
 #include "analysis/ensemble.hpp"
+#include "analysis/regime_map.hpp"
 #include "analysis/sinkhole_analysis.hpp"
 #include "io/plot.hpp"
 #include "dem/stress.hpp"
@@ -231,47 +234,76 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
 
 }  // namespace
 
-int run_ensemble(const EnsembleOptions& o) {
-  std::ifstream in(o.scene_path);
+namespace {
+
+// The runs of one ensemble: `seeds` packings of `base` from `first_seed`, into root/seed_N, in `store`.
+struct EnsembleRuns {
+  std::vector<data::EnsembleMember> members;
+  std::vector<std::string> failed;  // "seed N: why", one per failed run (left out of the members)
+  bool interrupted = false;         // a run was interrupted (SIGINT, SIGTERM): the seeds after it were not run
+};
+EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::SinkholeScene& base, int seeds,
+                                std::uint64_t first_seed, const std::string& root) {
+  EnsembleRuns out;
+  for (int k = 0; k < seeds; ++k) {
+    scene::SinkholeScene s = base;
+    s.seed = first_seed + std::uint64_t(k);
+    const std::string dir = (std::filesystem::path(root) / ("seed_" + std::to_string(s.seed))).string();
+    const Seeded r = run_seed(store, s, dir);
+    if (r.status == "interrupted") {
+      out.interrupted = true;
+      return out;
+    }
+    if (r.status == "failed") {
+      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message);
+      continue;
+    }
+    out.members.push_back(r.member);
+  }
+  return out;
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
   std::stringstream text;
   text << in.rdbuf();
-  if (scene::scene_kind(text.str(), o.scene_path, o.settings) != "sinkhole")
-    throw SceneError(o.scene_path, "an ensemble runs a sinkhole scene on several packings",
+  return text.str();
+}
+
+void require_sinkhole(const std::string& text, const std::string& path, const scene::Settings& settings,
+                      const char* what) {
+  if (scene::scene_kind(text, path, settings) != "sinkhole")
+    throw SceneError(path, std::string(what) + " runs a sinkhole scene on several packings",
                      "give a scene with [scene] kind = \"sinkhole\"");
-  const scene::SinkholeScene base = scene::read_sinkhole_scene(text.str(), o.scene_path, o.settings);
+}
+
+}  // namespace
+
+int run_ensemble(const EnsembleOptions& o) {
+  const std::string text = read_text(o.scene_path);
+  require_sinkhole(text, o.scene_path, o.settings, "an ensemble");
+  const scene::SinkholeScene base = scene::read_sinkhole_scene(text, o.scene_path, o.settings);
   const std::string root = o.out_dir.empty() ? "out/" + base.name + "_ensemble" : o.out_dir;
   std::filesystem::create_directories(root);
   data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
   std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(),
               o.scene_path.c_str(), (unsigned long long)o.first_seed,
               (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1), root.c_str(), store.path().c_str());
-  std::vector<data::EnsembleMember> members;
-  std::vector<std::string> failed;
-  for (int k = 0; k < o.seeds; ++k) {
-    scene::SinkholeScene s = base;
-    s.seed = o.first_seed + std::uint64_t(k);
-    const std::string dir = (std::filesystem::path(root) / ("seed_" + std::to_string(s.seed))).string();
-    const Seeded r = run_seed(store, s, dir);
-    if (r.status == "interrupted") {
-      std::printf("interrupted at seed %llu: `suffosion ensemble` with the same arguments goes on from there\n",
-                  (unsigned long long)s.seed);
-      return 5;
-    }
-    if (r.status == "failed") {
-      failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message);
-      continue;
-    }
-    members.push_back(r.member);
+  const EnsembleRuns runs = run_ensemble_seeds(store, base, o.seeds, o.first_seed, root);
+  if (runs.interrupted) {
+    std::printf("interrupted: `suffosion ensemble` with the same arguments goes on from there\n");
+    return 5;
   }
+  const std::vector<data::EnsembleMember>& members = runs.members;
   const data::EnsembleSummary sum = data::summarise_ensemble(members);
-  data::write_ensemble_report(root, base.name, base.height, members, sum, failed);
+  data::write_ensemble_report(root, base.name, base.height, members, sum, runs.failed);
   std::printf("\n%6s %7s %15s %10s %10s %10s %9s %12s %9s\n", "seed", "grains", "regime", "confidence", "t0 s",
               "lambda m", "lambda/H", "eroded kg/m", "wall s");
   for (const data::EnsembleMember& m : members)
     std::printf("%6llu %7zu %15s %10.2f %10.4g %10.4g %9.3f %12.4g %9.1f\n", (unsigned long long)m.seed, m.grains,
                 analysis::regime_name(m.regime), m.confidence, m.t0, m.lambda, m.lambda / base.height, m.eroded_mass,
                 m.wall_s);
-  for (const std::string& f : failed) std::printf("failed, left out: %s\n", f.c_str());
+  for (const std::string& f : runs.failed) std::printf("failed, left out: %s\n", f.c_str());
   std::printf("runs per regime:");
   for (int r = 0; r < 4; ++r) std::printf("%s %s %zu", r ? "," : "", analysis::regime_name(analysis::Regime(r)), sum.count[r]);
   if (sum.majority == analysis::Regime::undecided)
@@ -279,7 +311,115 @@ int run_ensemble(const EnsembleOptions& o) {
   else
     std::printf("; majority: %s (%.0f %%)\n", analysis::regime_name(sum.majority), 100.0 * sum.majority_share);
   std::printf("report: %s/ensemble.md, %s/ensemble.csv\n", root.c_str(), root.c_str());
-  return failed.empty() ? 0 : 4;
+  return runs.failed.empty() ? 0 : 4;
+}
+
+int run_map(const MapOptions& o) {
+  const std::string text = read_text(o.scene_path);
+  require_sinkhole(text, o.scene_path, o.settings, "a regime map");
+  if (o.vary.empty() || o.vary.size() > 2)
+    throw SceneError("--vary", "a map varies one or two scene keys, got " + std::to_string(o.vary.size()),
+                     "give --vary table.key=v1,v2,... once or twice (e.g. --vary fluid.inlet_pressure=500,1000,2000)");
+  // Each --vary: the key, and its values as written (they name the points' folders) and as numbers.
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> texts;
+  std::vector<std::vector<double>> numbers;
+  for (const std::string& spec : o.vary) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw SceneError("--vary " + spec, "expected table.key=v1,v2,...", "write e.g. --vary fluid.inlet_pressure=500,1000");
+    const std::string key = spec.substr(0, eq);
+    if (key == "sample.seed")
+      throw SceneError("--vary sample.seed", "the seeds are every point's packings, not an axis of the map",
+                       "give the packings with --seeds and --first-seed");
+    if (std::find(keys.begin(), keys.end(), key) != keys.end())
+      throw SceneError("--vary " + key, "the key is varied twice", "give each key one --vary with all its values");
+    for (const std::string& set : o.settings)
+      if (set.rfind(key + "=", 0) == 0)
+        throw SceneError("--vary " + key, "the key is also given by --set " + set, "drop one of the two");
+    keys.push_back(key);
+    texts.emplace_back();
+    numbers.emplace_back();
+    std::stringstream list(spec.substr(eq + 1));
+    for (std::string v; std::getline(list, v, ',');) {
+      std::size_t used = 0;
+      double x = NAN;
+      try {
+        x = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (v.empty() || used != v.size() || !std::isfinite(x))
+        throw SceneError("--vary " + key, "the value \"" + v + "\" is not a number", "give numbers: " + key + "=500,1000");
+      texts.back().push_back(v);
+      numbers.back().push_back(x);
+    }
+  }
+  // Every point's scene is read (and checked) before the first run: a bad key or value fails now, not hours in.
+  struct Point {
+    std::vector<std::string> texts;
+    std::vector<double> values;
+    scene::SinkholeScene scene;
+  };
+  std::vector<Point> points;
+  const std::size_t n0 = numbers[0].size(), n1 = keys.size() > 1 ? numbers[1].size() : 1;
+  for (std::size_t i = 0; i < n0; ++i)
+    for (std::size_t j = 0; j < n1; ++j) {
+      Point p;
+      scene::Settings settings = o.settings;
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::size_t at = k == 0 ? i : j;
+        p.texts.push_back(texts[k][at]);
+        p.values.push_back(numbers[k][at]);
+        settings.push_back(keys[k] + "=" + texts[k][at]);
+      }
+      p.scene = scene::read_sinkhole_scene(text, o.scene_path, settings);
+      points.push_back(std::move(p));
+    }
+  const std::string name = points.front().scene.name;
+  const std::string root = o.out_dir.empty() ? "out/" + name + "_map" : o.out_dir;
+  std::filesystem::create_directories(root);
+  data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
+  std::printf("regime map of %s (%s): %zu points x %d seeds from %llu -> %s, store %s\n", name.c_str(),
+              o.scene_path.c_str(), points.size(), o.seeds, (unsigned long long)o.first_seed, root.c_str(),
+              store.path().c_str());
+  std::vector<data::MapPoint> done;
+  std::size_t failed = 0;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const Point& p = points[k];
+    const std::string folder = data::map_point_folder(keys, p.texts);
+    const std::string dir = (std::filesystem::path(root) / folder).string();
+    std::printf("point %zu of %zu: %s\n", k + 1, points.size(), folder.c_str());
+    std::fflush(stdout);
+    const EnsembleRuns runs = run_ensemble_seeds(store, p.scene, o.seeds, o.first_seed, dir);
+    if (runs.interrupted) {
+      std::printf("interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
+                  "%zu points finished\n", root.c_str(), done.size());
+      return 5;
+    }
+    data::MapPoint m;
+    m.values = p.values;
+    m.cover_height = p.scene.height;
+    m.members = runs.members;
+    m.summary = data::summarise_ensemble(runs.members);
+    m.failed = runs.failed.size();
+    failed += m.failed;
+    data::write_ensemble_report(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
+    done.push_back(std::move(m));
+    data::write_regime_map(root, name, keys, done);  // after every point: a stopped map keeps the finished ones
+  }
+  std::printf("\n%s", keys[0].c_str());
+  if (keys.size() > 1) std::printf("  %s", keys[1].c_str());
+  std::printf("  runs: cavity / dropout / subsidence / undecided, majority\n");
+  for (const data::MapPoint& m : done) {
+    for (double v : m.values) std::printf("%-12.6g ", v);
+    std::printf(" %zu: %zu / %zu / %zu / %zu, %s%s\n", m.summary.runs, m.summary.count[0], m.summary.count[1],
+                m.summary.count[2], m.summary.count[3],
+                m.summary.majority == analysis::Regime::undecided ? "split" : analysis::regime_name(m.summary.majority),
+                m.failed ? " (runs failed: see the point's ensemble.md)" : "");
+  }
+  std::printf("report: %s/map.md, %s/map.csv, %s/map.png\n", root.c_str(), root.c_str(), root.c_str());
+  return failed ? 4 : 0;
 }
 
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,

@@ -39,6 +39,18 @@ struct EnsembleOptions {
 };
 int run_ensemble(const EnsembleOptions& options);
 
+// A regime map (data/analysis/regime_map.hpp): an ensemble at every point of a grid of one or two varied
+// scene keys (`vary`: "table.key=v1,v2,..."), into <out_dir>/<key>=<value>[__<key>=<value>]; map.md, map.csv
+// and map.png in out_dir, written again after every point.
+struct MapOptions {
+  std::string scene_path, out_dir, store_path;  // out_dir default: out/<scene name>_map
+  std::vector<std::string> vary;
+  int seeds = 3;
+  std::uint64_t first_seed = 1;
+  scene::Settings settings;
+};
+int run_map(const MapOptions& options);
+
 struct SampleOptions {
   double length = 0.40, height = 0.135, radius = 1.5e-3, strength = 10.0;
   std::uint64_t seed = 1;

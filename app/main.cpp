@@ -74,6 +74,17 @@ int main(int argc, char** argv) {
   ensemble->add_option("--store", ens.store_path, "Results store (default: suffosion.sqlite beside the output folder)");
   ensemble->add_option("--set", ens.settings, "table.key=value over the scene file (as for run)");
 
+  suffosion::app::MapOptions map_opt;
+  auto* map = app.add_subcommand("map", "Regime map: an ensemble at every point of one or two varied scene keys (the paper's phase diagrams)");
+  map->add_option("scene", map_opt.scene_path, "Sinkhole scene file (TOML)")->required()->check(CLI::ExistingFile);
+  map->add_option("--vary", map_opt.vary, "table.key=v1,v2,... (once or twice), e.g. fluid.inlet_pressure=500,1000,2000")
+      ->required();
+  map->add_option("--seeds", map_opt.seeds, "Packings per point")->capture_default_str()->check(CLI::Range(1, 1000));
+  map->add_option("--first-seed", map_opt.first_seed, "sample.seed of the first packing")->capture_default_str();
+  map->add_option("--out", map_opt.out_dir, "Output folder (default: out/<scene name>_map), a folder per point");
+  map->add_option("--store", map_opt.store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  map->add_option("--set", map_opt.settings, "table.key=value over the scene file at every point (as for run)");
+
   suffosion::app::SampleOptions sample_opt;
   auto* sample = app.add_subcommand("sample", "Deposit, trim and bond a cover-soil sample (DEM only: no fluid)");
   sample->add_option("--length", sample_opt.length, "Sample length L (m)")->capture_default_str()->check(CLI::PositiveNumber);
@@ -117,6 +128,7 @@ int main(int argc, char** argv) {
     if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
     if (*ensemble) return suffosion::app::run_ensemble(ens);
+    if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

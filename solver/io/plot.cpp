@@ -163,11 +163,13 @@ void Plot::line(const std::vector<double>& x, const std::vector<double>& y, Rgb 
   add_legend(legend, colour);
 }
 
-void Plot::points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend) {
+void Plot::points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend,
+                  int half) {
   for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
     if (!std::isfinite(y[k])) continue;
     const int cx = px(x[k]), cy = py(y[k]);
-    if (cx >= left_ && cx <= right_ && cy >= top_ && cy <= bottom_) fill(image_, cx - 3, cy - 3, cx + 4, cy + 4, colour);
+    if (cx >= left_ && cx <= right_ && cy >= top_ && cy <= bottom_)
+      fill(image_, cx - half, cy - half, cx + half + 1, cy + half + 1, colour);
   }
   add_legend(legend, colour);
 }

@@ -42,7 +42,9 @@ class Plot {
   void heatmap(const std::vector<double>& values, int nx, int ny, double vmin, double vmax,
                const std::string& bar_label);
   void line(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "");
-  void points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "");
+  // Square markers 2 half + 1 pixels wide.
+  void points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "",
+              int half = 3);
   void vertical_marker(double x, Rgb colour, const std::string& legend = "");
   void horizontal_marker(double y, Rgb colour, const std::string& legend = "");
 

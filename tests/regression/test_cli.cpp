@@ -315,3 +315,51 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   CHECK_THAT(other.output, Catch::Contains("another scene") && Catch::Contains("--out"));
   CHECK(rows() == three);
 }
+
+TEST_CASE("suffosion map runs an ensemble per point and checks every point before the first run", "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_map";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  const std::string common = "map " + scene + " --seeds 1 --set run.duration=0.01 --out " + (dir / "m").string();
+
+  // A value that is not a number, a misspelt key, the seed as an axis: refused before anything runs.
+  const Outcome bad_value = run(common + " --vary fluid.inlet_pressure=300,3e2x");
+  CHECK(bad_value.code == 2);
+  CHECK_THAT(bad_value.output, Catch::Contains("\"3e2x\" is not a number"));
+  const Outcome bad_key = run(common + " --vary fluid.inlet_presure=300");
+  CHECK(bad_key.code == 2);
+  CHECK_THAT(bad_key.output, Catch::Contains("inlet_presure"));
+  const Outcome seed_axis = run(common + " --vary sample.seed=1,2");
+  CHECK(seed_axis.code == 2);
+  CHECK_THAT(seed_axis.output, Catch::Contains("--seeds"));
+  CHECK_FALSE(fs::exists(dir / "m"));
+
+  const std::string args = common + " --vary fluid.inlet_pressure=300,600";
+  const Outcome first = run(args);
+  REQUIRE(first.code == 0);
+  CHECK_THAT(first.output, Catch::Contains("point 2 of 2: fluid.inlet_pressure=600"));
+  auto rows = [&] {
+    std::ifstream in(dir / "m" / "map.csv");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const std::vector<std::string> written = rows();
+  REQUIRE(written.size() == 3);  // the header and the two points
+  CHECK(written[1].rfind("300,1,0,", 0) == 0);  // one run, none failed
+  CHECK(written[2].rfind("600,1,0,", 0) == 0);
+  CHECK(fs::exists(dir / "m" / "fluid.inlet_pressure=600" / "seed_1" / "analysis.md"));
+  CHECK(fs::exists(dir / "m" / "fluid.inlet_pressure=600" / "ensemble.md"));
+  CHECK(fs::exists(dir / "m" / "map.png"));
+
+  // Again: the finished runs are kept, and the map is the same.
+  const Outcome again = run(args);
+  REQUIRE(again.code == 0);
+  std::size_t kept = 0;
+  for (auto at = again.output.find("finished before; kept"); at != std::string::npos;
+       at = again.output.find("finished before; kept", at + 1))
+    ++kept;
+  CHECK(kept == 2);  // both points' runs, none started again
+  CHECK_THAT(again.output, !Catch::Contains("seed 1: run 3"));
+  CHECK(rows() == written);
+}

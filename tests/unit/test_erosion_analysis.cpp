@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "analysis/ensemble.hpp"
+#include "analysis/regime_map.hpp"
 #include "analysis/erosion.hpp"
 #include "analysis/profiles.hpp"
 
@@ -326,4 +329,42 @@ TEST_CASE("an ensemble's summary counts the runs per regime and takes a majority
   CHECK(data::spread_of({2.0}).sd == 0.0);
   CHECK(data::spread_of({NAN}).count == 0);
   CHECK(std::isnan(data::spread_of({}).mean));
+}
+
+TEST_CASE("a regime map writes a row per point with its runs per regime and its majority", "[unit][analysis]") {
+  using analysis::Regime;
+  auto point = [](double pressure, double coh, std::vector<Regime> regimes) {
+    data::MapPoint p;
+    p.values = {pressure, coh};
+    p.cover_height = 0.1;
+    for (std::size_t k = 0; k < regimes.size(); ++k) {
+      data::EnsembleMember m;
+      m.seed = k + 1, m.regime = regimes[k];
+      if (regimes[k] == Regime::dropout) m.t0 = 0.4, m.lambda = 0.12;
+      p.members.push_back(m);
+    }
+    p.summary = data::summarise_ensemble(p.members);
+    return p;
+  };
+  const std::vector<data::MapPoint> points = {
+      point(500, 95, {Regime::stable_cavity, Regime::stable_cavity, Regime::stable_cavity}),
+      point(1000, 95, {Regime::dropout, Regime::stable_cavity, Regime::undecided}),
+      point(2000, 95, {Regime::dropout, Regime::dropout, Regime::stable_cavity})};
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "suffosion_test_regime_map";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  data::write_regime_map(dir.string(), "paper_dropout", {"fluid.inlet_pressure", "sample.cohesion_number"}, points);
+  std::ifstream in(dir / "map.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 4);
+  CHECK(lines[0].rfind("fluid.inlet_pressure,sample.cohesion_number,runs,failed,stable_cavity,dropout,", 0) == 0);
+  CHECK(lines[1].rfind("500,95,3,0,3,0,0,0,stable cavity,1,", 0) == 0);
+  CHECK(lines[2].rfind("1000,95,3,0,1,1,0,1,split,0,", 0) == 0);  // no regime over half
+  CHECK(lines[3].rfind("2000,95,3,0,1,2,0,0,dropout,0.6666", 0) == 0);
+  CHECK(lines[3].find(",0.4,1.2,") != std::string::npos);  // mean t0, and lambda / H = 0.12 / 0.1
+  CHECK(std::filesystem::file_size(dir / "map.png") > 1000);
+  CHECK(std::filesystem::exists(dir / "map.md"));
+  CHECK(data::map_point_folder({"fluid.inlet_pressure", "geometry.orifice"}, {"1000", "0.045"}) ==
+        "fluid.inlet_pressure=1000__geometry.orifice=0.045");
 }

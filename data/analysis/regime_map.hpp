@@ -1,0 +1,33 @@
+#pragma once
+// A regime map (the paper's phase diagrams, Figs. 11 and 12: inlet pressure against orifice size, one run a
+// point; here an ensemble at every point): a sinkhole scene
+// over a grid of one or two varied scene keys (fluid.inlet_pressure, sample.cohesion_number, ...), each
+// point run on the same packings (data/analysis/ensemble.hpp). The paper draws one run per point; here the
+// packing alone can move a cover across a frontier (README, "The paper's three cases"), so each point
+// shows how its runs split between the regimes.
+#include <string>
+#include <vector>
+
+#include "analysis/ensemble.hpp"
+
+namespace suffosion::data {
+
+struct MapPoint {
+  std::vector<double> values;  // of the varied keys, in their order
+  double cover_height = 0.0;   // m: H of the point's scene (lambda / H)
+  std::vector<EnsembleMember> members;
+  EnsembleSummary summary;
+  std::size_t failed = 0;  // runs that failed and are left out (the point's ensemble.md names them)
+};
+
+// The folder of a point under the map's folder: "key=value" per varied key, joined by "__".
+std::string map_point_folder(const std::vector<std::string>& keys, const std::vector<std::string>& values);
+
+// map.csv (one row per point: the varied values, the runs per regime, the majority and its share, mean t0,
+// lambda / H and eroded mass), map.md (the same as a table, with the scene) and map.png (every run a marker
+// coloured by its regime: x the first key, y the second, or the seed when one key is varied; the seeds of
+// a point side by side), in `dir`, written atomically.
+void write_regime_map(const std::string& dir, const std::string& scene_name, const std::vector<std::string>& keys,
+                      const std::vector<MapPoint>& points);
+
+}  // namespace suffosion::data

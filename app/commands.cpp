@@ -263,8 +263,9 @@ EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::Sinkhole
   return out;
 }
 
-std::string read_text(const std::string& path) {
+std::string read_scene_text(const std::string& path, const std::string& fix = "check the path and that it is readable") {
   std::ifstream in(path);
+  if (!in) throw SceneError(path, "cannot read the scene", fix);
   std::stringstream text;
   text << in.rdbuf();
   return text.str();
@@ -280,7 +281,7 @@ void require_sinkhole(const std::string& text, const std::string& path, const sc
 }  // namespace
 
 int run_ensemble(const EnsembleOptions& o) {
-  const std::string text = read_text(o.scene_path);
+  const std::string text = read_scene_text(o.scene_path);
   require_sinkhole(text, o.scene_path, o.settings, "an ensemble");
   const scene::SinkholeScene base = scene::read_sinkhole_scene(text, o.scene_path, o.settings);
   const std::string root = o.out_dir.empty() ? "out/" + base.name + "_ensemble" : o.out_dir;
@@ -315,7 +316,7 @@ int run_ensemble(const EnsembleOptions& o) {
 }
 
 int run_map(const MapOptions& o) {
-  const std::string text = read_text(o.scene_path);
+  const std::string text = read_scene_text(o.scene_path);
   require_sinkhole(text, o.scene_path, o.settings, "a regime map");
   if (o.vary.empty() || o.vary.size() > 2)
     throw SceneError("--vary", "a map varies one or two scene keys, got " + std::to_string(o.vary.size()),
@@ -424,15 +425,13 @@ int run_map(const MapOptions& o) {
 
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
               const scene::Settings& settings) {
-  std::ifstream in(scene_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string kind = scene::scene_kind(text.str(), scene_path, settings);
-  if (kind == "sinkhole") return run_sinkhole(scene_path, text.str(), out_dir, store_path, resume, settings);
+  const std::string text = read_scene_text(scene_path);
+  const std::string kind = scene::scene_kind(text, scene_path, settings);
+  if (kind == "sinkhole") return run_sinkhole(scene_path, text, out_dir, store_path, resume, settings);
   if (resume)
     throw SceneError("--resume", kind + " scenes run in one piece and keep no checkpoints", "run the scene without --resume");
-  if (kind == "traction" || kind == "shear") return run_lab_test(scene_path, text.str(), out_dir, store_path, settings);
-  scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path, settings);
+  if (kind == "traction" || kind == "shear") return run_lab_test(scene_path, text, out_dir, store_path, settings);
+  scene::FluidScene s = scene::read_fluid_scene(text, scene_path, settings);
   return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
 }
 
@@ -469,11 +468,9 @@ int list_runs(const std::string& store_path) {
 }
 
 int validate_scene(const std::string& scene_path, const scene::Settings& settings) {
-  std::ifstream in(scene_path);
-  std::stringstream text;
-  text << in.rdbuf();
-  if (scene::scene_kind(text.str(), scene_path, settings) != "sinkhole") {
-    scene::FluidScene s = scene::read_fluid_scene(text.str(), scene_path, settings);
+  const std::string text = read_scene_text(scene_path);
+  if (scene::scene_kind(text, scene_path, settings) != "sinkhole") {
+    scene::FluidScene s = scene::read_fluid_scene(text, scene_path, settings);
     std::string note;
     std::cout << units::UnitSystem(s.units).report(s.limits);
     const units::UnitSystem u = scene::resolve_units(s, note);
@@ -483,7 +480,7 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
                 std::ceil(s.duration_si / u.dt_si()), s.duration_si);
     return 0;
   }
-  scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), scene_path, settings);
+  scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
   const auto u = sim::check_sinkhole_scene(s, std::cout);
   std::printf("sinkhole scene %s: %s, %s, %s\n", s.name.c_str(), s.fluid ? "wet" : "dry (no lattice)",
               s.bonded() ? "bonded" : "cohesionless (no bonds)",
@@ -635,12 +632,9 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
   // 10 in float; regime, t0 and lambda from the program's own analysis, with the wall time of each run.
   const std::string path =
       !scene_path.empty() ? scene_path : long_form ? "data/scenes/paper_dropout.toml" : "data/scenes/small_sinkhole.toml";
-  std::ifstream in(path);
-  if (!in)
-    throw SceneError(path, "cannot read the scene", "run from the project's folder, or give a sinkhole scene (--scene)");
-  std::stringstream text;
-  text << in.rdbuf();
-  const scene::SinkholeScene base = scene::read_sinkhole_scene(text.str(), path);
+  const std::string text =
+      read_scene_text(path, "run from the project's folder, or give a sinkhole scene (--scene)");
+  const scene::SinkholeScene base = scene::read_sinkhole_scene(text, path);
   std::printf("Resolution ladder of %s (H = %.3g m, %.4g s simulated per run)\n", base.name.c_str(), base.height,
               base.duration);
   std::printf("%10s %9s %15s %10s %10s %10s %8s %10s %10s\n", "nodes/d", "storage", "regime", "confidence", "t0 s",

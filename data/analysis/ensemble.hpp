@@ -33,6 +33,9 @@ struct SpreadOf {
 };
 SpreadOf spread_of(const std::vector<double>& values);
 
+// A number as the reports print it: `digits` significant digits, "-" for NaN (a quantity a run lacks).
+std::string report_number(double x, int digits = 4);
+
 struct EnsembleSummary {
   std::size_t runs = 0;
   std::size_t count[4] = {0, 0, 0, 0};  // runs per analysis::Regime, in its order

@@ -26,13 +26,6 @@ std::string map_point_folder(const std::vector<std::string>& keys, const std::ve
 
 namespace {
 
-std::string number(double x, int digits = 4) {
-  if (std::isnan(x)) return "-";
-  std::ostringstream o;
-  o << std::setprecision(digits) << x;
-  return o.str();
-}
-
 const char* majority_text(const EnsembleSummary& s) {
   return s.runs == 0 ? "no run" : s.majority == analysis::Regime::undecided ? "split" : analysis::regime_name(s.majority);
 }
@@ -123,12 +116,12 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
   for (const MapPoint& p : points) {
     const EnsembleSummary& s = p.summary;
     md << "|";
-    for (double v : p.values) md << " " << number(v, 6) << " |";
+    for (double v : p.values) md << " " << report_number(v, 6) << " |";
     md << " " << s.runs << " | " << s.count[0] << " | " << s.count[1] << " | " << s.count[2] << " | " << s.count[3]
        << " | " << majority_text(s);
-    if (s.majority != analysis::Regime::undecided) md << " (" << number(100.0 * s.majority_share, 3) << " %)";
-    md << " | " << number(s.t0.mean) << " | " << number(s.lambda.mean / p.cover_height, 3) << " | "
-       << number(s.eroded_mass.mean) << " | " << p.failed << " |\n";
+    if (s.majority != analysis::Regime::undecided) md << " (" << report_number(100.0 * s.majority_share, 3) << " %)";
+    md << " | " << report_number(s.t0.mean) << " | " << report_number(s.lambda.mean / p.cover_height, 3) << " | "
+       << report_number(s.eroded_mass.mean) << " | " << p.failed << " |\n";
   }
   io::write_file_atomic(dir + "/map.md", md.str());
   write_map_png(dir + "/map.png", scene_name, keys, points);

@@ -56,7 +56,9 @@ void write_map_png(const std::string& path, const std::string& scene_name, const
   const double hx = half_gap(xs), hy = half_gap(ys);
   const auto [x_lo, x_hi] = std::minmax_element(xs.begin(), xs.end());
   const auto [y_lo, y_hi] = std::minmax_element(ys.begin(), ys.end());
-  io::Plot plot(900, 560, {*x_lo - hx, *x_hi + hx, keys[0]}, {*y_lo - hy, *y_hi + hy, two_keys ? keys[1] : "SEED"},
+  // Room above the highest row for the legend (four lines in the frame's top right corner).
+  const double y_top = *y_hi + hy + 0.4 * (*y_hi - *y_lo + 2.0 * hy);
+  io::Plot plot(900, 560, {*x_lo - hx, *x_hi + hx, keys[0]}, {*y_lo - hy, y_top, two_keys ? keys[1] : "SEED"},
                 "REGIMES OF " + scene_name);
   // One marker per run: at (value, seed) with one key; with two, the seeds of a point side by side over
   // 0.8 of the room between points.

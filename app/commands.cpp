@@ -5,27 +5,26 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
-
-#include <filesystem>
 #include <sstream>
 
 #include "analysis/ensemble.hpp"
 #include "analysis/regime_map.hpp"
 #include "analysis/sinkhole_analysis.hpp"
-#include "io/plot.hpp"
+#include "core/error.hpp"
 #include "dem/stress.hpp"
 #include "io/grain_output.hpp"
+#include "io/plot.hpp"
 #include "io/vtk_writer.hpp"
 #include "scene/fluid_scene.hpp"
 #include "scene/packing.hpp"
+#include "scene/sinkhole_scene.hpp"
 #include "sim/fluid_run.hpp"
-#include "store/results_store.hpp"
 #include "sim/sinkhole_model.hpp"
 #include "sim/sinkhole_run.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "core/error.hpp"
+#include "store/results_store.hpp"
 #include "verify/coupling_cases.hpp"
 #include "verify/dem_cases.hpp"
 #include "verify/lbm_cases.hpp"
@@ -263,7 +262,8 @@ EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::Sinkhole
   return out;
 }
 
-std::string read_scene_text(const std::string& path, const std::string& fix = "check the path and that it is readable") {
+std::string read_scene_text(const std::string& path,
+                            const std::string& fix = "check the path and that it is readable") {
   std::ifstream in(path);
   if (!in) throw SceneError(path, "cannot read the scene", fix);
   std::stringstream text;
@@ -287,9 +287,9 @@ int run_ensemble(const EnsembleOptions& o) {
   const std::string root = o.out_dir.empty() ? "out/" + base.name + "_ensemble" : o.out_dir;
   std::filesystem::create_directories(root);
   data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
-  std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(),
-              o.scene_path.c_str(), (unsigned long long)o.first_seed,
-              (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1), root.c_str(), store.path().c_str());
+  std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(), o.scene_path.c_str(),
+              (unsigned long long)o.first_seed, (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1),
+              root.c_str(), store.path().c_str());
   const EnsembleRuns runs = run_ensemble_seeds(store, base, o.seeds, o.first_seed, root);
   if (runs.interrupted) {
     std::printf("interrupted: `suffosion ensemble` with the same arguments goes on from there\n");
@@ -328,7 +328,8 @@ int run_map(const MapOptions& o) {
   for (const std::string& spec : o.vary) {
     const auto eq = spec.find('=');
     if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-      throw SceneError("--vary " + spec, "expected table.key=v1,v2,...", "write e.g. --vary fluid.inlet_pressure=500,1000");
+      throw SceneError("--vary " + spec, "expected table.key=v1,v2,...",
+                       "write e.g. --vary fluid.inlet_pressure=500,1000");
     const std::string key = spec.substr(0, eq);
     if (key == "sample.seed")
       throw SceneError("--vary sample.seed", "the seeds are every point's packings, not an axis of the map",
@@ -351,7 +352,8 @@ int run_map(const MapOptions& o) {
         used = 0;
       }
       if (v.empty() || used != v.size() || !std::isfinite(x))
-        throw SceneError("--vary " + key, "the value \"" + v + "\" is not a number", "give numbers: " + key + "=500,1000");
+        throw SceneError("--vary " + key, "the value \"" + v + "\" is not a number",
+                         "give numbers: " + key + "=500,1000");
       texts.back().push_back(v);
       numbers.back().push_back(x);
     }
@@ -394,8 +396,10 @@ int run_map(const MapOptions& o) {
     std::fflush(stdout);
     const EnsembleRuns runs = run_ensemble_seeds(store, p.scene, o.seeds, o.first_seed, dir);
     if (runs.interrupted) {
-      std::printf("interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
-                  "%zu points finished\n", root.c_str(), done.size());
+      std::printf(
+          "interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
+          "%zu points finished\n",
+          root.c_str(), done.size());
       return 5;
     }
     data::MapPoint m;
@@ -632,8 +636,7 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
   // 10 in float; regime, t0 and lambda from the program's own analysis, with the wall time of each run.
   const std::string path =
       !scene_path.empty() ? scene_path : long_form ? "data/scenes/paper_dropout.toml" : "data/scenes/small_sinkhole.toml";
-  const std::string text =
-      read_scene_text(path, "run from the project's folder, or give a sinkhole scene (--scene)");
+  const std::string text = read_scene_text(path, "run from the project's folder, or give a sinkhole scene (--scene)");
   const scene::SinkholeScene base = scene::read_sinkhole_scene(text, path);
   std::printf("Resolution ladder of %s (H = %.3g m, %.4g s simulated per run)\n", base.name.c_str(), base.height,
               base.duration);

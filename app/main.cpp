@@ -75,9 +75,11 @@ int main(int argc, char** argv) {
   ensemble->add_option("--set", ens.settings, "table.key=value over the scene file (as for run)");
 
   suffosion::app::MapOptions map_opt;
-  auto* map = app.add_subcommand("map", "Regime map: an ensemble at every point of one or two varied scene keys (the paper's phase diagrams)");
+  auto* map = app.add_subcommand(
+      "map", "Regime map: an ensemble at every point of one or two varied scene keys (the paper's phase diagrams)");
   map->add_option("scene", map_opt.scene_path, "Sinkhole scene file (TOML)")->required()->check(CLI::ExistingFile);
-  map->add_option("--vary", map_opt.vary, "table.key=v1,v2,... (once or twice), e.g. fluid.inlet_pressure=500,1000,2000")
+  map->add_option("--vary", map_opt.vary,
+                  "table.key=v1,v2,... (once or twice), e.g. fluid.inlet_pressure=500,1000,2000")
       ->required();
   map->add_option("--seeds", map_opt.seeds, "Packings per point")->capture_default_str()->check(CLI::Range(1, 1000));
   map->add_option("--first-seed", map_opt.first_seed, "sample.seed of the first packing")->capture_default_str();

@@ -57,8 +57,8 @@ namespace {
 std::string spread_text(const SpreadOf& s, const char* unit) {
   if (s.count == 0) return "none";
   std::ostringstream o;
-  o << report_number(s.mean) << " " << unit << " (sd " << report_number(s.sd, 2) << ", " << report_number(s.min) << " to "
-    << report_number(s.max) << ", " << s.count << (s.count == 1 ? " run)" : " runs)");
+  o << report_number(s.mean) << " " << unit << " (sd " << report_number(s.sd, 2) << ", " << report_number(s.min)
+    << " to " << report_number(s.max) << ", " << s.count << (s.count == 1 ? " run)" : " runs)");
   return o.str();
 }
 
@@ -86,15 +86,16 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
   for (const EnsembleMember& m : members)
     md << "| " << m.seed << " | " << m.grains << " | " << analysis::regime_name(m.regime) << " | "
        << report_number(m.confidence, 2) << " | " << report_number(m.t0) << " | " << report_number(m.lambda) << " | "
-       << report_number(m.lambda / cover_height, 3) << " | " << report_number(m.eroded_mass) << " | " << report_number(m.wall_s) << " |\n";
+       << report_number(m.lambda / cover_height, 3) << " | " << report_number(m.eroded_mass) << " | "
+       << report_number(m.wall_s) << " |\n";
   md << "\n| summary | |\n|---|---|\n| runs per regime | ";
   for (int r = 0; r < 4; ++r)
     md << (r ? ", " : "") << analysis::regime_name(analysis::Regime(r)) << " " << summary.count[r];
   md << " |\n| majority (more than half of the runs) | "
      << (summary.majority == analysis::Regime::undecided
              ? std::string("none: the packings disagree, or most runs are undecided")
-             : std::string(analysis::regime_name(summary.majority)) + " (" + report_number(100.0 * summary.majority_share, 3) +
-                   " % of the runs)")
+             : std::string(analysis::regime_name(summary.majority)) + " (" +
+                   report_number(100.0 * summary.majority_share, 3) + " % of the runs)")
      << " |\n| t0 | " << spread_text(summary.t0, "s") << " |\n| lambda at t0 | " << spread_text(summary.lambda, "m")
      << (summary.lambda.count ? " = " + report_number(summary.lambda.mean / cover_height, 3) + " H" : std::string())
      << " |\n| eroded mass at the end | " << spread_text(summary.eroded_mass, "kg/m") << " |\n";

@@ -27,7 +27,9 @@ std::string map_point_folder(const std::vector<std::string>& keys, const std::ve
 namespace {
 
 const char* majority_text(const EnsembleSummary& s) {
-  return s.runs == 0 ? "no run" : s.majority == analysis::Regime::undecided ? "split" : analysis::regime_name(s.majority);
+  return s.runs == 0                                 ? "no run"
+         : s.majority == analysis::Regime::undecided ? "split"
+                                                     : analysis::regime_name(s.majority);
 }
 
 // Half the smallest gap between the distinct values of one axis (1 when there is a single value): the room
@@ -99,8 +101,8 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
   for (const MapPoint& p : points) {
     for (double v : p.values) csv << v << ",";
     const EnsembleSummary& s = p.summary;
-    csv << s.runs << "," << p.failed << "," << s.count[0] << "," << s.count[1] << "," << s.count[2] << ","
-        << s.count[3] << "," << majority_text(s) << "," << s.majority_share << "," << s.t0.mean << ","
+    csv << s.runs << "," << p.failed << "," << s.count[0] << "," << s.count[1] << "," << s.count[2] << "," << s.count[3]
+        << "," << majority_text(s) << "," << s.majority_share << "," << s.t0.mean << ","
         << s.lambda.mean / p.cover_height << "," << s.eroded_mass.mean << "\n";
   }
   io::write_file_atomic(dir + "/map.csv", csv.str());

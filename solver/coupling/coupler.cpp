@@ -257,9 +257,9 @@ std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
     for (int x = first; x <= last; ++x) {
       const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
       const std::int32_t before = cover_[idx];
-      if (before >= 0) continue;                                 // another grain's (overlapping disks), or its own
+      if (before >= 0) continue;  // another grain's (overlapping disks), or its own
       if (before != -2 - body) {
-        if (before == -1 && lattice_.is_solid(x, y)) continue;   // a fixed solid of the scene
+        if (before == -1 && lattice_.is_solid(x, y)) continue;  // a fixed solid of the scene
         changes[n++] = {std::int32_t(idx), before == -1};
       }
       cover_[idx] = body;

@@ -1047,14 +1047,14 @@ void Lattice<T>::check_stability() {
         what << "the lattice velocity |u| = " << speed << " exceeded the hard limit " << u_max;
         excess = {speed, u_max};
       }
-      throw InstabilityError(steps_, "lattice node (" + std::to_string(x) + ", " + std::to_string(y) + ")",
-                             what.str(),
-                             std::string("raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), ") +
-                                 (config_.smagorinsky > 0.0 ? ""
-                                                            : "add a subgrid viscosity for jets the grid does not resolve "
-                                                              "(lattice.smagorinsky = 0.1), ") +
-                                 "use the magic parameter 1/4, or lower the driving pressure or force",
-                             excess);
+      throw InstabilityError(
+          steps_, "lattice node (" + std::to_string(x) + ", " + std::to_string(y) + ")", what.str(),
+          std::string("raise the lattice speed (smaller u = U/c), raise tau (viscosity or resolution), ") +
+              (config_.smagorinsky > 0.0 ? ""
+                                         : "add a subgrid viscosity for jets the grid does not resolve "
+                                           "(lattice.smagorinsky = 0.1), ") +
+              "use the magic parameter 1/4, or lower the driving pressure or force",
+          excess);
     }
   for (std::size_t nd = 0; nd < flags_.size(); ++nd)
     if (flags_[nd] == solid_flag)

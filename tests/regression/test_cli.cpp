@@ -345,7 +345,7 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
     return lines;
   };
   const std::vector<std::string> written = rows();
-  REQUIRE(written.size() == 3);  // the header and the two points
+  REQUIRE(written.size() == 3);                 // the header and the two points
   CHECK(written[1].rfind("300,1,0,", 0) == 0);  // one run, none failed
   CHECK(written[2].rfind("600,1,0,", 0) == 0);
   CHECK(fs::exists(dir / "m" / "fluid.inlet_pressure=600" / "seed_1" / "analysis.md"));

@@ -1,18 +1,17 @@
 // The erosion analysis on synthetic inputs whose answer is known: a surface with a known break time, a
 // profile with a known width, three regime histories, the solid-fraction sampler on a known packing, and an
 // ensemble's summary over runs whose regimes are given.
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "analysis/ensemble.hpp"
-#include "analysis/regime_map.hpp"
 #include "analysis/erosion.hpp"
 #include "analysis/profiles.hpp"
+#include "analysis/regime_map.hpp"
 
 using namespace suffosion;
 using namespace suffosion::analysis;

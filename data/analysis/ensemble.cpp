@@ -45,6 +45,12 @@ EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members) {
   return s;
 }
 
+const char* majority_label(const EnsembleSummary& s) {
+  if (s.runs == 0) return "no run";
+  if (s.majority != analysis::Regime::undecided) return analysis::regime_name(s.majority);
+  return 2 * s.count[int(analysis::Regime::undecided)] > s.runs ? "undecided" : "split";
+}
+
 std::string report_number(double x, int digits) {
   if (std::isnan(x)) return "-";
   std::ostringstream o;

@@ -48,6 +48,10 @@ struct EnsembleSummary {
 
 EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members);
 
+// The summary's majority as a word: its regime, "undecided" when more than half of the runs are,
+// "split" when no regime has more than half, "no run" for an empty ensemble.
+const char* majority_label(const EnsembleSummary& summary);
+
 // ensemble.md (the table per seed and the summary, with the scene and its cover height, and the runs left
 // out: `failed`, one line each) and ensemble.csv (one row per seed) in `dir`; written atomically.
 void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,

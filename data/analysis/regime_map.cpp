@@ -26,12 +26,6 @@ std::string map_point_folder(const std::vector<std::string>& keys, const std::ve
 
 namespace {
 
-const char* majority_text(const EnsembleSummary& s) {
-  return s.runs == 0                                 ? "no run"
-         : s.majority == analysis::Regime::undecided ? "split"
-                                                     : analysis::regime_name(s.majority);
-}
-
 // Half the smallest gap between the distinct values of one axis (1 when there is a single value): the room
 // a point's markers may spread over, and the axis margin.
 double half_gap(std::vector<double> v) {
@@ -102,7 +96,7 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
     for (double v : p.values) csv << v << ",";
     const EnsembleSummary& s = p.summary;
     csv << s.runs << "," << p.failed << "," << s.count[0] << "," << s.count[1] << "," << s.count[2] << "," << s.count[3]
-        << "," << majority_text(s) << "," << s.majority_share << "," << s.t0.mean << ","
+        << "," << majority_label(s) << "," << s.majority_share << "," << s.t0.mean << ","
         << s.lambda.mean / p.cover_height << "," << s.eroded_mass.mean << "\n";
   }
   io::write_file_atomic(dir + "/map.csv", csv.str());
@@ -110,8 +104,8 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
   std::ostringstream md;
   md << "# Regime map of " << scene_name << "\n\n"
      << "Each point is an ensemble over the same packings (its folder holds ensemble.md, and a folder per seed "
-        "with the run's analysis.md). Majority: the regime of more than half of the point's runs; split when "
-        "none has that. Picture: map.png (every run a marker, coloured by its regime).\n\n|";
+        "with the run's analysis.md). Majority: the regime of more than half of the point's runs; undecided "
+        "when more than half are, split when no regime has that. Picture: map.png (every run a marker, coloured by its regime).\n\n|";
   for (const std::string& k : keys) md << " " << k << " |";
   md << " runs | stable cavity | dropout | subsidence | undecided | majority | t0 mean (s) | lambda / H mean | "
         "eroded mean (kg/m) | failed |\n|";
@@ -122,7 +116,7 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
     md << "|";
     for (double v : p.values) md << " " << report_number(v, 6) << " |";
     md << " " << s.runs << " | " << s.count[0] << " | " << s.count[1] << " | " << s.count[2] << " | " << s.count[3]
-       << " | " << majority_text(s);
+       << " | " << majority_label(s);
     if (s.majority != analysis::Regime::undecided) md << " (" << report_number(100.0 * s.majority_share, 3) << " %)";
     md << " | " << report_number(s.t0.mean) << " | " << report_number(s.lambda.mean / p.cover_height, 3) << " | "
        << report_number(s.eroded_mass.mean) << " | " << p.failed << " |\n";

@@ -1,10 +1,9 @@
 #pragma once
-// A regime map (the paper's phase diagrams, Figs. 11 and 12: inlet pressure against orifice size, one run a
-// point; here an ensemble at every point): a sinkhole scene
-// over a grid of one or two varied scene keys (fluid.inlet_pressure, sample.cohesion_number, ...), each
-// point run on the same packings (data/analysis/ensemble.hpp). The paper draws one run per point; here the
-// packing alone can move a cover across a frontier (README, "The paper's three cases"), so each point
-// shows how its runs split between the regimes.
+// A regime map: a sinkhole scene over a grid of one or two varied scene keys (fluid.inlet_pressure,
+// geometry.orifice, sample.cohesion_number, ...), every point run on the same packings as an ensemble
+// (data/analysis/ensemble.hpp). The paper's phase diagrams (its Figs. 11 and 12: inlet pressure against
+// orifice size) draw one run a point; here the packing alone can move a cover across a frontier (README,
+// "The paper's three cases"), so each point shows how its runs split between the regimes.
 #include <string>
 #include <vector>
 

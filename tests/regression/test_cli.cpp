@@ -28,6 +28,14 @@ Outcome run(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
+// The lines of a text file (none when it cannot be read).
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 std::string scene_path() { return std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_fluid.toml"; }
 
 // The demo scene file with one piece of text replaced, written to a temporary file; returns its path.
@@ -276,12 +284,7 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   const Outcome first = run(args + " --seeds 2");
   REQUIRE(first.code == 0);
   CHECK_THAT(first.output, Catch::Contains("runs per regime:"));
-  auto rows = [&] {
-    std::ifstream in(dir / "e" / "ensemble.csv");
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  };
+  auto rows = [&] { return lines_of(dir / "e" / "ensemble.csv"); };
   const std::vector<std::string> two = rows();
   REQUIRE(two.size() == 3);  // the header and seeds 1 and 2
   CHECK(two[1].rfind("1,", 0) == 0);
@@ -332,18 +335,16 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
   const Outcome seed_axis = run(common + " --vary sample.seed=1,2");
   CHECK(seed_axis.code == 2);
   CHECK_THAT(seed_axis.output, Catch::Contains("--seeds"));
+  const Outcome both = run(common + " --vary run.duration=0.01,0.02");  // also in --set
+  CHECK(both.code == 2);
+  CHECK_THAT(both.output, Catch::Contains("also given by --set run.duration=0.01"));
   CHECK_FALSE(fs::exists(dir / "m"));
 
   const std::string args = common + " --vary fluid.inlet_pressure=300,600";
   const Outcome first = run(args);
   REQUIRE(first.code == 0);
   CHECK_THAT(first.output, Catch::Contains("point 2 of 2: fluid.inlet_pressure=600"));
-  auto rows = [&] {
-    std::ifstream in(dir / "m" / "map.csv");
-    std::vector<std::string> lines;
-    for (std::string line; std::getline(in, line);) lines.push_back(line);
-    return lines;
-  };
+  auto rows = [&] { return lines_of(dir / "m" / "map.csv"); };
   const std::vector<std::string> written = rows();
   REQUIRE(written.size() == 3);                 // the header and the two points
   CHECK(written[1].rfind("300,1,0,", 0) == 0);  // one run, none failed

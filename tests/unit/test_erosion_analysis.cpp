@@ -348,7 +348,8 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   const std::vector<data::MapPoint> points = {
       point(500, 95, {Regime::stable_cavity, Regime::stable_cavity, Regime::stable_cavity}),
       point(1000, 95, {Regime::dropout, Regime::stable_cavity, Regime::undecided}),
-      point(2000, 95, {Regime::dropout, Regime::dropout, Regime::stable_cavity})};
+      point(2000, 95, {Regime::dropout, Regime::dropout, Regime::stable_cavity}),
+      point(4000, 95, {Regime::undecided, Regime::undecided, Regime::subsidence})};
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "suffosion_test_regime_map";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -356,12 +357,13 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   std::ifstream in(dir / "map.csv");
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
-  REQUIRE(lines.size() == 4);
+  REQUIRE(lines.size() == 5);
   CHECK(lines[0].rfind("fluid.inlet_pressure,sample.cohesion_number,runs,failed,stable_cavity,dropout,", 0) == 0);
   CHECK(lines[1].rfind("500,95,3,0,3,0,0,0,stable cavity,1,", 0) == 0);
   CHECK(lines[2].rfind("1000,95,3,0,1,1,0,1,split,0,", 0) == 0);  // no regime over half
   CHECK(lines[3].rfind("2000,95,3,0,1,2,0,0,dropout,0.6666", 0) == 0);
   CHECK(lines[3].find(",0.4,1.2,") != std::string::npos);  // mean t0, and lambda / H = 0.12 / 0.1
+  CHECK(lines[4].rfind("4000,95,3,0,0,0,1,2,undecided,0,", 0) == 0);  // most runs undecided: not "split"
   CHECK(std::filesystem::file_size(dir / "map.png") > 1000);
   CHECK(std::filesystem::exists(dir / "map.md"));
   CHECK(data::map_point_folder({"fluid.inlet_pressure", "geometry.orifice"}, {"1000", "0.045"}) ==

@@ -419,8 +419,7 @@ int run_map(const MapOptions& o) {
   for (const data::MapPoint& m : done) {
     for (double v : m.values) std::printf("%-12.6g ", v);
     std::printf(" %zu: %zu / %zu / %zu / %zu, %s%s\n", m.summary.runs, m.summary.count[0], m.summary.count[1],
-                m.summary.count[2], m.summary.count[3],
-                data::majority_label(m.summary),
+                m.summary.count[2], m.summary.count[3], data::majority_label(m.summary),
                 m.failed ? " (runs failed: see the point's ensemble.md)" : "");
   }
   std::printf("report: %s/map.md, %s/map.csv, %s/map.png\n", root.c_str(), root.c_str(), root.c_str());

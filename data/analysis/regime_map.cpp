@@ -105,7 +105,8 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
   md << "# Regime map of " << scene_name << "\n\n"
      << "Each point is an ensemble over the same packings (its folder holds ensemble.md, and a folder per seed "
         "with the run's analysis.md). Majority: the regime of more than half of the point's runs; undecided "
-        "when more than half are, split when no regime has that. Picture: map.png (every run a marker, coloured by its regime).\n\n|";
+        "when more than half are, split when no regime has that. Picture: map.png (every run a marker, coloured by its "
+        "regime).\n\n|";
   for (const std::string& k : keys) md << " " << k << " |";
   md << " runs | stable cavity | dropout | subsidence | undecided | majority | t0 mean (s) | lambda / H mean | "
         "eroded mean (kg/m) | failed |\n|";

@@ -362,7 +362,7 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   CHECK(lines[1].rfind("500,95,3,0,3,0,0,0,stable cavity,1,", 0) == 0);
   CHECK(lines[2].rfind("1000,95,3,0,1,1,0,1,split,0,", 0) == 0);  // no regime over half
   CHECK(lines[3].rfind("2000,95,3,0,1,2,0,0,dropout,0.6666", 0) == 0);
-  CHECK(lines[3].find(",0.4,1.2,") != std::string::npos);  // mean t0, and lambda / H = 0.12 / 0.1
+  CHECK(lines[3].find(",0.4,1.2,") != std::string::npos);             // mean t0, and lambda / H = 0.12 / 0.1
   CHECK(lines[4].rfind("4000,95,3,0,0,0,1,2,undecided,0,", 0) == 0);  // most runs undecided: not "split"
   CHECK(std::filesystem::file_size(dir / "map.png") > 1000);
   CHECK(std::filesystem::exists(dir / "map.md"));

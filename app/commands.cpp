@@ -84,6 +84,51 @@ std::int64_t begin_sinkhole_run(data::ResultsStore& store, const scene::Sinkhole
   return store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
 }
 
+// The store's last run in folder `dir`, the one the folder's files belong to; nullptr when there is none.
+const data::RunRow* last_run_in(const std::vector<data::RunRow>& rows, const std::string& dir) {
+  std::error_code ec;  // a stored folder that is gone is simply not this one
+  const data::RunRow* last = nullptr;
+  for (const auto& row : rows)
+    if (std::filesystem::equivalent(row.out_dir, dir, ec)) last = &row;
+  return last;
+}
+
+// The first line where two texts differ, quoted from both, for a message; empty when they are equal.
+std::string first_difference(const std::string& ours, const std::string& theirs) {
+  std::istringstream a(ours), b(theirs);
+  std::string la, lb;
+  while (true) {
+    const bool more_a = bool(std::getline(a, la)), more_b = bool(std::getline(b, lb));
+    if (!more_a && !more_b) return "";
+    if (!more_a || !more_b || la != lb) return "`" + la + "` here, `" + lb + "` in the run's scene";
+  }
+}
+
+// Throws SceneError unless the finished run `row` in `dir` can be continued as scene `s` from its final
+// state: the same resolved scene but for a longer run.duration, and checkpoint.bin kept
+// (output.keep_final_state). The error says which of the three fails.
+void require_continuable(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
+                         const std::string& dir) {
+  const std::string run = "run " + std::to_string(row.id);
+  const std::string stored = store.scene(row.id);
+  const scene::SinkholeScene before = scene::read_sinkhole_scene(stored, run + "'s scene in " + store.path());
+  scene::SinkholeScene same = s;
+  same.duration = before.duration;
+  const std::string difference = first_difference(same.resolved_toml(), stored);
+  if (!difference.empty())
+    throw SceneError(dir, "holds " + run + " of another scene: " + difference,
+                     "only run.duration may differ to continue a finished run (see " + dir +
+                         "/scene.resolved.toml); for another scene give another --out, or move that folder away");
+  if (s.duration <= before.duration)
+    throw SceneError(s.source + ": run.duration",
+                     run + " in " + dir + " finished at run.duration = " + data::report_number(before.duration) +
+                         " s: nothing to continue to " + data::report_number(s.duration) + " s",
+                     "ask for a longer run.duration (--set run.duration=...), or give another --out");
+  if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
+    throw SceneError(dir, run + " kept no final state (output.keep_final_state = false, or checkpoint.bin removed)",
+                     "run the scene with the longer run.duration into another --out");
+}
+
 // Runs (or, with `resume`, continues) sinkhole scene `s` in `dir` as run `id` of `store`, and stores how it
 // ended: its status, scalar results and time series. A run that throws is stored as failed before the
 // error goes on. Notes, and the progress bar on a terminal, go to standard output.
@@ -131,27 +176,32 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
-  std::int64_t id = -1;
-  if (resume) {  // the store's last run in this folder continues
-    std::error_code ec;
-    std::string status;
-    for (const auto& row : store.runs())
-      if (std::filesystem::equivalent(row.out_dir, dir, ec)) id = row.id, status = row.status;
-    if (id < 0)
+  std::int64_t id = -1, continued = -1;
+  if (resume) {  // the store's last run in this folder goes on
+    const std::vector<data::RunRow> rows = store.runs();
+    const data::RunRow* last = last_run_in(rows, dir);
+    if (!last)
       throw SceneError("--resume", "the store " + store.path() + " has no run in " + dir,
                        "give the --out and --store of the interrupted run");
-    if (status == "finished")
-      throw SceneError("--resume", "run " + std::to_string(id) + " in " + dir + " has finished: nothing to resume",
-                       "run the scene again without --resume, into another folder to keep this one");
-    if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
-      throw SceneError("--resume", "run " + std::to_string(id) + " (" + status + ") left no checkpoint in " + dir,
-                       "run the scene again without --resume");
-    store.reopen_run(id);
-  } else {
+    if (last->status == "finished") {  // taken on to a longer run.duration, as a new run
+      require_continuable(store, *last, s, dir);
+      continued = last->id;
+    } else {
+      if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
+        throw SceneError("--resume", "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
+                         "run the scene again without --resume");
+      id = last->id;
+      store.reopen_run(id);
+    }
+  }
+  if (id < 0) {
     id = begin_sinkhole_run(store, s, dir);
+    if (continued >= 0) store.note_continuation(id, continued);
   }
   std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
-            << store.path() << (resume ? " (resumed)" : "") << "\n";
+            << store.path()
+            << (continued >= 0 ? " (continues run " + std::to_string(continued) + ")" : resume ? " (resumed)" : "")
+            << "\n";
   const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
   if (r.status == "failed") {
     std::cerr << "error: " << r.message << "\n";
@@ -170,45 +220,44 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 }
 
 // One seed of an ensemble in `dir`: a finished run of the same scene there is kept (an ensemble run again
-// goes on where it stopped), an interrupted or killed one with its checkpoint is resumed, any other run of
-// this scene there (failed, or without a checkpoint) is run again; a folder holding another scene's
-// finished run is refused. Returns the member with its
-// status: "finished", "failed" or "interrupted".
+// goes on where it stopped), one of a shorter run.duration is continued from its final state, an
+// interrupted or killed one with its checkpoint is resumed, any other run of this scene there (failed, or
+// without a checkpoint) is run again; a folder holding another scene's finished run is refused. Returns the
+// member with its status: "finished", "failed" or "interrupted".
 struct Seeded {
   data::EnsembleMember member;
   std::string status, message;
 };
 Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
   const std::string hash = data::ResultsStore::hash(s.resolved_toml());
-  std::error_code ec;
-  const data::RunRow* last = nullptr;
   const std::vector<data::RunRow> rows = store.runs();
-  for (const auto& row : rows)
-    if (std::filesystem::equivalent(row.out_dir, dir, ec)) last = &row;
-  if (last && last->scene_hash != hash && last->status == "finished")
-    throw SceneError(dir, "holds run " + std::to_string(last->id) + " of another scene (its scene.resolved.toml)",
-                     "give the ensemble another --out, or move that folder away");
+  const data::RunRow* last = last_run_in(rows, dir);
+  const bool same_scene = last && last->scene_hash == hash;
   Seeded out;
   std::int64_t id = -1;
-  if (last && last->scene_hash == hash && last->status == "finished") {
+  if (same_scene && last->status == "finished") {
     id = last->id;
     out.status = "finished";
     out.member.wall_s = last->wall_s;
     std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
   } else {
+    const bool continues = last && !same_scene && last->status == "finished";
+    if (continues) require_continuable(store, *last, s, dir);
     // Interrupted, or killed while running (its status never left "running"): on from its last checkpoint.
-    const bool resume = last && last->scene_hash == hash &&
-                        (last->status == "interrupted" || last->status == "running") &&
-                        std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin");
-    if (resume) {
+    const bool resumes = same_scene && (last->status == "interrupted" || last->status == "running") &&
+                         std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin");
+    if (resumes) {
       id = last->id;
       store.reopen_run(id);
     } else {
       id = begin_sinkhole_run(store, s, dir);
+      if (continues) store.note_continuation(id, last->id);
     }
     // Flushed: an ensemble runs for hours, often into a log file, which should show where it is.
-    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir << (resume ? " (resumed)" : "") << std::endl;
-    const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
+    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir
+              << (continues ? " (continues run " + std::to_string(last->id) + ")" : resumes ? " (resumed)" : "")
+              << std::endl;
+    const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, continues || resumes);
     out.status = r.status, out.message = r.message;
     out.member.wall_s = r.wall_s;
   }
@@ -441,16 +490,29 @@ int run_scene(const std::string& scene_path, const std::string& out_dir, const s
 int analyse_run(const std::string& run, const std::string& store_path) {
   const bool is_id = !run.empty() && run.find_first_not_of("0123456789") == std::string::npos;
   data::ResultsStore store(!store_path.empty() ? store_path : is_id ? "out/suffosion.sqlite" : default_store(run));
-  std::error_code same_error;  // a stored folder that is gone is simply not this one
-  for (const auto& row : store.runs())
-    if ((is_id && std::to_string(row.id) == run) || (!is_id && std::filesystem::equivalent(row.out_dir, run, same_error))) {
-      if (row.kind != "sinkhole")
-        throw SceneError("RUN", "run " + std::to_string(row.id) + " is a " + row.kind + " run; only sinkhole runs are analysed",
-                         "give the id of a sinkhole run (suffosion runs lists them)");
-      std::cout << "run " << row.id << " (" << row.name << ", " << row.status << ") in " << row.out_dir << "\n";
-      analyse_and_store(store, row.id, row.out_dir);
-      return 0;
-    }
+  const std::vector<data::RunRow> rows = store.runs();
+  const data::RunRow* row = nullptr;
+  if (is_id) {
+    for (const auto& r : rows)
+      if (std::to_string(r.id) == run) row = &r;
+  } else {
+    row = last_run_in(rows, run);
+  }
+  if (row) {
+    if (row->kind != "sinkhole")
+      throw SceneError("RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
+                       "give the id of a sinkhole run (suffosion runs lists them)");
+    // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
+    const data::RunRow* holder = last_run_in(rows, row->out_dir);
+    if (holder && holder->id != row->id)
+      throw SceneError("RUN", "the folder " + row->out_dir + " of run " + std::to_string(row->id) + " now holds run " +
+                                  std::to_string(holder->id) + " (its continuation, or a later run there)",
+                       "analyse run " + std::to_string(holder->id) + "; run " + std::to_string(row->id) +
+                           "'s own analysis and series stay in the store");
+    std::cout << "run " << row->id << " (" << row->name << ", " << row->status << ") in " << row->out_dir << "\n";
+    analyse_and_store(store, row->id, row->out_dir);
+    return 0;
+  }
   if (is_id)
     throw SceneError("RUN", "no run " + run + " in " + store.path(), "suffosion runs --store " + store.path() + " lists them");
   // a folder the store does not know: analysed, not stored

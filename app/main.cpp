@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
   std::string store_path;
   run->add_option("--store", store_path, "Results store (default: suffosion.sqlite beside the output folder)");
   bool resume = false;
-  run->add_flag("--resume", resume, "Continue an interrupted sinkhole run from the checkpoint in its output folder");
+  run->add_flag("--resume", resume,
+                "Continue the sinkhole run in the output folder: an interrupted one from its checkpoint, a finished "
+                "one to a longer run.duration from its final state (a new run in the store)");
   std::vector<std::string> settings;
   run->add_option("--set", settings,
                   "table.key=value over the scene file, e.g. --set sample.cohesion_number=45 (repeatable; checked like "

@@ -191,6 +191,17 @@ void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, doub
   });
 }
 
+void ResultsStore::note_continuation(std::int64_t id, std::int64_t from) {
+  transaction([&] { put_results(id, {{"continues_run", double(from)}}); });
+}
+
+std::string ResultsStore::scene(std::int64_t id) const {
+  Statement s(db_, "SELECT scene FROM runs WHERE id = ?", path_);
+  s.integer(1, id);
+  if (s.step() != SQLITE_ROW) throw IoError(path_, "no run " + std::to_string(id), "suffosion runs lists the store's runs");
+  return s.column_text(0);
+}
+
 std::string ResultsStore::regime(std::int64_t id) const {
   Statement s(db_, "SELECT regime FROM analyses WHERE run_id = ?", path_);
   s.integer(1, id);

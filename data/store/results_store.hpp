@@ -47,8 +47,14 @@ class ResultsStore {
                     const std::map<std::string, double>& numbers);
   std::string regime(std::int64_t id) const;  // "" when the run was not analysed
 
+  // A run continued by another (a finished run taken on to a longer duration from its final state, in
+  // the same folder): the continuation's results hold continues_run = `from`; the run `from` keeps its own
+  // row, results, series and analysis.
+  void note_continuation(std::int64_t id, std::int64_t from);
+
   std::vector<RunRow> runs() const;
   std::map<std::string, double> results(std::int64_t id) const;
+  std::string scene(std::int64_t id) const;  // the resolved scene the run was begun with
   const std::string& path() const { return path_; }
 
   static std::string hash(const std::string& text);  // FNV-1a 64, hex

@@ -105,6 +105,7 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.output_interval = out.number("interval", 0.01, 0.0, 1e4);
   s.series_interval = out.number("series_interval", 0.005, 0.0, 1e4);
   s.checkpoint_interval = out.number("checkpoint_interval", 0.5, 0.0, 1e4);
+  s.keep_final_state = out.boolean("keep_final_state", true);
   s.write_vtk = out.boolean("vtk", true);
   s.write_png = out.boolean("png", true);
   out.finish();
@@ -139,7 +140,7 @@ std::string SinkholeScene::resolved_toml() const {
                               {"average_wall_velocity", average_wall_velocity},
                               {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
   t.insert("run", toml::table{{"duration", duration}});
-  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"checkpoint_interval", checkpoint_interval}, {"vtk", write_vtk}, {"png", write_png}});
+  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"checkpoint_interval", checkpoint_interval}, {"keep_final_state", keep_final_state}, {"vtk", write_vtk}, {"png", write_png}});
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
     << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"

@@ -53,7 +53,10 @@ struct SinkholeScene {
   // run and outputs
   double duration = 0.1, output_interval = 0.01;  // s; pictures and VTK frames at output_interval
   double series_interval = 0.005;  // s: time series and profiles (0: at output_interval)
-  double checkpoint_interval = 0.1;  // s between checkpoints (0: only when interrupted)
+  double checkpoint_interval = 0.5;  // s between checkpoints (0: only when interrupted)
+  // A finished run keeps its state at the end (checkpoint.bin), so that it can be continued with a longer
+  // duration (sim::SinkholeRunOptions::resume); false: removed, as an interrupted run's checkpoint is not.
+  bool keep_final_state = true;
   bool write_vtk = true, write_png = true;
 
   double bond_strength() const;  // C = Coh (rho_s - rho_f) g pi r^2

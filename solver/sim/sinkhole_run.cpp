@@ -244,18 +244,21 @@ struct CheckpointHead {
 };
 
 // Opens the checkpoint `file` of a run of `scene` and reads its head; the reader is left at the model's
-// state. SceneError when the checkpoint was written for another scene (its resolved text differs).
+// state. SceneError when the checkpoint was written for another scene: its resolved text must be this
+// scene's, but for run.duration (a finished run that kept its final state continues to a longer one).
 std::unique_ptr<CheckpointReader> open_checkpoint(const scene::SinkholeScene& scene, const std::string& file,
                                                   CheckpointHead& head) {
   auto in = std::make_unique<CheckpointReader>(file);
-  scene::SinkholeScene probe = scene;
-  std::ostringstream quiet;
-  check_sinkhole_scene(probe, quiet);
   std::string text;
   in->get(text);
+  scene::SinkholeScene probe = scene;
+  probe.duration = scene::read_sinkhole_scene(text, file).duration;
+  std::ostringstream quiet;
+  check_sinkhole_scene(probe, quiet);
   if (text != probe.resolved_toml())
     throw SceneError(scene.source, "the scene differs from the one the checkpoint " + file + " was written with",
-                     "use the same scene file (see scene.resolved.toml beside the checkpoint), or run without --resume");
+                     "use the same scene file (see scene.resolved.toml beside the checkpoint; only run.duration "
+                     "may differ), or run without --resume");
   in->get(head.wall_s);
   in->get(head.output_timing);
   in->get(head.surface_initial);
@@ -285,6 +288,13 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   SinkholeModel<T> model(scene, log, resume.get());
   if (resume) expect_end_of_checkpoint(*resume, checkpoint);
   const scene::SinkholeScene& sc = model.scene();
+  const double dt = model.dt();
+  const auto total_steps = std::int64_t(std::ceil(sc.duration / dt - 1e-9));
+  if (model.steps() >= total_steps)
+    throw SceneError(sc.source + ": run.duration",
+                     "the run in " + opt.out_dir + " is at t = " + std::to_string(model.time()) +
+                         " s already: nothing to continue to run.duration = " + std::to_string(sc.duration) + " s",
+                     "ask for a longer run.duration (--set run.duration=...)");
   io::write_file_atomic(path("scene.resolved.toml"), sc.resolved_toml());
   if (model.units()) io::write_file_atomic(path("units.txt"), model.units()->report(sc.limits));
   result.bond_strength = sc.bond_strength();
@@ -293,8 +303,6 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   result.lattice_nodes = model.lattice() ? std::size_t(model.lattice()->nx()) * std::size_t(model.lattice()->ny()) : 0;
 
   Outputs<T> out(model, opt.out_dir, resume ? &head.progress : nullptr);
-  const double dt = model.dt();
-  const auto total_steps = std::int64_t(std::ceil(sc.duration / dt - 1e-9));
   const auto interval =
       sc.output_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.output_interval / dt)) : total_steps;
   const auto series_interval =
@@ -321,18 +329,22 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     for (std::int64_t s = first; s <= total_steps; ++s) {
       model.step();
       const bool stopping = (opt.stop && opt.stop->load()) || s == opt.stop_at_step;
-      const bool series_due = s % series_interval == 0 || s == total_steps;
-      const bool frame_due = s % interval == 0 || s == total_steps;
+      const bool last = s == total_steps;
+      const bool series_due = s % series_interval == 0;
+      const bool frame_due = s % interval == 0;
       if (series_due) timed(spent.series, [&] { out.record(wall()); });
       if (frame_due) timed(spent.frames, [&] { out.picture(); });
-      // The checkpoint holds the outputs up to here; what a stop adds below (the state it stopped in) is cut
-      // off again by a resumed run, which writes the same rows and frames at their regular times.
-      if (stopping || (checkpoint_interval > 0 && s % checkpoint_interval == 0 && s != total_steps))
+      // The checkpoint holds the outputs up to here; what a stop or the end adds below (the state it stopped
+      // in) is cut off again by a resumed run, which writes the same rows and frames at their regular times:
+      // a run continued from its final state to a longer duration is the longer run, row for row.
+      if (stopping || (last && sc.keep_final_state) || (checkpoint_interval > 0 && s % checkpoint_interval == 0 && !last))
         timed(spent.checkpoints,
               [&] { write_checkpoint(checkpoint, model, wall(), spent, result.surface_initial, out); });
+      if (stopping || last) {
+        if (!series_due) timed(spent.series, [&] { out.record(wall()); });
+        if (!frame_due) timed(spent.frames, [&] { out.picture(); });
+      }
       if (stopping) {
-        if (!series_due) out.record(wall());
-        if (!frame_due) out.picture();
         result.status = "interrupted";
         result.message = "interrupted at t = " + std::to_string(model.time()) + " s (step " + std::to_string(s) +
                          "); continue with --resume";
@@ -365,7 +377,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     return result;
   }
   out.close();
-  if (result.status.empty()) fs::remove(checkpoint);  // finished: nothing to resume
+  if (result.status.empty() && !sc.keep_final_state) fs::remove(checkpoint);  // finished: nothing to continue
   if (show) std::fprintf(stderr, "\n");
   if (result.status.empty()) result.status = "finished";
   const dem::DemSystem& dem = model.dem();

@@ -162,6 +162,46 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   CHECK_THAT(list2.output, Catch::Contains("failed") && Catch::Contains("2 runs"));
 }
 
+TEST_CASE("suffosion run --resume takes a finished run on to a longer duration as a new run and so does an ensemble",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_continue_cli";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  const std::string store = " --store " + (dir / "suffosion.sqlite").string();
+  const std::string into = " --out " + (dir / "demo").string() + store;
+  REQUIRE(run("run " + scene + " --set run.duration=0.01" + into).code == 0);
+  const std::vector<std::string> first_series = lines_of(dir / "demo" / "timeseries.csv");
+
+  // Refused, with nothing written: the same duration, and another key changed with it.
+  const Outcome same = run("run " + scene + " --set run.duration=0.01 --resume" + into);
+  CHECK(same.code == 2);
+  CHECK_THAT(same.output, Catch::Contains("nothing to continue") && Catch::Contains("longer run.duration"));
+  const Outcome other = run("run " + scene + " --set run.duration=0.02 --set fluid.inlet_pressure=900 --resume" + into);
+  CHECK(other.code == 2);
+  CHECK_THAT(other.output, Catch::Contains("another scene") && Catch::Contains("inlet_pressure = 900"));
+  CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
+
+  const Outcome longer = run("run " + scene + " --set run.duration=0.02 --resume" + into);
+  CHECK(longer.code == 0);
+  CHECK_THAT(longer.output, Catch::Contains("run 2") && Catch::Contains("(continues run 1)"));
+  const std::vector<std::string> series = lines_of(dir / "demo" / "timeseries.csv");
+  REQUIRE(series.size() > first_series.size());
+  CHECK(series.back().rfind("0.020", 0) == 0);  // the last step at or after 0.02 s
+  // The folder is run 2's now; run 1 keeps its stored analysis and is not analysed again on run 2's files.
+  const Outcome old_run = run("analyse 1" + store);
+  CHECK(old_run.code == 2);
+  CHECK_THAT(old_run.output, Catch::Contains("now holds run 2"));
+  CHECK(run("analyse 2" + store).code == 0);
+
+  // An ensemble asked for a longer duration continues its finished seeds.
+  const std::string ensemble = "ensemble " + scene + " --seeds 1 --out " + (dir / "e").string() + store;
+  REQUIRE(run(ensemble + " --set run.duration=0.01").code == 0);
+  const Outcome extended = run(ensemble + " --set run.duration=0.02");
+  CHECK(extended.code == 0);
+  CHECK_THAT(extended.output, Catch::Contains("seed 1: run 4 -> ") && Catch::Contains("(continues run 3)"));
+  CHECK(lines_of(dir / "e" / "seed_1" / "timeseries.csv").size() == series.size());
+}
+
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
           "[regression][cli][sinkhole]") {
   const std::string out = (std::filesystem::temp_directory_path() / "suffosion_ladder.txt").string();

@@ -39,6 +39,27 @@ std::string text(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
+// A time series without its ninth column, the wall time: what two runs of one scene must write alike.
+std::string without_wall(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, all;
+  while (std::getline(in, line)) {
+    std::size_t start = 0;
+    for (int c = 0; c < 8; ++c) start = line.find(',', start) + 1;
+    const std::size_t end = line.find(',', start);
+    all += line.substr(0, start) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
+  }
+  return all;
+}
+// The outputs of two runs of short_demo(0.006) agree to the last digit: every series column but the wall
+// time, the profiles, the grain frames' index and the last frame (every grain).
+void check_same_outputs(const fs::path& out, const fs::path& ref) {
+  CHECK(without_wall(out / "timeseries.csv") == without_wall(ref / "timeseries.csv"));
+  CHECK(text(out / "profiles_column.csv") == text(ref / "profiles_column.csv"));
+  CHECK(text(out / "profiles_across.csv") == text(ref / "profiles_across.csv"));
+  CHECK(text(out / "grains.pvd") == text(ref / "grains.pvd"));
+  CHECK(text(out / "grains_000002.vtp") == text(ref / "grains_000002.vtp"));
+}
 sim::SinkholeRunResult run(scene::SinkholeScene s, const std::string& name) {
   const fs::path out = fs::temp_directory_path() / name;
   fs::remove_all(out);
@@ -71,12 +92,14 @@ TEST_CASE("the demo sinkhole runs, holds at 1 kPa and writes its series and pict
   int rows = -1;
   while (std::getline(series, line)) ++rows;
   CHECK(rows == 7);  // t = 0, every 333 steps (0.00999 s) up to 1665, and the last step 1667
-  // The time spent writing is measured and part of the run's wall time (no checkpoint in 0.05 s).
+  // The time spent writing is measured and part of the run's wall time; the one checkpoint in 0.05 s is
+  // the final state, kept to continue the run (output.keep_final_state).
   const sim::OutputTiming& w = r.output_timing;
   CHECK(w.series > 0.0);
   CHECK(w.frames > 0.0);
-  CHECK(w.checkpoints == 0.0);
-  CHECK(w.series + w.frames < r.wall_s);
+  CHECK(w.checkpoints > 0.0);
+  CHECK(fs::exists(out / "checkpoint.bin"));
+  CHECK(w.series + w.frames + w.checkpoints < r.wall_s);
 }
 
 TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][sinkhole]") {
@@ -190,29 +213,13 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
   const auto second = sim::run_sinkhole_scene(s, opt, log);
   omp_set_num_threads(threads);
   REQUIRE(second.status == "finished");
-  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));  // finished: nothing left to resume
+  CHECK(fs::exists(out / "checkpoint.bin"));  // its final state, kept to continue it (output.keep_final_state)
   CHECK(second.steps == whole.steps);
   CHECK(second.surface_initial == whole.surface_initial);
   CHECK(second.surface_final == whole.surface_final);  // exact: the same operations in the same order
 
   // The series and profiles, every column but the wall time, are the same to the last digit written.
-  auto without_wall = [](const fs::path& p) {  // the ninth column, wall_s
-    std::ifstream in(p);
-    std::string line, all;
-    while (std::getline(in, line)) {
-      std::size_t start = 0;
-      for (int c = 0; c < 8; ++c) start = line.find(',', start) + 1;
-      const std::size_t end = line.find(',', start);
-      all += line.substr(0, start) + (end == std::string::npos ? "" : line.substr(end + 1)) + "\n";
-    }
-    return all;
-  };
-  const fs::path ref = fs::temp_directory_path() / "suffosion_test_whole";
-  CHECK(without_wall(out / "timeseries.csv") == without_wall(ref / "timeseries.csv"));
-  CHECK(text(out / "profiles_column.csv") == text(ref / "profiles_column.csv"));
-  CHECK(text(out / "profiles_across.csv") == text(ref / "profiles_across.csv"));
-  CHECK(text(out / "grains.pvd") == text(ref / "grains.pvd"));
-  CHECK(text(out / "grains_000002.vtp") == text(ref / "grains_000002.vtp"));  // the last frame: every grain
+  check_same_outputs(out, fs::temp_directory_path() / "suffosion_test_whole");
 
   // A changed scene is refused, and a corrupt checkpoint is reported, not read.
   opt.out_dir = (fs::temp_directory_path() / "suffosion_test_bad_resume").string();
@@ -230,6 +237,46 @@ TEST_CASE("a run interrupted and resumed from its checkpoint matches an uninterr
     f.put('\x5a');
   }
   CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log), Catch::Contains("corrupt"));
+}
+
+TEST_CASE("a finished run continued from its final state to a longer duration is the longer run bit for bit",
+          "[regression][sinkhole][checkpoint]") {
+  scene::SinkholeScene s = short_demo(0.006);
+  const auto whole = run(s, "suffosion_test_longer_whole");
+  REQUIRE(whole.status == "finished");
+
+  // 0.005 s: 167 steps, between two series rows (every 33 steps) and two frames (every 200); the end's
+  // own row and frame are cut again by the continuation, as a stop's are.
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_longer_pieces";
+  scene::SinkholeScene shorter = s;
+  shorter.duration = 0.005;
+  REQUIRE(run(shorter, "suffosion_test_longer_pieces").status == "finished");
+  REQUIRE(fs::exists(out / "checkpoint.bin"));
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = out.string();
+  opt.resume = true;
+  std::ostringstream log;
+  const auto longer = sim::run_sinkhole_scene(s, opt, log);
+  REQUIRE(longer.status == "finished");
+  CHECK(longer.steps == whole.steps);
+  CHECK(longer.surface_initial == whole.surface_initial);
+  CHECK(longer.surface_final == whole.surface_final);
+  check_same_outputs(out, fs::temp_directory_path() / "suffosion_test_longer_whole");
+
+  // At its own end already: nothing to continue, and nothing written.
+  const std::string series = text(out / "timeseries.csv");
+  CHECK_THROWS_WITH(sim::run_sinkhole_scene(s, opt, log),
+                    Catch::Contains("run.duration") && Catch::Contains("nothing to continue"));
+  CHECK(text(out / "timeseries.csv") == series);
+  // Another key than run.duration changed: refused, as for an interrupted run.
+  scene::SinkholeScene other = s;
+  other.duration = 0.02;
+  other.inlet_pressure = 900.0;
+  CHECK_THROWS_WITH(sim::run_sinkhole_scene(other, opt, log), Catch::Contains("differs"));
+  // A scene that does not keep its final state leaves no checkpoint behind.
+  shorter.keep_final_state = false;
+  REQUIRE(run(shorter, "suffosion_test_longer_pieces").status == "finished");
+  CHECK_FALSE(fs::exists(out / "checkpoint.bin"));
 }
 
 TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {

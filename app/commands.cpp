@@ -188,7 +188,8 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
       continued = last->id;
     } else {
       if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
-        throw SceneError("--resume", "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
+        throw SceneError("--resume",
+                         "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
                          "run the scene again without --resume");
       id = last->id;
       store.reopen_run(id);
@@ -200,7 +201,9 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   }
   std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
             << store.path()
-            << (continued >= 0 ? " (continues run " + std::to_string(continued) + ")" : resume ? " (resumed)" : "")
+            << (continued >= 0 ? " (continues run " + std::to_string(continued) + ")"
+                : resume       ? " (resumed)"
+                               : "")
             << "\n";
   const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
   if (r.status == "failed") {
@@ -255,7 +258,9 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
     }
     // Flushed: an ensemble runs for hours, often into a log file, which should show where it is.
     std::cout << "seed " << s.seed << ": run " << id << " -> " << dir
-              << (continues ? " (continues run " + std::to_string(last->id) + ")" : resumes ? " (resumed)" : "")
+              << (continues ? " (continues run " + std::to_string(last->id) + ")"
+                  : resumes ? " (resumed)"
+                            : "")
               << std::endl;
     const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, continues || resumes);
     out.status = r.status, out.message = r.message;
@@ -500,13 +505,15 @@ int analyse_run(const std::string& run, const std::string& store_path) {
   }
   if (row) {
     if (row->kind != "sinkhole")
-      throw SceneError("RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
-                       "give the id of a sinkhole run (suffosion runs lists them)");
+      throw SceneError(
+          "RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
+          "give the id of a sinkhole run (suffosion runs lists them)");
     // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
     const data::RunRow* holder = last_run_in(rows, row->out_dir);
     if (holder && holder->id != row->id)
-      throw SceneError("RUN", "the folder " + row->out_dir + " of run " + std::to_string(row->id) + " now holds run " +
-                                  std::to_string(holder->id) + " (its continuation, or a later run there)",
+      throw SceneError("RUN",
+                       "the folder " + row->out_dir + " of run " + std::to_string(row->id) + " now holds run " +
+                           std::to_string(holder->id) + " (its continuation, or a later run there)",
                        "analyse run " + std::to_string(holder->id) + "; run " + std::to_string(row->id) +
                            "'s own analysis and series stay in the store");
     std::cout << "run " << row->id << " (" << row->name << ", " << row->status << ") in " << row->out_dir << "\n";

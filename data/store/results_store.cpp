@@ -198,7 +198,8 @@ void ResultsStore::note_continuation(std::int64_t id, std::int64_t from) {
 std::string ResultsStore::scene(std::int64_t id) const {
   Statement s(db_, "SELECT scene FROM runs WHERE id = ?", path_);
   s.integer(1, id);
-  if (s.step() != SQLITE_ROW) throw IoError(path_, "no run " + std::to_string(id), "suffosion runs lists the store's runs");
+  if (s.step() != SQLITE_ROW)
+    throw IoError(path_, "no run " + std::to_string(id), "suffosion runs lists the store's runs");
   return s.column_text(0);
 }
 

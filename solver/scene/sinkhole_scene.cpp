@@ -140,7 +140,12 @@ std::string SinkholeScene::resolved_toml() const {
                               {"average_wall_velocity", average_wall_velocity},
                               {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
   t.insert("run", toml::table{{"duration", duration}});
-  t.insert("output", toml::table{{"interval", output_interval}, {"series_interval", series_interval}, {"checkpoint_interval", checkpoint_interval}, {"keep_final_state", keep_final_state}, {"vtk", write_vtk}, {"png", write_png}});
+  t.insert("output", toml::table{{"interval", output_interval},
+                                 {"series_interval", series_interval},
+                                 {"checkpoint_interval", checkpoint_interval},
+                                 {"keep_final_state", keep_final_state},
+                                 {"vtk", write_vtk},
+                                 {"png", write_png}});
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
     << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"

@@ -337,7 +337,8 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
       // The checkpoint holds the outputs up to here; what a stop or the end adds below (the state it stopped
       // in) is cut off again by a resumed run, which writes the same rows and frames at their regular times:
       // a run continued from its final state to a longer duration is the longer run, row for row.
-      if (stopping || (last && sc.keep_final_state) || (checkpoint_interval > 0 && s % checkpoint_interval == 0 && !last))
+      if (stopping || (last && sc.keep_final_state) ||
+          (checkpoint_interval > 0 && s % checkpoint_interval == 0 && !last))
         timed(spent.checkpoints,
               [&] { write_checkpoint(checkpoint, model, wall(), spent, result.surface_initial, out); });
       if (stopping || last) {

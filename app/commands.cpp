@@ -104,24 +104,35 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
   }
 }
 
+// The first line where scene `s` differs from the one run `row` was begun with, both as the run sees them
+// (checked: a raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal);
+// `any_duration`: run.duration taken as the run's. Empty when they agree.
+std::string scene_difference(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
+                             bool any_duration) {
+  scene::SinkholeScene before = scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
+  scene::SinkholeScene now = s;
+  if (any_duration) now.duration = before.duration;
+  std::ostringstream quiet;
+  sim::check_sinkhole_scene(before, quiet);
+  sim::check_sinkhole_scene(now, quiet);
+  return first_difference(now.resolved_toml(), before.resolved_toml());
+}
+
 // Throws SceneError unless the finished run `row` in `dir` can be continued as scene `s` from its final
-// state: the same resolved scene but for a longer run.duration, and checkpoint.bin kept
-// (output.keep_final_state). The error says which of the three fails.
+// state: the same scene but for a longer run.duration, and checkpoint.bin kept (output.keep_final_state).
+// The error says which of the three fails.
 void require_continuable(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
                          const std::string& dir) {
   const std::string run = "run " + std::to_string(row.id);
-  const std::string stored = store.scene(row.id);
-  const scene::SinkholeScene before = scene::read_sinkhole_scene(stored, run + "'s scene in " + store.path());
-  scene::SinkholeScene same = s;
-  same.duration = before.duration;
-  const std::string difference = first_difference(same.resolved_toml(), stored);
+  const std::string difference = scene_difference(store, row, s, true);
   if (!difference.empty())
     throw SceneError(dir, "holds " + run + " of another scene: " + difference,
                      "only run.duration may differ to continue a finished run (see " + dir +
                          "/scene.resolved.toml); for another scene give another --out, or move that folder away");
-  if (s.duration <= before.duration)
+  const double reached = scene::read_sinkhole_scene(store.scene(row.id), run).duration;
+  if (s.duration <= reached)
     throw SceneError(s.source + ": run.duration",
-                     run + " in " + dir + " finished at run.duration = " + data::report_number(before.duration) +
+                     run + " in " + dir + " finished at run.duration = " + data::report_number(reached) +
                          " s: nothing to continue to " + data::report_number(s.duration) + " s",
                      "ask for a longer run.duration (--set run.duration=...), or give another --out");
   if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
@@ -191,6 +202,12 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
         throw SceneError("--resume",
                          "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
                          "run the scene again without --resume");
+      // Its row keeps the scene it was begun with: a longer run.duration comes after, as a continuation.
+      const std::string difference = scene_difference(store, *last, s, false);
+      if (!difference.empty())
+        throw SceneError("--resume", "run " + std::to_string(last->id) + " in " + dir + " was begun with another scene: " + difference,
+                         "resume it with its own scene (" + dir + "/scene.resolved.toml); continue it to a longer "
+                         "run.duration once it has finished");
       id = last->id;
       store.reopen_run(id);
     }

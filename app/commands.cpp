@@ -109,7 +109,8 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
 // `any_duration`: run.duration taken as the run's. Empty when they agree.
 std::string scene_difference(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
                              bool any_duration) {
-  scene::SinkholeScene before = scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
+  scene::SinkholeScene before =
+      scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
   scene::SinkholeScene now = s;
   if (any_duration) now.duration = before.duration;
   std::ostringstream quiet;
@@ -205,9 +206,12 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
       // Its row keeps the scene it was begun with: a longer run.duration comes after, as a continuation.
       const std::string difference = scene_difference(store, *last, s, false);
       if (!difference.empty())
-        throw SceneError("--resume", "run " + std::to_string(last->id) + " in " + dir + " was begun with another scene: " + difference,
-                         "resume it with its own scene (" + dir + "/scene.resolved.toml); continue it to a longer "
-                         "run.duration once it has finished");
+        throw SceneError(
+            "--resume",
+            "run " + std::to_string(last->id) + " in " + dir + " was begun with another scene: " + difference,
+            "resume it with its own scene (" + dir +
+                "/scene.resolved.toml); continue it to a longer "
+                "run.duration once it has finished");
       id = last->id;
       store.reopen_run(id);
     }

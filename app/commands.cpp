@@ -552,10 +552,23 @@ int analyse_run(const std::string& run, const std::string& store_path) {
 int list_runs(const std::string& store_path) {
   data::ResultsStore store(store_path);
   const auto runs = store.runs();
-  std::printf("%5s  %-20s %-9s %-12s %-21s %10s  %s\n", "id", "name", "kind", "status", "started", "wall s", "reason");
-  for (const auto& r : runs)
-    std::printf("%5lld  %-20s %-9s %-12s %-21s %10.2f  %s\n", (long long)r.id, r.name.c_str(), r.kind.c_str(),
-                r.status.c_str(), r.started.c_str(), r.wall_s, r.reason.substr(0, 60).c_str());
+  std::printf("%5s  %-20s %-9s %-12s %-21s %10s %8s  %-14s %s\n", "id", "name", "kind", "status", "started", "wall s",
+              "sim. s", "regime", "notes");
+  for (const auto& r : runs) {
+    const std::map<std::string, double> results = store.results(r.id);
+    const auto simulated = results.find("simulated_s");
+    const auto continues = results.find("continues_run");
+    const std::string regime = store.regime(r.id);
+    std::string notes = continues == results.end() ? "" : "continues run " + std::to_string(std::llround(continues->second));
+    if (!r.reason.empty()) {
+      if (!notes.empty()) notes += "; ";
+      notes += r.reason.substr(0, 60);
+    }
+    std::printf("%5lld  %-20s %-9s %-12s %-21s %10.2f %8s  %-14s %s\n", (long long)r.id, r.name.c_str(), r.kind.c_str(),
+                r.status.c_str(), r.started.c_str(), r.wall_s,
+                simulated == results.end() ? "-" : data::report_number(simulated->second).c_str(),
+                regime.empty() ? "-" : regime.c_str(), notes.c_str());
+  }
   std::printf("%zu runs in %s\n", runs.size(), store.path().c_str());
   return 0;
 }

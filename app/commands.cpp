@@ -559,7 +559,8 @@ int list_runs(const std::string& store_path) {
     const auto simulated = results.find("simulated_s");
     const auto continues = results.find("continues_run");
     const std::string regime = store.regime(r.id);
-    std::string notes = continues == results.end() ? "" : "continues run " + std::to_string(std::llround(continues->second));
+    std::string notes =
+        continues == results.end() ? "" : "continues run " + std::to_string(std::llround(continues->second));
     if (!r.reason.empty()) {
       if (!notes.empty()) notes += "; ";
       notes += r.reason.substr(0, 60);

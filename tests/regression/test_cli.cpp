@@ -193,8 +193,8 @@ TEST_CASE("suffosion run --resume takes a finished run on to a longer duration a
   CHECK_THAT(old_run.output, Catch::Contains("now holds run 2"));
   CHECK(run("analyse 2" + store).code == 0);
   const Outcome listed = run("runs" + store);
-  CHECK_THAT(listed.output, Catch::Contains("sim. s") && Catch::Contains("continues run 1") &&
-                                Catch::Contains("stable cavity"));
+  CHECK_THAT(listed.output,
+             Catch::Contains("sim. s") && Catch::Contains("continues run 1") && Catch::Contains("stable cavity"));
 
   // An ensemble asked for a longer duration continues its finished seeds.
   const std::string ensemble = "ensemble " + scene + " --seeds 1 --out " + (dir / "e").string() + store;

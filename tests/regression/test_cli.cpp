@@ -196,12 +196,22 @@ TEST_CASE("suffosion run --resume takes a finished run on to a longer duration a
   CHECK_THAT(listed.output,
              Catch::Contains("sim. s") && Catch::Contains("continues run 1") && Catch::Contains("stable cavity"));
 
+  // An interrupted run (SIGINT 3 s into a 1-s demo, about 30 s of work) is resumed only with its own
+  // scene: a longer run.duration comes after it has finished.
+  const std::string stopped = " --out " + (dir / "stopped").string() + store;
+  const Outcome interrupted =
+      run("run " + scene + " --set run.duration=1.0" + stopped + " & pid=$!; sleep 3; kill -INT $pid; wait $pid");
+  REQUIRE(interrupted.code == 5);
+  const Outcome other_duration = run("run " + scene + " --set run.duration=2.0 --resume" + stopped);
+  CHECK(other_duration.code == 2);
+  CHECK_THAT(other_duration.output, Catch::Contains("begun with another scene") && Catch::Contains("duration = 2"));
+
   // An ensemble asked for a longer duration continues its finished seeds.
   const std::string ensemble = "ensemble " + scene + " --seeds 1 --out " + (dir / "e").string() + store;
   REQUIRE(run(ensemble + " --set run.duration=0.01").code == 0);
   const Outcome extended = run(ensemble + " --set run.duration=0.02");
   CHECK(extended.code == 0);
-  CHECK_THAT(extended.output, Catch::Contains("seed 1: run 4 -> ") && Catch::Contains("(continues run 3)"));
+  CHECK_THAT(extended.output, Catch::Contains("seed 1: run 5 -> ") && Catch::Contains("(continues run 4)"));
   CHECK(lines_of(dir / "e" / "seed_1" / "timeseries.csv").size() == series.size());
 }
 

@@ -55,7 +55,8 @@ struct SinkholeScene {
   double series_interval = 0.005;  // s: time series and profiles (0: at output_interval)
   double checkpoint_interval = 0.5;  // s between checkpoints (0: only when interrupted)
   // A finished run keeps its state at the end (checkpoint.bin), so that it can be continued with a longer
-  // duration (sim::SinkholeRunOptions::resume); false: removed, as an interrupted run's checkpoint is not.
+  // duration (sim::SinkholeRunOptions::resume); false: a finished run removes it (an interrupted run always
+  // keeps its checkpoint).
   bool keep_final_state = true;
   bool write_vtk = true, write_png = true;
 

@@ -320,6 +320,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   };
   if (!resume) result.surface_initial = model.surface_level();
   const std::int64_t first = model.steps() + 1;
+  const double head_time = model.time();  // where this leg starts: 0, or the checkpoint's time
   if (resume) log << "resumed at t = " << model.time() << " s (step " << model.steps() << ")\n";
   try {
     if (!resume) {
@@ -370,8 +371,18 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
       if (entry.is_regular_file() && (ext == ".vtp" || ext == ".vti" || ext == ".png" || ext == ".pvd" || ext == ".csv"))
         fs::rename(entry.path(), partial / entry.path().filename());
     }
-    io::write_file_atomic(path("FAILED.txt"), "This run failed; nothing in this folder is a valid result.\n" +
-                                                  result.message + "\nPartial outputs: failed_partial/\n");
+    std::string failed = "This run failed; nothing in this folder is a valid result.\n" + result.message;
+    failed += "\nPartial outputs: failed_partial/\n";
+    // A resumed or continued run failed after its checkpoint: what came before it was sound, and a run that
+    // had finished there keeps its own results in the store.
+    if (resume) {
+      failed += "It went on from checkpoint.bin at t = ";
+      failed += std::to_string(head_time);
+      failed += " s (kept): up to there ";
+      failed += "the outputs in failed_partial/ were sound; a run that had finished there keeps its series and ";
+      failed += "analysis in the results store.\n";
+    }
+    io::write_file_atomic(path("FAILED.txt"), failed);
     log << "run failed: " << result.message << "\n";
     result.steps = model.steps();
     result.wall_s = wall();

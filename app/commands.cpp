@@ -104,19 +104,20 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
   }
 }
 
-// The first line where scene `s` differs from the one run `row` was begun with, both as the run sees them
-// (checked: a raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal);
-// `any_duration`: run.duration taken as the run's. Empty when they agree.
-std::string scene_difference(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
-                             bool any_duration) {
-  scene::SinkholeScene before =
-      scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
-  scene::SinkholeScene now = s;
-  if (any_duration) now.duration = before.duration;
+// The scene run `row` was begun with, as the store holds it.
+scene::SinkholeScene stored_scene(const data::ResultsStore& store, const data::RunRow& row) {
+  return scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
+}
+
+// The first line where scene `s` differs from a run's scene `before`, both as the run sees them (checked: a
+// raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal); `any_duration`:
+// run.duration taken as the run's. Empty when they agree.
+std::string scene_difference(scene::SinkholeScene before, scene::SinkholeScene s, bool any_duration) {
+  if (any_duration) s.duration = before.duration;
   std::ostringstream quiet;
   sim::check_sinkhole_scene(before, quiet);
-  sim::check_sinkhole_scene(now, quiet);
-  return first_difference(now.resolved_toml(), before.resolved_toml());
+  sim::check_sinkhole_scene(s, quiet);
+  return first_difference(s.resolved_toml(), before.resolved_toml());
 }
 
 // Throws SceneError unless the finished run `row` in `dir` can be continued as scene `s` from its final
@@ -125,12 +126,13 @@ std::string scene_difference(const data::ResultsStore& store, const data::RunRow
 void require_continuable(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
                          const std::string& dir) {
   const std::string run = "run " + std::to_string(row.id);
-  const std::string difference = scene_difference(store, row, s, true);
+  const scene::SinkholeScene before = stored_scene(store, row);
+  const std::string difference = scene_difference(before, s, true);
   if (!difference.empty())
     throw SceneError(dir, "holds " + run + " of another scene: " + difference,
                      "only run.duration may differ to continue a finished run (see " + dir +
                          "/scene.resolved.toml); for another scene give another --out, or move that folder away");
-  const double reached = scene::read_sinkhole_scene(store.scene(row.id), run).duration;
+  const double reached = before.duration;
   if (s.duration <= reached)
     throw SceneError(s.source + ": run.duration",
                      run + " in " + dir + " finished at run.duration = " + data::report_number(reached) +
@@ -204,7 +206,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
                          "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
                          "run the scene again without --resume");
       // Its row keeps the scene it was begun with: a longer run.duration comes after, as a continuation.
-      const std::string difference = scene_difference(store, *last, s, false);
+      const std::string difference = scene_difference(stored_scene(store, *last), s, false);
       if (!difference.empty())
         throw SceneError(
             "--resume",

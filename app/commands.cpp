@@ -106,7 +106,8 @@ std::string first_difference(const std::string& ours, const std::string& theirs)
 
 // The scene run `row` was begun with, as the store holds it.
 scene::SinkholeScene stored_scene(const data::ResultsStore& store, const data::RunRow& row) {
-  return scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
+  return scene::read_sinkhole_scene(store.scene(row.id),
+                                    "run " + std::to_string(row.id) + "'s scene in " + store.path());
 }
 
 // The first line where scene `s` differs from a run's scene `before`, both as the run sees them (checked: a

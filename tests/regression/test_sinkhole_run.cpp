@@ -54,6 +54,7 @@ std::string without_wall(const fs::path& p) {
 // The outputs of two runs of short_demo(0.006) agree to the last digit: every series column but the wall
 // time, the profiles, the grain frames' index and the last frame (every grain).
 void check_same_outputs(const fs::path& out, const fs::path& ref) {
+  REQUIRE(fs::exists(ref / "grains_000002.vtp"));  // two missing files would read alike
   CHECK(without_wall(out / "timeseries.csv") == without_wall(ref / "timeseries.csv"));
   CHECK(text(out / "profiles_column.csv") == text(ref / "profiles_column.csv"));
   CHECK(text(out / "profiles_across.csv") == text(ref / "profiles_across.csv"));

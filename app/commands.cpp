@@ -84,12 +84,17 @@ std::int64_t begin_sinkhole_run(data::ResultsStore& store, const scene::Sinkhole
   return store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
 }
 
-// The store's last run in folder `dir`, the one the folder's files belong to; nullptr when there is none.
-const data::RunRow* last_run_in(const std::vector<data::RunRow>& rows, const std::string& dir) {
+// The store's last run in folder `dir` whose files the folder holds; nullptr when there is none. A failed
+// continuation of a finished run is passed over: it gave the folder back as that run left it (the run
+// layer's before_continuation/).
+const data::RunRow* last_run_in(const data::ResultsStore& store, const std::vector<data::RunRow>& rows,
+                                const std::string& dir) {
   std::error_code ec;  // a stored folder that is gone is simply not this one
   const data::RunRow* last = nullptr;
   for (const auto& row : rows)
-    if (std::filesystem::equivalent(row.out_dir, dir, ec)) last = &row;
+    if (std::filesystem::equivalent(row.out_dir, dir, ec) &&
+        !(row.status == "failed" && store.results(row.id).count("continues_run")))
+      last = &row;
   return last;
 }
 
@@ -194,7 +199,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   std::int64_t id = -1, continued = -1;
   if (resume) {  // the store's last run in this folder goes on
     const std::vector<data::RunRow> rows = store.runs();
-    const data::RunRow* last = last_run_in(rows, dir);
+    const data::RunRow* last = last_run_in(store, rows, dir);
     if (!last)
       throw SceneError("--resume", "the store " + store.path() + " has no run in " + dir,
                        "give the --out and --store of the interrupted run");
@@ -258,7 +263,7 @@ struct Seeded {
 Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
   const std::string hash = data::ResultsStore::hash(s.resolved_toml());
   const std::vector<data::RunRow> rows = store.runs();
-  const data::RunRow* last = last_run_in(rows, dir);
+  const data::RunRow* last = last_run_in(store, rows, dir);
   const bool same_scene = last && last->scene_hash == hash;
   Seeded out;
   std::int64_t id = -1;
@@ -525,7 +530,7 @@ int analyse_run(const std::string& run, const std::string& store_path) {
     for (const auto& r : rows)
       if (std::to_string(r.id) == run) row = &r;
   } else {
-    row = last_run_in(rows, run);
+    row = last_run_in(store, rows, run);
   }
   if (row) {
     if (row->kind != "sinkhole")
@@ -533,7 +538,7 @@ int analyse_run(const std::string& run, const std::string& store_path) {
           "RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
           "give the id of a sinkhole run (suffosion runs lists them)");
     // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
-    const data::RunRow* holder = last_run_in(rows, row->out_dir);
+    const data::RunRow* holder = last_run_in(store, rows, row->out_dir);
     if (holder && holder->id != row->id)
       throw SceneError("RUN",
                        "the folder " + row->out_dir + " of run " + std::to_string(row->id) + " now holds run " +

@@ -220,6 +220,84 @@ class Outputs {
   int frame_ = 0;
 };
 
+// A continuation of a finished run (a resume from its final state to a longer run.duration) changes the
+// finished run's files: it cuts the series back to the checkpoint and appends to them, writes frames from
+// the checkpoint's number on, rewrites the indices, the scene and, at its interval, the checkpoint. Until the
+// continuation finishes, what it changes is kept in before_continuation/: copies of the series, indices,
+// scene and unit report, the finished run's frames from that number on (moved: at most the end's
+// off-interval frame) and its final state (a hard link: a checkpoint is written beside and renamed into
+// place, so the link keeps the old one). A continuation that fails, in any leg, gives the folder back as the
+// finished run left it, its own partial outputs in failed_partial/; one that finishes drops the copies.
+namespace kept_run {
+
+constexpr const char* folder = "before_continuation";
+constexpr const char* first_frame_file = "first_frame";  // the first frame number the continuation writes
+constexpr const char* copied_files[] = {"timeseries.csv", "profiles_column.csv", "profiles_across.csv",
+                                        "grains.pvd", "fluid.pvd", "run.pvd", "scene.resolved.toml", "units.txt"};
+
+// The frame number of a frame file (stem_NNNNNN.png, .vtp or .vti), or -1.
+int frame_number(const fs::path& file) {
+  const std::string ext = file.extension().string(), stem = file.stem().string();
+  if (ext != ".png" && ext != ".vtp" && ext != ".vti") return -1;
+  const std::size_t bar = stem.rfind('_');
+  if (bar == std::string::npos || stem.size() - bar != 7) return -1;
+  const std::string digits = stem.substr(bar + 1);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return -1;
+  return std::stoi(digits);
+}
+
+// Moves the frame files of `from` numbered first_frame or later into `to`.
+void move_frames(const fs::path& from, const fs::path& to, int first_frame) {
+  std::vector<fs::path> frames;
+  for (const auto& entry : fs::directory_iterator(from))
+    if (entry.is_regular_file() && frame_number(entry.path()) >= first_frame) frames.push_back(entry.path());
+  for (const fs::path& f : frames) fs::rename(f, to / f.filename());
+}
+
+bool under_way(const fs::path& dir) { return fs::exists(dir / folder); }
+
+// The finished run in `dir` is about to be continued from its final state, its frames numbered from
+// first_frame on: sets aside what the continuation changes.
+void set_aside(const fs::path& dir, int first_frame) {
+  const fs::path keep = dir / folder;
+  fs::remove_all(keep);
+  fs::create_directories(keep);
+  try {  // what needs room first (a full disk stops it here, nothing of the run moved)
+    for (const char* f : copied_files)
+      if (fs::exists(dir / f)) fs::copy_file(dir / f, keep / f);
+    std::error_code ec;
+    fs::create_hard_link(dir / "checkpoint.bin", keep / "checkpoint.bin", ec);
+    if (ec) fs::copy_file(dir / "checkpoint.bin", keep / "checkpoint.bin");  // a file system without links
+    io::write_file_atomic((keep / first_frame_file).string(), std::to_string(first_frame) + "\n");
+  } catch (...) {
+    fs::remove_all(keep);
+    throw;
+  }
+  move_frames(dir, keep, first_frame);
+}
+
+// The continuation failed: its outputs into `partial`, the finished run's files back in place.
+void restore(const fs::path& dir, const fs::path& partial) {
+  const fs::path keep = dir / folder;
+  std::ifstream in(keep / first_frame_file);
+  int first_frame = -1;
+  if (!(in >> first_frame) || first_frame < 0)
+    throw IoError((keep / first_frame_file).string(), "unreadable: the continuation's first frame is not known",
+                  "the finished run's files are in " + keep.string() + "; move them back by hand");
+  fs::create_directories(partial);
+  for (const char* f : copied_files)
+    if (fs::exists(dir / f)) fs::rename(dir / f, partial / f);
+  move_frames(dir, partial, first_frame);
+  fs::remove(dir / "checkpoint.bin");  // a state of the continuation, if it reached its checkpoint interval
+  std::vector<fs::path> kept;
+  for (const auto& entry : fs::directory_iterator(keep))
+    if (entry.path().filename() != first_frame_file) kept.push_back(entry.path());
+  for (const fs::path& f : kept) fs::rename(f, dir / f.filename());
+  fs::remove_all(keep);
+}
+
+}  // namespace kept_run
+
 // A checkpoint: the resolved scene (a resumed run must use the same), the wall time so far, the initial
 // surface level, the outputs' progress, then the model.
 template <class T>
@@ -241,6 +319,7 @@ struct CheckpointHead {
   OutputTiming output_timing;
   double surface_initial = 0.0;
   OutputProgress progress;
+  double duration = 0.0;  // run.duration of the run that wrote it
 };
 
 // Opens the checkpoint `file` of a run of `scene` and reads its head; the reader is left at the model's
@@ -252,7 +331,8 @@ std::unique_ptr<CheckpointReader> open_checkpoint(const scene::SinkholeScene& sc
   std::string text;
   in->get(text);
   scene::SinkholeScene probe = scene;
-  probe.duration = scene::read_sinkhole_scene(text, file).duration;
+  head.duration = scene::read_sinkhole_scene(text, file).duration;
+  probe.duration = head.duration;
   std::ostringstream quiet;
   check_sinkhole_scene(probe, quiet);
   if (text != probe.resolved_toml())
@@ -295,6 +375,15 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
                      "the run in " + opt.out_dir + " is at t = " + std::to_string(model.time()) +
                          " s already: nothing to continue to run.duration = " + std::to_string(sc.duration) + " s",
                      "ask for a longer run.duration (--set run.duration=...)");
+  // From here on the folder's outputs are this run's: a failure reported before is not about them.
+  const fs::path dir(opt.out_dir), partial = dir / "failed_partial";
+  fs::remove(dir / "FAILED.txt");
+  fs::remove_all(partial);
+  if (!resume) fs::remove_all(dir / kept_run::folder);  // left by a continuation killed as it ended
+  // The checkpoint is the final state of a run that reached its run.duration: this is its continuation.
+  if (resume && model.steps() >= std::int64_t(std::ceil(head.duration / dt - 1e-9)))
+    kept_run::set_aside(dir, head.progress.frame);
+  const bool continuation = resume && kept_run::under_way(dir);  // its first leg, or a resumed later one
   io::write_file_atomic(path("scene.resolved.toml"), sc.resolved_toml());
   if (model.units()) io::write_file_atomic(path("units.txt"), model.units()->report(sc.limits));
   result.bond_strength = sc.bond_strength();
@@ -364,32 +453,44 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     result.status = "failed";
     result.message = model.units() ? units::describe_instability(e, *model.units(), sc.limits) : e.what();
     out.close();
-    const fs::path partial = fs::path(opt.out_dir) / "failed_partial";
-    fs::create_directories(partial);
-    for (const auto& entry : fs::directory_iterator(opt.out_dir)) {
-      const std::string ext = entry.path().extension().string();
-      if (entry.is_regular_file() && (ext == ".vtp" || ext == ".vti" || ext == ".png" || ext == ".pvd" || ext == ".csv"))
-        fs::rename(entry.path(), partial / entry.path().filename());
-    }
-    std::string failed = "This run failed; nothing in this folder is a valid result.\n" + result.message;
-    failed += "\nPartial outputs: failed_partial/\n";
-    // A resumed or continued run failed after its checkpoint: what came before it was sound, and a run that
-    // had finished there keeps its own results in the store.
-    if (resume) {
-      failed += "It went on from checkpoint.bin at t = ";
+    std::string failed;
+    if (continuation) {
+      kept_run::restore(dir, partial);
+      failed = "The continuation of the finished run in this folder failed; the folder holds that run again, as "
+               "it finished (its series, frames, scene and final state).\n";
+      failed += result.message;
+      failed += "\nThe continuation's partial outputs (from t = ";
       failed += std::to_string(head_time);
-      failed += " s (kept): up to there ";
-      failed += "the outputs in failed_partial/ were sound; a run that had finished there keeps its series and ";
-      failed += "analysis in the results store.\n";
+      failed += " s): failed_partial/\n";
+    } else {
+      fs::create_directories(partial);
+      for (const auto& entry : fs::directory_iterator(dir)) {
+        const std::string ext = entry.path().extension().string();
+        if (entry.is_regular_file() &&
+            (ext == ".vtp" || ext == ".vti" || ext == ".png" || ext == ".pvd" || ext == ".csv"))
+          fs::rename(entry.path(), partial / entry.path().filename());
+      }
+      failed = "This run failed; nothing in this folder is a valid result.\n" + result.message;
+      failed += "\nPartial outputs: failed_partial/\n";
+      if (resume) {  // an interrupted run resumed: it was sound up to its checkpoint
+        failed += "It went on from checkpoint.bin at t = ";
+        failed += std::to_string(head_time);
+        failed += " s (kept); the outputs in failed_partial/ up to there were sound.\n";
+      }
     }
     io::write_file_atomic(path("FAILED.txt"), failed);
     log << "run failed: " << result.message << "\n";
     result.steps = model.steps();
     result.wall_s = wall();
     return result;
+  } catch (...) {  // an error that is not the run's own (a full disk): a continuation still gives the run back
+    out.close();
+    if (continuation) kept_run::restore(dir, partial);
+    throw;
   }
   out.close();
   if (result.status.empty() && !sc.keep_final_state) fs::remove(checkpoint);  // finished: nothing to continue
+  if (result.status.empty() && continuation) fs::remove_all(dir / kept_run::folder);
   if (show) std::fprintf(stderr, "\n");
   if (result.status.empty()) result.status = "finished";
   const dem::DemSystem& dem = model.dem();

@@ -2,7 +2,8 @@
 // The run loop of a sinkhole scene: make the sample (dry deposition, trimmed, bonded), place it on the
 // bottom wall, immerse it, couple it to the fluid, step, remove the grains that reach the conduit's bottom,
 // and write the time series, pictures and VTK series the scene asks for. A run that goes unstable writes
-// FAILED.txt and moves its partial outputs to failed_partial/.
+// FAILED.txt and moves its partial outputs to failed_partial/; a continuation of a finished run that fails
+// gives the folder back as that run left it (before_continuation/ in sinkhole_run.cpp).
 #include <atomic>
 #include <cstdint>
 #include <iosfwd>

@@ -215,6 +215,32 @@ TEST_CASE("suffosion run --resume takes a finished run on to a longer duration a
   CHECK(lines_of(dir / "e" / "seed_1" / "timeseries.csv").size() == series.size());
 }
 
+TEST_CASE("after a continuation that failed the folder is the finished run's again and can be continued",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_failed_continuation_cli";
+  fs::remove_all(dir);
+  // 30 kPa ramped in over 0.02 s at c = 10 m/s: the cover holds to 0.004 s; the flood then goes unstable.
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) +
+                            "/data/scenes/demo_sinkhole.toml --set fluid.inlet_pressure=30000 "
+                            "--set lattice.max_compressibility=1 --set fluid.ramp_time=0.02";
+  const std::string store = " --store " + (dir / "suffosion.sqlite").string();
+  const std::string into = " --out " + (dir / "demo").string() + store;
+  REQUIRE(run("run " + scene + " --set run.duration=0.004" + into).code == 0);
+  const std::vector<std::string> first_series = lines_of(dir / "demo" / "timeseries.csv");
+
+  const Outcome failed = run("run " + scene + " --set run.duration=0.05 --resume" + into);
+  CHECK(failed.code == 4);
+  CHECK_THAT(failed.output, Catch::Contains("run 2") && Catch::Contains("exceeded the hard limit"));
+  CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
+  CHECK_THAT(run("runs" + store).output, Catch::Contains("failed") && Catch::Contains("continues run 1"));
+  // The folder holds run 1 again: it is analysed, and continued (as run 3) to a duration short of the failure.
+  CHECK(run("analyse 1" + store).code == 0);
+  const Outcome shorter = run("run " + scene + " --set run.duration=0.008 --resume" + into);
+  CHECK(shorter.code == 0);
+  CHECK_THAT(shorter.output, Catch::Contains("run 3") && Catch::Contains("(continues run 1)"));
+  CHECK(lines_of(dir / "demo" / "timeseries.csv").size() > first_series.size());
+}
+
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
           "[regression][cli][sinkhole]") {
   const std::string out = (std::filesystem::temp_directory_path() / "suffosion_ladder.txt").string();

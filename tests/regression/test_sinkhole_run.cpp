@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "analysis/sinkhole_analysis.hpp"
@@ -278,6 +279,54 @@ TEST_CASE("a finished run continued from its final state to a longer duration is
   shorter.keep_final_state = false;
   REQUIRE(run(shorter, "suffosion_test_longer_pieces").status == "finished");
   CHECK_FALSE(fs::exists(out / "checkpoint.bin"));
+}
+
+TEST_CASE("a continuation that goes unstable gives the folder back as the finished run left it",
+          "[regression][sinkhole][checkpoint]") {
+  // 30 kPa ramped in over 0.02 s at c = 10 m/s (allowed up to a compressibility error of 1): the cover holds
+  // for the first 0.004 s, then the flood reaches |u| > 0.4 in the lattice near step 730.
+  scene::SinkholeScene s = short_demo(0.002);
+  s.inlet_pressure = 30000.0;
+  s.ramp_time = 0.02;
+  s.limits.max_compressibility = 1.0;
+  s.duration = 0.004;
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_failed_continuation";
+  REQUIRE(run(s, out.filename().string()).status == "finished");
+  std::map<std::string, std::string> before;  // every file of the finished run
+  for (const auto& e : fs::directory_iterator(out)) before[e.path().filename().string()] = text(e.path());
+  REQUIRE(before.count("grains_000002.vtp"));  // the end's frame (0.004 s is on the frame interval)
+
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = out.string();
+  opt.resume = true;
+  std::ostringstream log;
+  scene::SinkholeScene longer = s;
+  longer.duration = 0.05;
+  const auto failed = sim::run_sinkhole_scene(longer, opt, log);
+  REQUIRE(failed.status == "failed");
+  CHECK(failed.steps > 200);  // it failed in the continuation, not at its first step
+  // The finished run's files are all there as they were, the continuation's in failed_partial/.
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.is_regular_file() && e.path().filename() != "FAILED.txt") after[e.path().filename().string()] = text(e.path());
+  CHECK(after.size() == before.size());
+  for (const auto& [name, content] : before) {
+    INFO(name);
+    CHECK(after[name] == content);
+  }
+  CHECK_FALSE(fs::exists(out / "before_continuation"));
+  CHECK_THAT(text(out / "FAILED.txt"), Catch::Contains("holds that run again") && Catch::Contains("|u|"));
+  CHECK(fs::exists(out / "failed_partial" / "grains_000003.vtp"));
+  CHECK(fs::file_size(out / "failed_partial" / "timeseries.csv") > fs::file_size(out / "timeseries.csv"));
+
+  // The run can still be continued, to a duration short of the failure; that finishes, drops the copies and
+  // the report of the failed attempt.
+  longer.duration = 0.008;
+  REQUIRE(sim::run_sinkhole_scene(longer, opt, log).status == "finished");
+  CHECK_FALSE(fs::exists(out / "before_continuation"));
+  CHECK_FALSE(fs::exists(out / "FAILED.txt"));
+  CHECK_FALSE(fs::exists(out / "failed_partial"));
+  CHECK(fs::exists(out / "grains_000004.vtp"));
 }
 
 TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {

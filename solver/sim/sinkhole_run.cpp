@@ -232,8 +232,10 @@ namespace kept_run {
 
 constexpr const char* folder = "before_continuation";
 constexpr const char* first_frame_file = "first_frame";  // the first frame number the continuation writes
-constexpr const char* copied_files[] = {"timeseries.csv", "profiles_column.csv", "profiles_across.csv",
-                                        "grains.pvd", "fluid.pvd", "run.pvd", "scene.resolved.toml", "units.txt"};
+constexpr const char* copied_files[] = {"timeseries.csv",      "profiles_column.csv",
+                                        "profiles_across.csv", "grains.pvd",
+                                        "fluid.pvd",           "run.pvd",
+                                        "scene.resolved.toml", "units.txt"};
 
 // The frame number of a frame file (stem_NNNNNN.png, .vtp or .vti), or -1.
 int frame_number(const fs::path& file) {
@@ -456,8 +458,9 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     std::string failed;
     if (continuation) {
       kept_run::restore(dir, partial);
-      failed = "The continuation of the finished run in this folder failed; the folder holds that run again, as "
-               "it finished (its series, frames, scene and final state).\n";
+      failed =
+          "The continuation of the finished run in this folder failed; the folder holds that run again, as "
+          "it finished (its series, frames, scene and final state).\n";
       failed += result.message;
       failed += "\nThe continuation's partial outputs (from t = ";
       failed += std::to_string(head_time);

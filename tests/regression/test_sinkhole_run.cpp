@@ -1,8 +1,8 @@
 // The coupled sinkhole run end to end, on the small demo scene: outputs written and consistent; a weak
 // cover under a strong load breaks and erodes, a strong one holds.
-#include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -308,7 +308,8 @@ TEST_CASE("a continuation that goes unstable gives the folder back as the finish
   // The finished run's files are all there as they were, the continuation's in failed_partial/.
   std::map<std::string, std::string> after;
   for (const auto& e : fs::directory_iterator(out))
-    if (e.is_regular_file() && e.path().filename() != "FAILED.txt") after[e.path().filename().string()] = text(e.path());
+    if (e.is_regular_file() && e.path().filename() != "FAILED.txt")
+      after[e.path().filename().string()] = text(e.path());
   CHECK(after.size() == before.size());
   for (const auto& [name, content] : before) {
     INFO(name);

@@ -71,6 +71,7 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   if (!std::isnan(regime.t_front)) m["t_front_s"] = regime.t_front;
   m["cavity_top_max_m"] = regime.max_cavity;
   m["broken_bond_max_m"] = regime.max_front;
+  if (!std::isnan(regime.max_zone)) m["damaged_zone_max_m"] = regime.max_zone;
   if (!std::isnan(regime.ageing_bonds)) {  // recorded since session 6; a bond life of +inf is stored as absent
     m["ageing_bonds_end"] = regime.ageing_bonds;
     if (std::isfinite(regime.bond_life)) m["bond_life_end_s"] = regime.bond_life;
@@ -145,11 +146,13 @@ void write_space_time_png(const fs::path& file, const ProfileSeries& column, Fra
                  "HEIGHT ABOVE THE FLOOR (CM)"},
                 title);
   plot.heatmap(grid, nt, nz, 0.0, vmax, quantity);
-  std::vector<double> surface_cm, front_cm, cavity_cm;
+  std::vector<double> surface_cm, front_cm, cavity_cm, zone_cm;
   for (std::size_t k = 0; k < h.time.size(); ++k)
     surface_cm.push_back(100 * h.surface[k]), front_cm.push_back(100 * h.front[k]), cavity_cm.push_back(100 * h.cavity[k]);
+  for (double z : h.damaged_zone) zone_cm.push_back(100 * z);
   plot.line(h.time, surface_cm, {255, 255, 255}, "SURFACE");
   plot.line(h.time, front_cm, {213, 94, 0}, "HIGHEST BROKEN BOND");
+  if (!zone_cm.empty()) plot.line(h.time, zone_cm, {0, 158, 115}, "DAMAGED ZONE TOP");
   plot.line(h.time, cavity_cm, {240, 228, 66}, "CAVITY TOP");
   if (onset.found) plot.vertical_marker(onset.t0, {255, 0, 0}, "T0");
   io::write_png(file.string(), plot.finish());
@@ -173,6 +176,12 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   const ProfileSeries column = read_profile_csv((dir / "profiles_column.csv").string(), "height_m");
   const std::size_t nz = column.positions.size();
   const std::vector<double> column_reference(column.solid_at(0), column.solid_at(0) + nz);
+  // The damaged zone needs the bond profile of a bonded cover (a cohesionless one, or a run recorded before
+  // session 5, has none: its damage front stays the highest broken bond).
+  const bool bonded = !column.bond_density.empty() &&
+                      std::any_of(column.bonds_at(0), column.bonds_at(0) + nz, [](double v) { return v > 0.0; });
+  const std::vector<double> bond_reference =
+      bonded ? std::vector<double>(column.bonds_at(0), column.bonds_at(0) + nz) : std::vector<double>{};
   analysis::ErosionHistory h;
   for (const auto& r : rows) {
     h.time.push_back(r[0]);
@@ -186,6 +195,9 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     h.cavity.push_back(std::min(r[3], analysis::cavity_top(column.positions, column_reference,
                                                            std::vector<double>(column.solid_at(k), column.solid_at(k) + nz),
                                                            sc.height)));
+    if (bonded)
+      h.damaged_zone.push_back(analysis::damaged_zone_top(
+          column.positions, bond_reference, std::vector<double>(column.bonds_at(k), column.bonds_at(k) + nz)));
   }
   a.regime = analysis::classify_regime(h, a.grain_diameter);
 
@@ -243,7 +255,11 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   const auto time_or_never = [](double t) { return std::isnan(t) ? std::string("never") : std::to_string(t) + " s"; };
   md << "| first broken bond over the orifice (t_1) | " << time_or_never(a.regime.t_first_break) << " |\n"
      << "| damage front at the surface (t_f) | " << time_or_never(a.regime.t_front) << " |\n"
-     << "| highest broken bond | " << a.regime.max_front << " m above the floor |\n"
+     << "| highest broken bond | " << a.regime.max_front << " m above the floor |\n";
+  if (!std::isnan(a.regime.max_zone))
+    md << "| damaged zone over the orifice (the damage front), highest top | " << a.regime.max_zone
+       << " m above the floor |\n";
+  md
      << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
      << a.regime.max_cavity << " m above the floor |\n";
   const analysis::Width& lambda = a.lambda();

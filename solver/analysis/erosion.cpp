@@ -101,6 +101,24 @@ double cavity_top(const std::vector<double>& z, const std::vector<double>& ref, 
   return z[top] + 0.5 * bin;
 }
 
+double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& ref,
+                        const std::vector<double>& now, const FrontRule& rule) {
+  const std::size_t n = std::min({z.size(), ref.size(), now.size()});
+  std::size_t first = 0;
+  while (first < n && z[first] < 0.0) ++first;
+  auto damaged = [&](std::size_t k) { return k < n && ref[k] > 0.0 && now[k] < (1.0 - rule.loss) * ref[k]; };
+  // From the floor (the bin below `first`, as if damaged) on to the next damaged bin within bridged_bins + 1.
+  std::size_t top = first;  // one past the last damaged bin reached
+  for (bool reached = true; reached;) {
+    reached = false;
+    for (std::size_t step = 0; step <= std::size_t(rule.bridged_bins) && !reached; ++step)
+      if (damaged(top + step)) top += step + 1, reached = true;
+  }
+  if (top == first) return 0.0;
+  const double bin = n > 1 ? z[1] - z[0] : 0.0;
+  return z[top - 1] + 0.5 * bin;
+}
+
 const char* regime_name(Regime r) {
   switch (r) {
     case Regime::stable_cavity: return "stable cavity";
@@ -114,6 +132,8 @@ const char* regime_name(Regime r) {
 RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& rule) {
   RegimeCall c;
   const std::size_t n = std::min({h.time.size(), h.surface.size(), h.cavity.size(), h.front.size(), h.eroded.size()});
+  const bool zone = h.damaged_zone.size() >= n;
+  const std::vector<double>& front = zone ? h.damaged_zone : h.front;  // what t_f reads
   char buf[640];
   if (n < 2) {
     c.evidence = "fewer than two samples: nothing to classify";
@@ -126,7 +146,8 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     c.max_front = std::max(c.max_front, h.front[k]);
     if (!c.onset.found || h.time[k] < c.onset.t0) c.max_cavity = std::max(c.max_cavity, h.cavity[k]);
     if (std::isnan(c.t_first_break) && h.front[k] > 0.0) c.t_first_break = h.time[k];
-    if (std::isnan(c.t_front) && h.front[k] > 0.0 && h.front[k] >= h.surface[k] - rule.front_margin_diameters * d)
+    if (zone) c.max_zone = std::max(std::isnan(c.max_zone) ? 0.0 : c.max_zone, front[k]);
+    if (std::isnan(c.t_front) && front[k] > 0.0 && front[k] >= h.surface[k] - rule.front_margin_diameters * d)
       c.t_front = h.time[k];
   }
   // eroded mass in the last window of the run
@@ -205,7 +226,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
       std::snprintf(buf, sizeof buf,
                     "the surface caved in at t0 = %.4g s and the damage front never reached it (at most %.3g m "
                     "above the floor, surface %.3g m)",
-                    t0, c.max_front, c.onset.reference);
+                    t0, zone ? c.max_zone : c.max_front, c.onset.reference);
     else
       std::snprintf(buf, sizeof buf,
                     "the surface caved in at t0 = %.4g s, before the damage front reached it at t_f = %.4g s",

@@ -4,6 +4,7 @@
 //   - the onset t0 of the surface's collapse, from the surface-level series;
 //   - the collapse width lambda, from a horizontal profile at t0;
 //   - the top of the cavity over the orifice, from the central column's solid-fraction profile;
+//   - the top of the damaged zone over the orifice, from the central column's intact-bond profile;
 //   - the regime (stable cavity, dropout, subsidence, or undecided) with its evidence and a confidence.
 // Each rule is a plain function of plain series, so that tests can feed it synthetic histories whose answer
 // is known. Lengths in m, times in s.
@@ -69,6 +70,26 @@ struct CavityRule {
 double cavity_top(const std::vector<double>& z, const std::vector<double>& reference,
                   const std::vector<double>& profile, double cover_height, const CavityRule& rule = {});
 
+// ---- the damage front ----
+// The top of the damaged zone over the orifice, in m above the floor: scanning the central column's
+// intact-bond density up from the floor (z = 0), the highest bin reached through bins that have lost more than
+// `loss` of their undisturbed density (the reference frame's), bridging gaps of up to `bridged_bins` bins
+// (from the floor too); 0 when none is reached. This is the front the paper's spatio-temporal diagrams show rising
+// from the orifice. The highest broken bond over the orifice is not: bonds that break elsewhere move it (a
+// pressure applied at once breaks bonds at the cover's surface within 10 ms: paper_dropout with
+// fluid.ramp_time = 0, session 15). A column bin (one grain radius high, the orifice wide) holds about 16
+// bonds of the paper's cover, so 1 % is any bond lost; two bins are one grain diameter, the spacing of the
+// layers of bonds, so the zone is broken bonds in touch from the orifice up. (A loss of 10 % and gaps of one
+// bin missed the climb in the paper's dropout: its arches break a bond or two per bin, and the zone reached
+// the surface only 5 ms after t0.)
+struct FrontRule {
+  double loss = 0.01;
+  int bridged_bins = 2;
+};
+
+double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& reference,
+                        const std::vector<double>& bonds, const FrontRule& rule = {});
+
 // ---- regime ----
 enum class Regime { stable_cavity, dropout, subsidence, undecided };
 const char* regime_name(Regime r);
@@ -79,15 +100,19 @@ struct ErosionHistory {
   std::vector<double> surface;  // m above the floor, over the orifice zone
   std::vector<double> cavity;   // m above the floor: cavity_top of the column profile
   std::vector<double> front;    // m above the floor: the highest broken bond over the orifice (0: none)
+  // m above the floor: damaged_zone_top of the column's bond profile; empty for covers without bonds (and runs
+  // without bond profiles): the damage front is then the highest broken bond
+  std::vector<double> damaged_zone;
   std::vector<double> eroded;   // kg/m
   // Optional (empty, or NaN, for runs recorded before session 6): the intact bonds near the orifice that
   // still age under subcritical damage, and 1 / the shortest remaining life among them (1/s; 0: none ages).
   std::vector<double> ageing_bonds, failure_rate;
 };
 
-// Rules (physics.md section 6). The damage front is the highest broken bond over the orifice: the paper's
-// spatio-temporal diagrams are of force-network images, where a broken, unloaded zone goes dark, and both of
-// its regimes break bonds up to the surface before the surface moves. What tells them apart is how: in a
+// Rules (physics.md section 6). The damage front is the top of the damaged zone over the orifice (the highest
+// broken bond over the orifice before session 15): the paper's spatio-temporal diagrams are of force-network
+// images, where a broken, unloaded zone goes dark, and both of its regimes break bonds up to the surface before
+// the surface moves. What tells them apart is how: in a
 // dropout "bonds progressively break from the orifice to the surface" while the surface holds, then the roof
 // falls (its Fig. 9); in a subsidence the fracture "propagates rapidly almost throughout the granular
 // sample" and then the surface sinks steadily as the cover drains (its Fig. 10). So the rule compares the
@@ -127,11 +152,14 @@ struct RegimeCall {
   Regime regime = Regime::undecided;
   double confidence = 0.0;
   Onset onset;
-  double t_first_break = NAN;  // s, t_1: the first broken bond over the orifice; NaN: none
+  // s, t_1: the first broken bond over the orifice (not the damaged zone's start: a bond whose midpoint moves
+  // to the next bin reads there as lost, so the zone rises from the floor before any bond breaks); NaN: none
+  double t_first_break = NAN;
   double t_front = NAN;        // s, t_f: the front within the margin of the surface; NaN: never
   double late_erosion = 0.0;   // fraction of the eroded mass eroded in the last window
   double max_cavity = 0.0;     // m, the highest cavity top (before t0 when there is one)
   double max_front = 0.0;      // m, the highest broken bond
+  double max_zone = NAN;       // m, the highest top of the damaged zone (NaN: no bond profile)
   double ageing_bonds = NAN;   // at the end of the run (NaN: not recorded)
   double bond_life = NAN;      // s, the shortest remaining life of those bonds at the end (inf: none ages)
   std::string evidence;        // the rule that decided, with its numbers

@@ -462,9 +462,9 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
           "The continuation of the finished run in this folder failed; the folder holds that run again, as "
           "it finished (its series, frames, scene and final state).\n";
       failed += result.message;
-      failed += "\nThe continuation's partial outputs (from t = ";
+      failed += "\nThe continuation's partial outputs: failed_partial/ (its last leg began at t = ";
       failed += std::to_string(head_time);
-      failed += " s): failed_partial/\n";
+      failed += " s)\n";
     } else {
       fs::create_directories(partial);
       for (const auto& entry : fs::directory_iterator(dir)) {

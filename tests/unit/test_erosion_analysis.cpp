@@ -237,6 +237,59 @@ TEST_CASE("the cavity's top is the highest void bin reached from the floor", "[u
   CHECK(cavity_top(z, ref, plugged, H) == Approx(0.02).margin(bin));
 }
 
+TEST_CASE("the damaged zone's top is the highest bin with a lost bond reached from the floor", "[unit][analysis]") {
+  // A column of 1.5 mm bins from 2 cm below the floor to 2 bins above a 13.5 cm cover, 16 bonds a bin.
+  const double bin = 1.5e-3;
+  std::vector<double> z, ref;
+  for (int b = 0; b < 105; ++b) {
+    z.push_back(-0.02 + (b + 0.5) * bin);
+    ref.push_back(z.back() >= 0.0 && z.back() < H ? 16.0 : 0.0);
+  }
+  auto lose_one = [&](std::vector<double>& c, double at) {
+    for (std::size_t b = 0; b < z.size(); ++b)
+      if (std::abs(z[b] - at) < 0.5 * bin) c[b] -= 1.0;
+  };
+  CHECK(damaged_zone_top(z, ref, ref) == 0.0);  // intact
+  // a bond lost in every other bin from the floor to 6 cm (one-bin gaps, bridged), and one at the surface
+  std::vector<double> arch = ref;
+  for (double at = 0.5 * bin; at < 0.06; at += 2 * bin) lose_one(arch, at);
+  lose_one(arch, H - 0.5 * bin);
+  CHECK(damaged_zone_top(z, ref, arch) == Approx(0.06).margin(2 * bin));
+  // a gap of three bins (more than a grain diameter) above 3 cm ends the zone there
+  std::vector<double> broken_off = ref;
+  for (double at = 0.5 * bin; at < 0.03; at += bin) lose_one(broken_off, at);
+  for (double at = 0.03 + 3.5 * bin; at < 0.06; at += bin) lose_one(broken_off, at);
+  CHECK(damaged_zone_top(z, ref, broken_off) == Approx(0.03).margin(bin));
+  // bonds lost at the surface only: no zone over the orifice
+  std::vector<double> surface_only = ref;
+  for (double at = H - 5.5 * bin; at < H; at += bin) lose_one(surface_only, at);
+  CHECK(damaged_zone_top(z, ref, surface_only) == 0.0);
+}
+
+TEST_CASE("bonds broken at the surface early do not make a progressive failure a subsidence", "[unit][analysis]") {
+  // A dropout (the damaged zone climbs from the orifice to the surface by 0.6 s, the roof falls at 0.75 s)
+  // whose first broken bonds are at the surface, at 0.01 s (a pressure applied at once): the highest broken
+  // bond is at the surface from then on.
+  const auto t = times(2.0, 0.005);
+  ErosionHistory h;
+  h.time = t;
+  h.surface = surface(t, 0.75, 0.2);
+  for (double ti : t) {
+    h.eroded.push_back(0.05 * ti);
+    h.cavity.push_back(0.0);
+    h.front.push_back(ti >= 0.01 ? H - d : 0.0);
+    h.damaged_zone.push_back(std::min(H - d, H * ti / 0.6));
+  }
+  const RegimeCall c = classify_regime(h, d);
+  CHECK(c.regime == Regime::dropout);
+  CHECK(c.t_front == Approx(0.6 * (H - 2 * d) / H).margin(0.006));
+  CHECK(c.max_zone == Approx(H - d));
+  CHECK(c.max_front == Approx(H - d));
+  // Read from the highest broken bond, as before session 15, the same history is a subsidence.
+  h.damaged_zone.clear();
+  CHECK(classify_regime(h, d).regime == Regime::subsidence);
+}
+
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
   dem::Grains g;
   const double r = 1e-3;

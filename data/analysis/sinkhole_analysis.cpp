@@ -259,8 +259,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   if (!std::isnan(a.regime.max_zone))
     md << "| damaged zone over the orifice (the damage front), highest top | " << a.regime.max_zone
        << " m above the floor |\n";
-  md
-     << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
+  md << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
      << a.regime.max_cavity << " m above the floor |\n";
   const analysis::Width& lambda = a.lambda();
   const std::string source = a.lambda_from_bonds() ? "intact-bond density" : "solid fraction";

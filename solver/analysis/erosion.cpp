@@ -101,8 +101,8 @@ double cavity_top(const std::vector<double>& z, const std::vector<double>& ref, 
   return z[top] + 0.5 * bin;
 }
 
-double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& ref,
-                        const std::vector<double>& now, const FrontRule& rule) {
+double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& ref, const std::vector<double>& now,
+                        const FrontRule& rule) {
   const std::size_t n = std::min({z.size(), ref.size(), now.size()});
   std::size_t first = 0;
   while (first < n && z[first] < 0.0) ++first;

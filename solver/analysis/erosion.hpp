@@ -137,7 +137,8 @@ struct ErosionHistory {
 // Confidence in [0, 1]: when t_f comes after t0, |t0 - t_f| over ten sample intervals; when before, the same
 // times the margin of the climb-to-caving ratio, |ln ratio| / ln(progressive_ratio^2) (both capped at 1); for
 // a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
-// threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as evidence: a vault's height for a cavity.
+// threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as
+// evidence: a vault's height for a cavity.
 struct RegimeRule {
   double front_margin_diameters = 2.0;
   double progressive_ratio = 2.0;

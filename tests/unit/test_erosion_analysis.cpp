@@ -207,14 +207,23 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
   }
 }
 
-TEST_CASE("the cavity's top is the highest void bin reached from the floor", "[unit][analysis]") {
-  // A column of 1.5 mm bins from 2 cm below the floor to the top of a 13.5 cm cover, undisturbed at 0.82.
-  const double bin = 1.5e-3;
-  std::vector<double> z, ref;
-  for (int b = 0; b < 103; ++b) {
-    z.push_back(-0.02 + (b + 0.5) * bin);
-    ref.push_back(z.back() >= 0.0 && z.back() < H ? 0.82 : 0.0);
+namespace {
+// The central column's bins (1.5 mm) from 2 cm below the floor: their heights z and an undisturbed profile,
+// `value` in the cover (0 <= z < H), 0 elsewhere.
+constexpr double column_bin = 1.5e-3;
+void column_bins(int bins, double value, std::vector<double>& z, std::vector<double>& ref) {
+  for (int b = 0; b < bins; ++b) {
+    z.push_back(-0.02 + (b + 0.5) * column_bin);
+    ref.push_back(z.back() >= 0.0 && z.back() < H ? value : 0.0);
   }
+}
+}  // namespace
+
+TEST_CASE("the cavity's top is the highest void bin reached from the floor", "[unit][analysis]") {
+  // To the top of a 13.5 cm cover, undisturbed at 0.82.
+  const double bin = column_bin;
+  std::vector<double> z, ref;
+  column_bins(103, 0.82, z, ref);
   auto column = [&](double void_top, double void_value, double rest) {
     std::vector<double> c = ref;
     for (std::size_t b = 0; b < z.size(); ++b)
@@ -238,13 +247,10 @@ TEST_CASE("the cavity's top is the highest void bin reached from the floor", "[u
 }
 
 TEST_CASE("the damaged zone's top is the highest bin with a lost bond reached from the floor", "[unit][analysis]") {
-  // A column of 1.5 mm bins from 2 cm below the floor to 2 bins above a 13.5 cm cover, 16 bonds a bin.
-  const double bin = 1.5e-3;
+  // To 2 bins above a 13.5 cm cover, 16 bonds a bin.
+  const double bin = column_bin;
   std::vector<double> z, ref;
-  for (int b = 0; b < 105; ++b) {
-    z.push_back(-0.02 + (b + 0.5) * bin);
-    ref.push_back(z.back() >= 0.0 && z.back() < H ? 16.0 : 0.0);
-  }
+  column_bins(105, 16.0, z, ref);
   auto lose_one = [&](std::vector<double>& c, double at) {
     for (std::size_t b = 0; b < z.size(); ++b)
       if (std::abs(z[b] - at) < 0.5 * bin) c[b] -= 1.0;

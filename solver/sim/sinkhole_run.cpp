@@ -467,12 +467,14 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
       failed += " s)\n";
     } else {
       fs::create_directories(partial);
+      std::vector<fs::path> outputs;  // listed first: the folder is not renamed in while it is read
       for (const auto& entry : fs::directory_iterator(dir)) {
         const std::string ext = entry.path().extension().string();
         if (entry.is_regular_file() &&
             (ext == ".vtp" || ext == ".vti" || ext == ".png" || ext == ".pvd" || ext == ".csv"))
-          fs::rename(entry.path(), partial / entry.path().filename());
+          outputs.push_back(entry.path());
       }
+      for (const fs::path& f : outputs) fs::rename(f, partial / f.filename());
       failed = "This run failed; nothing in this folder is a valid result.\n" + result.message;
       failed += "\nPartial outputs: failed_partial/\n";
       if (resume) {  // an interrupted run resumed: it was sound up to its checkpoint

@@ -753,6 +753,7 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
               base.duration);
   std::printf("%10s %9s %15s %10s %10s %10s %8s %10s %10s\n", "nodes/d", "storage", "regime", "confidence", "t0 s",
               "lambda m", "lambda/H", "steps", "wall s");
+  std::fflush(stdout);  // a rung of the long form takes minutes: each line shows when it is done
   const std::filesystem::path root = std::filesystem::temp_directory_path() / "suffosion_verify_sinkhole";
   struct Rung {
     double nodes;
@@ -775,6 +776,7 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
     const sim::SinkholeRunResult r = sim::run_sinkhole_scene(s, opt, log);
     if (r.status != "finished") {
       std::printf("%10.0f %9s %15s   (%s)\n", rung.nodes, rung.precision, r.status.c_str(), r.message.substr(0, 80).c_str());
+      std::fflush(stdout);
       continue;
     }
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
@@ -782,6 +784,7 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
                 analysis::regime_name(a.regime.regime), a.regime.confidence,
                 a.regime.onset.found ? a.regime.onset.t0 : NAN, a.lambda().found ? a.lambda().width : NAN,
                 a.lambda().found ? a.lambda().width / base.height : NAN, (long long)r.steps, r.wall_s);
+    std::fflush(stdout);
   }
   std::printf("runs in %s\n", root.string().c_str());
   return 0;

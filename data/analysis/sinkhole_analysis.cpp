@@ -24,15 +24,17 @@ namespace fs = std::filesystem;
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column) {
   ProfileSeries p;
   try {
-    ::io::CSVReader<4, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
-    in.read_header(::io::ignore_missing_column, "time_s", position_column, "solid_fraction", "bond_density_per_m2");
+    ::io::CSVReader<5, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
+    in.read_header(::io::ignore_missing_column, "time_s", position_column, "solid_fraction", "bond_density_per_m2",
+                   "broken_bond_density_per_m2");
     for (const char* c : {"time_s", position_column.c_str(), "solid_fraction"})
       if (!in.has_column(c))
         throw IoError(path + ":1", std::string("column ") + c + " is missing", "this is not a profile file of this version");
     const bool has_bonds = in.has_column("bond_density_per_m2");
-    double t = 0, x = 0, v = 0, b = 0;
+    const bool has_breaks = in.has_column("broken_bond_density_per_m2");
+    double t = 0, x = 0, v = 0, b = 0, broken = 0;
     std::vector<double> frame_positions;
-    while (in.read_row(t, x, v, b)) {
+    while (in.read_row(t, x, v, b, broken)) {
       if (p.times.empty() || t != p.times.back()) {
         if (p.times.size() == 1) p.positions = frame_positions;
         if (p.times.size() > 1 && frame_positions.size() != p.positions.size())
@@ -47,6 +49,7 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
       frame_positions.push_back(x);
       p.solid_fraction.push_back(v);
       if (has_bonds) p.bond_density.push_back(b);
+      if (has_breaks) p.break_density.push_back(broken);
     }
     if (p.times.size() == 1) p.positions = frame_positions;
     // a last frame cut short by a killed run is dropped, not read as data
@@ -54,6 +57,7 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
       p.times.pop_back();
       p.solid_fraction.resize(p.times.size() * p.positions.size());
       if (has_bonds) p.bond_density.resize(p.solid_fraction.size());
+      if (has_breaks) p.break_density.resize(p.solid_fraction.size());
     }
   } catch (const ::io::error::base& e) {
     throw IoError(path, std::string("malformed profile file: ") + e.what(), "fix or remove that line");
@@ -195,7 +199,10 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     h.cavity.push_back(std::min(r[3], analysis::cavity_top(column.positions, column_reference,
                                                            std::vector<double>(column.solid_at(k), column.solid_at(k) + nz),
                                                            sc.height)));
-    if (bonded)
+    if (bonded && !column.break_density.empty())
+      h.damaged_zone.push_back(analysis::damaged_zone_top_of_breaks(
+          column.positions, std::vector<double>(column.breaks_at(k), column.breaks_at(k) + nz)));
+    else if (bonded)  // a run recorded before session 16: the zone from the intact bonds' loss
       h.damaged_zone.push_back(analysis::damaged_zone_top(
           column.positions, bond_reference, std::vector<double>(column.bonds_at(k), column.bonds_at(k) + nz)));
   }

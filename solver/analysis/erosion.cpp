@@ -101,22 +101,36 @@ double cavity_top(const std::vector<double>& z, const std::vector<double>& ref, 
   return z[top] + 0.5 * bin;
 }
 
-double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& ref, const std::vector<double>& now,
-                        const FrontRule& rule) {
-  const std::size_t n = std::min({z.size(), ref.size(), now.size()});
+namespace {
+// The scan of damaged_zone_top over bins 0 .. n - 1 of heights z, `damaged(k)` telling a damaged bin.
+template <class Damaged>
+double zone_top(const std::vector<double>& z, std::size_t n, Damaged damaged, int bridged_bins) {
   std::size_t first = 0;
   while (first < n && z[first] < 0.0) ++first;
-  auto damaged = [&](std::size_t k) { return k < n && ref[k] > 0.0 && now[k] < (1.0 - rule.loss) * ref[k]; };
   // From the floor (the bin below `first`, as if damaged) on to the next damaged bin within bridged_bins + 1.
   std::size_t top = first;  // one past the last damaged bin reached
   for (bool reached = true; reached;) {
     reached = false;
-    for (std::size_t step = 0; step <= std::size_t(rule.bridged_bins) && !reached; ++step)
-      if (damaged(top + step)) top += step + 1, reached = true;
+    for (std::size_t step = 0; step <= std::size_t(bridged_bins) && !reached; ++step)
+      if (top + step < n && damaged(top + step)) top += step + 1, reached = true;
   }
   if (top == first) return 0.0;
   const double bin = n > 1 ? z[1] - z[0] : 0.0;
   return z[top - 1] + 0.5 * bin;
+}
+}  // namespace
+
+double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& ref, const std::vector<double>& now,
+                        const FrontRule& rule) {
+  const std::size_t n = std::min({z.size(), ref.size(), now.size()});
+  return zone_top(
+      z, n, [&](std::size_t k) { return ref[k] > 0.0 && now[k] < (1.0 - rule.loss) * ref[k]; }, rule.bridged_bins);
+}
+
+double damaged_zone_top_of_breaks(const std::vector<double>& z, const std::vector<double>& breaks,
+                                  const FrontRule& rule) {
+  return zone_top(
+      z, std::min(z.size(), breaks.size()), [&](std::size_t k) { return breaks[k] > 0.0; }, rule.bridged_bins);
 }
 
 const char* regime_name(Regime r) {

@@ -71,10 +71,14 @@ double cavity_top(const std::vector<double>& z, const std::vector<double>& refer
                   const std::vector<double>& profile, double cover_height, const CavityRule& rule = {});
 
 // ---- the damage front ----
-// The top of the damaged zone over the orifice, in m above the floor: scanning the central column's
-// intact-bond density up from the floor (z = 0), the highest bin reached through bins that have lost more than
-// `loss` of their undisturbed density (the reference frame's), bridging gaps of up to `bridged_bins` bins
-// (from the floor too); 0 when none is reached. This is the front the paper's spatio-temporal diagrams show rising
+// The top of the damaged zone over the orifice, in m above the floor: scanning the central column up from
+// the floor (z = 0), the highest bin reached through damaged bins, bridging gaps of up to `bridged_bins`
+// bins (from the floor too); 0 when none is reached. A bin is damaged when a bond broke in it (the column's
+// broken-bond density, analysis/profiles.hpp: damaged_zone_top_of_breaks) or, for runs recorded before
+// session 16 that have no such profile, when it has lost more than `loss` of its undisturbed intact-bond
+// density (the reference frame's: damaged_zone_top). The second also reads a bond whose grains carried it
+// into the next bin as lost (in the small scene at 4 kPa its zone rose from the floor at 1 ms, the first
+// bond broke at 7 ms); the first does not. This is the front the paper's spatio-temporal diagrams show rising
 // from the orifice. The highest broken bond over the orifice is not: bonds that break elsewhere move it (a
 // pressure applied at once breaks bonds at the cover's surface within 10 ms: paper_dropout with
 // fluid.ramp_time = 0, session 15). A column bin (one grain radius high, the orifice wide) holds about 16
@@ -89,6 +93,8 @@ struct FrontRule {
 
 double damaged_zone_top(const std::vector<double>& z, const std::vector<double>& reference,
                         const std::vector<double>& bonds, const FrontRule& rule = {});
+double damaged_zone_top_of_breaks(const std::vector<double>& z, const std::vector<double>& breaks,
+                                  const FrontRule& rule = {});
 
 // ---- regime ----
 enum class Regime { stable_cavity, dropout, subsidence, undecided };

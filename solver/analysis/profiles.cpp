@@ -9,7 +9,8 @@ namespace suffosion::analysis {
 int ProfileGeometry::column_bins() const { return std::max(1, int(std::lround((z_max - z_min) / bin))); }
 int ProfileGeometry::across_bins() const { return std::max(1, int(std::lround(length / bin))); }
 
-Profiles sample_profiles(const dem::Grains& g, const dem::Bonds& bonds, const ProfileGeometry& p) {
+Profiles sample_profiles(const dem::Grains& g, const dem::Bonds& bonds, const std::vector<dem::BondBreak>& breaks,
+                         const ProfileGeometry& p) {
   constexpr int cells_per_bin = 8;
   const double h = p.bin / cells_per_bin;
   const double y0 = p.floor_y + std::min(p.z_min, 0.0), y1 = p.floor_y + std::max(p.z_max, p.cover_height);
@@ -54,23 +55,29 @@ Profiles sample_profiles(const dem::Grains& g, const dem::Bonds& bonds, const Pr
     out.across[b] = n ? double(s) / double(n) : 0.0;
   }
 
-  // Intact bonds, each at the midpoint of its grains' centres, counted in the same bins (half-open).
+  // Intact bonds, each at the midpoint of its grains' centres, counted in the same bins (half-open); the
+  // broken ones at the place they broke, in the column's bins.
   out.column_bonds.assign(out.column.size(), 0.0);
   out.across_bonds.assign(out.across.size(), 0.0);
+  out.column_breaks.assign(out.column.size(), 0.0);
+  auto count_in_column = [&](double x, double z, std::vector<double>& bins) {
+    if (!(x >= p.column_x0 && x < p.column_x1)) return;
+    const double k = std::floor((z - p.z_min) / p.bin);
+    if (k >= 0 && k < double(bins.size())) bins[std::size_t(k)] += 1.0;
+  };
+  for (const dem::BondBreak& b : breaks) count_in_column(b.x, b.y - p.floor_y, out.column_breaks);
   for (std::size_t b = 0; b < bonds.size(); ++b) {
     if (bonds.broken[b]) continue;
     const auto i = std::size_t(bonds.i[b]), j = std::size_t(bonds.j[b]);
     const double x = 0.5 * (g.x[i] + g.x[j]), z = 0.5 * (g.y[i] + g.y[j]) - p.floor_y;
-    if (x >= p.column_x0 && x < p.column_x1) {
-      const double k = std::floor((z - p.z_min) / p.bin);
-      if (k >= 0 && k < double(out.column_bonds.size())) out.column_bonds[std::size_t(k)] += 1.0;
-    }
+    count_in_column(x, z, out.column_bonds);
     if (z >= 0.0 && z < p.cover_height) {
       const double k = std::floor(x / p.bin);
       if (k >= 0 && k < double(out.across_bonds.size())) out.across_bonds[std::size_t(k)] += 1.0;
     }
   }
-  for (double& v : out.column_bonds) v /= p.bin * (p.column_x1 - p.column_x0);
+  for (auto* column : {&out.column_bonds, &out.column_breaks})
+    for (double& v : *column) v /= p.bin * (p.column_x1 - p.column_x0);
   for (double& v : out.across_bonds) v /= p.bin * p.cover_height;
   return out;
 }

@@ -6,6 +6,11 @@
 //     cover is still cemented. It shows the damage zone before anything moves, which is what the paper's
 //     force-network images show at t0 (a broken, unloaded zone draws no force lines), so the collapse width
 //     of a bonded cover is read from it (data/analysis/sinkhole_analysis.hpp).
+//   - Broken-bond density of the column (bonds per m^2, each counted where it broke: the midpoint of its
+//     grains' centres then, dem::BondBreak): where the cover has been damaged so far. It only grows, and
+//     stays where the breaks happened however the grains move afterwards; the intact-bond density also
+//     changes where intact bonds move from bin to bin with their grains (a cover settling over the
+//     orifice). The damaged zone over the orifice is read from it (analysis/erosion.hpp).
 //
 // The solid fraction is computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies inside a grain
 // (the full radius, not the hydraulic one). With bins of one grain radius a grain spans 16 cells across,
@@ -33,8 +38,10 @@ struct Profiles {
   std::vector<double> column;  // solid fraction of the central column, per height bin from z_min up
   std::vector<double> across;  // solid fraction of the layer 0 <= z < H, per x bin from x = 0
   std::vector<double> column_bonds, across_bonds;  // intact bonds per m^2, same bins
+  std::vector<double> column_breaks;               // bonds broken so far per m^2, where they broke
 };
 
-Profiles sample_profiles(const dem::Grains& grains, const dem::Bonds& bonds, const ProfileGeometry& geometry);
+Profiles sample_profiles(const dem::Grains& grains, const dem::Bonds& bonds, const std::vector<dem::BondBreak>& breaks,
+                         const ProfileGeometry& geometry);
 
 }  // namespace suffosion::analysis

@@ -15,8 +15,9 @@ constexpr char magic[8] = {'S', 'U', 'F', 'F', 'C', 'K', 'P', 'T'};
 // of the run carry the intact-bond density (a resumed run appends rows of the new width); 5: the grains keep
 // the walls of their last neighbour build (the walls near each grain are rebuilt from them); 6: the run's
 // time series has the ageing bonds' columns; 7: the run's time spent on outputs follows its wall time, and the
-// checksum is taken over 8-byte words; 8: the coupling's timing has the removals of eroded grains
-constexpr std::uint32_t format_version = 8;
+// checksum is taken over 8-byte words; 8: the coupling's timing has the removals of eroded grains; 9: the
+// grains keep the log of their bonds' breaks (the profile files have the broken-bond density)
+constexpr std::uint32_t format_version = 9;
 
 // FNV-1a (64 bit) over the payload's 8-byte words, then its last bytes: the byte-wise hash took a quarter of
 // a second for the paper scene's 95 MB, at every checkpoint.

@@ -49,6 +49,13 @@ struct Wall {
   double fx = 0, fy = 0;
 };
 
+// Where and when a bond broke: the midpoint of its grains' centres (m) at the DEM time of the evaluation
+// that broke it (s). Kept for the bond's life and after it (grains removed later take their bonds, not
+// their breaks): the damage map of a run, fixed in space, which the grains' later motion does not move.
+struct BondBreak {
+  double time, x, y;
+};
+
 // Bonds between grain pairs, as a structure of arrays. A bond is intact until it breaks; then it is a
 // plain frictional contact for ever after (broken_ never returns to 0).
 struct Bonds {

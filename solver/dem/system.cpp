@@ -1,6 +1,7 @@
 #include "dem/system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <sstream>
 
@@ -242,6 +243,9 @@ void DemSystem::compute_forces(double dt) {
   const auto nw = std::ptrdiff_t(walls_.size());
   const double gfac = effective_gravity_factor();
   const bool has_external = !g_.ext_fx.empty();
+  // A bond that breaks in pass 1b is marked 2 (broken, not logged yet) and logged after the passes, in bond
+  // order, so that the log is the same at any thread count.
+  std::atomic<bool> some_broke{false};
   // Pass 1a: contacts. Bonded pairs interact through their bond only.
   auto contact = [&](std::ptrdiff_t p) {
     const auto up = std::size_t(p);
@@ -292,7 +296,8 @@ void DemSystem::compute_forces(double dt) {
     if (bl.damage_rate > 0.0)
       bonds_.damage[ub] = std::min(1.0, bonds_.damage[ub] + dt * damage_rate(bl, tension, ft, moment));
     if (bond_yield(bl, tension, ft, moment, bonds_.damage[ub]) >= 0.0 || bonds_.damage[ub] >= 1.0) {
-      bonds_.broken[ub] = 1;  // irreversible: from the next evaluation on, a frictional contact
+      bonds_.broken[ub] = 2;  // irreversible: from the next evaluation on, a frictional contact
+      some_broke.store(true, std::memory_order_relaxed);
       return;
     }
     bond_fx_[ub] = -tension * k.nx - ft * k.ny;  // force on j
@@ -368,6 +373,15 @@ void DemSystem::compute_forces(double dt) {
     for (std::ptrdiff_t b = 0; b < nb; ++b) bond(b);
     for (std::ptrdiff_t k = 0; k < n; ++k) sum(k);
   }
+  if (some_broke.load(std::memory_order_relaxed)) {
+    const double t = time() + dt;  // the positions are those of the end of the step being evaluated
+    for (std::size_t b = 0; b < bonds_.size(); ++b) {
+      if (bonds_.broken[b] != 2) continue;
+      bonds_.broken[b] = 1;
+      const auto i = std::size_t(bonds_.i[b]), j = std::size_t(bonds_.j[b]);
+      breaks_.push_back({t, 0.5 * (g_.x[i] + g_.x[j]), 0.5 * (g_.y[i] + g_.y[j])});
+    }
+  }
   for (auto& wl : walls_) wl.fx = wl.fy = 0.0;
   for (std::size_t e = 0; e < wall_near_.size(); ++e) {
     Wall& wl = walls_[std::size_t(wall_near_[e])];
@@ -442,7 +456,7 @@ void DemSystem::save(CheckpointWriter& out) const {
   put(pairs_.i), put(pairs_.j), put(pair_xi_), put(pair_bond_), put(pair_fx_), put(pair_fy_), put(pair_ti_);
   put(pair_tj_), put(pair_fn_), put(bond_fx_), put(bond_fy_), put(bond_ti_), put(bond_tj_), put(wall_xi_);
   put(walls_at_build_), put(inc_begin_), put(inc_), put(bond_inc_begin_), put(bond_inc_), put(x_at_build_);
-  put(y_at_build_), put(steps_), put(std::uint64_t(rebuilds_));
+  put(y_at_build_), put(steps_), put(std::uint64_t(rebuilds_)), put(breaks_);
 }
 
 void DemSystem::load(CheckpointReader& in) {
@@ -462,6 +476,7 @@ void DemSystem::load(CheckpointReader& in) {
   std::uint64_t rebuilds = 0;
   get(rebuilds);
   rebuilds_ = std::size_t(rebuilds);
+  get(breaks_);
   build_wall_lists();  // the lists of the last build, as the uninterrupted run has them
   set_bond_coefficients();
 }

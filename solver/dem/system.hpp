@@ -86,6 +86,9 @@ class DemSystem {
   double elastic_energy() const;     // J/m, in contact and bond springs
   double gravity_energy() const;     // J/m, of the effective weight, zero at y = 0
   std::size_t intact_bonds() const;
+  // Every bond that has broken since the start, in the order they broke (within one evaluation, in bond
+  // order): its count is the run's broken bonds, the eroded grains' included.
+  const std::vector<BondBreak>& bond_breaks() const { return breaks_; }
   std::size_t neighbour_rebuilds() const { return rebuilds_; }
   std::size_t contacts() const;      // pairs in contact (overlap > 0) at the last evaluation, bonded ones excluded
 
@@ -115,6 +118,7 @@ class DemSystem {
   Grains g_;
   std::vector<Wall> walls_;
   Bonds bonds_;
+  std::vector<BondBreak> breaks_;
   std::vector<std::uint64_t> bond_keys_;    // (i << 32 | j) of each bond, sorted, with bond_order_
   std::vector<std::int32_t> bond_order_;
   double skin_ = 0.0;

@@ -97,7 +97,7 @@ class Outputs {
     } else {
       series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
                  "grain_kinetic_energy_j_m,grains,wall_s,ageing_bonds,bond_failure_rate_per_s\n";
-      column_ << "time_s,height_m,solid_fraction,bond_density_per_m2\n";
+      column_ << "time_s,height_m,solid_fraction,bond_density_per_m2,broken_bond_density_per_m2\n";
       across_ << "time_s,x_m,solid_fraction,bond_density_per_m2\n";
     }
     series_ << std::setprecision(8);
@@ -111,14 +111,14 @@ class Outputs {
     const double t = m_.time();
     const dem::DemSystem& dem = m_.dem();
     const dem::DemSystem::BondAgeing ageing = m_.bond_ageing();
-    series_ << t << "," << m_.eroded_mass() << "," << dem.bonds().size() - dem.intact_bonds() << ","
+    series_ << t << "," << m_.eroded_mass() << "," << dem.bond_breaks().size() << ","
             << m_.surface_level() << "," << m_.damage_front() << "," << m_.orifice_flux() << ","
             << dem.kinetic_energy() << "," << dem.grains().size() << "," << wall_s << "," << ageing.bonds << ","
             << ageing.failure_rate << "\n";
-    const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), dem.bonds(), pg_);
+    const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), dem.bonds(), dem.bond_breaks(), pg_);
     for (std::size_t b = 0; b < prof.column.size(); ++b)
       column_ << t << "," << pg_.z_min + (double(b) + 0.5) * pg_.bin << "," << prof.column[b] << ","
-              << prof.column_bonds[b] << "\n";
+              << prof.column_bonds[b] << "," << prof.column_breaks[b] << "\n";
     for (std::size_t b = 0; b < prof.across.size(); ++b)
       across_ << t << "," << (double(b) + 0.5) * pg_.bin - 0.5 * pg_.length << "," << prof.across[b] << ","
               << prof.across_bonds[b] << "\n";
@@ -504,7 +504,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   result.wall_s = wall();
   result.eroded_mass = model.eroded_mass();
   result.grains_final = dem.grains().size();
-  result.bonds_broken = dem.bonds().size() - dem.intact_bonds();
+  result.bonds_broken = dem.bond_breaks().size();
   result.surface_final = model.surface_level();
   result.front_height = model.damage_front();
   if (model.coupler()) result.timing = model.coupler()->timing();

@@ -117,6 +117,24 @@ TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][s
   REQUIRE(r.status == "finished");
   CHECK(r.bonds_broken > 0);
   CHECK(r.front_height > 0.0);
+  CHECK(r.eroded_mass > 0.0);
+  // The series counts every bond broken so far, the eroded grains' too (until session 16 it counted the
+  // broken bonds left in the sample, and fell as grains left): it never falls, and ends at the run's count.
+  std::ifstream series(fs::temp_directory_path() / "suffosion_test_sinkhole_weak" / "timeseries.csv");
+  std::string line;
+  std::getline(series, line);
+  double last = 0.0;
+  int rows = 0;
+  while (std::getline(series, line)) {
+    std::istringstream fields(line);
+    std::string time, eroded, broken_field;
+    std::getline(fields, time, ','), std::getline(fields, eroded, ','), std::getline(fields, broken_field, ',');
+    const double broken = std::stod(broken_field);
+    CHECK(broken >= last);
+    last = broken, ++rows;
+  }
+  CHECK(rows > 10);
+  CHECK(last == double(r.bonds_broken));
 }
 
 TEST_CASE("a dry scene allocates no lattice, and a cohesionless one creates no bonds", "[regression][sinkhole]") {

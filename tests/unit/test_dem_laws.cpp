@@ -144,6 +144,12 @@ TEST_CASE("combined loads fail on the yield surface, and a broken bond never hea
   CHECK(b.zeta_before < 0.0);
   CHECK(b.zeta_at >= 0.0);
   CHECK(b.zeta_at < 0.01);
+  // The break is logged once, at the grains' midpoint at the end of the breaking step.
+  REQUIRE(s.bond_breaks().size() == 1);
+  CHECK(s.bond_breaks()[0].time == Approx(s.time()));
+  CHECK(s.bond_breaks()[0].x == Approx(0.5 * (s.grains().x[0] + s.grains().x[1])));
+  CHECK(s.bond_breaks()[0].y == Approx(0.5 * (s.grains().y[0] + s.grains().y[1])));
+  CHECK(s.bonds().broken[0] == 1);
   // Push the grains back into contact: repulsion as a contact, the bond stays broken.
   s.grains().vx[1] = -0.05;
   s.grains().vy[1] = 0.0;
@@ -151,6 +157,11 @@ TEST_CASE("combined loads fail on the yield surface, and a broken bond never hea
   CHECK(s.intact_bonds() == 0);
   CHECK(s.contacts() == 1);
   CHECK(s.grains().fx[1] > 0.0);
+  CHECK(s.bond_breaks().size() == 1);
+  // A grain taken out takes its bond with it; the log of the break stays.
+  s.remove_grains({1, 0});
+  CHECK(s.bonds().size() == 0);
+  CHECK(s.bond_breaks().size() == 1);
 }
 
 TEST_CASE("subcritical damage: a bond held at 0.8 C fails at the time the law predicts", "[unit][dem]") {

@@ -272,6 +272,32 @@ TEST_CASE("the damaged zone's top is the highest bin with a lost bond reached fr
   CHECK(damaged_zone_top(z, ref, surface_only) == 0.0);
 }
 
+TEST_CASE("the damaged zone read from where bonds broke ignores intact bonds moved between bins", "[unit][analysis]") {
+  // The column of the test above. The cover settles: in every other bin up to 4 cm one bond's midpoint
+  // moves into the bin above, none breaks. Read from the intact bonds this is a zone to 4 cm; read from
+  // the breaks it is none, until bonds break from the floor to 2 cm (every third bin: two-bin gaps, bridged).
+  const double bin = column_bin;
+  std::vector<double> z, ref;
+  column_bins(105, 16.0, z, ref);
+  std::vector<double> sagged = ref;
+  for (std::size_t b = 0; b < z.size(); ++b)
+    if (z[b] > 0.0 && z[b] < 0.04 && b % 2 == 0) sagged[b] -= 1.0, sagged[b + 1] += 1.0;
+  CHECK(damaged_zone_top(z, ref, sagged) == Approx(0.04).margin(bin));
+  std::vector<double> breaks(z.size(), 0.0);
+  CHECK(damaged_zone_top_of_breaks(z, breaks) == 0.0);
+  for (std::size_t b = 0; b < z.size(); ++b)
+    if (z[b] > 0.0 && z[b] < 0.02 && (b % 3 == 0)) breaks[b] = 1.0;
+  const double top = damaged_zone_top_of_breaks(z, breaks);
+  CHECK(top == Approx(0.02).margin(3 * bin));
+  CHECK(top > 0.015);
+  // a break at the surface alone, or one three bins above the zone, does not extend it
+  std::vector<double> with_surface = breaks;
+  with_surface.back() = 1.0;
+  for (std::size_t b = 0; b < z.size(); ++b)
+    if (std::abs(z[b] - (top + 3.5 * bin)) < 0.5 * bin) with_surface[b] = 1.0;
+  CHECK(damaged_zone_top_of_breaks(z, with_surface) == Approx(top));
+}
+
 TEST_CASE("bonds broken at the surface early do not make a progressive failure a subsidence", "[unit][analysis]") {
   // A dropout (the damaged zone climbs from the orifice to the surface by 0.6 s, the roof falls at 0.75 s)
   // whose first broken bonds are at the surface, at 0.01 s (a pressure applied at once): the highest broken
@@ -308,7 +334,7 @@ TEST_CASE("the solid-fraction profiles of a square packing of touching disks are
   p.cover_height = 0.04;
   p.z_min = -0.01, p.z_max = 0.05;
   p.bin = 2 * r;  // one disk per bin
-  const Profiles prof = sample_profiles(g, dem::Bonds{}, p);
+  const Profiles prof = sample_profiles(g, dem::Bonds{}, {}, p);
   REQUIRE(prof.column.size() == 30);
   REQUIRE(prof.across.size() == 40);
   CHECK(prof.column[0] == 0.0);   // the conduit, below the floor
@@ -317,12 +343,14 @@ TEST_CASE("the solid-fraction profiles of a square packing of touching disks are
   for (double v : prof.across) CHECK(v == Approx(M_PI / 4).margin(0.03));
 }
 
-TEST_CASE("the intact-bond profiles count each unbroken bond at its midpoint, per unit area", "[unit][analysis]") {
+TEST_CASE("the bond profiles count intact bonds at their midpoint and broken ones where they broke", "[unit][analysis]") {
   // The square packing of the test above (disks of r = 1 mm touching in rows of 40, 20 rows from y = 1 cm);
   // bonds between disk pairs (i, i + 1) with i even, so that on bins of 4 r each midpoint lies inside a bin:
-  // 20 bonds per row. The upper half of the rows (j >= 10) of the left half of the cover (i < 20) is broken.
+  // 20 bonds per row. The upper half of the rows (j >= 10) of the left half of the cover (i < 20) is broken,
+  // each logged at its midpoint.
   dem::Grains g;
   dem::Bonds bonds;
+  std::vector<dem::BondBreak> breaks;
   const double r = 1e-3;
   for (int j = 0; j < 20; ++j)
     for (int i = 0; i < 40; ++i) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
@@ -330,6 +358,7 @@ TEST_CASE("the intact-bond profiles count each unbroken bond at its midpoint, pe
     for (int i = 0; i < 40; i += 2) {
       bonds.add(j * 40 + i, j * 40 + i + 1, 2 * r);
       bonds.broken.back() = j >= 10 && i < 20;
+      if (bonds.broken.back()) breaks.push_back({0.1, (2 * i + 2) * r, 0.01 + (2 * j + 1) * r});
     }
   ProfileGeometry p;
   p.length = 0.08;
@@ -338,12 +367,20 @@ TEST_CASE("the intact-bond profiles count each unbroken bond at its midpoint, pe
   p.cover_height = 0.04;
   p.z_min = 0.0, p.z_max = 0.04;
   p.bin = 4 * r;  // two rows per column bin; one bond per row in each x bin
-  const Profiles prof = sample_profiles(g, bonds, p);
+  const Profiles prof = sample_profiles(g, bonds, breaks, p);
   REQUIRE(prof.column_bonds.size() == 10);
+  REQUIRE(prof.column_breaks.size() == 10);
   REQUIRE(prof.across_bonds.size() == 20);
   const double column_area = p.bin * (p.column_x1 - p.column_x0), across_area = p.bin * p.cover_height;
   for (std::size_t b = 0; b < 10; ++b) CHECK(prof.column_bonds[b] * column_area == Approx(b < 5 ? 20.0 : 10.0));
+  for (std::size_t b = 0; b < 10; ++b) CHECK(prof.column_breaks[b] * column_area == Approx(b < 5 ? 0.0 : 10.0));
   for (std::size_t b = 0; b < 20; ++b) CHECK(prof.across_bonds[b] * across_area == Approx(b < 10 ? 10.0 : 20.0));
+  // The grains move up by one bin: the intact bonds go with them, the breaks stay where they happened.
+  for (double& y : g.y) y += p.bin;
+  const Profiles moved = sample_profiles(g, bonds, breaks, p);
+  CHECK(moved.column_bonds[0] == 0.0);
+  CHECK(moved.column_bonds[1] * column_area == Approx(20.0));
+  for (std::size_t b = 0; b < 10; ++b) CHECK(moved.column_breaks[b] == prof.column_breaks[b]);
 }
 
 TEST_CASE("an ensemble's summary counts the runs per regime and takes a majority only over half", "[unit][analysis]") {

@@ -217,13 +217,20 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   write_space_time_png(dir / "space_time_column.png", column, [&](std::size_t k) { return column.solid_at(k); }, 1.0,
                        "SOLID FRACTION", sc.name + ": CENTRAL COLUMN", h, a.regime.onset);
   if (a.bonds.available) {
-    // colour scale: the largest density of the first frame (bonds per cm^2)
+    // colour scale of both: the largest intact density of the first frame (bonds per cm^2), so that a bin
+    // whose bonds all broke has the colour its intact bonds had
     const double vmax = 1e-4 * *std::max_element(column.bond_density.begin(), column.bond_density.begin() + std::ptrdiff_t(nz));
-    std::vector<double> per_cm2(column.bond_density.size());
-    for (std::size_t k = 0; k < per_cm2.size(); ++k) per_cm2[k] = 1e-4 * column.bond_density[k];
-    write_space_time_png(dir / "space_time_bonds.png", column, [&](std::size_t k) { return per_cm2.data() + k * nz; },
-                         vmax > 0 ? vmax : 1.0, "INTACT BONDS PER CM2", sc.name + ": CENTRAL COLUMN, BONDS", h,
-                         a.regime.onset);
+    const auto diagram = [&](const std::vector<double>& per_m2, const char* file, const std::string& quantity,
+                             const std::string& title) {
+      std::vector<double> per_cm2(per_m2.size());
+      for (std::size_t k = 0; k < per_cm2.size(); ++k) per_cm2[k] = 1e-4 * per_m2[k];
+      write_space_time_png(dir / file, column, [&](std::size_t k) { return per_cm2.data() + k * nz; },
+                           vmax > 0 ? vmax : 1.0, quantity, sc.name + title, h, a.regime.onset);
+    };
+    diagram(column.bond_density, "space_time_bonds.png", "INTACT BONDS PER CM2", ": CENTRAL COLUMN, BONDS");
+    if (!column.break_density.empty())
+      diagram(column.break_density, "space_time_breaks.png", "BONDS BROKEN PER CM2 WHERE THEY BROKE",
+              ": CENTRAL COLUMN, BROKEN BONDS");
   }
   if (a.regime.onset.found) {
     // Both quantities as a fraction of their undisturbed cover mean, so that one axis carries them.
@@ -265,7 +272,10 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << "| highest broken bond | " << a.regime.max_front << " m above the floor |\n";
   if (!std::isnan(a.regime.max_zone))
     md << "| damaged zone over the orifice (the damage front), highest top | " << a.regime.max_zone
-       << " m above the floor |\n";
+       << " m above the floor, from "
+       << (column.break_density.empty() ? "the intact bonds' loss (a run recorded before session 16)"
+                                        : "where bonds broke")
+       << " |\n";
   md << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
      << a.regime.max_cavity << " m above the floor |\n";
   const analysis::Width& lambda = a.lambda();

@@ -5,6 +5,8 @@
 //   space_time_column.png   the spatio-temporal diagram: solid fraction of the central column against
 //                           height and time, with the surface level, the cavity top, the highest broken bond and t0
 //   space_time_bonds.png    the same for the intact-bond density (bonded covers)
+//   space_time_breaks.png   the same for the bonds broken so far, where they broke (bonded covers, runs
+//                           recorded since session 16)
 //   profile_at_t0.png       the horizontal profiles at t0 against the undisturbed ones, lambda marked
 //   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity
 // The collapse width lambda of a bonded cover is read from the intact-bond density: the paper measured it on

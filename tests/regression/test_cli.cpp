@@ -138,6 +138,7 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   CHECK_THAT(r.output, Catch::Contains("regime: stable cavity"));  // the analysis ran at the end
   CHECK(fs::exists(dir / "demo" / "analysis.md"));
   CHECK(fs::exists(dir / "demo" / "space_time_column.png"));
+  CHECK(fs::exists(dir / "demo" / "space_time_breaks.png"));
   const Outcome again = run("analyse 1 --store " + (dir / "suffosion.sqlite").string());
   CHECK(again.code == 0);
   CHECK_THAT(again.output, Catch::Contains("run 1 (demo_sinkhole, finished)"));

@@ -234,17 +234,41 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   const double min_gap = rule.min_gap_samples * dt_sample;
   const double order_confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
   if (gap > min_gap) {
-    c.regime = Regime::subsidence;
-    c.confidence = order_confidence;
+    OnsetRule sinking_rule = rule.onset;
+    sinking_rule.threshold_diameters = rule.sinking_diameters;
+    const Onset sinking = detect_onset(h.time, h.surface, d, sinking_rule);
+    c.t_sinking = sinking.found ? std::min(sinking.t0, t0) : t0;
+    const double hold = c.t_sinking - c.t_first_break, sinking_time = t0 - c.t_sinking;
+    const double hold_ratio = hold / std::max(sinking_time, dt_sample);
+    std::size_t k0 = 0;
+    while (k0 + 1 < n && h.time[k0] < t0) ++k0;
+    const double zone_at_t0 = front[k0], cover = c.onset.reference;
+    char before[160];
     if (std::isnan(c.t_front))
-      std::snprintf(buf, sizeof buf,
-                    "the surface caved in at t0 = %.4g s and the damage front never reached it (at most %.3g m "
-                    "above the floor, surface %.3g m)",
-                    t0, zone ? c.max_zone : c.max_front, c.onset.reference);
+      std::snprintf(before, sizeof before, "the damage front never reached it (at most %.3g m above the floor, surface %.3g m)",
+                    zone ? c.max_zone : c.max_front, c.onset.reference);
     else
+      std::snprintf(before, sizeof before, "before the damage front reached it at t_f = %.4g s", c.t_front);
+    if (hold_ratio >= rule.progressive_ratio && zone_at_t0 >= rule.roof_fraction * cover) {
+      c.regime = Regime::dropout;
+      c.confidence = std::min(order_confidence, std::min(1.0, std::log(hold_ratio) /
+                                                                  std::log(rule.progressive_ratio * rule.progressive_ratio)));
       std::snprintf(buf, sizeof buf,
-                    "the surface caved in at t0 = %.4g s, before the damage front reached it at t_f = %.4g s",
-                    t0, c.t_front);
+                    "the surface held for %.3g s after the first broken bond (t_1 = %.4g s; down by %.2g d only at "
+                    "t_s = %.4g s), then sank in %.3g s (%.3g times less) and caved in at t0 = %.4g s, %s; the "
+                    "damaged zone had climbed from the orifice to %.3g m (%.2g of the cover): the roof over it fell "
+                    "before the damage reached the surface",
+                    hold, c.t_first_break, rule.sinking_diameters, c.t_sinking, sinking_time, hold_ratio, t0, before,
+                    zone_at_t0, zone_at_t0 / cover);
+    } else {
+      c.regime = Regime::subsidence;
+      c.confidence = order_confidence;
+      std::snprintf(buf, sizeof buf,
+                    "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s, %.3g s after the "
+                    "first broken bond and %.3g s before t0; the damaged zone from the orifice %.3g m high at t0): "
+                    "it sank from early on, or the damage stayed in the lower part of the cover",
+                    t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_at_t0);
+    }
   } else if (gap < -min_gap) {
     const double climb = c.t_front - c.t_first_break, caving = t0 - c.t_front;
     const double ratio = climb / caving;

@@ -133,8 +133,15 @@ struct ErosionHistory {
 //                                                         -> undecided (run longer)
 //   the surface has caved in at t0; t_f is the first time the damage front comes within
 //   front_margin_diameters of the surface:
-//     t_f after t0 by more than min_gap_samples samples, or never
-//                                                         -> subsidence (the surface sank first)
+//     t_f after t0 by more than min_gap_samples samples, or never (the surface sank first): with t_s the
+//     first time the surface is down by sinking_diameters (the onset rule at that smaller depth), the hold
+//     t_s - t_1 against the sinking t0 - t_s:
+//       the hold at least progressive_ratio times the sinking, and the damaged zone from the orifice at t0
+//       at least roof_fraction of the cover high         -> dropout (the surface held while the damage
+//                                                            advanced from below, then the roof over it fell
+//                                                            before the damage reached the surface)
+//       otherwise                                         -> subsidence (the surface sank from early on, or
+//                                                            the damage stayed in the lower part of the cover)
 //     t_f before t0 by more, and the climb t_f - t_1 at least progressive_ratio times t0 - t_f
 //                                                         -> dropout (progressive, then collapse)
 //     the climb at most 1/progressive_ratio of t0 - t_f  -> subsidence (broken through at once, then drained)
@@ -145,9 +152,22 @@ struct ErosionHistory {
 // a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
 // threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as
 // evidence: a vault's height for a cavity.
+// Why the hold (session 16): the issue's subsidence is a surface that "sinks steadily from early on, before
+// the front reaches it", and the paper's criterion is the surface's motion (its Fig. 13: an almost constant
+// level while the erosion advances from the bottom, or an almost linear decrease). Read from where bonds
+// broke, the paper's dropout case showed the third picture the earlier rule called a subsidence: the damaged
+// zone climbed to 0.6 H in 0.5 s under a surface that held to 0.02 mm, then the 5.4 cm roof over it sank as
+// a block and broke up as it fell, the damage reaching the surface 20 ms after t0. sinking_diameters = 0.1:
+// a fifth of the onset depth, a hundred times the cover's elastic settling. roof_fraction = 0.5: the roof
+// that fell was thinner than the damage under it. Both numbers were chosen after seeing that run (and its
+// 7-node rung: zone at t0 0.60 H and 0.58 H, hold 7.7 and 8.4 times the sinking), so they are not
+// independent of it; the step-loaded subsidences at c = 32 m/s (hold = sinking) and the synthetic ones stay
+// subsidences.
 struct RegimeRule {
   double front_margin_diameters = 2.0;
   double progressive_ratio = 2.0;
+  double sinking_diameters = 0.1;
+  double roof_fraction = 0.5;
   double late_window = 0.2;
   double late_erosion_fraction = 0.05;
   double min_gap_samples = 2.0;
@@ -159,10 +179,12 @@ struct RegimeCall {
   Regime regime = Regime::undecided;
   double confidence = 0.0;
   Onset onset;
-  // s, t_1: the first broken bond over the orifice (not the damaged zone's start: a bond whose midpoint moves
-  // to the next bin reads there as lost, so the zone rises from the floor before any bond breaks); NaN: none
+  // s, t_1: the first broken bond over the orifice (not the damaged zone's start: in runs recorded before
+  // session 16 the zone is read from the intact bonds' loss, and a bond whose midpoint moves to the next bin
+  // reads there as lost, so that zone may rise from the floor before any bond breaks); NaN: none
   double t_first_break = NAN;
   double t_front = NAN;        // s, t_f: the front within the margin of the surface; NaN: never
+  double t_sinking = NAN;      // s, t_s: the surface down by sinking_diameters (NaN: not reached)
   double late_erosion = 0.0;   // fraction of the eroded mass eroded in the last window
   double max_cavity = 0.0;     // m, the highest cavity top (before t0 when there is one)
   double max_front = 0.0;      // m, the highest broken bond

@@ -322,6 +322,43 @@ TEST_CASE("bonds broken at the surface early do not make a progressive failure a
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
 }
 
+TEST_CASE("a surface that held while the damage climbed and then caved in before it arrived is a dropout", "[unit][analysis]") {
+  // The picture of the paper's dropout read from where bonds broke (session 16): the damaged zone climbs
+  // from the orifice to 0.6 H by 0.5 s, the surface holds and then sinks from 0.5 s at 0.1 m/s (t0 at
+  // 0.515 s, down by 0.1 d at 0.503 s); the roof breaks up as it falls and the damage reaches the surface
+  // 40 ms after t0.
+  const auto t = times(1.0, 0.005);
+  ErosionHistory h;
+  h.time = t;
+  const auto roof = [&](double zone_at_t0, double sinks_from, double rate) {
+    h.surface = surface(t, sinks_from, rate);
+    h.eroded.clear(), h.cavity.clear(), h.front.clear(), h.damaged_zone.clear();
+    for (double ti : t) {
+      h.eroded.push_back(ti > 0.5 ? 0.05 * (ti - 0.5) : 0.0);
+      h.cavity.push_back(0.0);
+      h.front.push_back(ti >= 0.005 ? H - d : 0.0);  // a bond at the surface early: the pressure front
+      h.damaged_zone.push_back(ti < 0.005   ? 0.0
+                               : ti < 0.515 ? zone_at_t0 * std::min(1.0, 0.3 + ti / 0.5)
+                                            : std::min(H, zone_at_t0 + (H - zone_at_t0) * (ti - 0.515) / 0.04));
+    }
+  };
+  roof(0.6 * H, 0.5, 0.1);
+  const RegimeCall c = classify_regime(h, d);
+  CHECK(c.regime == Regime::dropout);
+  CHECK(c.onset.t0 == Approx(0.515).margin(0.006));
+  CHECK(c.t_front > c.onset.t0);
+  CHECK(c.t_sinking == Approx(0.503).margin(0.006));
+  CHECK(c.evidence.find("the roof over it fell") != std::string::npos);
+  // The same damage under a surface that sank from early on (1.5 mm from 0.02 s to t0): a subsidence.
+  roof(0.6 * H, 0.02, 1.5e-3 / 0.495);
+  const RegimeCall early = classify_regime(h, d);
+  CHECK(early.regime == Regime::subsidence);
+  CHECK(early.evidence.find("from early on") != std::string::npos);
+  // A roof of 0.7 H over a zone of 0.3 H that sinks after the same hold: the damage stayed low, a subsidence.
+  roof(0.3 * H, 0.5, 0.1);
+  CHECK(classify_regime(h, d).regime == Regime::subsidence);
+}
+
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
   dem::Grains g;
   const double r = 1e-3;

@@ -224,8 +224,9 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
                              const std::string& title) {
       std::vector<double> per_cm2(per_m2.size());
       for (std::size_t k = 0; k < per_cm2.size(); ++k) per_cm2[k] = 1e-4 * per_m2[k];
-      write_space_time_png(dir / file, column, [&](std::size_t k) { return per_cm2.data() + k * nz; },
-                           vmax > 0 ? vmax : 1.0, quantity, sc.name + title, h, a.regime.onset);
+      write_space_time_png(
+          dir / file, column, [&](std::size_t k) { return per_cm2.data() + k * nz; }, vmax > 0 ? vmax : 1.0, quantity,
+          sc.name + title, h, a.regime.onset);
     };
     diagram(column.bond_density, "space_time_bonds.png", "INTACT BONDS PER CM2", ": CENTRAL COLUMN, BONDS");
     if (!column.break_density.empty())

@@ -245,14 +245,16 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     const double zone_at_t0 = front[k0], cover = c.onset.reference;
     char before[160];
     if (std::isnan(c.t_front))
-      std::snprintf(before, sizeof before, "the damage front never reached it (at most %.3g m above the floor, surface %.3g m)",
+      std::snprintf(before, sizeof before,
+                    "the damage front never reached it (at most %.3g m above the floor, surface %.3g m)",
                     zone ? c.max_zone : c.max_front, c.onset.reference);
     else
       std::snprintf(before, sizeof before, "before the damage front reached it at t_f = %.4g s", c.t_front);
     if (hold_ratio >= rule.progressive_ratio && zone_at_t0 >= rule.roof_fraction * cover) {
       c.regime = Regime::dropout;
-      c.confidence = std::min(order_confidence, std::min(1.0, std::log(hold_ratio) /
-                                                                  std::log(rule.progressive_ratio * rule.progressive_ratio)));
+      c.confidence =
+          std::min(order_confidence,
+                   std::min(1.0, std::log(hold_ratio) / std::log(rule.progressive_ratio * rule.progressive_ratio)));
       std::snprintf(buf, sizeof buf,
                     "the surface held for %.3g s after the first broken bond (t_1 = %.4g s; down by %.2g d only at "
                     "t_s = %.4g s), then sank in %.3g s (%.3g times less) and caved in at t0 = %.4g s, %s; the "

@@ -12,8 +12,8 @@
 //     changes where intact bonds move from bin to bin with their grains (a cover settling over the
 //     orifice). The damaged zone over the orifice is read from it (analysis/erosion.hpp).
 //
-// The solid fraction is computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies inside a grain
-// (the full radius, not the hydraulic one). With bins of one grain radius a grain spans 16 cells across,
+// The solid fraction is computed by point sampling on cells of side bin / 8: a cell is solid when its centre lies
+// inside a grain (the full radius, not the hydraulic one). With bins of one grain radius a grain spans 16 cells across,
 // and a disk's sampled area is within about 1 % of pi r^2 (the test on a square packing of disks of 8 cells
 // in radius checks 3 %).
 

@@ -111,10 +111,9 @@ class Outputs {
     const double t = m_.time();
     const dem::DemSystem& dem = m_.dem();
     const dem::DemSystem::BondAgeing ageing = m_.bond_ageing();
-    series_ << t << "," << m_.eroded_mass() << "," << dem.bond_breaks().size() << ","
-            << m_.surface_level() << "," << m_.damage_front() << "," << m_.orifice_flux() << ","
-            << dem.kinetic_energy() << "," << dem.grains().size() << "," << wall_s << "," << ageing.bonds << ","
-            << ageing.failure_rate << "\n";
+    series_ << t << "," << m_.eroded_mass() << "," << dem.bond_breaks().size() << "," << m_.surface_level() << ","
+            << m_.damage_front() << "," << m_.orifice_flux() << "," << dem.kinetic_energy() << ","
+            << dem.grains().size() << "," << wall_s << "," << ageing.bonds << "," << ageing.failure_rate << "\n";
     const analysis::Profiles prof = analysis::sample_profiles(dem.grains(), dem.bonds(), dem.bond_breaks(), pg_);
     for (std::size_t b = 0; b < prof.column.size(); ++b)
       column_ << t << "," << pg_.z_min + (double(b) + 0.5) * pg_.bin << "," << prof.column[b] << ","

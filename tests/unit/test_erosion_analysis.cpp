@@ -322,7 +322,8 @@ TEST_CASE("bonds broken at the surface early do not make a progressive failure a
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
 }
 
-TEST_CASE("a surface that held while the damage climbed and then caved in before it arrived is a dropout", "[unit][analysis]") {
+TEST_CASE("a surface that held while the damage climbed and then caved in before it arrived is a dropout",
+          "[unit][analysis]") {
   // The picture of the paper's dropout read from where bonds broke (session 16): the damaged zone climbs
   // from the orifice to 0.6 H by 0.5 s, the surface holds and then sinks from 0.5 s at 0.1 m/s (t0 at
   // 0.515 s, down by 0.1 d at 0.503 s); the roof breaks up as it falls and the damage reaches the surface
@@ -380,7 +381,8 @@ TEST_CASE("the solid-fraction profiles of a square packing of touching disks are
   for (double v : prof.across) CHECK(v == Approx(M_PI / 4).margin(0.03));
 }
 
-TEST_CASE("the bond profiles count intact bonds at their midpoint and broken ones where they broke", "[unit][analysis]") {
+TEST_CASE("the bond profiles count intact bonds at their midpoint and broken ones where they broke",
+          "[unit][analysis]") {
   // The square packing of the test above (disks of r = 1 mm touching in rows of 40, 20 rows from y = 1 cm);
   // bonds between disk pairs (i, i + 1) with i even, so that on bins of 4 r each midpoint lies inside a bin:
   // 20 bonds per row. The upper half of the rows (j >= 10) of the left half of the cover (i < 20) is broken,

@@ -265,11 +265,15 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     } else {
       c.regime = Regime::subsidence;
       c.confidence = order_confidence;
-      std::snprintf(buf, sizeof buf,
-                    "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s, %.3g s after the "
-                    "first broken bond and %.3g s before t0; the damaged zone from the orifice %.3g m high at t0): "
-                    "it sank from early on, or the damage stayed in the lower part of the cover",
-                    t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_at_t0);
+      if (std::isnan(c.t_first_break))  // no bond broke over the orifice (a cohesionless cover)
+        std::snprintf(buf, sizeof buf, "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s)",
+                      t0, before, rule.sinking_diameters, c.t_sinking);
+      else
+        std::snprintf(buf, sizeof buf,
+                      "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s, %.3g s after the "
+                      "first broken bond and %.3g s before t0; the damaged zone from the orifice %.3g m high at "
+                      "t0): it sank from early on, or the damage stayed in the lower part of the cover",
+                      t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_at_t0);
     }
   } else if (gap < -min_gap) {
     const double climb = c.t_front - c.t_first_break, caving = t0 - c.t_front;

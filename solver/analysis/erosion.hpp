@@ -159,9 +159,9 @@ struct ErosionHistory {
 // zone climbed to 0.6 H in 0.5 s under a surface that held to 0.02 mm, then the 5.4 cm roof over it sank as
 // a block and broke up as it fell, the damage reaching the surface 20 ms after t0. sinking_diameters = 0.1:
 // a fifth of the onset depth, a hundred times the cover's elastic settling. roof_fraction = 0.5: the roof
-// that fell was thinner than the damage under it. Both numbers were chosen after seeing that run (and its
-// 7-node rung: zone at t0 0.60 H and 0.58 H, hold 7.7 and 8.4 times the sinking), so they are not
-// independent of it; the step-loaded subsidences at c = 32 m/s (hold = sinking) and the synthetic ones stay
+// that fell was thinner than the damage under it. Both numbers were chosen after seeing that run and its
+// ladder (zone at t0 0.59, 0.58 and 0.69 H, hold 7.7, 8.4 and 10.8 times the sinking at 10 and 7 nodes in
+// double and 10 in float), so they are not independent of it; the step-loaded subsidences at c = 32 m/s (hold = sinking) and the synthetic ones stay
 // subsidences.
 struct RegimeRule {
   double front_margin_diameters = 2.0;

@@ -233,28 +233,32 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   const double gap = std::isnan(c.t_front) ? t_end - t0 : c.t_front - t0;  // > 0: the surface sank first
   const double min_gap = rule.min_gap_samples * dt_sample;
   const double order_confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
-  if (gap > min_gap) {
+  // The rule read for each order of t0 and t_f: a regime, the margin of its ratio in [0, 1], the evidence.
+  struct Reading {
+    Regime regime = Regime::undecided;
+    double margin = 0.0;
+    std::string evidence;
+  };
+  // The surface sank first: its hold against its sinking, and the damaged zone under it at sample k_zone.
+  auto surface_first = [&](std::size_t k_zone) {
+    Reading r;
     OnsetRule sinking_rule = rule.onset;
     sinking_rule.threshold_diameters = rule.sinking_diameters;
     const Onset sinking = detect_onset(h.time, h.surface, d, sinking_rule);
     c.t_sinking = sinking.found ? std::min(sinking.t0, t0) : t0;
     const double hold = c.t_sinking - c.t_first_break, sinking_time = t0 - c.t_sinking;
     const double hold_ratio = hold / std::max(sinking_time, dt_sample);
-    std::size_t k0 = 0;
-    while (k0 + 1 < n && h.time[k0] < t0) ++k0;
-    const double zone_at_t0 = front[k0], cover = c.onset.reference;
+    const double zone_at_t0 = front[k_zone], cover = c.onset.reference;
     char before[160];
     if (std::isnan(c.t_front))
       std::snprintf(before, sizeof before,
                     "the damage front never reached it (at most %.3g m above the floor, surface %.3g m)",
                     zone ? c.max_zone : c.max_front, c.onset.reference);
     else
-      std::snprintf(before, sizeof before, "before the damage front reached it at t_f = %.4g s", c.t_front);
+      std::snprintf(before, sizeof before, "the damage front reaching it at t_f = %.4g s", c.t_front);
     if (hold_ratio >= rule.progressive_ratio && zone_at_t0 >= rule.roof_fraction * cover) {
-      c.regime = Regime::dropout;
-      c.confidence =
-          std::min(order_confidence,
-                   std::min(1.0, std::log(hold_ratio) / std::log(rule.progressive_ratio * rule.progressive_ratio)));
+      r.regime = Regime::dropout;
+      r.margin = std::min(1.0, std::log(hold_ratio) / std::log(rule.progressive_ratio * rule.progressive_ratio));
       std::snprintf(buf, sizeof buf,
                     "the surface held for %.3g s after the first broken bond (t_1 = %.4g s; down by %.2g d only at "
                     "t_s = %.4g s), then sank in %.3g s (%.3g times less) and caved in at t0 = %.4g s, %s; the "
@@ -263,8 +267,8 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     hold, c.t_first_break, rule.sinking_diameters, c.t_sinking, sinking_time, hold_ratio, t0, before,
                     zone_at_t0, zone_at_t0 / cover);
     } else {
-      c.regime = Regime::subsidence;
-      c.confidence = order_confidence;
+      r.regime = Regime::subsidence;
+      r.margin = 1.0;  // limited by the order alone
       if (std::isnan(c.t_first_break))  // no bond broke over the orifice (a cohesionless cover)
         std::snprintf(buf, sizeof buf, "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s)",
                       t0, before, rule.sinking_diameters, c.t_sinking);
@@ -275,21 +279,25 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                       "t0): it sank from early on, or the damage stayed in the lower part of the cover",
                       t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_at_t0);
     }
-  } else if (gap < -min_gap) {
-    const double climb = c.t_front - c.t_first_break, caving = t0 - c.t_front;
+    r.evidence = buf;
+    return r;
+  };
+  // The front reached the surface first, `caving` s before t0: its climb against that caving-in.
+  auto front_first = [&](double caving) {
+    Reading r;
+    const double climb = c.t_front - c.t_first_break;
     const double ratio = climb / caving;
-    const double ratio_margin = std::min(1.0, std::abs(std::log(std::max(ratio, 1e-12))) /
-                                                  std::log(rule.progressive_ratio * rule.progressive_ratio));
-    c.confidence = std::min(order_confidence, ratio_margin);
+    r.margin = std::min(1.0, std::abs(std::log(std::max(ratio, 1e-12))) /
+                                 std::log(rule.progressive_ratio * rule.progressive_ratio));
     if (ratio >= rule.progressive_ratio) {
-      c.regime = Regime::dropout;
+      r.regime = Regime::dropout;
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed from the orifice (first broken bond at %.4g s) to the surface "
                     "(within %.3g m at t_f = %.4g s) in %.3g s while the surface held, %.3g times the %.3g s the "
                     "surface then took to cave in (t0 = %.4g s): a progressive failure, then collapse",
                     c.t_first_break, rule.front_margin_diameters * d, c.t_front, climb, ratio, caving, t0);
     } else if (ratio <= 1.0 / rule.progressive_ratio) {
-      c.regime = Regime::subsidence;
+      r.regime = Regime::subsidence;
       std::snprintf(buf, sizeof buf,
                     "the cover broke through at once (first broken bond at %.4g s, the front at the surface at "
                     "t_f = %.4g s: %.3g s, %s), then the surface sank from t0 = %.4g s, %.3g s later: the cover "
@@ -297,22 +305,65 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     c.t_first_break, c.t_front, climb, climb > 0.0 ? "at most half the caving-in" : "in one sample",
                     t0, caving);
     } else {
-      c.regime = Regime::undecided;
-      c.confidence = 0.0;
+      r.margin = 0.0;
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
                     "s later (t0 = %.4g s): a ratio of %.3g, between 1/%.3g (a cover broken through at once: "
                     "subsidence) and %.3g (a progressive failure: dropout)",
                     climb, c.t_front, caving, t0, ratio, rule.progressive_ratio, rule.progressive_ratio);
     }
-  } else {
-    c.regime = Regime::undecided;
-    c.confidence = 0.0;
-    std::snprintf(buf, sizeof buf,
-                  "the surface caved in at t0 = %.4g s and the front reached it at t_f = %.4g s: closer than %.3g s "
-                  "(%.0f samples), the order cannot be told; record the series more often (output.series_interval)",
-                  t0, c.t_front, min_gap, rule.min_gap_samples);
+    r.evidence = buf;
+    return r;
+  };
+  std::size_t k0 = 0;  // the first sample at or after t0
+  while (k0 + 1 < n && h.time[k0] < t0) ++k0;
+  if (gap > min_gap || std::isnan(c.t_front)) {
+    const Reading r = surface_first(k0);
+    c.regime = r.regime;
+    c.confidence = std::min(order_confidence, r.margin);
+    c.evidence = r.evidence;
+    return c;
   }
+  if (gap < -min_gap) {
+    const Reading r = front_first(t0 - c.t_front);
+    c.regime = r.regime;
+    c.confidence = r.regime == Regime::undecided ? 0.0 : std::min(order_confidence, r.margin);
+    c.evidence = r.evidence;
+    return c;
+  }
+  // t0 and t_f closer than min_gap: the order cannot be told. When both readings give one regime, the order
+  // does not matter (session 17). The surface-first reading then takes the damaged zone in the last sample
+  // before the first of the two (at t0 the zone may already be at the surface: a roof is what stood over
+  // the damage before it fell). The front-first reading takes the longest caving-in the series allows,
+  // min_gap: a climb that is progressive_ratio times that is a dropout at any shorter caving-in too. A
+  // subsidence it gives only for a front at the surface in the sample of the first broken bond (no climb):
+  // any climb is long against a caving-in of nearly nothing.
+  std::size_t k_before = 0;
+  while (k_before + 1 < n && h.time[k_before + 1] < std::min(t0, c.t_front)) ++k_before;
+  const Reading a = surface_first(k_before);
+  Reading b = front_first(min_gap);
+  if (b.regime == Regime::subsidence && c.t_front > c.t_first_break) b.regime = Regime::undecided;
+  if (a.regime == b.regime) {
+    c.regime = a.regime;
+    c.confidence = std::min(a.margin, b.margin);
+    std::snprintf(buf, sizeof buf,
+                  "t0 = %.4g s and t_f = %.4g s are closer than %.3g s (%.0f samples), so their order cannot be "
+                  "told, but both orders give a %s. Surface first: ",
+                  t0, c.t_front, min_gap, rule.min_gap_samples, regime_name(a.regime));
+    c.evidence = buf;
+    c.evidence += a.evidence;
+    std::snprintf(buf, sizeof buf, ". Front first, caving in at most %.3g s after it: ", min_gap);
+    c.evidence += buf;
+    c.evidence += b.evidence;
+    return c;
+  }
+  c.regime = Regime::undecided;
+  c.confidence = 0.0;
+  std::snprintf(buf, sizeof buf,
+                "the surface caved in at t0 = %.4g s and the front reached it at t_f = %.4g s: closer than %.3g s "
+                "(%.0f samples), the order cannot be told, and the two orders give different regimes (surface "
+                "first: %s; front first: %s); record the series more often (output.series_interval)",
+                t0, c.t_front, min_gap, rule.min_gap_samples, regime_name(a.regime), regime_name(b.regime));
   c.evidence = buf;
   return c;
 }

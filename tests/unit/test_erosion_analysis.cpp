@@ -360,6 +360,44 @@ TEST_CASE("a surface that held while the damage climbed and then caved in before
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
 }
 
+TEST_CASE("a front and a surface that move within two samples are called when both orders agree",
+          "[unit][analysis]") {
+  // The damaged zone climbs from the orifice to 0.7 H by t0 and reaches the surface in the sample where the
+  // surface caves in: the order of t_f and t0 cannot be told from the series, but a surface that held to
+  // just before t0 (surface first: the roof fell) and a climb of 0.8 s against a caving-in of at most two
+  // samples (front first) are both a dropout.
+  const auto t = times(1.5, 0.005);
+  ErosionHistory h;
+  h.time = t;
+  const auto history = [&](double sinks_from, double rate) {
+    h.surface = surface(t, sinks_from, rate);
+    const double t0 = detect_onset(t, h.surface, d).t0;
+    h.eroded.clear(), h.cavity.clear(), h.front.clear(), h.damaged_zone.clear();
+    for (double ti : t) {
+      h.eroded.push_back(ti > t0 ? 0.05 * (ti - t0) : 0.0);
+      h.cavity.push_back(0.0);
+      const double zone = ti < 0.005 ? 0.0 : ti < t0 - 1e-9 ? 0.7 * H * std::min(1.0, ti / 0.8) : H;
+      h.damaged_zone.push_back(zone);
+      h.front.push_back(zone);
+    }
+    return t0;
+  };
+  const double t0 = history(0.8, 0.2);
+  const RegimeCall c = classify_regime(h, d);
+  REQUIRE(c.onset.t0 == Approx(t0));
+  CHECK(std::abs(c.t_front - c.onset.t0) < 0.006);
+  CHECK(c.regime == Regime::dropout);
+  CHECK(c.confidence > 0.5);
+  CHECK(c.evidence.find("both orders give a dropout") != std::string::npos);
+  // The same damage under a surface that sank from early on: surface first it is a subsidence, front first
+  // a dropout, so the call waits for a finer series.
+  history(0.02, 1.5e-3 / 0.79);
+  const RegimeCall split = classify_regime(h, d);
+  CHECK(std::abs(split.t_front - split.onset.t0) < 0.006);
+  CHECK(split.regime == Regime::undecided);
+  CHECK(split.evidence.find("series_interval") != std::string::npos);
+}
+
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
   dem::Grains g;
   const double r = 1e-3;

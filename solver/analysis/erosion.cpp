@@ -268,7 +268,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     zone_at_t0, zone_at_t0 / cover);
     } else {
       r.regime = Regime::subsidence;
-      r.margin = 1.0;  // limited by the order alone
+      r.margin = 1.0;                   // limited by the order alone
       if (std::isnan(c.t_first_break))  // no bond broke over the orifice (a cohesionless cover)
         std::snprintf(buf, sizeof buf, "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s)",
                       t0, before, rule.sinking_diameters, c.t_sinking);
@@ -287,8 +287,8 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     Reading r;
     const double climb = c.t_front - c.t_first_break;
     const double ratio = climb / caving;
-    r.margin = std::min(1.0, std::abs(std::log(std::max(ratio, 1e-12))) /
-                                 std::log(rule.progressive_ratio * rule.progressive_ratio));
+    r.margin = std::min(
+        1.0, std::abs(std::log(std::max(ratio, 1e-12))) / std::log(rule.progressive_ratio * rule.progressive_ratio));
     if (ratio >= rule.progressive_ratio) {
       r.regime = Regime::dropout;
       std::snprintf(buf, sizeof buf,

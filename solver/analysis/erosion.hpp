@@ -167,8 +167,8 @@ struct ErosionHistory {
 // a fifth of the onset depth, a hundred times the cover's elastic settling. roof_fraction = 0.5: the roof
 // that fell was thinner than the damage under it. Both numbers were chosen after seeing that run and its
 // ladder (zone at t0 0.59, 0.58 and 0.69 H, hold 7.7, 8.4 and 10.8 times the sinking at 10 and 7 nodes in
-// double and 10 in float), so they are not independent of it; the step-loaded subsidences at c = 32 m/s (hold = sinking) and the synthetic ones stay
-// subsidences.
+// double and 10 in float), so they are not independent of it; the step-loaded subsidences at c = 32 m/s (hold =
+// sinking) and the synthetic ones stay subsidences.
 struct RegimeRule {
   double front_margin_diameters = 2.0;
   double progressive_ratio = 2.0;

@@ -360,8 +360,7 @@ TEST_CASE("a surface that held while the damage climbed and then caved in before
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
 }
 
-TEST_CASE("a front and a surface that move within two samples are called when both orders agree",
-          "[unit][analysis]") {
+TEST_CASE("a front and a surface that move within two samples are called when both orders agree", "[unit][analysis]") {
   // The damaged zone climbs from the orifice to 0.7 H by t0 and reaches the surface in the sample where the
   // surface caves in: the order of t_f and t0 cannot be told from the series, but a surface that held to
   // just before t0 (surface first: the roof fell) and a climb of 0.8 s against a caving-in of at most two

@@ -248,7 +248,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     c.t_sinking = sinking.found ? std::min(sinking.t0, t0) : t0;
     const double hold = c.t_sinking - c.t_first_break, sinking_time = t0 - c.t_sinking;
     const double hold_ratio = hold / std::max(sinking_time, dt_sample);
-    const double zone_at_t0 = front[k_zone], cover = c.onset.reference;
+    const double zone_height = front[k_zone], cover = c.onset.reference;
     char before[160];
     if (std::isnan(c.t_front))
       std::snprintf(before, sizeof before,
@@ -256,7 +256,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     zone ? c.max_zone : c.max_front, c.onset.reference);
     else
       std::snprintf(before, sizeof before, "the damage front reaching it at t_f = %.4g s", c.t_front);
-    if (hold_ratio >= rule.progressive_ratio && zone_at_t0 >= rule.roof_fraction * cover) {
+    if (hold_ratio >= rule.progressive_ratio && zone_height >= rule.roof_fraction * cover) {
       r.regime = Regime::dropout;
       r.margin = std::min(1.0, std::log(hold_ratio) / std::log(rule.progressive_ratio * rule.progressive_ratio));
       std::snprintf(buf, sizeof buf,
@@ -265,7 +265,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     "damaged zone had climbed from the orifice to %.3g m (%.2g of the cover): the roof over it fell "
                     "before the damage reached the surface",
                     hold, c.t_first_break, rule.sinking_diameters, c.t_sinking, sinking_time, hold_ratio, t0, before,
-                    zone_at_t0, zone_at_t0 / cover);
+                    zone_height, zone_height / cover);
     } else {
       r.regime = Regime::subsidence;
       r.margin = 1.0;                   // limited by the order alone
@@ -277,7 +277,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                       "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s, %.3g s after the "
                       "first broken bond and %.3g s before t0; the damaged zone from the orifice %.3g m high at "
                       "t0): it sank from early on, or the damage stayed in the lower part of the cover",
-                      t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_at_t0);
+                      t0, before, rule.sinking_diameters, c.t_sinking, hold, sinking_time, zone_height);
     }
     r.evidence = buf;
     return r;

@@ -309,7 +309,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   m.regime = a.regime.regime;
   m.confidence = a.regime.confidence;
   m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
-  m.lambda = a.regime.onset.found && a.lambda().found ? a.lambda().width : NAN;
+  m.lambda = a.lambda_width();
   std::fflush(stdout);
   return out;
 }
@@ -782,8 +782,8 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
     std::printf("%10.0f %9s %15s %10.2f %10.4g %10.4g %8.3f %10lld %10.1f\n", rung.nodes, rung.precision,
                 analysis::regime_name(a.regime.regime), a.regime.confidence,
-                a.regime.onset.found ? a.regime.onset.t0 : NAN, a.lambda().found ? a.lambda().width : NAN,
-                a.lambda().found ? a.lambda().width / base.height : NAN, (long long)r.steps, r.wall_s);
+                a.regime.onset.found ? a.regime.onset.t0 : NAN, a.lambda_width(), a.lambda_width() / base.height,
+                (long long)r.steps, r.wall_s);
     std::fflush(stdout);
   }
   std::printf("runs in %s\n", root.string().c_str());

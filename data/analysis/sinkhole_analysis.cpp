@@ -66,6 +66,10 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
   return p;
 }
 
+double SinkholeAnalysis::lambda_width() const {
+  return regime.onset.found && lambda().found && !lambda().at_edge ? lambda().width : NAN;
+}
+
 std::map<std::string, double> SinkholeAnalysis::numbers() const {
   std::map<std::string, double> m;
   m["regime_code"] = double(int(regime.regime));
@@ -83,16 +87,19 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   m["surface_drop_final_m"] = regime.onset.final_drop;
   m["late_erosion_fraction"] = regime.late_erosion;
   m["lambda_from_bonds"] = lambda_from_bonds() ? 1.0 : 0.0;
-  if (lambda().found) {
-    m["lambda_m"] = lambda().width;
-    m["lambda_over_h"] = lambda().width / cover_height;
-  }
+  // A width whose zone reaches a side wall of the sample is stored under its key + "_lower_bound": the
+  // sample bounds it (Width::at_edge), and a reader of `key` takes what it finds there for a measure.
+  const auto put_width = [&m](const std::string& key, const analysis::Width& w) {
+    if (w.found) m[w.at_edge ? key + "_lower_bound" : key] = w.width;
+  };
+  put_width("lambda_m", lambda());
+  if (lambda().found && !lambda().at_edge) m["lambda_over_h"] = lambda().width / cover_height;
   for (const auto& [th, w] : lambda_source().sensitivity)
-    if (w.found) m["lambda_m_at_" + std::to_string(int(std::lround(100 * th))) + "pc"] = w.width;
-  if (solid.at_t0.found) m["lambda_solid_fraction_m"] = solid.at_t0.width;
-  if (bonds.at_t0.found) m["lambda_bond_density_m"] = bonds.at_t0.width;
-  if (solid.at_end.found) m["disturbed_width_end_m"] = solid.at_end.width;
-  if (bonds.at_end.found) m["damaged_width_end_m"] = bonds.at_end.width;
+    put_width("lambda_m_at_" + std::to_string(int(std::lround(100 * th))) + "pc", w);
+  put_width("lambda_solid_fraction_m", solid.at_t0);
+  put_width("lambda_bond_density_m", bonds.at_t0);
+  put_width("disturbed_width_end_m", solid.at_end);
+  put_width("damaged_width_end_m", bonds.at_end);
   return m;
 }
 
@@ -162,7 +169,10 @@ void write_space_time_png(const fs::path& file, const ProfileSeries& column, Fra
   io::write_png(file.string(), plot.finish());
 }
 
-std::string width_text(const analysis::Width& w) { return w.found ? std::to_string(w.width) + " m" : "no zone"; }
+std::string width_text(const analysis::Width& w) {
+  if (!w.found) return "no zone";
+  return std::to_string(w.width) + (w.at_edge ? " m or more (the zone reaches a side wall of the sample)" : " m");
+}
 
 }  // namespace
 
@@ -281,9 +291,13 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << a.regime.max_cavity << " m above the floor |\n";
   const analysis::Width& lambda = a.lambda();
   const std::string source = a.lambda_from_bonds() ? "intact-bond density" : "solid fraction";
-  if (lambda.found)
+  if (lambda.found && !lambda.at_edge)
     md << "| lambda (" << source << ", loss > 10 %) | " << lambda.width << " m = " << lambda.width / sc.height
        << " H (Sowers: 0.667 H) |\n";
+  else if (lambda.found)
+    md << "| lambda (" << source << ", loss > 10 %) | not measured: the zone reaches a side wall of the sample, "
+       << "so the sample bounds it (" << lambda.width << " m = " << lambda.width / sc.height
+       << " H or more); a wider sample (sample.length) would measure it |\n";
   for (const ZoneWidths* z : {&a.bonds, &a.solid}) {
     if (!z->available) continue;
     const std::string name = z == &a.bonds ? "intact-bond density" : "solid fraction";
@@ -295,6 +309,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << (a.lambda_from_bonds() ? " (the damage zone, like the paper's force-network images at t0)"
                                : " (the cover has no bonds, or its run predates the bond profiles)")
      << ".\n\nPictures: `space_time_column.png`" << (a.bonds.available ? ", `space_time_bonds.png`" : "")
+     << (column.break_density.empty() ? "" : ", `space_time_breaks.png`")
      << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << ".\n";
   csv << "key,value\n";
   for (const auto& [k, v] : a.numbers()) csv << k << "," << v << "\n";
@@ -302,9 +317,12 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   io::write_file_atomic((dir / "analysis.csv").string(), csv.str());
   log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << "): "
       << a.regime.evidence << "\n";
-  if (lambda.found)
+  if (!std::isnan(a.lambda_width()))
     log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << lambda.width << " m = " << lambda.width / sc.height
         << " H (" << source << ")\n";
+  else if (lambda.found)
+    log << "t0 = " << a.regime.onset.t0 << " s, lambda not measured: the zone (" << source
+        << ") reaches a side wall of the sample, " << lambda.width << " m or more\n";
   return a;
 }
 

@@ -54,6 +54,9 @@ struct SinkholeAnalysis {
   bool lambda_from_bonds() const { return bonds.available; }
   const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }
   const analysis::Width& lambda() const { return lambda_source().at_t0; }
+  // lambda in m when it was measured: NaN without a collapse (no t0), without a zone, or for a zone that
+  // reaches the sample's side walls (a lower bound: Width::at_edge).
+  double lambda_width() const;
   std::map<std::string, double> numbers() const;    // for the results store: t0_s, lambda_m, ...
 };
 

@@ -78,6 +78,7 @@ Width collapse_width(const std::vector<double>& x, const std::vector<double>& re
   w.x_left = x[std::size_t(lo)] - 0.5 * bin;
   w.x_right = x[std::size_t(hi)] + 0.5 * bin;
   w.width = w.x_right - w.x_left;
+  w.at_edge = lo == 0 || hi == long(n) - 1;
   return w;
 }
 

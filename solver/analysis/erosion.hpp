@@ -51,6 +51,10 @@ struct WidthRule {
 struct Width {
   bool found = false;
   double width = 0.0, x_left = 0.0, x_right = 0.0;  // m
+  // The zone reaches the profile's first or last bin (the sample's side walls): the sample bounds it, and
+  // its width is a lower bound of the collapse's, not a measure of it. (At 4 kPa and Coh 95 the pressure
+  // front broke bonds across the paper's whole 40 cm sample: "lambda" 2.97 H, session 17.)
+  bool at_edge = false;
 };
 
 Width collapse_width(const std::vector<double>& x, const std::vector<double>& reference,

@@ -12,6 +12,7 @@
 #include "analysis/erosion.hpp"
 #include "analysis/profiles.hpp"
 #include "analysis/regime_map.hpp"
+#include "analysis/sinkhole_analysis.hpp"
 
 using namespace suffosion;
 using namespace suffosion::analysis;
@@ -77,12 +78,43 @@ TEST_CASE("the collapse width of a profile with a known trough", "[unit][analysi
   REQUIRE(w.found);
   CHECK(w.width == Approx(W).margin(2 * bin));
   CHECK(0.5 * (w.x_left + w.x_right) == Approx(0.0).margin(bin));
+  CHECK_FALSE(w.at_edge);
+  // a loss across the whole sample (bonds broken from wall to wall) is found, but only as a bound
+  std::vector<double> everywhere;
+  for (double r : ref) everywhere.push_back(0.5 * r);
+  const Width wall_to_wall = collapse_width(x, ref, everywhere, 0.0);
+  REQUIRE(wall_to_wall.found);
+  CHECK(wall_to_wall.at_edge);
+  CHECK(wall_to_wall.width == Approx(267 * bin));
   // an undisturbed profile has no collapse zone
   CHECK_FALSE(collapse_width(x, ref, ref, 0.0).found);
   // a higher threshold than the trough's depth finds none either
   WidthRule deep;
   deep.threshold = 0.6;
   CHECK_FALSE(collapse_width(x, ref, now, 0.0, deep).found);
+}
+
+TEST_CASE("a collapse width bounded by the sample's side walls is stored as a bound and not as lambda",
+          "[unit][analysis]") {
+  data::SinkholeAnalysis a;
+  a.cover_height = H;
+  a.regime.onset.found = true;
+  a.bonds.available = true;
+  a.bonds.at_t0.found = true;
+  a.bonds.at_t0.width = 0.4;
+  a.bonds.at_t0.at_edge = true;
+  CHECK(std::isnan(a.lambda_width()));
+  auto numbers = a.numbers();
+  CHECK(numbers.count("lambda_m") == 0);
+  CHECK(numbers.count("lambda_over_h") == 0);
+  CHECK(numbers.at("lambda_m_lower_bound") == Approx(0.4));
+  // the same width inside the sample is lambda
+  a.bonds.at_t0.at_edge = false;
+  CHECK(a.lambda_width() == Approx(0.4));
+  numbers = a.numbers();
+  CHECK(numbers.at("lambda_m") == Approx(0.4));
+  CHECK(numbers.at("lambda_over_h") == Approx(0.4 / H));
+  CHECK(numbers.count("lambda_m_lower_bound") == 0);
 }
 
 TEST_CASE("three synthetic histories are classified as the three regimes", "[unit][analysis]") {

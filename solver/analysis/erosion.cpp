@@ -234,6 +234,11 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   const double gap = std::isnan(c.t_front) ? t_end - t0 : c.t_front - t0;  // > 0: the surface sank first
   const double min_gap = rule.min_gap_samples * dt_sample;
   const double order_confidence = std::min(1.0, std::abs(gap) / (10.0 * dt_sample));
+  // t_s: the surface down by sinking_diameters (the onset rule at that smaller depth), at t0 at the latest.
+  OnsetRule sinking_rule = rule.onset;
+  sinking_rule.threshold_diameters = rule.sinking_diameters;
+  const Onset sinking = detect_onset(h.time, h.surface, d, sinking_rule);
+  c.t_sinking = sinking.found ? std::min(sinking.t0, t0) : t0;
   // The rule read for each order of t0 and t_f: a regime, the margin of its ratio in [0, 1], the evidence.
   struct Reading {
     Regime regime = Regime::undecided;
@@ -243,10 +248,6 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   // The surface sank first: its hold against its sinking, and the damaged zone under it at sample k_zone.
   auto surface_first = [&](std::size_t k_zone) {
     Reading r;
-    OnsetRule sinking_rule = rule.onset;
-    sinking_rule.threshold_diameters = rule.sinking_diameters;
-    const Onset sinking = detect_onset(h.time, h.surface, d, sinking_rule);
-    c.t_sinking = sinking.found ? std::min(sinking.t0, t0) : t0;
     const double hold = c.t_sinking - c.t_first_break, sinking_time = t0 - c.t_sinking;
     const double hold_ratio = hold / std::max(sinking_time, dt_sample);
     const double zone_height = front[k_zone], cover = c.onset.reference;
@@ -305,13 +306,28 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     "drained downward",
                     c.t_first_break, c.t_front, climb, climb > 0.0 ? "at most half the caving-in" : "in one sample",
                     t0, caving);
+    } else if (c.t_sinking < c.t_front) {
+      // The climb and the caving-in of comparable length, but the surface was sinking before the front came
+      // (session 17): the issue's subsidence, a surface that "sinks steadily from early on, before the front
+      // reaches it"; in a dropout the surface stays level while the front rises. Margin: the lead of t_s
+      // over ten sample intervals.
+      r.regime = Regime::subsidence;
+      r.margin = std::min(1.0, (c.t_front - c.t_sinking) / (10.0 * dt_sample));
+      std::snprintf(buf, sizeof buf,
+                    "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
+                    "s later (t0 = %.4g s), a ratio of %.3g between 1/%.3g and %.3g; but the surface was already "
+                    "sinking before the front reached it (down by %.2g d at t_s = %.4g s): it sank from early on",
+                    climb, c.t_front, caving, t0, ratio, rule.progressive_ratio, rule.progressive_ratio,
+                    rule.sinking_diameters, c.t_sinking);
     } else {
       r.margin = 0.0;
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
                     "s later (t0 = %.4g s): a ratio of %.3g, between 1/%.3g (a cover broken through at once: "
-                    "subsidence) and %.3g (a progressive failure: dropout)",
-                    climb, c.t_front, caving, t0, ratio, rule.progressive_ratio, rule.progressive_ratio);
+                    "subsidence) and %.3g (a progressive failure: dropout), and the surface held until the front "
+                    "reached it (down by %.2g d at t_s = %.4g s)",
+                    climb, c.t_front, caving, t0, ratio, rule.progressive_ratio, rule.progressive_ratio,
+                    rule.sinking_diameters, c.t_sinking);
     }
     r.evidence = buf;
     return r;

@@ -149,8 +149,10 @@ struct ErosionHistory {
 //     t_f before t0 by more, and the climb t_f - t_1 at least progressive_ratio times t0 - t_f
 //                                                         -> dropout (progressive, then collapse)
 //     the climb at most 1/progressive_ratio of t0 - t_f  -> subsidence (broken through at once, then drained)
+//     between, and the surface down by sinking_diameters before t_f (t_s < t_f)
+//                                                         -> subsidence (it sank before the front came)
 //     otherwise                                           -> undecided (the climb and the caving-in of
-//                                                            comparable length)
+//                                                            comparable length, the surface held until t_f)
 //   t_f and t0 within min_gap_samples samples (their order cannot be told): both readings above, the first
 //   with the damaged zone of the last sample before the two (not at t0, where it may be at the surface
 //   already), the second with the longest caving-in the series allows (min_gap_samples samples; a
@@ -158,7 +160,8 @@ struct ErosionHistory {
 //   otherwise                                             -> undecided (record the series more often)
 // Confidence in [0, 1]: when t_f comes after t0, |t0 - t_f| over ten sample intervals; when before, the same
 // times the margin of the climb-to-caving ratio, |ln ratio| / ln(progressive_ratio^2) (both capped at 1); when
-// the order cannot be told, the smaller margin of the two readings (the order does not enter); for
+// the order cannot be told, the smaller margin of the two readings (the order does not enter); for a
+// subsidence by t_s < t_f, (t_f - t_s) over ten sample intervals; for
 // a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
 // threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as
 // evidence: a vault's height for a cavity.

@@ -429,6 +429,36 @@ TEST_CASE("a front and a surface that move within two samples are called when bo
   CHECK(split.evidence.find("series_interval") != std::string::npos);
 }
 
+TEST_CASE("a climb as long as the caving-in is a subsidence when the surface sank before the front came",
+          "[unit][analysis]") {
+  // The damaged zone climbs from the orifice to the surface in 0.06 s; the surface caves in at 0.115 s, as
+  // long after as the climb took (a ratio of 1, between the rule's 1/2 and 2). Sinking from 0.02 s, the
+  // surface is down by 0.1 d at 0.039 s, before the front arrives: a subsidence. Held to 0.07 s, after the
+  // front arrived, it stays undecided.
+  const auto t = times(0.5, 0.005);
+  ErosionHistory h;
+  h.time = t;
+  for (double ti : t) {
+    h.eroded.push_back(ti > 0.1 ? 0.05 * (ti - 0.1) : 0.0);
+    h.cavity.push_back(0.0);
+    h.damaged_zone.push_back(ti < 0.005 ? 0.0 : std::min(H, H * ti / 0.06));
+    h.front.push_back(h.damaged_zone.back());
+  }
+  h.surface = surface(t, 0.02, 1.5e-3 / 0.095);
+  const RegimeCall early = classify_regime(h, d);
+  REQUIRE(early.onset.found);
+  CHECK(early.onset.t0 == Approx(0.115).margin(0.006));
+  CHECK(early.t_front == Approx(0.06).margin(0.006));
+  CHECK(early.t_sinking < early.t_front);
+  CHECK(early.regime == Regime::subsidence);
+  CHECK(early.evidence.find("already sinking before the front reached it") != std::string::npos);
+  h.surface = surface(t, 0.07, 1.5e-3 / 0.045);
+  const RegimeCall held = classify_regime(h, d);
+  CHECK(held.onset.t0 == Approx(0.115).margin(0.006));
+  CHECK(held.t_sinking > held.t_front);
+  CHECK(held.regime == Regime::undecided);
+}
+
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
   dem::Grains g;
   const double r = 1e-3;

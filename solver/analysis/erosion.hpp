@@ -158,10 +158,11 @@ struct ErosionHistory {
 //   already), the second with the longest caving-in the series allows (min_gap_samples samples; a
 //   subsidence only for no climb at all). When they agree    -> that regime (the order does not matter)
 //   otherwise                                             -> undecided (record the series more often)
-// Confidence in [0, 1]: when t_f comes after t0, |t0 - t_f| over ten sample intervals; when before, the same
-// times the margin of the climb-to-caving ratio, |ln ratio| / ln(progressive_ratio^2) (both capped at 1); when
-// the order cannot be told, the smaller margin of the two readings (the order does not enter); for a
-// subsidence by t_s < t_f, (t_f - t_s) over ten sample intervals; for
+// Confidence in [0, 1]: the order's margin, |t0 - t_f| over ten sample intervals, or the smaller of it and the
+// rule's own margin: for a roof that fell, ln(hold / sinking) / ln(progressive_ratio^2); for t_f before t0,
+// the climb-to-caving ratio's |ln ratio| / ln(progressive_ratio^2); for a subsidence by t_s < t_f, (t_f - t_s)
+// over ten sample intervals (each capped at 1). When the order cannot be told, the smaller of the two
+// readings' own margins (the order does not enter). For
 // a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
 // threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as
 // evidence: a vault's height for a cavity.

@@ -780,10 +780,15 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
       continue;
     }
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
-    std::printf("%10.0f %9s %15s %10.2f %10.4g %10.4g %8.3f %10lld %10.1f\n", rung.nodes, rung.precision,
+    // lambda, or ">=" its bound when the zone reaches a side wall of the sample (not a measure)
+    char lambda[32], lambda_h[32];
+    const bool bounded = a.regime.onset.found && a.lambda().found && a.lambda().at_edge;
+    const double width = bounded ? a.lambda().width : a.lambda_width();
+    std::snprintf(lambda, sizeof lambda, "%s%.4g", bounded ? ">=" : "", width);
+    std::snprintf(lambda_h, sizeof lambda_h, "%s%.3f", bounded ? ">=" : "", width / base.height);
+    std::printf("%10.0f %9s %15s %10.2f %10.4g %10s %8s %10lld %10.1f\n", rung.nodes, rung.precision,
                 analysis::regime_name(a.regime.regime), a.regime.confidence,
-                a.regime.onset.found ? a.regime.onset.t0 : NAN, a.lambda_width(), a.lambda_width() / base.height,
-                (long long)r.steps, r.wall_s);
+                a.regime.onset.found ? a.regime.onset.t0 : NAN, lambda, lambda_h, (long long)r.steps, r.wall_s);
     std::fflush(stdout);
   }
   std::printf("runs in %s\n", root.string().c_str());

@@ -782,7 +782,7 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
     // lambda, or ">=" its bound when the zone reaches a side wall of the sample (not a measure)
     char lambda[32], lambda_h[32];
-    const bool bounded = a.regime.onset.found && a.lambda().found && a.lambda().at_edge;
+    const bool bounded = a.lambda_at_wall();
     const double width = bounded ? a.lambda().width : a.lambda_width();
     std::snprintf(lambda, sizeof lambda, "%s%.4g", bounded ? ">=" : "", width);
     std::snprintf(lambda_h, sizeof lambda_h, "%s%.3f", bounded ? ">=" : "", width / base.height);

@@ -291,10 +291,10 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << a.regime.max_cavity << " m above the floor |\n";
   const analysis::Width& lambda = a.lambda();
   const std::string source = a.lambda_from_bonds() ? "intact-bond density" : "solid fraction";
-  if (lambda.found && !lambda.at_edge)
+  if (!std::isnan(a.lambda_width()))
     md << "| lambda (" << source << ", loss > 10 %) | " << lambda.width << " m = " << lambda.width / sc.height
        << " H (Sowers: 0.667 H) |\n";
-  else if (lambda.found)
+  else if (a.lambda_at_wall())
     md << "| lambda (" << source << ", loss > 10 %) | not measured: the zone reaches a side wall of the sample, "
        << "so the sample bounds it (" << lambda.width << " m = " << lambda.width / sc.height
        << " H or more); a wider sample (sample.length) would measure it |\n";
@@ -320,7 +320,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   if (!std::isnan(a.lambda_width()))
     log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << lambda.width << " m = " << lambda.width / sc.height
         << " H (" << source << ")\n";
-  else if (lambda.found)
+  else if (a.lambda_at_wall())
     log << "t0 = " << a.regime.onset.t0 << " s, lambda not measured: the zone (" << source
         << ") reaches a side wall of the sample, " << lambda.width << " m or more\n";
   return a;

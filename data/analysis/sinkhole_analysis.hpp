@@ -57,6 +57,8 @@ struct SinkholeAnalysis {
   // lambda in m when it was measured: NaN without a collapse (no t0), without a zone, or for a zone that
   // reaches the sample's side walls (a lower bound: Width::at_edge).
   double lambda_width() const;
+  // There is a collapse and its zone reaches a side wall: lambda().width is only a lower bound.
+  bool lambda_at_wall() const { return regime.onset.found && lambda().found && lambda().at_edge; }
   std::map<std::string, double> numbers() const;    // for the results store: t0_s, lambda_m, ...
 };
 

@@ -344,7 +344,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   if (gap < -min_gap) {
     const Reading r = front_first(t0 - c.t_front);
     c.regime = r.regime;
-    c.confidence = r.regime == Regime::undecided ? 0.0 : std::min(order_confidence, r.margin);
+    c.confidence = std::min(order_confidence, r.margin);  // an undecided reading's margin is 0
     c.evidence = r.evidence;
     return c;
   }

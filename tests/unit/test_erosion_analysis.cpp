@@ -104,6 +104,7 @@ TEST_CASE("a collapse width bounded by the sample's side walls is stored as a bo
   a.bonds.at_t0.width = 0.4;
   a.bonds.at_t0.at_edge = true;
   CHECK(std::isnan(a.lambda_width()));
+  CHECK(a.lambda_at_wall());
   auto numbers = a.numbers();
   CHECK(numbers.count("lambda_m") == 0);
   CHECK(numbers.count("lambda_over_h") == 0);
@@ -111,6 +112,7 @@ TEST_CASE("a collapse width bounded by the sample's side walls is stored as a bo
   // the same width inside the sample is lambda
   a.bonds.at_t0.at_edge = false;
   CHECK(a.lambda_width() == Approx(0.4));
+  CHECK_FALSE(a.lambda_at_wall());
   numbers = a.numbers();
   CHECK(numbers.at("lambda_m") == Approx(0.4));
   CHECK(numbers.at("lambda_over_h") == Approx(0.4 / H));

@@ -11,10 +11,12 @@
 //   --scene FILE [--checkpoint FILE]: the run's own model instead of the built-in replica: the scene as
 //     `suffosion run` makes it (its pressure ramp, erosion, precision and link scheme), from its start or from
 //     a checkpoint a run of that scene wrote (out_dir/checkpoint.bin): the state of an eroding cover.
+//   --steps N: the number of timed steps (default 100; more for a profile of the coupled step).
 #include <omp.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <memory>
@@ -36,24 +38,31 @@ namespace {
 struct Options {
   std::string json_path = "bench_coupled.json", scene, checkpoint;
   bool interpolated = false, single = false;
+  int steps = 100;
 };
 
-// Times `step` (one coupled step of `coupler` on `lattice`) over 100 steps after 20 of warm-up, then the
+// Times `step` (one coupled step of `coupler` on `lattice`) over opt.steps steps after 20 of warm-up, then the
 // lattice alone with the mask it was left with, then that mask as fixed solids; prints and writes the figures.
 template <class T, class Step>
 void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler, lbm::Lattice<T>& lattice,
-             std::size_t grains, std::size_t bonds, double dt_si, bool interpolated, const Options& opt) {
+             const dem::DemSystem& dem, double dt_si, bool interpolated, const Options& opt) {
   const char* precision = sizeof(T) == sizeof(float) ? "float" : "double";
   const int threads = omp_get_max_threads();
   for (int s = 0; s < 20; ++s) step();  // warm-up
   const coupling::CouplingTiming before = coupler.timing();
-  const int steps = 100;
+  const std::size_t rebuilds_before = dem.neighbour_rebuilds();
+  const std::int64_t dem_steps_before = dem.steps();
+  const int steps = opt.steps;
   Stopwatch clock;
   for (int s = 0; s < steps; ++s) step();
   const double coupled = clock.seconds() / steps;
   coupling::CouplingTiming t = coupler.timing();
   t.mapping -= before.mapping, t.topology -= before.topology, t.fluid -= before.fluid;
   t.forces -= before.forces, t.grains -= before.grains, t.repainted -= before.repainted;
+  t.removal -= before.removal, t.removals -= before.removals;
+  const std::size_t grains = dem.grains().size(), bonds = dem.intact_bonds();
+  const double dem_steps_per_rebuild =
+      double(dem.steps() - dem_steps_before) / double(std::max<std::size_t>(1, dem.neighbour_rebuilds() - rebuilds_before));
   // The pure-fluid step with the same mask, frozen.
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();
@@ -76,11 +85,12 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
               what, lattice.nx(), lattice.ny(), grains, bonds, lattice.fluid_nodes(), swept, threads,
               interpolated ? "interpolated" : "half-way", precision);
   std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
-              "grains %.3f ms\n",
+              "grains %.3f, eroded grains' removal %.3f ms (%.0f removals)\n",
               1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
-              1e3 * t.forces / steps, 1e3 * t.grains / steps);
+              1e3 * t.forces / steps, 1e3 * t.grains / steps, 1e3 * t.removal / steps, t.removals);
   std::printf("grains repainted per step: %.0f of %zu (the others stayed within their margin)\n", t.repainted / steps,
               grains);
+  std::printf("the grains' neighbour lists rebuilt every %.1f DEM steps\n", dem_steps_per_rebuild);
   std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
               coupled / fluid_only);
   std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);
@@ -98,7 +108,9 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
      << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
      << ", \"fluid_s\": " << t.fluid / steps
      << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
+     << ", \"removal_s\": " << t.removal / steps << ", \"removals\": " << t.removals
      << ", \"repainted_per_step\": " << t.repainted / steps
+     << ", \"dem_steps_per_neighbour_rebuild\": " << dem_steps_per_rebuild
      << ",\n  \"in_place_gb_s\": " << bw.in_place_gb_s << ", \"triad_gb_s\": " << bw.triad_gb_s
      << ", \"swept_nodes\": " << swept << ", \"fluid_only_roofline_fraction\": " << roofline_step / fluid_only
      << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
@@ -131,7 +143,7 @@ void bench_replica(const Options& opt) {
                                   {0.0, floor_y, 0.0, 0.25},
                                   {L, floor_y, L, 0.25}};
   dem::DemSystem dem(g, walls, cfg);
-  const std::size_t bonds = dem.bond_contacts(0.05);
+  dem.bond_contacts(0.05);
 
   lbm::LatticeConfig lc;
   lc.nx = 1333;
@@ -156,8 +168,8 @@ void bench_replica(const Options& opt) {
   cc.dt_si = u.dt_si();
   cc.origin_x_si = cc.origin_y_si = 0.5 * u.dx_si();
   coupling::Coupler<T> coupler(lattice, dem, cc);
-  measure("built-in replica, from its start", [&] { coupler.step(); }, coupler, lattice, dem.grains().size(), bonds,
-          u.dt_si(), opt.interpolated, opt);
+  measure("built-in replica, from its start", [&] { coupler.step(); }, coupler, lattice, dem, u.dt_si(),
+          opt.interpolated, opt);
 }
 
 // The scene's own model, as `suffosion run` steps it, from its start or from a run's checkpoint.
@@ -172,8 +184,8 @@ void bench_scene(const scene::SinkholeScene& scene, const Options& opt) {
   char what[512];
   std::snprintf(what, sizeof what, "%s at t = %.4f s (step %lld)%s", opt.scene.c_str(), model->time(),
                 static_cast<long long>(model->steps()), opt.checkpoint.empty() ? ", fresh" : ", from its checkpoint");
-  measure(what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem().grains().size(),
-          model->dem().intact_bonds(), model->dt(), model->scene().interpolated_bounce_back, opt);
+  measure(what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem(), model->dt(),
+          model->scene().interpolated_bounce_back, opt);
 }
 
 void run(const Options& opt) {
@@ -204,11 +216,17 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--json") == 0 && has_value) opt.json_path = argv[++i];
     else if (std::strcmp(argv[i], "--scene") == 0 && has_value) opt.scene = argv[++i];
     else if (std::strcmp(argv[i], "--checkpoint") == 0 && has_value) opt.checkpoint = argv[++i];
+    else if (std::strcmp(argv[i], "--steps") == 0 && has_value) {
+      if ((opt.steps = std::atoi(argv[++i])) <= 0) {
+        std::fprintf(stderr, "bench_coupled: --steps needs a whole number above 0, not %s\n", argv[i]);
+        return 2;
+      }
+    }
     else if (std::strcmp(argv[i], "--interpolated") == 0) opt.interpolated = true;
     else if (std::strcmp(argv[i], "--float") == 0) opt.single = true;
     else {
       std::fprintf(stderr, "bench_coupled: unknown option %s (options: --json FILE, --interpolated, --float, "
-                           "--scene FILE, --checkpoint FILE)\n", argv[i]);
+                           "--scene FILE, --checkpoint FILE, --steps N)\n", argv[i]);
       return 2;
     }
   }

@@ -1,10 +1,17 @@
 #include "dem/neighbours.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
 namespace suffosion::dem {
+
+namespace {
+// Below this many grains the build is shorter than the cost of starting threads (as for a DEM step).
+constexpr std::size_t parallel_build_grains = 1000;
+}  // namespace
 
 PairList build_pairs(const Grains& g, double skin) {
   PairList out;
@@ -30,29 +37,46 @@ PairList build_pairs(const Grains& g, double skin) {
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t k = 0; k < n; ++k) order[fill[cell_of[k]]++] = std::uint32_t(k);
 
-  std::vector<std::uint64_t> keys;
-  keys.reserve(4 * n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t first = keys.size();  // k's pairs: a short run, sorted on its own below
-    const std::size_t c = cell_of[k], ix = c % cx, iy = c / cx;
-    for (std::size_t jy = iy == 0 ? 0 : iy - 1; jy <= std::min(cy - 1, iy + 1); ++jy)
-      for (std::size_t jx = ix == 0 ? 0 : ix - 1; jx <= std::min(cx - 1, ix + 1); ++jx) {
-        const std::size_t cc = jy * cx + jx;
-        for (std::uint32_t s = start[cc]; s < start[cc + 1]; ++s) {
-          const std::uint32_t m = order[s];
-          if (m <= k) continue;
-          const double dx = g.x[m] - g.x[k], dy = g.y[m] - g.y[k], reach = g.r[k] + g.r[m] + skin;
-          if (dx * dx + dy * dy < reach * reach) keys.push_back((std::uint64_t(k) << 32) | m);
+  // The pairs (k, m > k) of the grains k of [k0, k1), sorted, appended to keys.
+  auto pairs_of = [&](std::size_t k0, std::size_t k1, std::vector<std::uint64_t>& keys) {
+    for (std::size_t k = k0; k < k1; ++k) {
+      const std::size_t first = keys.size();  // k's pairs: a short run, sorted on its own below
+      const std::size_t c = cell_of[k], ix = c % cx, iy = c / cx;
+      for (std::size_t jy = iy == 0 ? 0 : iy - 1; jy <= std::min(cy - 1, iy + 1); ++jy)
+        for (std::size_t jx = ix == 0 ? 0 : ix - 1; jx <= std::min(cx - 1, ix + 1); ++jx) {
+          const std::size_t cc = jy * cx + jx;
+          for (std::uint32_t s = start[cc]; s < start[cc + 1]; ++s) {
+            const std::uint32_t m = order[s];
+            if (m <= k) continue;
+            const double dx = g.x[m] - g.x[k], dy = g.y[m] - g.y[k], reach = g.r[k] + g.r[m] + skin;
+            if (dx * dx + dy * dy < reach * reach) keys.push_back((std::uint64_t(k) << 32) | m);
+          }
         }
-      }
-    std::sort(keys.begin() + std::ptrdiff_t(first), keys.end());  // k ascends: the whole list ends sorted
+      std::sort(keys.begin() + std::ptrdiff_t(first), keys.end());  // k ascends: the whole list ends sorted
+    }
+  };
+  // A large system's grains in one contiguous block per thread, the blocks' lists joined in block order:
+  // the list a single pass gives. (Serial, the build was a quarter of the DEM's time in a collapse.)
+  const int blocks = n >= parallel_build_grains ? std::max(1, omp_get_max_threads()) : 1;
+  std::vector<std::vector<std::uint64_t>> keys;
+  keys.resize(std::size_t(blocks));
+  std::vector<std::size_t> offset(std::size_t(blocks) + 1, 0);
+#pragma omp parallel for schedule(static, 1) num_threads(blocks) if (blocks > 1)
+  for (int b = 0; b < blocks; ++b) {
+    std::vector<std::uint64_t>& mine = keys[std::size_t(b)];
+    mine.reserve(4 * n / std::size_t(blocks) + 16);
+    pairs_of(n * std::size_t(b) / std::size_t(blocks), n * std::size_t(b + 1) / std::size_t(blocks), mine);
   }
-  out.i.resize(keys.size());
-  out.j.resize(keys.size());
-  for (std::size_t p = 0; p < keys.size(); ++p) {
-    out.i[p] = std::int32_t(keys[p] >> 32);
-    out.j[p] = std::int32_t(keys[p] & 0xffffffffu);
-  }
+  for (int b = 0; b < blocks; ++b) offset[std::size_t(b) + 1] = offset[std::size_t(b)] + keys[std::size_t(b)].size();
+  out.i.resize(offset.back());
+  out.j.resize(offset.back());
+#pragma omp parallel for schedule(static, 1) num_threads(blocks) if (blocks > 1)
+  for (int b = 0; b < blocks; ++b)
+    for (std::size_t p = 0; p < keys[std::size_t(b)].size(); ++p) {
+      const std::uint64_t key = keys[std::size_t(b)][p];
+      out.i[offset[std::size_t(b)] + p] = std::int32_t(key >> 32);
+      out.j[offset[std::size_t(b)] + p] = std::int32_t(key & 0xffffffffu);
+    }
   return out;
 }
 

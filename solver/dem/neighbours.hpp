@@ -1,7 +1,7 @@
 #pragma once
 // Verlet neighbour list over a linked-cell grid, O(N): all pairs (i < j) closer than r_i + r_j + skin.
-// Rebuilt only when some grain has moved more than skin/2 since the last build (then no pair can have come
-// into contact unseen).
+// DemSystem::step rebuilds it only when two grains may have closed in by the skin since the last build (the
+// sum of the two largest displacements; until then no pair can have come into contact unseen).
 #include <cstdint>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #include "dem/system.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <sstream>
@@ -35,6 +36,30 @@ double max_over_grains(std::ptrdiff_t n, F&& f) {
     for (std::ptrdiff_t k = 0; k < n; ++k) m = std::max(m, f(std::size_t(k)));
   }
   return m;
+}
+
+// The two largest f(k) over the grains k < n (f is called once per grain), as max_over_grains does the
+// largest. The pair does not depend on the order the threads' candidates are merged in.
+template <class F>
+std::array<double, 2> two_largest_over_grains(std::ptrdiff_t n, F&& f) {
+  auto add = [](std::array<double, 2>& top, double v) {
+    if (v > top[0]) top = {v, top[0]};
+    else if (v > top[1]) top[1] = v;
+  };
+  std::array<double, 2> top = {0.0, 0.0};
+  if (n >= parallel_grains) {
+#pragma omp parallel
+    {
+      std::array<double, 2> mine = {0.0, 0.0};
+#pragma omp for schedule(static) nowait
+      for (std::ptrdiff_t k = 0; k < n; ++k) add(mine, f(std::size_t(k)));
+#pragma omp critical(suffosion_two_largest)
+      add(top, mine[0]), add(top, mine[1]);
+    }
+  } else {
+    for (std::ptrdiff_t k = 0; k < n; ++k) add(top, f(std::size_t(k)));
+  }
+  return top;
 }
 
 // The point of a wall segment nearest to (x, y).
@@ -164,6 +189,14 @@ void DemSystem::rebuild_neighbours() {
   }
   pairs_ = std::move(fresh);
   pair_xi_ = std::move(xi);
+  x_at_build_ = g_.x;
+  y_at_build_ = g_.y;
+  walls_at_build_ = walls_;
+  index_pairs();
+  ++rebuilds_;
+}
+
+void DemSystem::index_pairs() {
   pair_bond_.assign(pairs_.size(), -1);
   std::size_t b = 0;  // the bonds' keys are sorted too: one merge
   for (std::size_t p = 0; p < pairs_.size() && b < bond_keys_.size(); ++p) {
@@ -174,17 +207,13 @@ void DemSystem::rebuild_neighbours() {
   const std::size_t np = pairs_.size();
   pair_fx_.assign(np, 0.0), pair_fy_.assign(np, 0.0), pair_ti_.assign(np, 0.0), pair_tj_.assign(np, 0.0);
   pair_fn_.assign(np, 0.0);
-  x_at_build_ = g_.x;
-  y_at_build_ = g_.y;
-  walls_at_build_ = walls_;
   build_wall_lists();
   build_incidence();
-  ++rebuilds_;
 }
 
 void DemSystem::build_wall_lists() {
-  // Until the next rebuild no grain moves more than skin/2 and no wall more than skin/2 (step() checks
-  // both), so a grain that touches a wall before then (distance < r) was closer than r + skin at the build.
+  // Until the next rebuild a grain and a wall move by at most the skin together (step() checks it), so a
+  // grain that touches a wall before then (distance < r) was closer than r + skin at the build.
   // A grain left out cannot be touching: its tangential spring is released, as compute_forces would do.
   const std::size_t n = g_.size(), nw = walls_.size();
   wall_near_begin_.assign(n + 1, 0);
@@ -401,15 +430,15 @@ void DemSystem::half_kick(std::size_t k, double half) {
 void DemSystem::step() {
   const double dt = config_.time_step, half = 0.5 * dt;
   const auto n = std::ptrdiff_t(g_.size());
-  // The largest displacement of a grain since the lists were built, squared.
-  const double moved2 = max_over_grains(n, [&](std::size_t k) {
+  // The two largest displacements of a grain since the lists were built, squared.
+  const std::array<double, 2> moved2 = two_largest_over_grains(n, [&](std::size_t k) {
     half_kick(k, half);
     g_.x[k] += dt * g_.vx[k];
     g_.y[k] += dt * g_.vy[k];
     const double dx = g_.x[k] - x_at_build_[k], dy = g_.y[k] - y_at_build_[k];
     return dx * dx + dy * dy;
   });
-  double wall_moved2 = 0.0;  // the same for the walls' ends
+  double wall_moved2 = 0.0;  // the largest displacement of a wall's end, squared
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     Wall& wl = walls_[w];
     wl.x0 += dt * wl.vx, wl.x1 += dt * wl.vx;
@@ -419,8 +448,14 @@ void DemSystem::step() {
       wall_moved2 = std::max(wall_moved2, ex * ex + ey * ey);
   }
   // The lists hold every pair closer than r_i + r_j + skin and every grain closer than r + skin to a wall
-  // at the build: complete while no grain and no wall has moved by skin/2.
-  if (std::max(moved2, wall_moved2) > 0.25 * skin_ * skin_) rebuild_neighbours();
+  // at the build. A pair has closed in by at most the sum of its grains' displacements, a grain and a wall
+  // by the sum of theirs: the lists are complete while the two largest grain displacements, and the
+  // largest grain and wall displacements, each sum to at most the skin. (Until session 18 every grain was
+  // held to skin/2: in a collapse the few grains falling fastest then rebuilt the lists every 8 DEM
+  // steps. Which pairs the list holds beyond those in contact changes no force: the trajectory is the
+  // same, bit for bit.)
+  const double d1 = std::sqrt(moved2[0]), d2 = std::sqrt(moved2[1]), dw = std::sqrt(wall_moved2);
+  if (d1 + d2 > skin_ || d1 + dw > skin_) rebuild_neighbours();
   compute_forces(dt);
   const double speed2 = max_over_grains(n, [&](std::size_t k) {
     half_kick(k, half);
@@ -513,9 +548,11 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   bond_order_.resize(keyed.size());
   for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
   set_bond_coefficients();
-  // The pairs of the kept grains, renumbered, keep their tangential springs through the new list (the
-  // numbering keeps the order, so the list stays sorted by (i, j)). Until session 9 the list was dropped,
-  // and every removal released the tangential spring of every contact in the sample.
+  // The pairs of the kept grains, renumbered, with their tangential springs (the numbering keeps the order,
+  // so the list stays sorted by (i, j)), and their positions at the last build: the list is as complete as
+  // it was, and is kept. (Until session 9 the list was dropped, and every removal released the tangential
+  // spring of every contact in the sample; until session 18 it was built afresh, in the paper dropout's
+  // collapse every fourth LBM step, a third of the DEM's time.)
   PairList kept_pairs;
   std::vector<double> kept_xi;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
@@ -525,7 +562,11 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   }
   pairs_ = std::move(kept_pairs);
   pair_xi_ = std::move(kept_xi);
-  rebuild_neighbours();
+  std::size_t to = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    if (keep[k]) x_at_build_[to] = x_at_build_[k], y_at_build_[to] = y_at_build_[k], ++to;
+  x_at_build_.resize(to), y_at_build_.resize(to);
+  index_pairs();
   compute_forces(0.0);
   return removed;
 }

@@ -103,6 +103,9 @@ class DemSystem {
 
  private:
   void rebuild_neighbours();
+  // Everything that follows from the pair list (pairs_, pair_xi_) and the build positions: each pair's
+  // bond, the pairs' force slots, the wall lists and the incidence lists.
+  void index_pairs();
   // wall_near_ from the positions of the grains and walls at a neighbour build (x_at_build_, y_at_build_,
   // walls_at_build_); clears the tangential history of the walls left out.
   void build_wall_lists();

@@ -228,16 +228,45 @@ std::size_t Coupler<T>::box_nodes(std::size_t k) const {
 }
 
 template <class T>
+std::array<int, 2> Coupler<T>::disk_row(double cx, double cy, double rh, int y) const {
+  const double dy2 = (y - cy) * (y - cy), rh2 = rh * rh;
+  const auto [first, last] = chord_columns(cx, rh2 - dy2, [&](int x) { return (x - cx) * (x - cx) + dy2 <= rh2; });
+  return {std::max({first, 0, int(std::ceil(cx - rh))}), std::min({last, lattice_.nx() - 1, int(std::floor(cx + rh))})};
+}
+
+template <class T>
 std::size_t Coupler<T>::release_grain(std::size_t k, std::int32_t* left) {
+  // The grain's nodes in a row lie on the chord of its disk where it was painted (painting, and an heir's
+  // node, are inside it; its pockets are tagged already): those off the chord of its disk now leave it.
+  // (Until session 18 every node of its bounding box was read, and each of its own tested against its new
+  // disk: nearly the whole disk, where only the nodes near its circle can leave.)
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
-  const double cx = b.x, cy = b.y, rh = b.radius;
+  const double px = painted_x_[k], py = painted_y_[k], rh = b.radius;
+  const std::size_t nx = std::size_t(lattice_.nx());
   std::size_t n = 0;
-  for_painted_nodes(k, body, [&](std::size_t idx, int x, int y) {
-    if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= rh * rh) return;  // paint_grain's test: still inside
-    std::atomic_ref<std::int32_t>(cover_[idx]).store(-2 - body, std::memory_order_relaxed);
-    left[n++] = std::int32_t(idx);
-  });
+  auto release = [&](int y, int from, int to) {
+    for (int x = from; x <= to; ++x) {
+      const std::size_t idx = std::size_t(y) * nx + std::size_t(x);
+      // Read and written atomically (relaxed: plain moves on x86): the chord may hold other grains' nodes
+      // (overlapping disks), which their threads may be tagging; such a node never reads as `body`.
+      std::atomic_ref<std::int32_t> cover(cover_[idx]);
+      if (cover.load(std::memory_order_relaxed) != body) continue;
+      cover.store(-2 - body, std::memory_order_relaxed);
+      left[n++] = std::int32_t(idx);
+    }
+  };
+  const int y0 = std::max(0, int(std::ceil(py - rh))), y1 = std::min(lattice_.ny() - 1, int(std::floor(py + rh)));
+  for (int y = y0; y <= y1; ++y) {
+    const auto [was_first, was_last] = disk_row(px, py, rh, y);
+    const auto [first, last] = disk_row(b.x, b.y, rh, y);
+    if (first > last) {
+      release(y, was_first, was_last);
+    } else {
+      release(y, was_first, std::min(was_last, first - 1));
+      release(y, std::max(was_first, last + 1), was_last);
+    }
+  }
   return n;
 }
 
@@ -247,13 +276,10 @@ std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];
   const double cx = b.x, cy = b.y, rh = b.radius, rh2 = rh * rh;
-  const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
   const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
   std::size_t n = 0;
   for (int y = y0; y <= y1; ++y) {
-    const double dy2 = (y - cy) * (y - cy);
-    auto [first, last] = chord_columns(cx, rh2 - dy2, [&](int x) { return (x - cx) * (x - cx) + dy2 <= rh2; });
-    first = std::max(first, x0), last = std::min(last, x1);
+    const auto [first, last] = disk_row(cx, cy, rh, y);
     for (int x = first; x <= last; ++x) {
       const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
       const std::int32_t before = cover_[idx];
@@ -297,16 +323,16 @@ std::size_t Coupler<T>::paint_grain(std::size_t k, PaintedNode* changes) {
 
 template <class T>
 template <class F>
-void Coupler<T>::for_painted_nodes(std::size_t k, std::int32_t value, F&& f) {
-  const int nx = lattice_.nx(), ny = lattice_.ny();
-  const double cx = painted_x_[k], cy = painted_y_[k], rh = lattice_.bodies()[std::size_t(body_of_[k])].radius;
-  const int x0 = std::max(0, int(std::ceil(cx - rh))), x1 = std::min(nx - 1, int(std::floor(cx + rh)));
-  const int y0 = std::max(0, int(std::ceil(cy - rh))), y1 = std::min(ny - 1, int(std::floor(cy + rh)));
-  for (int y = y0; y <= y1; ++y)
-    for (int x = x0; x <= x1; ++x) {
-      const std::size_t idx = std::size_t(y) * std::size_t(nx) + std::size_t(x);
-      if (std::atomic_ref<std::int32_t>(cover_[idx]).load(std::memory_order_relaxed) == value) f(idx, x, y);
-    }
+void Coupler<T>::for_own_nodes(std::size_t k, F&& f) {
+  const std::int32_t body = body_of_[k];
+  const double px = painted_x_[k], py = painted_y_[k], rh = lattice_.bodies()[std::size_t(body)].radius;
+  const std::size_t nx = std::size_t(lattice_.nx());
+  const int y0 = std::max(0, int(std::ceil(py - rh))), y1 = std::min(lattice_.ny() - 1, int(std::floor(py + rh)));
+  for (int y = y0; y <= y1; ++y) {
+    const auto [first, last] = disk_row(px, py, rh, y);
+    for (int x = first; x <= last; ++x)
+      if (cover_[std::size_t(y) * nx + std::size_t(x)] == body) f(std::size_t(y) * nx + std::size_t(x));
+  }
 }
 
 template <class T>
@@ -396,7 +422,7 @@ std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
   std::vector<std::size_t> gone;
   for (std::size_t k = 0; k < n; ++k)
     if (!keep[k] && margin_[k] >= 0.0)
-      for_painted_nodes(k, body_of_[k], [&](std::size_t idx, int, int) { gone.push_back(idx); });
+      for_own_nodes(k, [&](std::size_t idx) { gone.push_back(idx); });
   std::vector<std::int32_t> kept_pockets;
   for (std::int32_t idx : pockets_) {
     if (body_gone[std::size_t(cover_[std::size_t(idx)])]) gone.push_back(std::size_t(idx));

@@ -8,6 +8,7 @@
 //   lengths x / dx, velocities u dt / dx, angular velocity omega dt; forces per unit thickness
 //   F_si = F_lb rho_f dx^3 / dt^2, torques T_si = T_lb rho_f dx^4 / dt^2.
 // Node (i, j) of the lattice sits at origin + (i, j) dx.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -74,6 +75,9 @@ class Coupler {
   void update_bodies();
   void advance_wall_velocities();  // once per step, before the mapping
   void map_grains();
+  // The columns [first, last] of row y inside the disk of centre (cx, cy) and radius rh (nodes), within the
+  // lattice; first > last when none.
+  std::array<int, 2> disk_row(double cx, double cy, double rh, int y) const;
   // Tags the nodes that grain k's disk leaves (its own nodes outside its new disk) -2 - body, into `left`
   // (room for its bounding box); returns how many.
   std::size_t release_grain(std::size_t k, std::int32_t* left);
@@ -89,12 +93,9 @@ class Coupler {
   // where it was painted and how far it may move before its node set can change.
   std::size_t paint_grain(std::size_t k, PaintedNode* changes);
   std::size_t box_nodes(std::size_t k) const;  // nodes of grain k's bounding box, at most
-  // Calls f(index, x, y) for every node of grain k's bounding box (at the position of its last painting)
-  // that holds the value `value` in cover_. The cover is read atomically (relaxed: a plain move on x86):
-  // release_grain runs it for many grains at once, and a box holds other grains' nodes, which their
-  // threads may be tagging; such a node reads as its grain's body or tag, never as `value`.
+  // Calls f(index) for every node that grain k covers in its disk at its last painting (its pockets apart).
   template <class F>
-  void for_painted_nodes(std::size_t k, std::int32_t value, F&& f);
+  void for_own_nodes(std::size_t k, F&& f);
   void apply_fluid_loads();
   void fill_dead_ends();  // during map_grains: pockets join their grain
 

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "dem/neighbours.hpp"
 #include "dem/system.hpp"
 #include "scene/packing.hpp"
 
@@ -179,6 +180,32 @@ TEST_CASE("the neighbour lists change no result: any skin gives the same bits", 
     CHECK(floor_a == floor_b);
     CHECK(platen_a == platen_b);
   }
+}
+
+TEST_CASE("the pair list holds exactly the pairs within reach, the same at 1 and 2 threads", "[regression][dem]") {
+  // 1600 grains: above the size from which the build runs on the threads, each on its block of grains.
+  const Grains g = grid(40, 40, 1.02, 9);
+  const double skin = 0.2 * r0;
+  std::vector<std::pair<std::int32_t, std::int32_t>> expected;  // every pair, tested one by one
+  for (std::size_t i = 0; i < g.size(); ++i)
+    for (std::size_t j = i + 1; j < g.size(); ++j) {
+      const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i], reach = g.r[i] + g.r[j] + skin;
+      if (dx * dx + dy * dy < reach * reach)
+        expected.emplace_back(std::int32_t(i), std::int32_t(j));
+    }
+  const int threads = omp_get_max_threads();
+  for (int t : {1, 2}) {
+    omp_set_num_threads(t);
+    const PairList pairs = build_pairs(g, skin);
+    INFO(t << " threads: " << pairs.size() << " pairs, " << expected.size() << " expected");
+    REQUIRE(pairs.size() == expected.size());
+    bool same = true;
+    for (std::size_t p = 0; p < pairs.size(); ++p)
+      same = same && pairs.i[p] == expected[p].first && pairs.j[p] == expected[p].second;
+    CHECK(same);
+  }
+  omp_set_num_threads(threads);
+  CHECK(expected.size() > g.size());  // a dense grid: most grains reach their right and upper neighbours
 }
 
 TEST_CASE("deposition gives a dense 2D polydisperse packing", "[regression][dem]") {

@@ -168,10 +168,10 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
 }
 
 template <class T>
-void Lattice<T>::add_mapping_momentum(std::size_t nd, double sign, bool odd) {
-  // Momentum of node nd's fluid (incoming populations), handed to (sign +1) or taken from (sign -1) the
-  // body that covers or uncovers it, with its torque about the body centre.
-  if (owner_.empty() || owner_[nd] < 0 || std::size_t(owner_[nd]) >= bodies_.size()) return;
+bool Lattice<T>::node_momentum(std::size_t nd, bool odd, BodyLoad& out) const {
+  // Momentum of node nd's fluid (incoming populations), with its torque about the centre of the body
+  // that owns the node.
+  if (owner_.empty() || owner_[nd] < 0 || std::size_t(owner_[nd]) >= bodies_.size()) return false;
   double jx = 0.0, jy = 0.0;
   for (int i = 0; i < 9; ++i) {
     const double g = double(f_[incoming_slot(nd, i, odd)]);
@@ -180,11 +180,18 @@ void Lattice<T>::add_mapping_momentum(std::size_t nd, double sign, bool odd) {
   }
   const Body& b = bodies_[std::size_t(owner_[nd])];
   const double px = double(nd % std::size_t(sx_)) - 1.0, py = double(nd / std::size_t(sx_)) - 1.0;
+  out = {jx, jy, (px - b.x) * jy - (py - b.y) * jx};
+  return true;
+}
+
+template <class T>
+void Lattice<T>::add_mapping_momentum(std::size_t nd, const BodyLoad& j, double sign) {
+  // Handed to (sign +1) or taken from (sign -1) the body that covers or uncovers node nd.
   if (pending_.size() < bodies_.size()) pending_.resize(bodies_.size());
   BodyLoad& p = pending_[std::size_t(owner_[nd])];
-  p.fx += sign * jx;
-  p.fy += sign * jy;
-  p.torque += sign * ((px - b.x) * jy - (py - b.y) * jx);
+  p.fx += sign * j.fx;
+  p.fy += sign * j.fy;
+  p.torque += sign * j.torque;
 }
 
 template <class T>
@@ -240,7 +247,7 @@ void Lattice<T>::refill(std::size_t nd, bool odd) {
     // After an even sweep f_i* sits in slot(opp(i), x); after an odd one in slot(i, x + c_i).
     f_[odd ? std::size_t(opposite[i]) * n_ + nd : std::size_t(i) * n_ + std::size_t(std::ptrdiff_t(nd) + offset_[i])] = feq;
   }
-  add_mapping_momentum(nd, -1.0, odd);
+  if (BodyLoad j; node_momentum(nd, odd, j)) add_mapping_momentum(nd, j, -1.0);
   if (!owner_.empty()) owner_[nd] = -1;
 }
 
@@ -250,8 +257,20 @@ void Lattice<T>::update_topology() {
   const bool odd = next_odd();
   // Momentum exchanged by the mapping (Ladd 1994; Wen et al. 2014): the fluid of a node a body covers goes
   // to the body, the fluid a body uncovers comes from it, so that fluid plus bodies keep their momentum.
-  for (std::size_t nd : turned_solid_)
-    if (flags_[nd] == solid_flag) add_mapping_momentum(nd, +1.0, odd);
+  // Each covered node's momentum is read on the threads (a node reads its own slots only), then handed to
+  // the bodies in the list's order: the sums of one pass. (Serial, the reads, nine cache lines a node, were
+  // most of the half of the topology update that did not run on the threads.)
+  const auto covered = std::ptrdiff_t(turned_solid_.size());
+  covered_momentum_.resize(turned_solid_.size());
+  covered_owned_.resize(turned_solid_.size());
+#pragma omp parallel for schedule(static) if (covered >= 256)
+  for (std::ptrdiff_t k = 0; k < covered; ++k) {
+    const std::size_t nd = turned_solid_[std::size_t(k)];
+    covered_owned_[std::size_t(k)] =
+        flags_[nd] == solid_flag && node_momentum(nd, odd, covered_momentum_[std::size_t(k)]);
+  }
+  for (std::size_t k = 0; k < turned_solid_.size(); ++k)
+    if (covered_owned_[k]) add_mapping_momentum(turned_solid_[k], covered_momentum_[k], +1.0);
   turned_solid_.clear();
   // Uncovered nodes are flagged apart while they are refilled, so that none takes its density from another.
   for (std::size_t nd : turned_fluid_)

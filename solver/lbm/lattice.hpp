@@ -255,7 +255,10 @@ class Lattice {
   void zou_he(const PressureNode& p, bool odd);
   void check_stability();  // after a flagged sweep: throws for a fluid node, else clears solid slots
   void refill(std::size_t nd, bool odd);
-  void add_mapping_momentum(std::size_t nd, double sign, bool odd);
+  // The momentum of node nd's fluid and its torque about its owner's centre, into `out`; false (and `out`
+  // untouched) when no body owns the node.
+  bool node_momentum(std::size_t nd, bool odd, BodyLoad& out) const;
+  void add_mapping_momentum(std::size_t nd, const BodyLoad& j, double sign);  // into pending_, of nd's owner
 
   LatticeConfig config_;
   int nx_, ny_, sx_, sy_;
@@ -266,6 +269,8 @@ class Lattice {
   std::unique_ptr<T[], void (*)(T*)> f_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::size_t> turned_fluid_, turned_solid_;
+  std::vector<BodyLoad> covered_momentum_;  // update_topology's scratch: per turned_solid_ node, its momentum
+  std::vector<std::uint8_t> covered_owned_;  // and whether a body owns it
   // What the sweep and the boundary passes need, row by row, rebuilt only for rows whose nodes changed.
   struct Row {
     std::vector<Span> spans;

@@ -193,8 +193,8 @@ void Coupler<T>::map_grains() {
     for (std::size_t c = 0; c < count[std::size_t(i)]; ++c) {
       const PaintedNode& p = changes[room[std::size_t(i)] + c];
       const int x = p.idx % nx, y = p.idx / nx;
-      if (p.turns_solid) lattice_.set_solid(x, y, true);
-      lattice_.set_owner(x, y, body);
+      if (p.turns_solid) lattice_.set_body_node(x, y, body);
+      else lattice_.set_owner(x, y, body);
     }
   }
   timing_.repainted += double(moved.size());
@@ -368,8 +368,8 @@ void Coupler<T>::fill_dead_ends() {
     }
     if (open > 1 || grain < 0) continue;
     if (before != -2 - grain) {
-      if (before == -1) lattice_.set_solid(x, y, true);
-      lattice_.set_owner(x, y, grain);
+      if (before == -1) lattice_.set_body_node(x, y, grain);
+      else lattice_.set_owner(x, y, grain);
     }
     cover_[std::size_t(idx)] = grain;
     pockets_.push_back(idx);

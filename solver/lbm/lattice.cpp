@@ -144,10 +144,10 @@ std::size_t Lattice<T>::incoming_slot(std::size_t nd, int i, bool odd) const {
 }
 
 template <class T>
-void Lattice<T>::set_solid(int x, int y, bool solid) {
+bool Lattice<T>::change_flag(int x, int y, bool solid) {
   const std::size_t nd = node(x, y);
   const std::uint8_t want = solid ? solid_flag : fluid_flag;
-  if (flags_[nd] == want) return;
+  if (flags_[nd] == want) return false;
   if (!solid) turned_fluid_.push_back(nd);
   else turned_solid_.push_back(nd);
   flags_[nd] = want;
@@ -164,7 +164,36 @@ void Lattice<T>::set_solid(int x, int y, bool solid) {
     else if (inside) ++row.fluid;
     else spans_dirty_[std::size_t(y)] = 1;
   }
-  mark_rows(x, y);
+  return true;
+}
+
+template <class T>
+bool Lattice<T>::change_owner(int x, int y, std::int32_t body) {
+  if (owner_.empty()) {
+    if (body < 0) return false;
+    owner_.assign(n_, -1);
+  }
+  const std::size_t nd = node(x, y);
+  if (owner_[nd] == body) return false;
+  owner_[nd] = body;
+  dirty_ = true;
+  return true;
+}
+
+template <class T>
+void Lattice<T>::set_solid(int x, int y, bool solid) {
+  if (change_flag(x, y, solid)) mark_rows(x, y);
+}
+
+template <class T>
+void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
+  if (change_owner(x, y, body)) mark_rows(x, y);
+}
+
+template <class T>
+void Lattice<T>::set_body_node(int x, int y, std::int32_t body) {
+  const bool solid_changed = change_flag(x, y, true);
+  if (change_owner(x, y, body) || solid_changed) mark_rows(x, y);
 }
 
 template <class T>
@@ -192,19 +221,6 @@ void Lattice<T>::add_mapping_momentum(std::size_t nd, const BodyLoad& j, double 
   p.fx += sign * j.fx;
   p.fy += sign * j.fy;
   p.torque += sign * j.torque;
-}
-
-template <class T>
-void Lattice<T>::set_owner(int x, int y, std::int32_t body) {
-  if (owner_.empty()) {
-    if (body < 0) return;
-    owner_.assign(n_, -1);
-  }
-  const std::size_t nd = node(x, y);
-  if (owner_[nd] == body) return;
-  owner_[nd] = body;
-  dirty_ = true;
-  mark_rows(x, y);
 }
 
 template <class T>

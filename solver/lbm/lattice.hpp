@@ -120,6 +120,7 @@ class Lattice {
   // Moving bodies. set_owner marks a solid node as part of body `body` (-1: a fixed solid); ownership
   // changes take effect with the mask. bodies() must hold the state of every body before each step.
   void set_owner(int x, int y, std::int32_t body);
+  void set_body_node(int x, int y, std::int32_t body);  // set_solid(x, y, true) and set_owner(x, y, body)
   std::int32_t owner(int x, int y) const { return owner_.empty() ? -1 : owner_[node(x, y)]; }
   std::vector<Body>& bodies() { return bodies_; }
   // Loads of the last step, one per body (bodies().size() entries).
@@ -249,6 +250,9 @@ class Lattice {
                      const std::vector<std::array<int, 2>>& columns, NodeOf node_of,
                      std::vector<std::uint32_t>* added) const;
   void mark_rows(int x, int y);  // node (x, y) changed: its neighbourhood needs rebuilding
+  // The mask's and the owners' changes without mark_rows; true when the node changed.
+  bool change_flag(int x, int y, bool solid);
+  bool change_owner(int x, int y, std::int32_t body);
   void dirty_columns(int y, std::vector<std::array<int, 2>>& out) const;  // runs of row y's dirty columns
   void apply_boundaries(bool odd);   // all of it: every inner link, then apply_edges
   void copy_back_periodic();        // after an odd sweep: ghost slots -> their periodic images

@@ -70,10 +70,19 @@ double SinkholeAnalysis::lambda_width() const {
   return regime.onset.found && lambda().found && !lambda().at_edge ? lambda().width : NAN;
 }
 
+std::size_t SinkholeAnalysis::variants_agreeing() const {
+  return std::size_t(std::count_if(rule_sensitivity.begin(), rule_sensitivity.end(),
+                                   [&](const analysis::RuleVariant& v) { return v.call.regime == regime.regime; }));
+}
+
 std::map<std::string, double> SinkholeAnalysis::numbers() const {
   std::map<std::string, double> m;
   m["regime_code"] = double(int(regime.regime));
   m["regime_confidence"] = regime.confidence;
+  if (!rule_sensitivity.empty()) {
+    m["rule_variants"] = double(rule_sensitivity.size());
+    m["rule_variants_agreeing"] = double(variants_agreeing());
+  }
   if (regime.onset.found) m["t0_s"] = regime.onset.t0;
   if (!std::isnan(regime.t_first_break)) m["t_first_break_s"] = regime.t_first_break;
   if (!std::isnan(regime.t_front)) m["t_front_s"] = regime.t_front;
@@ -217,6 +226,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
           column.positions, bond_reference, std::vector<double>(column.bonds_at(k), column.bonds_at(k) + nz)));
   }
   a.regime = analysis::classify_regime(h, a.grain_diameter);
+  a.rule_sensitivity = analysis::regime_sensitivity(h, a.grain_diameter);
 
   const ProfileSeries across = read_profile_csv((dir / "profiles_across.csv").string(), "x_m");
   const auto solid_at = [&](std::size_t k) { return across.solid_at(k); };
@@ -305,6 +315,13 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
       md << "| width at t0, " << name << ", loss > " << 100 * th << " % | " << width_text(w) << " |\n";
     md << "| width at the end, " << name << ", loss > 10 % | " << width_text(z->at_end) << " |\n";
   }
+  md << "\nThe call with one of the rule's numbers moved (the others at their defaults; README, \"Erosion "
+        "analysis\"): the same regime in "
+     << a.variants_agreeing() << " of " << a.rule_sensitivity.size()
+     << ".\n\n| number | moved to | regime (confidence) |\n|---|---|---|\n";
+  for (const analysis::RuleVariant& v : a.rule_sensitivity)
+    md << "| " << v.key << " | " << v.value << " | " << analysis::regime_name(v.call.regime) << " ("
+       << v.call.confidence << ")" << (v.call.regime == a.regime.regime ? "" : " **changed**") << " |\n";
   md << "\nlambda is read from the " << source
      << (a.lambda_from_bonds() ? " (the damage zone, like the paper's force-network images at t0)"
                                : " (the cover has no bonds, or its run predates the bond profiles)")
@@ -317,6 +334,18 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   io::write_file_atomic((dir / "analysis.csv").string(), csv.str());
   log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << "): "
       << a.regime.evidence << "\n";
+  log << "the same regime with each of the rule's numbers moved: " << a.variants_agreeing() << " of "
+      << a.rule_sensitivity.size();
+  std::string changed;
+  for (const analysis::RuleVariant& v : a.rule_sensitivity)
+    if (v.call.regime != a.regime.regime) {
+      std::ostringstream one;
+      one.precision(3);
+      one << (changed.empty() ? "; changed by " : ", ") << v.key << " " << v.value << " ("
+          << analysis::regime_name(v.call.regime) << ")";
+      changed += one.str();
+    }
+  log << changed << "\n";
   if (!std::isnan(a.lambda_width()))
     log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << lambda.width << " m = " << lambda.width / sc.height
         << " H (" << source << ")\n";

@@ -8,7 +8,8 @@
 //   space_time_breaks.png   the same for the bonds broken so far, where they broke (bonded covers, runs
 //                           recorded since session 16)
 //   profile_at_t0.png       the horizontal profiles at t0 against the undisturbed ones, lambda marked
-//   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity
+//   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity, and the
+//                           call with each of the rule's numbers moved
 // The collapse width lambda of a bonded cover is read from the intact-bond density: the paper measured it on
 // force-network images at t0, where a cracked zone that has not yet moved already draws no force lines, and
 // at t0 the column over the orifice has only started to move, so the solid fraction shows a void narrower
@@ -49,6 +50,10 @@ struct ZoneWidths {
 
 struct SinkholeAnalysis {
   analysis::RegimeCall regime;
+  // The call with each of the rule's numbers moved in turn (analysis::regime_sensitivity), and how many of
+  // those calls give the same regime.
+  std::vector<analysis::RuleVariant> rule_sensitivity;
+  std::size_t variants_agreeing() const;
   double cover_height = 0.0, grain_diameter = 0.0;  // m
   ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
   bool lambda_from_bonds() const { return bonds.available; }

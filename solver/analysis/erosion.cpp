@@ -385,4 +385,27 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   return c;
 }
 
+std::vector<RuleVariant> regime_sensitivity(const ErosionHistory& h, double d, const RegimeRule& rule) {
+  struct Number {
+    const char* key;
+    double RegimeRule::*member;  // null: the onset's threshold
+    double down, up;             // factors on the rule's value
+  };
+  static constexpr Number numbers[] = {{"progressive_ratio", &RegimeRule::progressive_ratio, 0.75, 1.5},
+                                       {"roof_fraction", &RegimeRule::roof_fraction, 0.8, 1.2},
+                                       {"sinking_diameters", &RegimeRule::sinking_diameters, 0.5, 2.0},
+                                       {"front_margin_diameters", &RegimeRule::front_margin_diameters, 0.5, 1.5},
+                                       {"onset.threshold_diameters", nullptr, 0.5, 2.0},
+                                       {"late_erosion_fraction", &RegimeRule::late_erosion_fraction, 0.4, 2.0}};
+  std::vector<RuleVariant> out;
+  for (const Number& n : numbers)
+    for (double factor : {n.down, n.up}) {
+      RegimeRule moved = rule;
+      double& value = n.member ? moved.*n.member : moved.onset.threshold_diameters;
+      value *= factor;
+      out.push_back({n.key, value, classify_regime(h, d, moved)});
+    }
+  return out;
+}
+
 }  // namespace suffosion::analysis

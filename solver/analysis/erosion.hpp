@@ -210,4 +210,19 @@ struct RegimeCall {
 
 RegimeCall classify_regime(const ErosionHistory& history, double grain_diameter, const RegimeRule& rule = {});
 
+// The call with one of the rule's numbers moved, the others as given: how much a run's call rests on the
+// numbers the rule was set with (sinking_diameters and roof_fraction were chosen after seeing the paper's
+// dropout case, see RegimeRule). Each number is moved down and up in turn, as a factor on its value in
+// `rule`: progressive_ratio x 0.75 and x 1.5 (1.5 and 3), roof_fraction x 0.8 and x 1.2 (0.4 and 0.6),
+// sinking_diameters x 0.5 and x 2 (0.05 and 0.2 d), front_margin_diameters x 0.5 and x 1.5 (1 and 3 d),
+// the onset's threshold_diameters x 0.5 and x 2 (t0 at 0.25 and 1 d), late_erosion_fraction x 0.4 and x 2
+// (2 and 10 %): twelve calls.
+struct RuleVariant {
+  std::string key;  // the RegimeRule member, "onset.threshold_diameters" for t0's depth
+  double value = 0.0;
+  RegimeCall call;
+};
+std::vector<RuleVariant> regime_sensitivity(const ErosionHistory& history, double grain_diameter,
+                                            const RegimeRule& rule = {});
+
 }  // namespace suffosion::analysis

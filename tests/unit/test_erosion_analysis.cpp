@@ -241,6 +241,42 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
   }
 }
 
+TEST_CASE("the call with the rule's numbers moved: a clear call holds, one near a number's edge moves with it",
+          "[unit][analysis]") {
+  const auto t = times(2.0, 0.005);
+  ErosionHistory h;
+  h.time = t;
+  SECTION("a cavity whose erosion stopped long before the end holds under all twelve variants") {
+    h.surface = surface(t, 10.0, 0.0);
+    for (double ti : t) {
+      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
+      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
+      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
+    }
+    const std::vector<RuleVariant> v = regime_sensitivity(h, d);
+    REQUIRE(v.size() == 12);
+    for (const RuleVariant& r : v) {
+      INFO(r.key << " = " << r.value);
+      CHECK(r.call.regime == Regime::stable_cavity);
+    }
+  }
+  SECTION("a dropout whose climb is 2.5 times its caving-in is undecided at progressive_ratio 3 only") {
+    // The front climbs from the orifice to within 2 d of the surface by 0.43 s; the surface caves in at 0.60 s.
+    h.surface = surface(t, 0.5925, 0.2);
+    for (double ti : t) {
+      h.eroded.push_back(0.05 * ti);
+      h.cavity.push_back(std::min(0.5 * H, H * ti / 0.45));
+      h.front.push_back(std::min(H - d, H * ti / 0.45));
+    }
+    REQUIRE(classify_regime(h, d).regime == Regime::dropout);
+    for (const RuleVariant& r : regime_sensitivity(h, d)) {
+      INFO(r.key << " = " << r.value << ": " << r.call.evidence);
+      const bool edge = r.key == "progressive_ratio" && r.value > 2.0;
+      CHECK(r.call.regime == (edge ? Regime::undecided : Regime::dropout));
+    }
+  }
+}
+
 namespace {
 // The central column's bins (1.5 mm) from 2 cm below the floor: their heights z and an undisturbed profile,
 // `value` in the cover (0 <= z < H), 0 elsewhere.

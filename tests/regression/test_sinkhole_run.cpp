@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "analysis/sinkhole_analysis.hpp"
+#include "core/checkpoint.hpp"
 #include "scene/sinkhole_scene.hpp"
 #include "sim/sinkhole_model.hpp"
 #include "sim/sinkhole_run.hpp"
@@ -389,6 +390,16 @@ TEST_CASE("a resumed run's time spent on outputs includes the time before its ch
   const auto first = sim::run_sinkhole_scene(s, opt, log);
   REQUIRE(first.status == "interrupted");
   CHECK(first.output_timing.checkpoints > 0.0);  // the checkpoint written on the stop
+  // The time the checkpoint carries: at its head, after the scene's text and the wall time.
+  sim::OutputTiming carried;
+  {
+    CheckpointReader in((out / "checkpoint.bin").string());
+    std::string scene_text;
+    double wall = 0.0;
+    in.get(scene_text), in.get(wall), in.get(carried);
+  }
+  CHECK(carried.series > 0.0);
+  CHECK(carried.frames > 0.0);
   opt.stop_at_step = -1;
   opt.resume = true;
   const int threads = omp_get_max_threads();
@@ -396,10 +407,13 @@ TEST_CASE("a resumed run's time spent on outputs includes the time before its ch
   const auto second = sim::run_sinkhole_scene(s, opt, log);
   omp_set_num_threads(threads);
   REQUIRE(second.status == "finished");
-  // The first leg wrote 7 series rows and 2 frames before its checkpoint, the second 1 and 1: without the
-  // carried time the second leg's figures would be a fraction of the first's.
-  CHECK(second.output_timing.series > 0.5 * first.output_timing.series);
-  CHECK(second.output_timing.frames > 0.5 * first.output_timing.frames);
+  // The first leg wrote 7 series rows and 2 frames before its checkpoint, the second 1 and 1: the second's
+  // figures are the carried ones plus its own. (Until session 18 this compared them with the first leg's,
+  // which include the row and frame written after the checkpoint on the stop: on a loaded machine that one
+  // row once took four times the seven before it, and the test failed with the code right.)
+  CHECK(second.output_timing.series >= carried.series);
+  CHECK(second.output_timing.frames >= carried.frames);
+  CHECK(second.output_timing.checkpoints >= carried.checkpoints);
 }
 
 TEST_CASE("without relaxation the packed cover is stable when the bounce-back sees the grains' mean velocity",

@@ -119,22 +119,36 @@ TEST_CASE("a collapse width bounded by the sample's side walls is stored as a bo
   CHECK(numbers.count("lambda_m_lower_bound") == 0);
 }
 
+namespace {
+// Erosion that stops: the eroded mass, the cavity (a third of the cover) and the front settle within 0.3 s
+// under a surface that holds.
+void settling_cavity(ErosionHistory& h) {
+  h.surface = surface(h.time, 10.0, 0.0);
+  for (double ti : h.time) {
+    h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
+    h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
+    h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
+  }
+}
+// A dropout: the front climbs from the orifice to the surface in `climb` s (the cavity to half the cover),
+// and the surface falls at 0.2 m/s from t_break.
+void climbing_dropout(ErosionHistory& h, double climb, double t_break) {
+  h.surface = surface(h.time, t_break, 0.2);
+  for (double ti : h.time) {
+    h.eroded.push_back(0.05 * ti);
+    h.cavity.push_back(std::min(0.5 * H, H * ti / climb));
+    h.front.push_back(std::min(H - d, H * ti / climb));
+  }
+}
+}  // namespace
+
 TEST_CASE("three synthetic histories are classified as the three regimes", "[unit][analysis]") {
   const auto t = times(2.0, 0.005);
   ErosionHistory h;
   h.time = t;
-  // Erosion that stops: the eroded mass, the cavity (a third of the cover) and the front settle within 0.3 s.
-  const auto settling_cavity = [&] {
-    h.surface = surface(t, 10.0, 0.0);
-    for (double ti : t) {
-      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
-      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
-      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
-    }
-  };
 
   SECTION("stable cavity: erosion stops, the cavity stops at a third of the cover, the surface holds") {
-    settling_cavity();
+    settling_cavity(h);
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::stable_cavity);
     CHECK(c.confidence > 0.5);
@@ -142,12 +156,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.max_cavity == Approx(0.045).margin(1e-4));
   }
   SECTION("dropout: the front climbs from the orifice to the surface by 0.6 s, the roof falls at 0.75 s") {
-    h.surface = surface(t, 0.75, 0.2);
-    for (double ti : t) {
-      h.eroded.push_back(0.05 * ti);
-      h.cavity.push_back(std::min(0.5 * H, H * ti / 0.6));
-      h.front.push_back(std::min(H - d, H * ti / 0.6));
-    }
+    climbing_dropout(h, 0.6, 0.75);
     const RegimeCall c = classify_regime(h, d);
     CHECK(c.regime == Regime::dropout);
     CHECK(c.t_first_break == Approx(0.005));
@@ -199,7 +208,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.evidence.find("held intact") != std::string::npos);
   }
   SECTION("erosion stopped, but a bond near the orifice ages and would fail within a run length: undecided") {
-    settling_cavity();
+    settling_cavity(h);
     h.ageing_bonds.assign(t.size(), 12.0);
     h.failure_rate.assign(t.size(), 1.0 / 1.5);  // the weakest has 1.5 s left; the run lasted 2 s
     RegimeCall c = classify_regime(h, d);
@@ -247,12 +256,7 @@ TEST_CASE("the call with the rule's numbers moved: a clear call holds, one near 
   ErosionHistory h;
   h.time = t;
   SECTION("a cavity whose erosion stopped long before the end holds under all twelve variants") {
-    h.surface = surface(t, 10.0, 0.0);
-    for (double ti : t) {
-      h.eroded.push_back(0.02 * (1.0 - std::exp(-ti / 0.1)));
-      h.cavity.push_back(0.045 * (1.0 - std::exp(-ti / 0.1)));
-      h.front.push_back(0.05 * (1.0 - std::exp(-ti / 0.1)));
-    }
+    settling_cavity(h);
     const std::vector<RuleVariant> v = regime_sensitivity(h, d);
     REQUIRE(v.size() == 12);
     for (const RuleVariant& r : v) {
@@ -262,12 +266,7 @@ TEST_CASE("the call with the rule's numbers moved: a clear call holds, one near 
   }
   SECTION("a dropout whose climb is 2.5 times its caving-in is undecided at progressive_ratio 3 only") {
     // The front climbs from the orifice to within 2 d of the surface by 0.43 s; the surface caves in at 0.60 s.
-    h.surface = surface(t, 0.5925, 0.2);
-    for (double ti : t) {
-      h.eroded.push_back(0.05 * ti);
-      h.cavity.push_back(std::min(0.5 * H, H * ti / 0.45));
-      h.front.push_back(std::min(H - d, H * ti / 0.45));
-    }
+    climbing_dropout(h, 0.45, 0.5925);
     REQUIRE(classify_regime(h, d).regime == Regime::dropout);
     for (const RuleVariant& r : regime_sensitivity(h, d)) {
       INFO(r.key << " = " << r.value << ": " << r.call.evidence);

@@ -608,10 +608,17 @@ void Lattice<T>::bounce_rows(int y0, int y1, bool next_odd) {
     const std::vector<Link>& links = rows_[std::size_t(y)].links;
     const Link* l = links.data();
     const std::size_t e = links.size();
-    if (next_odd)
+    // No link reads a slot another writes (a link writes a slot of a fluid node's own direction and reads one
+    // of a solid node's, or the reverse), so the copies may run in any order: GCC gathers and scatters them
+    // (AVX-512). Session 18, bench_lbm's packing at 1 thread: float 322 -> 388 MFLUPS, double 217 -> 227;
+    // at 2 threads within 1 %.
+    if (next_odd) {
+#pragma GCC ivdep
       for (std::size_t k = 0; k < e; ++k) f[l[k].there] = f[l[k].here];
-    else
+    } else {
+#pragma GCC ivdep
       for (std::size_t k = 0; k < e; ++k) f[l[k].here] = f[l[k].there];
+    }
   }
 }
 

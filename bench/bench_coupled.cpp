@@ -61,8 +61,8 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   t.forces -= before.forces, t.grains -= before.grains, t.repainted -= before.repainted;
   t.removal -= before.removal, t.removals -= before.removals;
   const std::size_t grains = dem.grains().size(), bonds = dem.intact_bonds();
-  const double dem_steps_per_rebuild =
-      double(dem.steps() - dem_steps_before) / double(std::max<std::size_t>(1, dem.neighbour_rebuilds() - rebuilds_before));
+  const double dem_steps_per_rebuild = double(dem.steps() - dem_steps_before) /
+                                       double(std::max<std::size_t>(1, dem.neighbour_rebuilds() - rebuilds_before));
   // The pure-fluid step with the same mask, frozen.
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();
@@ -84,10 +84,11 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
               "%s bounce-back, %s\n",
               what, lattice.nx(), lattice.ny(), grains, bonds, lattice.fluid_nodes(), swept, threads,
               interpolated ? "interpolated" : "half-way", precision);
-  std::printf("coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
-              "grains %.3f, eroded grains' removal %.3f ms (%.0f removals)\n",
-              1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
-              1e3 * t.forces / steps, 1e3 * t.grains / steps, 1e3 * t.removal / steps, t.removals);
+  std::printf(
+      "coupled step %.3f ms (%.1f steps/s): mapping %.3f, topology %.3f, fluid %.3f, forces %.3f, "
+      "grains %.3f, eroded grains' removal %.3f ms (%.0f removals)\n",
+      1e3 * coupled, 1.0 / coupled, 1e3 * t.mapping / steps, 1e3 * t.topology / steps, 1e3 * t.fluid / steps,
+      1e3 * t.forces / steps, 1e3 * t.grains / steps, 1e3 * t.removal / steps, t.removals);
   std::printf("grains repainted per step: %.0f of %zu (the others stayed within their margin)\n", t.repainted / steps,
               grains);
   std::printf("the grains' neighbour lists rebuilt every %.1f DEM steps\n", dem_steps_per_rebuild);
@@ -101,19 +102,20 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(opt.json_path);
-  js << "{\n  \"scene\": \"" << what << "\", \"precision\": \"" << precision << "\", \"interpolated\": "
-     << (interpolated ? "true" : "false") << ", \"grains\": " << grains << ", \"bonds\": " << bonds
-     << ", \"threads\": " << threads
-     << ",\n  \"coupled_step_s\": " << coupled << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask << ", \"boundary_links\": " << links
-     << ",\n  \"mapping_s\": " << t.mapping / steps << ", \"topology_s\": " << t.topology / steps
-     << ", \"fluid_s\": " << t.fluid / steps
+  js << "{\n  \"scene\": \"" << what << "\", \"precision\": \"" << precision
+     << "\", \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << grains
+     << ", \"bonds\": " << bonds << ", \"threads\": " << threads << ",\n  \"coupled_step_s\": " << coupled
+     << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask
+     << ", \"boundary_links\": " << links << ",\n  \"mapping_s\": " << t.mapping / steps
+     << ", \"topology_s\": " << t.topology / steps << ", \"fluid_s\": " << t.fluid / steps
      << ", \"forces_s\": " << t.forces / steps << ", \"grains_s\": " << t.grains / steps
      << ", \"removal_s\": " << t.removal / steps << ", \"removals\": " << t.removals
      << ", \"repainted_per_step\": " << t.repainted / steps
      << ", \"dem_steps_per_neighbour_rebuild\": " << dem_steps_per_rebuild
      << ",\n  \"in_place_gb_s\": " << bw.in_place_gb_s << ", \"triad_gb_s\": " << bw.triad_gb_s
      << ", \"swept_nodes\": " << swept << ", \"fluid_only_roofline_fraction\": " << roofline_step / fluid_only
-     << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled << "\n}\n";
+     << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled
+     << "\n}\n";
   std::printf("JSON: %s\n", opt.json_path.c_str());
 }
 
@@ -168,8 +170,9 @@ void bench_replica(const Options& opt) {
   cc.dt_si = u.dt_si();
   cc.origin_x_si = cc.origin_y_si = 0.5 * u.dx_si();
   coupling::Coupler<T> coupler(lattice, dem, cc);
-  measure("built-in replica, from its start", [&] { coupler.step(); }, coupler, lattice, dem, u.dt_si(),
-          opt.interpolated, opt);
+  measure(
+      "built-in replica, from its start", [&] { coupler.step(); }, coupler, lattice, dem, u.dt_si(), opt.interpolated,
+      opt);
 }
 
 // The scene's own model, as `suffosion run` steps it, from its start or from a run's checkpoint.
@@ -184,8 +187,9 @@ void bench_scene(const scene::SinkholeScene& scene, const Options& opt) {
   char what[512];
   std::snprintf(what, sizeof what, "%s at t = %.4f s (step %lld)%s", opt.scene.c_str(), model->time(),
                 static_cast<long long>(model->steps()), opt.checkpoint.empty() ? ", fresh" : ", from its checkpoint");
-  measure(what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem(), model->dt(),
-          model->scene().interpolated_bounce_back, opt);
+  measure(
+      what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem(), model->dt(),
+      model->scene().interpolated_bounce_back, opt);
 }
 
 void run(const Options& opt) {
@@ -216,19 +220,20 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--json") == 0 && has_value) opt.json_path = argv[++i];
     else if (std::strcmp(argv[i], "--scene") == 0 && has_value) opt.scene = argv[++i];
     else if (std::strcmp(argv[i], "--checkpoint") == 0 && has_value) opt.checkpoint = argv[++i];
-    else if (std::strcmp(argv[i], "--steps") == 0 && has_value) {
-      if ((opt.steps = std::atoi(argv[++i])) <= 0) {
-        std::fprintf(stderr, "bench_coupled: --steps needs a whole number above 0, not %s\n", argv[i]);
-        return 2;
-      }
-    }
+    else if (std::strcmp(argv[i], "--steps") == 0 && has_value) opt.steps = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--interpolated") == 0) opt.interpolated = true;
     else if (std::strcmp(argv[i], "--float") == 0) opt.single = true;
     else {
-      std::fprintf(stderr, "bench_coupled: unknown option %s (options: --json FILE, --interpolated, --float, "
-                           "--scene FILE, --checkpoint FILE, --steps N)\n", argv[i]);
+      std::fprintf(stderr,
+                   "bench_coupled: unknown option %s (options: --json FILE, --interpolated, --float, "
+                   "--scene FILE, --checkpoint FILE, --steps N)\n",
+                   argv[i]);
       return 2;
     }
+  }
+  if (opt.steps <= 0) {
+    std::fprintf(stderr, "bench_coupled: --steps needs a whole number above 0\n");
+    return 2;
   }
   if (!opt.checkpoint.empty() && opt.scene.empty()) {
     std::fprintf(stderr, "bench_coupled: --checkpoint needs --scene, the scene file the run was made from\n");

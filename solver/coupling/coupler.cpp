@@ -193,8 +193,10 @@ void Coupler<T>::map_grains() {
     for (std::size_t c = 0; c < count[std::size_t(i)]; ++c) {
       const PaintedNode& p = changes[room[std::size_t(i)] + c];
       const int x = p.idx % nx, y = p.idx / nx;
-      if (p.turns_solid) lattice_.set_body_node(x, y, body);
-      else lattice_.set_owner(x, y, body);
+      if (p.turns_solid)
+        lattice_.set_body_node(x, y, body);
+      else
+        lattice_.set_owner(x, y, body);
     }
   }
   timing_.repainted += double(moved.size());
@@ -368,8 +370,10 @@ void Coupler<T>::fill_dead_ends() {
     }
     if (open > 1 || grain < 0) continue;
     if (before != -2 - grain) {
-      if (before == -1) lattice_.set_body_node(x, y, grain);
-      else lattice_.set_owner(x, y, grain);
+      if (before == -1)
+        lattice_.set_body_node(x, y, grain);
+      else
+        lattice_.set_owner(x, y, grain);
     }
     cover_[std::size_t(idx)] = grain;
     pockets_.push_back(idx);
@@ -421,8 +425,7 @@ std::size_t Coupler<T>::remove_grains(const std::vector<std::uint8_t>& keep) {
   // The removed grains' nodes (their disks and their pockets) turn fluid, refilled at those grains' velocity.
   std::vector<std::size_t> gone;
   for (std::size_t k = 0; k < n; ++k)
-    if (!keep[k] && margin_[k] >= 0.0)
-      for_own_nodes(k, [&](std::size_t idx) { gone.push_back(idx); });
+    if (!keep[k] && margin_[k] >= 0.0) for_own_nodes(k, [&](std::size_t idx) { gone.push_back(idx); });
   std::vector<std::int32_t> kept_pockets;
   for (std::int32_t idx : pockets_) {
     if (body_gone[std::size_t(cover_[std::size_t(idx)])]) gone.push_back(std::size_t(idx));

@@ -43,8 +43,10 @@ double max_over_grains(std::ptrdiff_t n, F&& f) {
 template <class F>
 std::array<double, 2> two_largest_over_grains(std::ptrdiff_t n, F&& f) {
   auto add = [](std::array<double, 2>& top, double v) {
-    if (v > top[0]) top = {v, top[0]};
-    else if (v > top[1]) top[1] = v;
+    if (v > top[0])
+      top = {v, top[0]};
+    else if (v > top[1])
+      top[1] = v;
   };
   std::array<double, 2> top = {0.0, 0.0};
   if (n >= parallel_grains) {

@@ -273,7 +273,7 @@ class Lattice {
   std::unique_ptr<T[], void (*)(T*)> f_;
   std::vector<std::uint8_t> flags_;
   std::vector<std::size_t> turned_fluid_, turned_solid_;
-  std::vector<BodyLoad> covered_momentum_;  // update_topology's scratch: per turned_solid_ node, its momentum
+  std::vector<BodyLoad> covered_momentum_;   // update_topology's scratch: per turned_solid_ node, its momentum
   std::vector<std::uint8_t> covered_owned_;  // and whether a body owns it
   // What the sweep and the boundary passes need, row by row, rebuilt only for rows whose nodes changed.
   struct Row {

@@ -1,8 +1,7 @@
 // The DEM system as a whole: invariants, reproducibility, deposition, and the extreme cases of issue 3.
-#include <catch2/catch.hpp>
-
 #include <omp.h>
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -190,8 +189,7 @@ TEST_CASE("the pair list holds exactly the pairs within reach, the same at 1 and
   for (std::size_t i = 0; i < g.size(); ++i)
     for (std::size_t j = i + 1; j < g.size(); ++j) {
       const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i], reach = g.r[i] + g.r[j] + skin;
-      if (dx * dx + dy * dy < reach * reach)
-        expected.emplace_back(std::int32_t(i), std::int32_t(j));
+      if (dx * dx + dy * dy < reach * reach) expected.emplace_back(std::int32_t(i), std::int32_t(j));
     }
   const int threads = omp_get_max_threads();
   for (int t : {1, 2}) {

@@ -220,7 +220,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--json") == 0 && has_value) opt.json_path = argv[++i];
     else if (std::strcmp(argv[i], "--scene") == 0 && has_value) opt.scene = argv[++i];
     else if (std::strcmp(argv[i], "--checkpoint") == 0 && has_value) opt.checkpoint = argv[++i];
-    else if (std::strcmp(argv[i], "--steps") == 0 && has_value) opt.steps = std::atoi(argv[++i]);
+    else if (std::strcmp(argv[i], "--steps") == 0 && has_value)
+      opt.steps = std::atoi(argv[++i]);
     else if (std::strcmp(argv[i], "--interpolated") == 0) opt.interpolated = true;
     else if (std::strcmp(argv[i], "--float") == 0) opt.single = true;
     else {

@@ -250,7 +250,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
   }
 }
 
-TEST_CASE("the call with the rule's numbers moved: a clear call holds, one near a number's edge moves with it",
+TEST_CASE("the call with the rule's numbers moved: a clear call holds and one near a number's edge moves with it",
           "[unit][analysis]") {
   const auto t = times(2.0, 0.005);
   ErosionHistory h;

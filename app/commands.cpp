@@ -310,6 +310,8 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   m.confidence = a.regime.confidence;
   m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
   m.lambda = a.lambda_width();
+  m.variants_agreeing = a.variants_agreeing();
+  m.variants = a.rule_sensitivity.size();
   std::fflush(stdout);
   return out;
 }

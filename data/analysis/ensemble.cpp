@@ -74,12 +74,13 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
                            const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
                            const std::vector<std::string>& failed) {
   std::ostringstream csv;
-  csv << "seed,grains,regime,confidence,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,wall_s\n";
+  csv << "seed,grains,regime,confidence,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,rule_variants_agreeing,"
+         "rule_variants,wall_s\n";
   csv << std::setprecision(8);
   for (const EnsembleMember& m : members)
     csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << ","
-        << m.t0 << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << "," << m.wall_s
-        << "\n";
+        << m.t0 << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << ","
+        << m.variants_agreeing << "," << m.variants << "," << m.wall_s << "\n";
   io::write_file_atomic(dir + "/ensemble.csv", csv.str());
 
   std::ostringstream md;
@@ -87,11 +88,14 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
      << "The same scene on the packings of seeds " << (members.empty() ? 0 : members.front().seed) << " to "
      << (members.empty() ? 0 : members.back().seed)
      << " (sample.seed), each run analysed as `suffosion run` does (its folder seed_N holds analysis.md).\n\n"
-     << "| seed | grains | regime | confidence | t0 (s) | lambda (m) | lambda / H | eroded (kg/m) | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|\n";
+     << "| seed | grains | regime | confidence | the same with the rule's numbers moved | t0 (s) | lambda (m) | "
+        "lambda / H | eroded (kg/m) | wall (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EnsembleMember& m : members)
     md << "| " << m.seed << " | " << m.grains << " | " << analysis::regime_name(m.regime) << " | "
-       << report_number(m.confidence, 2) << " | " << report_number(m.t0) << " | " << report_number(m.lambda) << " | "
+       << report_number(m.confidence, 2) << " | "
+       << (m.variants ? std::to_string(m.variants_agreeing) + " of " + std::to_string(m.variants) : std::string("-"))
+       << " | " << report_number(m.t0) << " | " << report_number(m.lambda) << " | "
        << report_number(m.lambda / cover_height, 3) << " | " << report_number(m.eroded_mass) << " | "
        << report_number(m.wall_s) << " |\n";
   md << "\n| summary | |\n|---|---|\n| runs per regime | ";

@@ -24,6 +24,9 @@ struct EnsembleMember {
   double lambda = NAN;  // m, at t0; NaN: no t0, or no zone over the threshold
   double eroded_mass = 0.0;  // kg/m at the end
   double wall_s = 0.0;
+  // Of the calls with one of the rule's numbers moved (SinkholeAnalysis::rule_sensitivity), how many give
+  // `regime`; 0 of 0 for a run not analysed.
+  std::size_t variants_agreeing = 0, variants = 0;
 };
 
 // Mean, sample standard deviation (0 for one value) and range of the values that are not NaN.

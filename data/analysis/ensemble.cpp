@@ -78,9 +78,9 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
          "rule_variants,wall_s\n";
   csv << std::setprecision(8);
   for (const EnsembleMember& m : members)
-    csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << ","
-        << m.t0 << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << ","
-        << m.variants_agreeing << "," << m.variants << "," << m.wall_s << "\n";
+    csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << "," << m.t0
+        << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << "," << m.variants_agreeing
+        << "," << m.variants << "," << m.wall_s << "\n";
   io::write_file_atomic(dir + "/ensemble.csv", csv.str());
 
   std::ostringstream md;

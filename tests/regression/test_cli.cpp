@@ -380,8 +380,8 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   CHECK(grains1 != text(dir / "e" / "seed_2" / "grains_000000.vtp"));  // two packings, not one twice
   CHECK(fs::exists(dir / "e" / "ensemble.md"));
   CHECK(fs::exists(dir / "e" / "seed_2" / "analysis.md"));
-  CHECK_THAT(text(dir / "e" / "ensemble.md"), Catch::Contains("the same with the rule's numbers moved") &&
-                                                  Catch::Contains(" of 12 |"));
+  CHECK_THAT(text(dir / "e" / "ensemble.md"),
+             Catch::Contains("the same with the rule's numbers moved") && Catch::Contains(" of 12 |"));
 
   // Again with a third seed: the two finished runs are kept, not run again, and their rows are the same.
   const Outcome again = run(args + " --seeds 3");

@@ -61,8 +61,9 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   t.forces -= before.forces, t.grains -= before.grains, t.repainted -= before.repainted;
   t.removal -= before.removal, t.removals -= before.removals;
   const std::size_t grains = dem.grains().size(), bonds = dem.intact_bonds();
-  const double dem_steps_per_rebuild = double(dem.steps() - dem_steps_before) /
-                                       double(std::max<std::size_t>(1, dem.neighbour_rebuilds() - rebuilds_before));
+  // DEM steps per neighbour-list rebuild during the timed steps; 0 when the lists were not rebuilt.
+  const std::size_t rebuilds = dem.neighbour_rebuilds() - rebuilds_before;
+  const double dem_steps_per_rebuild = rebuilds ? double(dem.steps() - dem_steps_before) / double(rebuilds) : 0.0;
   // The pure-fluid step with the same mask, frozen.
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();
@@ -91,7 +92,10 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
       1e3 * t.forces / steps, 1e3 * t.grains / steps, 1e3 * t.removal / steps, t.removals);
   std::printf("grains repainted per step: %.0f of %zu (the others stayed within their margin)\n", t.repainted / steps,
               grains);
-  std::printf("the grains' neighbour lists rebuilt every %.1f DEM steps\n", dem_steps_per_rebuild);
+  if (rebuilds)
+    std::printf("the grains' neighbour lists rebuilt every %.1f DEM steps\n", dem_steps_per_rebuild);
+  else
+    std::printf("the grains' neighbour lists were not rebuilt during the timed steps\n");
   std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
               coupled / fluid_only);
   std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);

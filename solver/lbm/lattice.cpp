@@ -273,9 +273,9 @@ void Lattice<T>::update_topology() {
   const bool odd = next_odd();
   // Momentum exchanged by the mapping (Ladd 1994; Wen et al. 2014): the fluid of a node a body covers goes
   // to the body, the fluid a body uncovers comes from it, so that fluid plus bodies keep their momentum.
-  // Each covered node's momentum is read on the threads (a node reads its own slots only), then handed to
-  // the bodies in the list's order: the sums of one pass. (Serial, the reads, nine cache lines a node, were
-  // most of the half of the topology update that did not run on the threads.)
+  // Each covered node's momentum is read on the threads (a node reads its own slots only, nine cache lines),
+  // then handed to the bodies in the list's order: the sums of one pass. (Session 18: this and the refill
+  // below, serial, were 0.15-0.18 ms of the 0.7-0.8 ms topology update in the paper dropout's collapse.)
   const auto covered = std::ptrdiff_t(turned_solid_.size());
   covered_momentum_.resize(turned_solid_.size());
   covered_owned_.resize(turned_solid_.size());

@@ -67,9 +67,16 @@ std::string default_store(const std::string& out_dir) {
 
 namespace {
 
-// The erosion analysis of a run folder, stored with the run.
+// The erosion analysis of a run folder, stored with the run; a failed run's partial series is read, not stored.
 data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
   data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
+  if (a.partial) {
+    const std::string partial = (std::filesystem::path(dir) / "failed_partial").string();
+    std::printf("analysis of the partial series: %s/analysis.md, %s/space_time_column.png (not stored: run %lld "
+                "failed)\n",
+                partial.c_str(), partial.c_str(), (long long)id);
+    return a;
+  }
   store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.numbers());
   std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
   return a;
@@ -554,8 +561,10 @@ int analyse_run(const std::string& run, const std::string& store_path) {
   if (is_id)
     throw SceneError("RUN", "no run " + run + " in " + store.path(), "suffosion runs --store " + store.path() + " lists them");
   // a folder the store does not know: analysed, not stored
-  data::analyse_sinkhole_run(run, std::cout);
-  std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n", run.c_str(), store.path().c_str());
+  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(run, std::cout);
+  std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n",
+              a.partial ? (std::filesystem::path(run) / "failed_partial").string().c_str() : run.c_str(),
+              store.path().c_str());
   return 0;
 }
 

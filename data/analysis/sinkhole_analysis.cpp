@@ -186,12 +186,24 @@ std::string width_text(const analysis::Width& w) {
 }  // namespace
 
 SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log) {
-  const fs::path dir(run_dir);
+  const fs::path run(run_dir);
   const scene::SinkholeScene sc =
-      scene::read_sinkhole_scene(read_text(dir / "scene.resolved.toml"), (dir / "scene.resolved.toml").string());
+      scene::read_sinkhole_scene(read_text(run / "scene.resolved.toml"), (run / "scene.resolved.toml").string());
   SinkholeAnalysis a;
   a.cover_height = sc.height;
   a.grain_diameter = 2.0 * sc.mean_radius;
+  // The folder of a failed run: its series, if it wrote any, are in failed_partial/ (the header above).
+  a.partial = !fs::exists(run / "timeseries.csv") && fs::exists(run / "FAILED.txt");
+  if (a.partial) {
+    const std::string report = read_text(run / "FAILED.txt");
+    const std::size_t first = report.find('\n') + 1;  // after "This run failed; ..."
+    a.failure = report.substr(first, report.find('\n', first) - first);
+    if (!fs::exists(run / "failed_partial" / "timeseries.csv"))
+      throw IoError((run / "FAILED.txt").string(),
+                    "the run failed before it wrote a series (" + a.failure + "): there is nothing to analyse",
+                    "change the scene as FAILED.txt says and run it again");
+  }
+  const fs::path dir = a.partial ? run / "failed_partial" : run;  // the series read, the analysis written
 
   std::vector<std::string> q;
   std::vector<std::vector<double>> rows;
@@ -205,6 +217,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
                       std::any_of(column.bonds_at(0), column.bonds_at(0) + nz, [](double v) { return v > 0.0; });
   const std::vector<double> bond_reference =
       bonded ? std::vector<double>(column.bonds_at(0), column.bonds_at(0) + nz) : std::vector<double>{};
+  if (a.partial && !rows.empty()) a.partial_until = rows.back()[0];
   analysis::ErosionHistory h;
   for (const auto& r : rows) {
     h.time.push_back(r[0]);
@@ -281,8 +294,12 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   std::ostringstream md, csv;
   md.precision(4);
   csv.precision(8);
-  md << "# Erosion analysis: " << sc.name << "\n\n"
-     << "Regime: **" << analysis::regime_name(a.regime.regime) << "** (confidence " << a.regime.confidence << ")\n\n"
+  md << "# Erosion analysis: " << sc.name << "\n\n";
+  if (a.partial)
+    md << "**The partial series of a failed run, not a result.** The run stopped at " << a.partial_until
+       << " s of its " << sc.duration << " s: " << a.failure
+       << ". What follows reads the series up to there (FAILED.txt says what to change).\n\n";
+  md << "Regime: **" << analysis::regime_name(a.regime.regime) << "** (confidence " << a.regime.confidence << ")\n\n"
      << "Evidence: " << a.regime.evidence << ".\n\n| quantity | value |\n|---|---|\n"
      << "| cover H, grain diameter d | " << sc.height << " m, " << a.grain_diameter << " m |\n";
   if (a.regime.onset.found) md << "| t0 (surface down by 0.5 d) | " << a.regime.onset.t0 << " s |\n";
@@ -332,6 +349,9 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   for (const auto& [k, v] : a.numbers()) csv << k << "," << v << "\n";
   io::write_file_atomic((dir / "analysis.md").string(), md.str());
   io::write_file_atomic((dir / "analysis.csv").string(), csv.str());
+  if (a.partial)
+    log << "the run failed (" << a.failure << "); its partial series to " << a.partial_until
+        << " s, read (not a result):\n";
   log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << "): "
       << a.regime.evidence << "\n";
   log << "the same regime with each of the rule's numbers moved: " << a.variants_agreeing() << " of "

@@ -16,6 +16,11 @@
 // than the damage (the paper's dropout case here: no zone at 10 % in the solid fraction). The solid
 // fraction's widths are reported beside it, and are lambda for a cohesionless cover.
 // It runs at the end of `suffosion run` and on any stored run (`suffosion analyse RUN`).
+// A failed run's folder holds no result (FAILED.txt): its series and frames up to the failure are in
+// failed_partial/. The analysis then reads those, writes its files there, headed as the partial series of
+// a failed run, and says so (SinkholeAnalysis::partial): such a reading is evidence, not the run's result,
+// and is not stored with it. (A failed continuation gives the folder back to the run it continued, series
+// and all: that folder is analysed as that run.)
 #include <iosfwd>
 #include <map>
 #include <string>
@@ -55,6 +60,10 @@ struct SinkholeAnalysis {
   std::vector<analysis::RuleVariant> rule_sensitivity;
   std::size_t variants_agreeing() const;
   double cover_height = 0.0, grain_diameter = 0.0;  // m
+  // Read from a failed run's partial series (failed_partial/, see above); `failure` is FAILED.txt's reason.
+  bool partial = false;
+  std::string failure;
+  double partial_until = 0.0;  // s, the last row of the partial series
   ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
   bool lambda_from_bonds() const { return bonds.available; }
   const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }

@@ -349,6 +349,37 @@ TEST_CASE("a continuation that goes unstable gives the folder back as the finish
   CHECK(fs::exists(out / "grains_000004.vtp"));
 }
 
+TEST_CASE("a failed run's partial series is read as such and not taken for its result",
+          "[regression][sinkhole][analysis]") {
+  // The flood of the test above, from the start: the run fails near step 730 (0.022 s), its series in
+  // failed_partial/.
+  scene::SinkholeScene s = short_demo(0.002);
+  s.inlet_pressure = 30000.0;
+  s.ramp_time = 0.02;
+  s.limits.max_compressibility = 1.0;
+  s.duration = 0.05;
+  const fs::path out = fs::temp_directory_path() / "suffosion_test_failed_partial";
+  REQUIRE(run(s, out.filename().string()).status == "failed");
+  REQUIRE_FALSE(fs::exists(out / "timeseries.csv"));
+  REQUIRE(fs::exists(out / "failed_partial" / "timeseries.csv"));
+  std::ostringstream log;
+  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(out.string(), log);
+  CHECK(a.partial);
+  CHECK_THAT(a.failure, Catch::Contains("step") && Catch::Contains("|u|"));
+  CHECK(a.partial_until > 0.01);  // it read the series up to the failure, not its first rows only
+  CHECK(a.partial_until < s.duration);
+  CHECK_THAT(log.str(), Catch::Contains("not a result"));
+  // Its files go beside the partial series, headed as what they are; none lands where a result would.
+  CHECK_THAT(text(out / "failed_partial" / "analysis.md"), Catch::Contains("partial series of a failed run, not a result"));
+  CHECK(fs::exists(out / "failed_partial" / "space_time_column.png"));
+  CHECK_FALSE(fs::exists(out / "analysis.md"));
+  CHECK_FALSE(fs::exists(out / "analysis.csv"));
+  // A failed run with no series at all: a clear refusal.
+  fs::remove(out / "failed_partial" / "timeseries.csv");
+  CHECK_THROWS_WITH(data::analyse_sinkhole_run(out.string(), log),
+                    Catch::Contains("nothing to analyse") && Catch::Contains("run it again"));
+}
+
 TEST_CASE("a coupled run gives the same result to the bit at one to three threads", "[regression][sinkhole]") {
   // The fluid's loads on the grains are summed in an order the lattice fixes (lbm/body_loads.hpp), so the
   // rows each thread sweeps, which follow the measured sweep times, change no result. (Summed per thread,

@@ -346,6 +346,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
      << (column.break_density.empty() ? "" : ", `space_time_breaks.png`")
      << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << ".\n";
   csv << "key,value\n";
+  if (a.partial) csv << "partial_series_of_failed_run_until_s," << a.partial_until << "\n";  // not a result
   for (const auto& [k, v] : a.numbers()) csv << k << "," << v << "\n";
   io::write_file_atomic((dir / "analysis.md").string(), md.str());
   io::write_file_atomic((dir / "analysis.csv").string(), csv.str());

@@ -72,9 +72,8 @@ data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t
   data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
   if (a.partial) {
     const std::string partial = (std::filesystem::path(dir) / "failed_partial").string();
-    std::printf("analysis of the partial series: %s/analysis.md, %s/space_time_column.png (not stored: run %lld "
-                "failed)\n",
-                partial.c_str(), partial.c_str(), (long long)id);
+    std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", partial.c_str(),
+                (long long)id);
     return a;
   }
   store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.numbers());

@@ -296,8 +296,8 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   csv.precision(8);
   md << "# Erosion analysis: " << sc.name << "\n\n";
   if (a.partial)
-    md << "**The partial series of a failed run, not a result.** The run stopped at " << a.partial_until
-       << " s of its " << sc.duration << " s: " << a.failure
+    md << "**The partial series of a failed run, not a result.** The run stopped at " << a.partial_until << " s of its "
+       << sc.duration << " s: " << a.failure
        << ". What follows reads the series up to there (FAILED.txt says what to change).\n\n";
   md << "Regime: **" << analysis::regime_name(a.regime.regime) << "** (confidence " << a.regime.confidence << ")\n\n"
      << "Evidence: " << a.regime.evidence << ".\n\n| quantity | value |\n|---|---|\n"

@@ -63,7 +63,7 @@ struct SinkholeAnalysis {
   // Read from a failed run's partial series (failed_partial/, see above); `failure` is FAILED.txt's reason.
   bool partial = false;
   std::string failure;
-  double partial_until = 0.0;  // s, the last row of the partial series
+  double partial_until = 0.0;                       // s, the last row of the partial series
   ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
   bool lambda_from_bonds() const { return bonds.available; }
   const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }

@@ -370,7 +370,8 @@ TEST_CASE("a failed run's partial series is read as such and not taken for its r
   CHECK(a.partial_until < s.duration);
   CHECK_THAT(log.str(), Catch::Contains("not a result"));
   // Its files go beside the partial series, headed as what they are; none lands where a result would.
-  CHECK_THAT(text(out / "failed_partial" / "analysis.md"), Catch::Contains("partial series of a failed run, not a result"));
+  CHECK_THAT(text(out / "failed_partial" / "analysis.md"),
+             Catch::Contains("partial series of a failed run, not a result"));
   CHECK_THAT(text(out / "failed_partial" / "analysis.csv"), Catch::Contains("partial_series_of_failed_run_until_s"));
   CHECK(fs::exists(out / "failed_partial" / "space_time_column.png"));
   CHECK_FALSE(fs::exists(out / "analysis.md"));

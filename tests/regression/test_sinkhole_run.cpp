@@ -300,15 +300,21 @@ TEST_CASE("a finished run continued from its final state to a longer duration is
   CHECK_FALSE(fs::exists(out / "checkpoint.bin"));
 }
 
-TEST_CASE("a continuation that goes unstable gives the folder back as the finished run left it",
-          "[regression][sinkhole][checkpoint]") {
-  // 30 kPa ramped in over 0.02 s at c = 10 m/s (allowed up to a compressibility error of 1): the cover holds
-  // for the first 0.004 s, then the flood reaches |u| > 0.4 in the lattice near step 730.
+// The demo flooded: 30 kPa ramped in over 0.02 s at c = 10 m/s (allowed up to a compressibility error of 1).
+// The cover holds for the first 0.004 s; then the flood reaches |u| > 0.4 in the lattice near step 730
+// (0.022 s), and the run fails there.
+scene::SinkholeScene flooded_demo(double duration) {
   scene::SinkholeScene s = short_demo(0.002);
   s.inlet_pressure = 30000.0;
   s.ramp_time = 0.02;
   s.limits.max_compressibility = 1.0;
-  s.duration = 0.004;
+  s.duration = duration;
+  return s;
+}
+
+TEST_CASE("a continuation that goes unstable gives the folder back as the finished run left it",
+          "[regression][sinkhole][checkpoint]") {
+  const scene::SinkholeScene s = flooded_demo(0.004);
   const fs::path out = fs::temp_directory_path() / "suffosion_test_failed_continuation";
   REQUIRE(run(s, out.filename().string()).status == "finished");
   std::map<std::string, std::string> before;  // every file of the finished run
@@ -351,13 +357,8 @@ TEST_CASE("a continuation that goes unstable gives the folder back as the finish
 
 TEST_CASE("a failed run's partial series is read as such and not taken for its result",
           "[regression][sinkhole][analysis]") {
-  // The flood of the test above, from the start: the run fails near step 730 (0.022 s), its series in
-  // failed_partial/.
-  scene::SinkholeScene s = short_demo(0.002);
-  s.inlet_pressure = 30000.0;
-  s.ramp_time = 0.02;
-  s.limits.max_compressibility = 1.0;
-  s.duration = 0.05;
+  // The flood from the start: the run fails near 0.022 s, its series in failed_partial/.
+  const scene::SinkholeScene s = flooded_demo(0.05);
   const fs::path out = fs::temp_directory_path() / "suffosion_test_failed_partial";
   REQUIRE(run(s, out.filename().string()).status == "failed");
   REQUIRE_FALSE(fs::exists(out / "timeseries.csv"));

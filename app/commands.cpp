@@ -71,8 +71,7 @@ namespace {
 data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
   data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
   if (a.partial) {
-    const std::string partial = (std::filesystem::path(dir) / "failed_partial").string();
-    std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", partial.c_str(),
+    std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", a.folder.c_str(),
                 (long long)id);
     return a;
   }
@@ -561,8 +560,7 @@ int analyse_run(const std::string& run, const std::string& store_path) {
     throw SceneError("RUN", "no run " + run + " in " + store.path(), "suffosion runs --store " + store.path() + " lists them");
   // a folder the store does not know: analysed, not stored
   const data::SinkholeAnalysis a = data::analyse_sinkhole_run(run, std::cout);
-  std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n",
-              a.partial ? (std::filesystem::path(run) / "failed_partial").string().c_str() : run.c_str(),
+  std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n", a.folder.c_str(),
               store.path().c_str());
   return 0;
 }

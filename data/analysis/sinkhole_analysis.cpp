@@ -204,6 +204,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
                     "change the scene as FAILED.txt says and run it again");
   }
   const fs::path dir = a.partial ? run / "failed_partial" : run;  // the series read, the analysis written
+  a.folder = dir.string();
 
   std::vector<std::string> q;
   std::vector<std::vector<double>> rows;

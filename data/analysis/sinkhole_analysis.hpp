@@ -64,6 +64,7 @@ struct SinkholeAnalysis {
   bool partial = false;
   std::string failure;
   double partial_until = 0.0;                       // s, the last row of the partial series
+  std::string folder;                               // where the analysis files went: the run's, or failed_partial/
   ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
   bool lambda_from_bonds() const { return bonds.available; }
   const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }

@@ -366,6 +366,7 @@ TEST_CASE("a failed run's partial series is read as such and not taken for its r
   std::ostringstream log;
   const data::SinkholeAnalysis a = data::analyse_sinkhole_run(out.string(), log);
   CHECK(a.partial);
+  CHECK(fs::equivalent(a.folder, out / "failed_partial"));
   CHECK_THAT(a.failure, Catch::Contains("step") && Catch::Contains("|u|"));
   CHECK(a.partial_until > 0.01);  // it read the series up to the failure, not its first rows only
   CHECK(a.partial_until < s.duration);

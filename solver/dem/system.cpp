@@ -38,6 +38,33 @@ double max_over_grains(std::ptrdiff_t n, F&& f) {
   return m;
 }
 
+// f(k) for the grains k < n, on the threads for a large system (each k written by one thread only).
+template <class F>
+void for_each_grain(std::ptrdiff_t n, F&& f) {
+  if (n >= parallel_grains) {
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t k = 0; k < n; ++k) f(std::size_t(k));
+  } else {
+    for (std::ptrdiff_t k = 0; k < n; ++k) f(std::size_t(k));
+  }
+}
+
+// The incidence lists of interactions a[p]-b[p] over n grains: begin[k] .. begin[k + 1] in inc are grain
+// k's, in interaction order (a fixed summation order); an entry e >= 0 is interaction e with k = b[e],
+// e < 0 is interaction -e-1 with k = a[-e-1].
+void build_incidence(std::size_t n, const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b,
+                     std::vector<std::int32_t>& begin, std::vector<std::int32_t>& inc) {
+  begin.assign(n + 1, 0);
+  for (std::size_t p = 0; p < a.size(); ++p) ++begin[std::size_t(a[p]) + 1], ++begin[std::size_t(b[p]) + 1];
+  for (std::size_t k = 0; k < n; ++k) begin[k + 1] += begin[k];
+  inc.assign(2 * a.size(), 0);
+  std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
+  for (std::size_t p = 0; p < a.size(); ++p) {
+    inc[std::size_t(fill[std::size_t(a[p])]++)] = -std::int32_t(p) - 1;
+    inc[std::size_t(fill[std::size_t(b[p])]++)] = std::int32_t(p);
+  }
+}
+
 // The two largest f(k) over the grains k < n (f is called once per grain), as max_over_grains does the
 // largest. The pair does not depend on the order the threads' candidates are merged in.
 template <class F>
@@ -166,13 +193,7 @@ std::size_t DemSystem::bond_contacts(double gap_fraction) {
                        "the bond stiffness makes the critical step " + show(dt_max) + " s, below the time step " +
                            show(config_.time_step) + " s",
                        "lower the bond normal stiffness or use a time step of at most " + show(dt_max) + " s");
-    bond_order_.resize(bonds_.size());
-    bond_keys_.resize(bonds_.size());
-    std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(bonds_.size());
-    for (std::size_t b = 0; b < bonds_.size(); ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
-    std::sort(keyed.begin(), keyed.end());
-    for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
-    set_bond_coefficients();
+    index_bonds();
     rebuild_neighbours();
     compute_forces(0.0);
   }
@@ -210,7 +231,20 @@ void DemSystem::index_pairs() {
   pair_fx_.assign(np, 0.0), pair_fy_.assign(np, 0.0), pair_ti_.assign(np, 0.0), pair_tj_.assign(np, 0.0);
   pair_fn_.assign(np, 0.0);
   build_wall_lists();
-  build_incidence();
+  build_incidence(g_.size(), pairs_.i, pairs_.j, inc_begin_, inc_);
+}
+
+void DemSystem::index_bonds() {
+  const std::size_t nb = bonds_.size();
+  std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(nb);
+  for (std::size_t b = 0; b < nb; ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
+  std::sort(keyed.begin(), keyed.end());
+  bond_keys_.resize(nb);
+  bond_order_.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
+  set_bond_coefficients();
+  build_incidence(g_.size(), bonds_.i, bonds_.j, bond_inc_begin_, bond_inc_);
+  bond_fx_.assign(nb, 0.0), bond_fy_.assign(nb, 0.0), bond_ti_.assign(nb, 0.0), bond_tj_.assign(nb, 0.0);
 }
 
 void DemSystem::build_wall_lists() {
@@ -218,15 +252,20 @@ void DemSystem::build_wall_lists() {
   // grain that touches a wall before then (distance < r) was closer than r + skin at the build.
   // A grain left out cannot be touching: its tangential spring is released, as compute_forces would do.
   const std::size_t n = g_.size(), nw = walls_.size();
-  wall_near_begin_.assign(n + 1, 0);
-  wall_near_.clear();
-  for (std::size_t k = 0; k < n; ++k) {
+  std::vector<std::uint8_t> near(n * nw);  // tested on the threads, listed in grain order after
+  for_each_grain(std::ptrdiff_t(n), [&](std::size_t k) {
     for (std::size_t w = 0; w < nw; ++w) {
       const auto [px, py] = nearest_point(walls_at_build_[w], x_at_build_[k], y_at_build_[k]);
       const double dx = x_at_build_[k] - px, dy = y_at_build_[k] - py, reach = g_.r[k] + skin_;
-      if (dx * dx + dy * dy < reach * reach) wall_near_.push_back(std::int32_t(w));
-      else wall_xi_[k * nw + w] = 0.0;
+      near[k * nw + w] = dx * dx + dy * dy < reach * reach;
+      if (!near[k * nw + w]) wall_xi_[k * nw + w] = 0.0;
     }
+  });
+  wall_near_begin_.assign(n + 1, 0);
+  wall_near_.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::size_t w = 0; w < nw; ++w)
+      if (near[k * nw + w]) wall_near_.push_back(std::int32_t(w));
     wall_near_begin_[k + 1] = std::int32_t(wall_near_.size());
   }
   wall_load_.assign(2 * wall_near_.size(), 0.0);
@@ -242,28 +281,6 @@ void DemSystem::set_bond_coefficients() {
     const double kr = bl.kr > 0.0 ? bl.kr : 0.5 * bl.kn * g_.r[i] * g_.r[j];  // default: a bond as wide as the grains
     bond_coef_[b] = {kr, 2.0 * bl.zeta * std::sqrt(m_star * bl.kn), 2.0 * bl.zeta * std::sqrt(m_star * bl.kt),
                      2.0 * bl.zeta * std::sqrt(I_star * kr)};
-  }
-}
-
-void DemSystem::build_incidence() {
-  const std::size_t n = g_.size();
-  auto build = [n](const std::vector<std::int32_t>& a, const std::vector<std::int32_t>& b,
-                   std::vector<std::int32_t>& begin, std::vector<std::int32_t>& inc) {
-    begin.assign(n + 1, 0);
-    for (std::size_t p = 0; p < a.size(); ++p) ++begin[std::size_t(a[p]) + 1], ++begin[std::size_t(b[p]) + 1];
-    for (std::size_t k = 0; k < n; ++k) begin[k + 1] += begin[k];
-    inc.assign(2 * a.size(), 0);
-    std::vector<std::int32_t> fill(begin.begin(), begin.end() - 1);
-    for (std::size_t p = 0; p < a.size(); ++p) {  // in pair order: a fixed summation order
-      inc[std::size_t(fill[std::size_t(a[p])]++)] = -std::int32_t(p) - 1;
-      inc[std::size_t(fill[std::size_t(b[p])]++)] = std::int32_t(p);
-    }
-  };
-  build(pairs_.i, pairs_.j, inc_begin_, inc_);
-  if (bonds_.size()) {
-    build(bonds_.i, bonds_.j, bond_inc_begin_, bond_inc_);
-    const std::size_t nb = bonds_.size();
-    bond_fx_.assign(nb, 0.0), bond_fy_.assign(nb, 0.0), bond_ti_.assign(nb, 0.0), bond_tj_.assign(nb, 0.0);
   }
 }
 
@@ -542,13 +559,7 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
     kept.broken[nb] = bonds_.broken[b];
   }
   bonds_ = std::move(kept);
-  std::vector<std::pair<std::uint64_t, std::int32_t>> keyed(bonds_.size());
-  for (std::size_t b = 0; b < bonds_.size(); ++b) keyed[b] = {pair_key(bonds_.i[b], bonds_.j[b]), std::int32_t(b)};
-  std::sort(keyed.begin(), keyed.end());
-  bond_keys_.resize(keyed.size());
-  bond_order_.resize(keyed.size());
-  for (std::size_t b = 0; b < keyed.size(); ++b) bond_keys_[b] = keyed[b].first, bond_order_[b] = keyed[b].second;
-  set_bond_coefficients();
+  index_bonds();
   // The pairs of the kept grains, renumbered, with their tangential springs (the numbering keeps the order,
   // so the list stays sorted by (i, j)), and their positions at the last build: the list is as complete as
   // it was, and is kept. (Until session 9 the list was dropped, and every removal released the tangential

@@ -104,12 +104,14 @@ class DemSystem {
  private:
   void rebuild_neighbours();
   // Everything that follows from the pair list (pairs_, pair_xi_) and the build positions: each pair's
-  // bond, the pairs' force slots, the wall lists and the incidence lists.
+  // bond, the pairs' force slots, the wall lists and the pairs' incidence lists.
   void index_pairs();
   // wall_near_ from the positions of the grains and walls at a neighbour build (x_at_build_, y_at_build_,
   // walls_at_build_); clears the tangential history of the walls left out.
   void build_wall_lists();
-  void build_incidence();
+  // Everything that follows from the bonds (bonds_): their sorted keys, coefficients, force slots and
+  // incidence lists. Called where the bonds change (made, or renumbered by a removal), not at a rebuild.
+  void index_bonds();
   void set_bond_coefficients();  // bond_coef_ of the present bonds
   void half_kick(std::size_t k, double half);
   // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the

@@ -2,7 +2,9 @@
 #include <omp.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <tuple>
 
@@ -183,27 +185,42 @@ TEST_CASE("the neighbour lists change no result: any skin gives the same bits", 
 
 TEST_CASE("the pair list holds exactly the pairs within reach, the same at 1 and 2 threads", "[regression][dem]") {
   // 1600 grains: above the size from which the build runs on the threads, each on its block of grains.
-  const Grains g = grid(40, 40, 1.02, 9);
-  const double skin = 0.2 * r0;
-  std::vector<std::pair<std::int32_t, std::int32_t>> expected;  // every pair, tested one by one
-  for (std::size_t i = 0; i < g.size(); ++i)
-    for (std::size_t j = i + 1; j < g.size(); ++j) {
-      const double dx = g.x[j] - g.x[i], dy = g.y[j] - g.y[i], reach = g.r[i] + g.r[j] + skin;
-      if (dx * dx + dy * dy < reach * reach) expected.emplace_back(std::int32_t(i), std::int32_t(j));
-    }
-  const int threads = omp_get_max_threads();
-  for (int t : {1, 2}) {
-    omp_set_num_threads(t);
-    const PairList pairs = build_pairs(g, skin);
-    INFO(t << " threads: " << pairs.size() << " pairs, " << expected.size() << " expected");
-    REQUIRE(pairs.size() == expected.size());
-    bool same = true;
-    for (std::size_t p = 0; p < pairs.size(); ++p)
-      same = same && pairs.i[p] == expected[p].first && pairs.j[p] == expected[p].second;
-    CHECK(same);
+  // Twice: a grid numbered row by row, and the same grains numbered at random (as a collapsing cover ends
+  // up: neighbours in space far apart in the list), 20 of them thrown far away (the grid of cells grows).
+  const Grains ordered = grid(40, 40, 1.02, 9);
+  Grains shuffled;
+  std::vector<std::size_t> order(ordered.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::mt19937_64 rng(4);
+  std::shuffle(order.begin(), order.end(), rng);
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    const std::size_t o = order[k];
+    const double away = k < 20 ? 1.0 + 0.01 * double(k) : 0.0;
+    shuffled.add(ordered.x[o] + away, ordered.y[o] - 0.5 * away, ordered.r[o], 2500.0);
   }
-  omp_set_num_threads(threads);
-  CHECK(expected.size() > g.size());  // a dense grid: most grains reach their right and upper neighbours
+  const double skin = 0.2 * r0;
+  for (const Grains* g : {&ordered, static_cast<const Grains*>(&shuffled)}) {
+    std::vector<std::pair<std::int32_t, std::int32_t>> expected;  // every pair, tested one by one
+    for (std::size_t i = 0; i < g->size(); ++i)
+      for (std::size_t j = i + 1; j < g->size(); ++j) {
+        const double dx = g->x[j] - g->x[i], dy = g->y[j] - g->y[i], reach = g->r[i] + g->r[j] + skin;
+        if (dx * dx + dy * dy < reach * reach) expected.emplace_back(std::int32_t(i), std::int32_t(j));
+      }
+    const int threads = omp_get_max_threads();
+    for (int t : {1, 2}) {
+      omp_set_num_threads(t);
+      const PairList pairs = build_pairs(*g, skin);
+      INFO((g == &ordered ? "ordered, " : "shuffled, ") << t << " threads: " << pairs.size() << " pairs, "
+                                                        << expected.size() << " expected");
+      REQUIRE(pairs.size() == expected.size());
+      bool same = true;
+      for (std::size_t p = 0; p < pairs.size(); ++p)
+        same = same && pairs.i[p] == expected[p].first && pairs.j[p] == expected[p].second;
+      CHECK(same);
+    }
+    omp_set_num_threads(threads);
+    CHECK(expected.size() > g->size());  // a dense grid: most grains reach their right and upper neighbours
+  }
 }
 
 TEST_CASE("deposition gives a dense 2D polydisperse packing", "[regression][dem]") {

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <memory>
 #include <ostream>
@@ -14,6 +15,7 @@
 
 #include "analysis/profiles.hpp"
 #include "core/checkpoint.hpp"
+#include "core/concurrent.hpp"
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "dem/stress.hpp"
@@ -135,27 +137,37 @@ class Outputs {
     const lbm::Lattice<T>* lat = m_.lattice();
     const dem::GrainStress stress = dem::grain_stress(dem);
     const FluidFields fluid = lat ? fluid_fields(*lat) : FluidFields{};
-    if (sc.write_png) {
-      io::View v;
-      v.x0 = 0.0, v.x1 = sc.length, v.y0 = 0.0, v.y1 = sc.total_height();
-      v.pixels_per_metre = std::min(4000.0, 1600.0 / sc.length);
-      io::write_force_network_png(path(numbered("force_network", frame_, "png")), dem, v);
-      io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v);
-      if (lat)
-        io::write_png(path(numbered("speed", frame_, "png")),
-                      io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0, fluid.vmax > 0 ? fluid.vmax : 1.0));
+    // The files are independent: written on the threads, the longest (the fluid's VTK file, about 19 MB in
+    // the paper's scene) first. A frame of that scene took 0.38 s serially, 0.16 s so (session 20).
+    std::vector<std::function<void()>> jobs;
+    const std::string gname = numbered("grains", frame_, "vtp"), fname = numbered("fluid", frame_, "vti");
+    if (sc.write_vtk && lat) {
+      const double dx = m_.units()->dx_si();
+      jobs.push_back([&, dx] {
+        io::write_vti(path(fname), io::ImageGrid{lat->nx(), lat->ny(), 0.5 * dx, 0.5 * dx, dx},
+                      {{"pressure_pa", 1, fluid.pressure}, {"velocity_m_s", 3, fluid.velocity}}, &fluid.solid);
+      });
     }
-    if (sc.write_vtk) {
-      const std::string gname = numbered("grains", frame_, "vtp");
-      io::write_vtp(path(gname), dem, stress);
+    io::View v;
+    v.x0 = 0.0, v.x1 = sc.length, v.y0 = 0.0, v.y1 = sc.total_height();
+    v.pixels_per_metre = std::min(4000.0, 1600.0 / sc.length);
+    if (sc.write_png) {
+      jobs.push_back([&] { io::write_force_network_png(path(numbered("force_network", frame_, "png")), dem, v); });
+      if (lat)
+        jobs.push_back([&] {
+          io::write_png(path(numbered("speed", frame_, "png")),
+                        io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0,
+                                         fluid.vmax > 0 ? fluid.vmax : 1.0));
+        });
+      jobs.push_back([&] { io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v); });
+    }
+    if (sc.write_vtk) jobs.push_back([&] { io::write_vtp(path(gname), dem, stress); });
+    run_concurrently(jobs);
+    if (sc.write_vtk) {  // the indices name only files that were written
       grains_pvd_.add(m_.time(), gname);
       grains_pvd_.write(path("grains.pvd"));
       run_pvd_.add(m_.time(), gname, 1);
       if (lat) {
-        const std::string fname = numbered("fluid", frame_, "vti");
-        const double dx = m_.units()->dx_si();
-        io::write_vti(path(fname), io::ImageGrid{lat->nx(), lat->ny(), 0.5 * dx, 0.5 * dx, dx},
-                      {{"pressure_pa", 1, fluid.pressure}, {"velocity_m_s", 3, fluid.velocity}}, &fluid.solid);
         fluid_pvd_.add(m_.time(), fname);
         fluid_pvd_.write(path("fluid.pvd"));
         run_pvd_.add(m_.time(), fname, 0);
@@ -198,6 +210,8 @@ class Outputs {
     const std::size_t n = std::size_t(lat.nx()) * std::size_t(lat.ny());
     FluidFields f;
     f.pressure.resize(n), f.velocity.assign(3 * n, 0.0f), f.speed.resize(n), f.solid.resize(n);
+    double vmax = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : vmax)
     for (int y = 0; y < lat.ny(); ++y)
       for (int x = 0; x < lat.nx(); ++x) {
         const std::size_t k = std::size_t(y) * std::size_t(lat.nx()) + std::size_t(x);
@@ -206,8 +220,9 @@ class Outputs {
         f.velocity[3 * k] = float(mo.ux * c), f.velocity[3 * k + 1] = float(mo.uy * c);
         f.speed[k] = float(std::hypot(mo.ux, mo.uy) * c);
         f.solid[k] = lat.is_solid(x, y);
-        f.vmax = std::max(f.vmax, double(f.speed[k]));
+        vmax = std::max(vmax, double(f.speed[k]));
       }
+    f.vmax = vmax;
     return f;
   }
 

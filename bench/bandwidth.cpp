@@ -3,7 +3,10 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "core/timer.hpp"
@@ -33,6 +36,40 @@ Bandwidth measure_bandwidth(int threads, double megabytes, int repeats) {
   volatile double sink = pa[n / 2];  // keep the results alive
   (void)sink;
   return best;
+}
+
+Latency measure_latency(int threads, double megabytes) {
+  constexpr std::size_t line = 64 / sizeof(std::uint64_t);  // 8 words a cache line; word 0 holds the next line
+  const auto lines = std::size_t(megabytes * 1024 * 1024 / 64);
+  // One cycle through every line in a random order (Sattolo's shuffle), per chain.
+  auto chain = [&](std::uint64_t seed) {
+    std::vector<std::uint64_t> next(lines);
+    std::iota(next.begin(), next.end(), std::uint64_t(0));
+    std::mt19937_64 rng(seed);
+    for (std::size_t k = lines - 1; k > 0; --k) std::swap(next[k], next[std::uniform_int_distribution<std::size_t>(0, k - 1)(rng)]);
+    std::unique_ptr<std::uint64_t[]> mem(new std::uint64_t[lines * line]());
+    for (std::size_t k = 0; k < lines; ++k) mem[k * line] = next[k] * line;
+    return mem;
+  };
+  const std::size_t loads = std::min<std::size_t>(lines, 2'000'000);
+  auto chase = [&](const std::uint64_t* mem) {
+    std::uint64_t at = 0;
+    Stopwatch t;
+    for (std::size_t k = 0; k < loads; ++k) at = mem[at];
+    const double ns = 1e9 * t.seconds() / double(loads);
+    volatile std::uint64_t sink = at;  // keep the chain alive
+    (void)sink;
+    return ns;
+  };
+  std::vector<std::unique_ptr<std::uint64_t[]>> chains;
+  for (int c = 0; c < std::max(1, threads); ++c) chains.push_back(chain(std::uint64_t(c) + 1));
+  Latency out;
+  out.one_thread_ns = chase(chains[0].get());
+  std::vector<double> each(chains.size());
+#pragma omp parallel for num_threads(threads) schedule(static, 1)
+  for (int c = 0; c < int(chains.size()); ++c) each[std::size_t(c)] = chase(chains[std::size_t(c)].get());
+  out.loaded_ns = *std::max_element(each.begin(), each.end());
+  return out;
 }
 
 }  // namespace suffosion::bench

@@ -13,4 +13,14 @@ struct Bandwidth {
 // Best of `repeats` passes over arrays of `megabytes` each, with `threads` OpenMP threads.
 Bandwidth measure_bandwidth(int threads, double megabytes = 256.0, int repeats = 10);
 
+// This machine's memory latency: ns per load of a chain of dependent loads, one per cache line, visiting the
+// lines of `megabytes` in a random cycle (far beyond the caches and the prefetchers' reach), on one thread
+// and with `threads` threads each on its own chain at once. What bounds work that reads scattered cold
+// lines one after another, as the coupling's mapping and topology do after a sweep has flushed the caches.
+struct Latency {
+  double one_thread_ns = 0.0;
+  double loaded_ns = 0.0;  // each of `threads` chains at once
+};
+Latency measure_latency(int threads, double megabytes = 256.0);
+
 }  // namespace suffosion::bench

@@ -81,6 +81,7 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   const double fixed_mask = clock.seconds() / steps;
   // The machine's limit in this run: the sweep moves 2 x 9 values per swept node (AA pattern, in place).
   const bench::Bandwidth bw = bench::measure_bandwidth(threads);
+  const bench::Latency lat = bench::measure_latency(threads);
   const double bytes_per_node = 18.0 * sizeof(T);
   const double roofline_step = double(swept) * bytes_per_node / (bw.in_place_gb_s * 1e9);
   const double per_second = 1.0 / dt_si;
@@ -106,6 +107,9 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
               "roofline %.3f ms (%.0f B per swept node), the step at %.0f %% of it\n",
               bw.in_place_gb_s, bw.triad_gb_s, threads, 1e3 * roofline_step, bytes_per_node,
               100.0 * roofline_step / fluid_only);
+  std::printf("and its memory latency %.0f ns a dependent load (%.0f ns with %d threads each on its own chain): what "
+              "bounds the mapping's and the topology's cold loads\n",
+              lat.one_thread_ns, lat.loaded_ns, threads);
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(opt.json_path);
@@ -120,6 +124,7 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
      << ", \"repainted_per_step\": " << t.repainted / steps
      << ", \"dem_steps_per_neighbour_rebuild\": " << dem_steps_per_rebuild
      << ",\n  \"in_place_gb_s\": " << bw.in_place_gb_s << ", \"triad_gb_s\": " << bw.triad_gb_s
+     << ", \"latency_ns\": " << lat.one_thread_ns << ", \"latency_loaded_ns\": " << lat.loaded_ns
      << ", \"swept_nodes\": " << swept << ", \"fluid_only_roofline_fraction\": " << roofline_step / fluid_only
      << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled
      << "\n}\n";

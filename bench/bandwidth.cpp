@@ -46,7 +46,8 @@ Latency measure_latency(int threads, double megabytes) {
     std::vector<std::uint64_t> next(lines);
     std::iota(next.begin(), next.end(), std::uint64_t(0));
     std::mt19937_64 rng(seed);
-    for (std::size_t k = lines - 1; k > 0; --k) std::swap(next[k], next[std::uniform_int_distribution<std::size_t>(0, k - 1)(rng)]);
+    for (std::size_t k = lines - 1; k > 0; --k)
+      std::swap(next[k], next[std::uniform_int_distribution<std::size_t>(0, k - 1)(rng)]);
     std::unique_ptr<std::uint64_t[]> mem(new std::uint64_t[lines * line]());
     for (std::size_t k = 0; k < lines; ++k) mem[k * line] = next[k] * line;
     return mem;

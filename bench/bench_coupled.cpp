@@ -107,9 +107,10 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
               "roofline %.3f ms (%.0f B per swept node), the step at %.0f %% of it\n",
               bw.in_place_gb_s, bw.triad_gb_s, threads, 1e3 * roofline_step, bytes_per_node,
               100.0 * roofline_step / fluid_only);
-  std::printf("and its memory latency %.0f ns a dependent load (%.0f ns with %d threads each on its own chain): what "
-              "bounds the mapping's and the topology's cold loads\n",
-              lat.one_thread_ns, lat.loaded_ns, threads);
+  std::printf(
+      "and its memory latency %.0f ns a dependent load (%.0f ns with %d threads each on its own chain): what "
+      "bounds the mapping's and the topology's cold loads\n",
+      lat.one_thread_ns, lat.loaded_ns, threads);
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(opt.json_path);

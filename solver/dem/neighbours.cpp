@@ -53,11 +53,11 @@ PairList build_pairs(const Grains& g, double skin) {
       for (std::size_t jy = iy == 0 ? 0 : iy - 1; jy <= std::min(cy - 1, iy + 1); ++jy) {
         const std::uint32_t s0 = start[jy * cx + jx0], s1 = start[jy * cx + jx1 + 1];
         if (keys.size() < used + (s1 - s0)) keys.resize(2 * (used + (s1 - s0)));
-        std::uint64_t* slot = keys.data();
+        std::uint64_t* dst = keys.data();
         for (std::uint32_t s = s0; s < s1; ++s) {
           const std::uint32_t m = order[s];
           const double dx = slot_x[s] - xk, dy = slot_y[s] - yk, reach = rk + slot_r[s] + skin;
-          slot[used] = (std::uint64_t(k) << 32) | m;
+          dst[used] = (std::uint64_t(k) << 32) | m;
           used += std::size_t((m > k) & (dx * dx + dy * dy < reach * reach));
         }
       }

@@ -155,11 +155,12 @@ class Outputs {
       jobs.push_back([&] { io::write_force_network_png(path(numbered("force_network", frame_, "png")), dem, v); });
       if (lat)
         jobs.push_back([&] {
-          io::write_png(path(numbered("speed", frame_, "png")),
-                        io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0,
-                                         fluid.vmax > 0 ? fluid.vmax : 1.0));
+          io::write_png(
+              path(numbered("speed", frame_, "png")),
+              io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0, fluid.vmax > 0 ? fluid.vmax : 1.0));
         });
-      jobs.push_back([&] { io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v); });
+      jobs.push_back(
+          [&] { io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v); });
     }
     if (sc.write_vtk) jobs.push_back([&] { io::write_vtp(path(gname), dem, stress); });
     run_concurrently(jobs);

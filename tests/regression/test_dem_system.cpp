@@ -1,8 +1,8 @@
 // The DEM system as a whole: invariants, reproducibility, deposition, and the extreme cases of issue 3.
 #include <omp.h>
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -210,8 +210,8 @@ TEST_CASE("the pair list holds exactly the pairs within reach, the same at 1 and
     for (int t : {1, 2}) {
       omp_set_num_threads(t);
       const PairList pairs = build_pairs(*g, skin);
-      INFO((g == &ordered ? "ordered, " : "shuffled, ") << t << " threads: " << pairs.size() << " pairs, "
-                                                        << expected.size() << " expected");
+      INFO((g == &ordered ? "ordered, " : "shuffled, ")
+           << t << " threads: " << pairs.size() << " pairs, " << expected.size() << " expected");
       REQUIRE(pairs.size() == expected.size());
       bool same = true;
       for (std::size_t p = 0; p < pairs.size(); ++p)

@@ -299,6 +299,24 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
     const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, continues || resumes);
     out.status = r.status, out.message = r.message;
     out.member.wall_s = r.wall_s;
+    if (continues && r.status == "failed") {
+      // The folder is the finished run's again (the run layer gave it back): that result counts, said so.
+      const double before = stored_scene(store, *last).duration;
+      std::string& note = out.member.shorter_run;  // appended piece by piece (GCC 12's -Wrestrict on + chains)
+      note = "to ";
+      note += data::report_number(before);
+      note += " s (run " + std::to_string(last->id) + "); its continuation to ";
+      note += data::report_number(s.duration);
+      note += " s (run " + std::to_string(id) + ") failed at ";
+      note += data::report_number(r.simulated);
+      note += " s: ";
+      note += r.message.substr(0, r.message.find('\n'));
+      std::cout << "seed " << s.seed << ": the continuation failed; run " << last->id << " to "
+                << data::report_number(before) << " s counts" << std::endl;
+      id = last->id;
+      out.status = "finished";
+      out.member.wall_s = last->wall_s;
+    }
   }
   const std::map<std::string, double> results = store.results(id);
   auto result = [&](const char* key) {

@@ -109,6 +109,13 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
      << " |\n| t0 | " << spread_text(summary.t0, "s") << " |\n| lambda at t0 | " << spread_text(summary.lambda, "m")
      << (summary.lambda.count ? " = " + report_number(summary.lambda.mean / cover_height, 3) + " H" : std::string())
      << " |\n| eroded mass at the end | " << spread_text(summary.eroded_mass, "kg/m") << " |\n";
+  bool shorter = false;
+  for (const EnsembleMember& m : members)
+    if (!m.shorter_run.empty()) {
+      if (!shorter) md << "\nCounted from a shorter run (the continuation failed; its folder holds that run and FAILED.txt):\n\n";
+      shorter = true;
+      md << "- seed " << m.seed << ": " << m.shorter_run << "\n";
+    }
   if (!failed.empty()) {
     md << "\nLeft out, the run failed (its folder holds FAILED.txt):\n\n";
     for (const std::string& f : failed) md << "- " << f << "\n";

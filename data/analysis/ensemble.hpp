@@ -27,6 +27,10 @@ struct EnsembleMember {
   // Of the calls with one of the rule's numbers moved (SinkholeAnalysis::rule_sensitivity), how many give
   // `regime`; 0 of 0 for a run not analysed.
   std::size_t variants_agreeing = 0, variants = 0;
+  // Empty, or why the member is a shorter run than asked: its continuation to the asked run.duration failed,
+  // which gives the folder back as the finished run left it, and that run's result counts (a collapse
+  // already seen stays a collapse). The report lists these beside the table.
+  std::string shorter_run;
 };
 
 // Mean, sample standard deviation (0 for one value) and range of the values that are not NaN.

@@ -242,6 +242,37 @@ TEST_CASE("after a continuation that failed the folder is the finished run's aga
   CHECK(lines_of(dir / "demo" / "timeseries.csv").size() > first_series.size());
 }
 
+TEST_CASE("an ensemble whose continuation of a finished seed fails counts that seed's finished run and says so",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_ensemble_failed_continuation";
+  fs::remove_all(dir);
+  // The flood of the test above: the cover holds to 0.004 s, then the run goes unstable before 0.05 s.
+  const std::string args = "ensemble " + std::string(SUFFOSION_SOURCE_DIR) +
+                           "/data/scenes/demo_sinkhole.toml --set fluid.inlet_pressure=30000 "
+                           "--set lattice.max_compressibility=1 --set fluid.ramp_time=0.02 --seeds 1 --out " +
+                           (dir / "e").string();
+  REQUIRE(run(args + " --set run.duration=0.004").code == 0);
+  auto text = [](const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::vector<std::string> finished = lines_of(dir / "e" / "ensemble.csv");
+  REQUIRE(finished.size() == 2);
+
+  const Outcome longer = run(args + " --set run.duration=0.05");
+  CHECK(longer.code == 0);  // nothing left out: the seed has a finished result
+  CHECK_THAT(longer.output, Catch::Contains("the continuation failed; run 1 to 0.004 s counts") &&
+                                !Catch::Contains("failed, left out"));
+  const std::vector<std::string> counted = lines_of(dir / "e" / "ensemble.csv");
+  REQUIRE(counted.size() == 2);
+  CHECK(counted[1].substr(0, counted[1].rfind(',')) == finished[1].substr(0, finished[1].rfind(',')));
+  CHECK_THAT(text(dir / "e" / "ensemble.md"),
+             Catch::Contains("Counted from a shorter run") && Catch::Contains("to 0.004 s (run 1)") &&
+                 Catch::Contains("exceeded the hard limit") && !Catch::Contains("Left out"));
+}
+
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
           "[regression][cli][sinkhole]") {
   const std::string out = (std::filesystem::temp_directory_path() / "suffosion_ladder.txt").string();

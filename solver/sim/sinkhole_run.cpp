@@ -501,6 +501,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     io::write_file_atomic(path("FAILED.txt"), failed);
     log << "run failed: " << result.message << "\n";
     result.steps = model.steps();
+    result.simulated = model.time();
     result.wall_s = wall();
     return result;
   } catch (...) {  // an error that is not the run's own (a full disk): a continuation still gives the run back

@@ -37,7 +37,7 @@ struct OutputTiming {
 struct SinkholeRunResult {
   std::string status, message;  // finished, failed or interrupted
   std::int64_t steps = 0;
-  double simulated = 0.0, wall_s = 0.0;
+  double simulated = 0.0, wall_s = 0.0;  // s; a failed run: the time it failed at
   std::size_t grains_initial = 0, grains_final = 0, bonds_initial = 0, bonds_broken = 0;
   double eroded_mass = 0.0;       // kg/m
   double surface_initial = 0.0, surface_final = 0.0;  // m above the floor, over the orifice zone

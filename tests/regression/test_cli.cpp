@@ -270,7 +270,8 @@ TEST_CASE("an ensemble whose continuation of a finished seed fails counts that s
   CHECK(counted[1].substr(0, counted[1].rfind(',')) == finished[1].substr(0, finished[1].rfind(',')));
   CHECK_THAT(text(dir / "e" / "ensemble.md"),
              Catch::Contains("Counted from a shorter run") && Catch::Contains("to 0.004 s (run 1)") &&
-                 Catch::Contains("exceeded the hard limit") && !Catch::Contains("Left out"));
+                 Catch::Contains("exceeded the hard limit") && !Catch::Contains("Left out") &&
+                 !Catch::Contains("failed at 0 s"));  // the time it failed at, after the 0.004 s it went on from
 }
 
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",

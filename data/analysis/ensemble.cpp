@@ -112,7 +112,8 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
   bool shorter = false;
   for (const EnsembleMember& m : members)
     if (!m.shorter_run.empty()) {
-      if (!shorter) md << "\nCounted from a shorter run (the continuation failed; its folder holds that run and FAILED.txt):\n\n";
+      if (!shorter)
+        md << "\nCounted from a shorter run (the continuation failed; its folder holds that run and FAILED.txt):\n\n";
       shorter = true;
       md << "- seed " << m.seed << ": " << m.shorter_run << "\n";
     }

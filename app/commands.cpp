@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <sstream>
 
 #include "analysis/ensemble.hpp"
@@ -101,6 +102,19 @@ const data::RunRow* last_run_in(const data::ResultsStore& store, const std::vect
         !(row.status == "failed" && store.results(row.id).count("continues_run")))
       last = &row;
   return last;
+}
+
+// Run `row` failed continuing `holder`, which its folder holds again, and no run went there after it: its
+// partial series are still that folder's failed_partial/.
+bool is_failed_continuation_of(const data::ResultsStore& store, const std::vector<data::RunRow>& rows,
+                               const data::RunRow& row, const data::RunRow& holder) {
+  const std::map<std::string, double> results = store.results(row.id);
+  const auto from = results.find("continues_run");
+  if (row.status != "failed" || from == results.end() || std::llround(from->second) != holder.id) return false;
+  std::error_code ec;
+  for (const auto& later : rows)
+    if (later.id > row.id && std::filesystem::equivalent(later.out_dir, row.out_dir, ec)) return false;
+  return std::filesystem::exists(std::filesystem::path(row.out_dir) / "failed_partial" / "timeseries.csv");
 }
 
 // The first line where two texts differ, quoted from both, for a message; empty when they are equal.
@@ -564,6 +578,16 @@ int analyse_run(const std::string& run, const std::string& store_path) {
           "give the id of a sinkhole run (suffosion runs lists them)");
     // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
     const data::RunRow* holder = last_run_in(store, rows, row->out_dir);
+    if (holder && holder->id != row->id && is_failed_continuation_of(store, rows, *row, *holder)) {
+      // It gave the folder back to the run it continued; its own series are in failed_partial/ until the
+      // folder's next run: read as a failed run's are, nothing stored.
+      std::cout << "run " << row->id << " (" << row->name << ", the failed continuation of run " << holder->id
+                << ") in " << row->out_dir << "\n";
+      const data::SinkholeAnalysis a = data::analyse_sinkhole_run(row->out_dir, std::cout, true);
+      std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", a.folder.c_str(),
+                  (long long)row->id);
+      return 0;
+    }
     if (holder && holder->id != row->id)
       throw SceneError("RUN",
                        "the folder " + row->out_dir + " of run " + std::to_string(row->id) + " now holds run " +

@@ -185,15 +185,16 @@ std::string width_text(const analysis::Width& w) {
 
 }  // namespace
 
-SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log) {
+SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log, bool failed_continuation) {
   const fs::path run(run_dir);
-  const scene::SinkholeScene sc =
-      scene::read_sinkhole_scene(read_text(run / "scene.resolved.toml"), (run / "scene.resolved.toml").string());
+  // A failed continuation's own scene (its longer run.duration) is in failed_partial/ with its series.
+  const fs::path scene_file = (failed_continuation ? run / "failed_partial" : run) / "scene.resolved.toml";
+  const scene::SinkholeScene sc = scene::read_sinkhole_scene(read_text(scene_file), scene_file.string());
   SinkholeAnalysis a;
   a.cover_height = sc.height;
   a.grain_diameter = 2.0 * sc.mean_radius;
   // The folder of a failed run: its series, if it wrote any, are in failed_partial/ (the header above).
-  a.partial = !fs::exists(run / "timeseries.csv") && fs::exists(run / "FAILED.txt");
+  a.partial = failed_continuation || (!fs::exists(run / "timeseries.csv") && fs::exists(run / "FAILED.txt"));
   if (a.partial) {
     const std::string report = read_text(run / "FAILED.txt");
     const std::size_t first = report.find('\n') + 1;  // after "This run failed; ..."

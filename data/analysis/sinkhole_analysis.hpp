@@ -77,7 +77,9 @@ struct SinkholeAnalysis {
   std::map<std::string, double> numbers() const;    // for the results store: t0_s, lambda_m, ...
 };
 
-// Throws IoError (file, fix) when a file the analysis needs is missing or malformed.
-SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log);
+// Throws IoError (file, fix) when a file the analysis needs is missing or malformed. failed_continuation:
+// read the partial series that a failed continuation left in failed_partial/ (the folder itself holds the
+// finished run it continued, given back; its FAILED.txt says why the continuation stopped).
+SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log, bool failed_continuation = false);
 
 }  // namespace suffosion::data

@@ -234,6 +234,12 @@ TEST_CASE("after a continuation that failed the folder is the finished run's aga
   CHECK_THAT(failed.output, Catch::Contains("run 2") && Catch::Contains("exceeded the hard limit"));
   CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
   CHECK_THAT(run("runs" + store).output, Catch::Contains("failed") && Catch::Contains("continues run 1"));
+  // The failed continuation's own partial series, in failed_partial/, are read as a failed run's are.
+  const Outcome partial = run("analyse 2" + store);
+  CHECK(partial.code == 0);
+  CHECK_THAT(partial.output, Catch::Contains("the failed continuation of run 1") && Catch::Contains("not stored"));
+  CHECK(fs::exists(dir / "demo" / "failed_partial" / "analysis.md"));
+  CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
   // The folder holds run 1 again: it is analysed, and continued (as run 3) to a duration short of the failure.
   CHECK(run("analyse 1" + store).code == 0);
   const Outcome shorter = run("run " + scene + " --set run.duration=0.008 --resume" + into);

@@ -197,7 +197,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   a.partial = failed_continuation || (!fs::exists(run / "timeseries.csv") && fs::exists(run / "FAILED.txt"));
   if (a.partial) {
     const std::string report = read_text(run / "FAILED.txt");
-    const std::size_t first = report.find('\n') + 1;  // after "This run failed; ..."
+    const std::size_t first = report.find('\n') + 1;  // after "This run failed; ..." or "The continuation ..."
     a.failure = report.substr(first, report.find('\n', first) - first);
     if (!fs::exists(run / "failed_partial" / "timeseries.csv"))
       throw IoError((run / "FAILED.txt").string(),

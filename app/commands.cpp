@@ -270,6 +270,35 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   return r.status == "finished" ? 0 : 5;
 }
 
+// What the partial series of a failed continuation in `dir` (its failed_partial/) read, for the ensemble's
+// note on that seed: "; its partial series (not a result): dropout (0.9), t0 2.141 s, lambda 0.192 m", or
+// why they could not be read. The collapse that made the run fail often shows there (README, session 20).
+std::string partial_call(const std::string& dir) {
+  std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
+  std::string call = "; its partial series (not a result, not stored): ";
+  try {
+    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, discarded, true);
+    call += analysis::regime_name(a.regime.regime);
+    call += " (" + data::report_number(a.regime.confidence, 2) + ")";
+    if (a.regime.onset.found) {
+      call += ", t0 ";
+      call += data::report_number(a.regime.onset.t0);
+      call += " s";
+    }
+    if (std::isfinite(a.lambda_width())) {
+      call += ", lambda ";
+      call += data::report_number(a.lambda_width());
+      call += " m";
+    }
+    call += " (" + a.folder + "/analysis.md)";
+  } catch (const std::exception& e) {
+    call += "not read (";
+    call += e.what();
+    call += ")";
+  }
+  return call;
+}
+
 // One seed of an ensemble in `dir`: a finished run of the same scene there is kept (an ensemble run again
 // goes on where it stopped), one of a shorter run.duration is continued from its final state, an
 // interrupted or killed one with its checkpoint is resumed, any other run of this scene there (failed, or
@@ -325,6 +354,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
       note += data::report_number(r.simulated);
       note += " s: ";
       note += r.message.substr(0, r.message.find('\n'));
+      note += partial_call(dir);
       std::cout << "seed " << s.seed << ": the continuation failed; run " << last->id << " to "
                 << data::report_number(before) << " s counts" << std::endl;
       id = last->id;

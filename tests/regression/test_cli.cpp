@@ -277,6 +277,8 @@ TEST_CASE("an ensemble whose continuation of a finished seed fails counts that s
   CHECK_THAT(text(dir / "e" / "ensemble.md"),
              Catch::Contains("Counted from a shorter run") && Catch::Contains("to 0.004 s (run 1)") &&
                  Catch::Contains("exceeded the hard limit") && !Catch::Contains("Left out") &&
+                 Catch::Contains("its partial series (not a result, not stored): ") &&
+                 Catch::Contains("failed_partial/analysis.md") &&
                  !Catch::Contains("failed at 0 s"));  // the time it failed at, after the 0.004 s it went on from
 }
 

@@ -76,7 +76,8 @@ data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t
                 (long long)id);
     return a;
   }
-  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.numbers());
+  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.regime.decided_by,
+                     a.numbers());
   std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
   return a;
 }
@@ -375,6 +376,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
   const data::SinkholeAnalysis a = analyse_and_store(store, id, dir);
   m.regime = a.regime.regime;
   m.confidence = a.regime.confidence;
+  m.decided_by = a.regime.decided_by;
   m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
   m.lambda = a.lambda_width();
   m.variants_agreeing = a.variants_agreeing();
@@ -649,6 +651,10 @@ int list_runs(const std::string& store_path) {
     const std::string regime = store.regime(r.id);
     std::string notes =
         continues == results.end() ? "" : "continues run " + std::to_string(std::llround(continues->second));
+    if (const std::string line = store.decided_by(r.id); !line.empty()) {
+      if (!notes.empty()) notes += "; ";
+      notes += "the rule's line: " + line;
+    }
     if (!r.reason.empty()) {
       if (!notes.empty()) notes += "; ";
       notes += r.reason.substr(0, 60);

@@ -29,6 +29,7 @@ EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members) {
   std::vector<double> t0, lambda, eroded;
   for (const EnsembleMember& m : members) {
     s.count[int(m.regime)] += 1;
+    s.lines[m.decided_by.empty() ? "not analysed" : m.decided_by] += 1;
     t0.push_back(m.t0);
     lambda.push_back(m.lambda);
     eroded.push_back(m.eroded_mass);
@@ -74,11 +75,12 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
                            const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
                            const std::vector<std::string>& failed) {
   std::ostringstream csv;
-  csv << "seed,grains,regime,confidence,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,rule_variants_agreeing,"
-         "rule_variants,wall_s\n";
+  csv << "seed,grains,regime,confidence,decided_by,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,"
+         "rule_variants_agreeing,rule_variants,wall_s\n";
   csv << std::setprecision(8);
-  for (const EnsembleMember& m : members)
-    csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << "," << m.t0
+  for (const EnsembleMember& m : members)  // decided_by has no commas (RegimeCall::decided_by)
+    csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << ","
+        << m.decided_by << "," << m.t0
         << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << "," << m.variants_agreeing
         << "," << m.variants << "," << m.wall_s << "\n";
   io::write_file_atomic(dir + "/ensemble.csv", csv.str());
@@ -88,12 +90,12 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
      << "The same scene on the packings of seeds " << (members.empty() ? 0 : members.front().seed) << " to "
      << (members.empty() ? 0 : members.back().seed)
      << " (sample.seed), each run analysed as `suffosion run` does (its folder seed_N holds analysis.md).\n\n"
-     << "| seed | grains | regime | confidence | the same with the rule's numbers moved | t0 (s) | lambda (m) | "
-        "lambda / H | eroded (kg/m) | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| seed | grains | regime | confidence | the rule's line | the same with the rule's numbers moved | t0 (s) "
+        "| lambda (m) | lambda / H | eroded (kg/m) | wall (s) |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const EnsembleMember& m : members)
     md << "| " << m.seed << " | " << m.grains << " | " << analysis::regime_name(m.regime) << " | "
-       << report_number(m.confidence, 2) << " | "
+       << report_number(m.confidence, 2) << " | " << m.decided_by << " | "
        << (m.variants ? std::to_string(m.variants_agreeing) + " of " + std::to_string(m.variants) : std::string("-"))
        << " | " << report_number(m.t0) << " | " << report_number(m.lambda) << " | "
        << report_number(m.lambda / cover_height, 3) << " | " << report_number(m.eroded_mass) << " | "
@@ -101,6 +103,12 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
   md << "\n| summary | |\n|---|---|\n| runs per regime | ";
   for (int r = 0; r < 4; ++r)
     md << (r ? ", " : "") << analysis::regime_name(analysis::Regime(r)) << " " << summary.count[r];
+  md << " |\n| runs per line of the rule | ";
+  bool first_line = true;
+  for (const auto& [line, count] : summary.lines) {
+    md << (first_line ? "" : ", ") << line << " " << count;
+    first_line = false;
+  }
   md << " |\n| majority (more than half of the runs) | "
      << (summary.majority == analysis::Regime::undecided
              ? std::string("none: the packings disagree, or most runs are undecided")

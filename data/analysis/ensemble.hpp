@@ -7,6 +7,7 @@
 // regime, the regime of a strict majority, and t0 and lambda over the runs that have them.
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct EnsembleMember {
   std::size_t grains = 0;  // of the packing, before any erosion
   analysis::Regime regime = analysis::Regime::undecided;
   double confidence = 0.0;
+  std::string decided_by;  // the line of the rule that made the call (analysis::RegimeCall::decided_by)
   double t0 = NAN;      // s; NaN: the surface did not cave in
   double lambda = NAN;  // m, at t0; NaN: no t0, or no zone over the threshold
   double eroded_mass = 0.0;  // kg/m at the end
@@ -50,6 +52,7 @@ struct EnsembleSummary {
   // undecided runs are the majority.
   analysis::Regime majority = analysis::Regime::undecided;
   double majority_share = 0.0;  // fraction of the runs in the majority regime (0 when split)
+  std::map<std::string, std::size_t> lines;  // runs per line of the rule that made the call (decided_by)
   SpreadOf t0, lambda, eroded_mass;
 };
 

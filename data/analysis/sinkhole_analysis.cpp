@@ -301,7 +301,8 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     md << "**The partial series of a failed run, not a result.** The run stopped at " << a.partial_until << " s of its "
        << sc.duration << " s: " << a.failure
        << ". What follows reads the series up to there (FAILED.txt says what to change).\n\n";
-  md << "Regime: **" << analysis::regime_name(a.regime.regime) << "** (confidence " << a.regime.confidence << ")\n\n"
+  md << "Regime: **" << analysis::regime_name(a.regime.regime) << "** (confidence " << a.regime.confidence
+     << "; the rule's line: " << a.regime.decided_by << ")\n\n"
      << "Evidence: " << a.regime.evidence << ".\n\n| quantity | value |\n|---|---|\n"
      << "| cover H, grain diameter d | " << sc.height << " m, " << a.grain_diameter << " m |\n";
   if (a.regime.onset.found) md << "| t0 (surface down by 0.5 d) | " << a.regime.onset.t0 << " s |\n";
@@ -355,7 +356,8 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   if (a.partial)
     log << "the run failed (" << a.failure << "); its partial series to " << a.partial_until
         << " s, read (not a result):\n";
-  log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << "): "
+  log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << ", "
+      << a.regime.decided_by << "): "
       << a.regime.evidence << "\n";
   log << "the same regime with each of the rule's numbers moved: " << a.variants_agreeing() << " of "
       << a.rule_sensitivity.size();

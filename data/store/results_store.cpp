@@ -98,8 +98,16 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
     CREATE INDEX IF NOT EXISTS timeseries_run ON timeseries (run_id, quantity, time_s);
     CREATE TABLE IF NOT EXISTS analyses (
       run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, confidence REAL,
-      evidence TEXT, analysed TEXT NOT NULL);
+      evidence TEXT, analysed TEXT NOT NULL, decided_by TEXT);
   )sql");
+  // Stores made before session 21 lack decided_by: added, NULL for their analyses until a run is analysed
+  // again (suffosion analyse).
+  bool has_decided_by = false;
+  {  // finalized before the ALTER TABLE
+    Statement columns(db_, "PRAGMA table_info(analyses)", path_);
+    while (columns.step() == SQLITE_ROW) has_decided_by = has_decided_by || columns.column_text(1) == "decided_by";
+  }
+  if (!has_decided_by) exec("ALTER TABLE analyses ADD COLUMN decided_by TEXT;");
 }
 
 ResultsStore::~ResultsStore() { sqlite3_close(db_); }
@@ -180,12 +188,14 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
 }
 
 void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, double confidence,
-                                const std::string& evidence, const std::map<std::string, double>& numbers) {
+                                const std::string& evidence, const std::string& decided_by,
+                                const std::map<std::string, double>& numbers) {
   transaction([&] {
     Statement s(db_,
-                "INSERT OR REPLACE INTO analyses (run_id, regime, confidence, evidence, analysed) VALUES (?, ?, ?, ?, ?)",
+                "INSERT OR REPLACE INTO analyses (run_id, regime, confidence, evidence, analysed, decided_by) "
+                "VALUES (?, ?, ?, ?, ?, ?)",
                 path_);
-    s.integer(1, id).text(2, regime).real(3, confidence).text(4, evidence).text(5, now_utc());
+    s.integer(1, id).text(2, regime).real(3, confidence).text(4, evidence).text(5, now_utc()).text(6, decided_by);
     if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
     put_results(id, numbers);
   });
@@ -205,6 +215,12 @@ std::string ResultsStore::scene(std::int64_t id) const {
 
 std::string ResultsStore::regime(std::int64_t id) const {
   Statement s(db_, "SELECT regime FROM analyses WHERE run_id = ?", path_);
+  s.integer(1, id);
+  return s.step() == SQLITE_ROW ? s.column_text(0) : "";
+}
+
+std::string ResultsStore::decided_by(std::int64_t id) const {
+  Statement s(db_, "SELECT COALESCE(decided_by, '') FROM analyses WHERE run_id = ?", path_);
   s.integer(1, id);
   return s.step() == SQLITE_ROW ? s.column_text(0) : "";
 }

@@ -41,11 +41,14 @@ class ResultsStore {
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 
-  // The erosion analysis of a run (issue 5): its regime, confidence and evidence, and its numbers (t0_s,
-  // lambda_m, ...) among the run's results; a second analysis replaces the first.
+  // The erosion analysis of a run (issue 5): its regime, confidence, evidence and the line of the rule that
+  // decided (analysis::RegimeCall::decided_by), and its numbers (t0_s, lambda_m, ...) among the run's
+  // results; a second analysis replaces the first.
   void set_analysis(std::int64_t id, const std::string& regime, double confidence, const std::string& evidence,
-                    const std::map<std::string, double>& numbers);
+                    const std::string& decided_by, const std::map<std::string, double>& numbers);
   std::string regime(std::int64_t id) const;  // "" when the run was not analysed
+  // The line of the rule that made the call; "" when the run was not analysed, or not since session 21.
+  std::string decided_by(std::int64_t id) const;
 
   // A run continued by another (a finished run taken on to a longer duration from its final state, in
   // the same folder): the continuation's results hold continues_run = `from`; the run `from` keeps its own

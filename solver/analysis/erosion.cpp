@@ -152,6 +152,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   char buf[640];
   if (n < 2) {
     c.evidence = "fewer than two samples: nothing to classify";
+    c.decided_by = "fewer than two samples";
     return c;
   }
   const double t_end = h.time[n - 1], t_begin = h.time.front();
@@ -178,6 +179,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   }
 
   if (!c.onset.found) {
+    c.decided_by = "no collapse";
     const double drop_margin = 1.0 - c.onset.final_drop / (rule.onset.threshold_diameters * d);
     const double horizon = rule.stability_horizon * (t_end - t_begin);
     if ((m_end <= 0.0 || c.late_erosion <= rule.late_erosion_fraction) && c.bond_life <= horizon) {
@@ -244,6 +246,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     Regime regime = Regime::undecided;
     double margin = 0.0;
     std::string evidence;
+    const char* line = "";  // RegimeCall::decided_by
   };
   // The surface sank first: its hold against its sinking, and the damaged zone under it at sample k_zone.
   auto surface_first = [&](std::size_t k_zone) {
@@ -260,6 +263,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
       std::snprintf(before, sizeof before, "the damage front reaching it at t_f = %.4g s", c.t_front);
     if (hold_ratio >= rule.progressive_ratio && zone_height >= rule.roof_fraction * cover) {
       r.regime = Regime::dropout;
+      r.line = "roof fell";
       r.margin = std::min(1.0, std::log(hold_ratio) / std::log(rule.progressive_ratio * rule.progressive_ratio));
       std::snprintf(buf, sizeof buf,
                     "the surface held for %.3g s after the first broken bond (t_1 = %.4g s; down by %.2g d only at "
@@ -270,6 +274,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     zone_height, zone_height / cover);
     } else {
       r.regime = Regime::subsidence;
+      r.line = "surface sank first";
       r.margin = 1.0;                   // limited by the order alone
       if (std::isnan(c.t_first_break))  // no bond broke over the orifice (a cohesionless cover)
         std::snprintf(buf, sizeof buf, "the surface caved in at t0 = %.4g s, %s (down by %.2g d at t_s = %.4g s)",
@@ -293,6 +298,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
         1.0, std::abs(std::log(std::max(ratio, 1e-12))) / std::log(rule.progressive_ratio * rule.progressive_ratio));
     if (ratio >= rule.progressive_ratio) {
       r.regime = Regime::dropout;
+      r.line = "progressive climb";
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed from the orifice (first broken bond at %.4g s) to the surface "
                     "(within %.3g m at t_f = %.4g s) in %.3g s while the surface held, %.3g times the %.3g s the "
@@ -300,6 +306,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     c.t_first_break, rule.front_margin_diameters * d, c.t_front, climb, ratio, caving, t0);
     } else if (ratio <= 1.0 / rule.progressive_ratio) {
       r.regime = Regime::subsidence;
+      r.line = "broken through";
       std::snprintf(buf, sizeof buf,
                     "the cover broke through at once (first broken bond at %.4g s, the front at the surface at "
                     "t_f = %.4g s: %.3g s, %s), then the surface sank from t0 = %.4g s, %.3g s later: the cover "
@@ -312,6 +319,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
       // reaches it"; in a dropout the surface stays level while the front rises. Margin: the lead of t_s
       // over ten sample intervals.
       r.regime = Regime::subsidence;
+      r.line = "sank before the front";
       r.margin = std::min(1.0, (c.t_front - c.t_sinking) / (10.0 * dt_sample));
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
@@ -321,6 +329,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     rule.sinking_diameters, c.t_sinking);
     } else {
       r.margin = 0.0;
+      r.line = "climb as long as the caving-in";
       std::snprintf(buf, sizeof buf,
                     "the damage front climbed to the surface in %.3g s (t_f = %.4g s) and the surface caved in %.3g "
                     "s later (t0 = %.4g s): a ratio of %.3g, between 1/%.3g (a cover broken through at once: "
@@ -337,6 +346,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   if (gap > min_gap || std::isnan(c.t_front)) {
     const Reading r = surface_first(k0);
     c.regime = r.regime;
+    c.decided_by = r.line;
     c.confidence = std::min(order_confidence, r.margin);
     c.evidence = r.evidence;
     return c;
@@ -344,6 +354,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   if (gap < -min_gap) {
     const Reading r = front_first(t0 - c.t_front);
     c.regime = r.regime;
+    c.decided_by = r.line;
     c.confidence = std::min(order_confidence, r.margin);  // an undecided reading's margin is 0
     c.evidence = r.evidence;
     return c;
@@ -359,9 +370,14 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   while (k_before + 1 < n && h.time[k_before + 1] < std::min(t0, c.t_front)) ++k_before;
   const Reading a = surface_first(k_before);
   Reading b = front_first(min_gap);
-  if (b.regime == Regime::subsidence && c.t_front > c.t_first_break) b.regime = Regime::undecided;
+  if (b.regime == Regime::subsidence && c.t_front > c.t_first_break) {
+    b.regime = Regime::undecided;
+    b.line = "a climb against a caving-in too short to tell";
+  }
+  const std::string lines = std::string(" (") + a.line + "; " + b.line + ")";
   if (a.regime == b.regime) {
     c.regime = a.regime;
+    c.decided_by = "both orders" + lines;
     c.confidence = std::min(a.margin, b.margin);
     std::snprintf(buf, sizeof buf,
                   "t0 = %.4g s and t_f = %.4g s are closer than %.3g s (%.0f samples), so their order cannot be "
@@ -376,6 +392,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
   }
   c.regime = Regime::undecided;
   c.confidence = 0.0;
+  c.decided_by = "order untold" + lines;
   std::snprintf(buf, sizeof buf,
                 "the surface caved in at t0 = %.4g s and the front reached it at t_f = %.4g s: closer than %.3g s "
                 "(%.0f samples), the order cannot be told, and the two orders give different regimes (surface "

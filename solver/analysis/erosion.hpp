@@ -206,6 +206,13 @@ struct RegimeCall {
   double ageing_bonds = NAN;   // at the end of the run (NaN: not recorded)
   double bond_life = NAN;      // s, the shortest remaining life of those bonds at the end (inf: none ages)
   std::string evidence;        // the rule that decided, with its numbers
+  // The line of the rule above that made the call, in a few words, for tables over many runs (how often a
+  // line decides, the roof's above all: README, "The paper's three cases"): "no collapse", "roof fell",
+  // "surface sank first", "progressive climb", "broken through", "sank before the front", "climb as long
+  // as the caving-in", "fewer than two samples"; with the order untold "both orders (A; B)" or "order
+  // untold (A; B)", A the surface-first reading's line and B the front-first one's (B may also be "a climb
+  // against a caving-in too short to tell").
+  std::string decided_by;
 };
 
 RegimeCall classify_regime(const ErosionHistory& history, double grain_diameter, const RegimeRule& rule = {});

@@ -421,7 +421,8 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   CHECK(fs::exists(dir / "e" / "ensemble.md"));
   CHECK(fs::exists(dir / "e" / "seed_2" / "analysis.md"));
   CHECK_THAT(text(dir / "e" / "ensemble.md"),
-             Catch::Contains("the same with the rule's numbers moved") && Catch::Contains(" of 12 |"));
+             Catch::Contains("the same with the rule's numbers moved") && Catch::Contains(" of 12 |") &&
+                 Catch::Contains("| runs per line of the rule | "));
 
   // Again with a third seed: the two finished runs are kept, not run again, and their rows are the same.
   const Outcome again = run(args + " --seeds 3");
@@ -432,7 +433,7 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   REQUIRE(three.size() == 4);
   CHECK(three[1].substr(0, three[1].rfind(',')) == two[1].substr(0, two[1].rfind(',')));  // all but the wall time
   const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
-  CHECK_THAT(list.output, Catch::Contains("3 runs"));
+  CHECK_THAT(list.output, Catch::Contains("3 runs") && Catch::Contains("the rule's line: "));
 
   // Another scene into the same folders is refused, and nothing there is overwritten.
   const Outcome other = run(args + " --seeds 1 --set sample.cohesion_number=20");

@@ -154,6 +154,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.confidence > 0.5);
     CHECK_FALSE(c.onset.found);
     CHECK(c.max_cavity == Approx(0.045).margin(1e-4));
+    CHECK(c.decided_by == "no collapse");
   }
   SECTION("dropout: the front climbs from the orifice to the surface by 0.6 s, the roof falls at 0.75 s") {
     climbing_dropout(h, 0.6, 0.75);
@@ -163,6 +164,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.t_front == Approx(0.6 * (H - 2 * d) / H).margin(0.006));
     CHECK(c.onset.t0 == Approx(0.75 + 0.5 * d / 0.2).margin(0.006));
     CHECK(c.confidence > 0.5);  // climb / caving = 0.57 / 0.19 = 3.0: ln 3 / ln 4 = 0.79
+    CHECK(c.decided_by == "progressive climb");
   }
   SECTION("subsidence: the surface sinks from 0.1 s, the front stays low") {
     h.surface = surface(t, 0.1, 0.02);
@@ -188,6 +190,7 @@ TEST_CASE("three synthetic histories are classified as the three regimes", "[uni
     CHECK(c.t_front == Approx(0.02));
     CHECK(c.evidence.find("broke through at once") != std::string::npos);
     CHECK(c.confidence == Approx(1.0));
+    CHECK(c.decided_by == "broken through");
   }
   SECTION("a climb as long as the caving-in: undecided") {
     h.surface = surface(t, 0.4, 0.2);  // t0 = 0.4075
@@ -419,11 +422,13 @@ TEST_CASE("a surface that held while the damage climbed and then caved in before
   CHECK(c.t_front > c.onset.t0);
   CHECK(c.t_sinking == Approx(0.503).margin(0.006));
   CHECK(c.evidence.find("the roof over it fell") != std::string::npos);
+  CHECK(c.decided_by == "roof fell");
   // The same damage under a surface that sank from early on (1.5 mm from 0.02 s to t0): a subsidence.
   roof(0.6 * H, 0.02, 1.5e-3 / 0.495);
   const RegimeCall early = classify_regime(h, d);
   CHECK(early.regime == Regime::subsidence);
   CHECK(early.evidence.find("from early on") != std::string::npos);
+  CHECK(early.decided_by == "surface sank first");
   // A roof of 0.7 H over a zone of 0.3 H that sinks after the same hold: the damage stayed low, a subsidence.
   roof(0.3 * H, 0.5, 0.1);
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
@@ -457,6 +462,7 @@ TEST_CASE("a front and a surface that move within two samples are called when bo
   CHECK(c.regime == Regime::dropout);
   CHECK(c.confidence > 0.5);
   CHECK(c.evidence.find("both orders give a dropout") != std::string::npos);
+  CHECK(c.decided_by == "both orders (roof fell; progressive climb)");
   // The same damage under a surface that sank from early on: surface first it is a subsidence, front first
   // a dropout, so the call waits for a finer series.
   history(0.02, 1.5e-3 / 0.79);
@@ -464,6 +470,7 @@ TEST_CASE("a front and a surface that move within two samples are called when bo
   CHECK(std::abs(split.t_front - split.onset.t0) < 0.006);
   CHECK(split.regime == Regime::undecided);
   CHECK(split.evidence.find("series_interval") != std::string::npos);
+  CHECK(split.decided_by == "order untold (surface sank first; progressive climb)");
 }
 
 TEST_CASE("a climb as long as the caving-in is a subsidence when the surface sank before the front came",
@@ -489,11 +496,13 @@ TEST_CASE("a climb as long as the caving-in is a subsidence when the surface san
   CHECK(early.t_sinking < early.t_front);
   CHECK(early.regime == Regime::subsidence);
   CHECK(early.evidence.find("already sinking before the front reached it") != std::string::npos);
+  CHECK(early.decided_by == "sank before the front");
   h.surface = surface(t, 0.07, 1.5e-3 / 0.045);
   const RegimeCall held = classify_regime(h, d);
   CHECK(held.onset.t0 == Approx(0.115).margin(0.006));
   CHECK(held.t_sinking > held.t_front);
   CHECK(held.regime == Regime::undecided);
+  CHECK(held.decided_by == "climb as long as the caving-in");
 }
 
 TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
@@ -563,6 +572,7 @@ TEST_CASE("an ensemble's summary counts the runs per regime and takes a majority
   auto member = [](std::uint64_t seed, Regime r, double t0, double lambda) {
     data::EnsembleMember m;
     m.seed = seed, m.regime = r, m.t0 = t0, m.lambda = lambda, m.eroded_mass = double(seed);
+    m.decided_by = r == Regime::dropout ? (seed == 1 ? "roof fell" : "progressive climb") : "no collapse";
     return m;
   };
   std::vector<data::EnsembleMember> runs = {member(1, Regime::dropout, 0.5, 0.18), member(2, Regime::dropout, 0.7, 0.14),
@@ -574,6 +584,7 @@ TEST_CASE("an ensemble's summary counts the runs per regime and takes a majority
   CHECK(s.count[int(Regime::stable_cavity)] == 1);
   CHECK(s.majority == Regime::dropout);
   CHECK(s.majority_share == Approx(0.75));
+  CHECK(s.lines == std::map<std::string, std::size_t>{{"no collapse", 1}, {"progressive climb", 2}, {"roof fell", 1}});
   // t0 over the three that have one: mean 0.6, sample sd 0.1, range 0.5 to 0.7; lambda over two.
   CHECK(s.t0.count == 3);
   CHECK(s.t0.mean == Approx(0.6));

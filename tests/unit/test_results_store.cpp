@@ -1,5 +1,6 @@
 // The SQLite results store and the time-series reader.
 #include <catch2/catch.hpp>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
@@ -65,4 +66,32 @@ TEST_CASE("malformed time series are errors with the file and the line", "[unit]
   std::ofstream(f) << "";
   CHECK_THROWS_AS(data::read_series_csv(f.string(), q, rows), IoError);
   CHECK_THROWS_AS(data::ResultsStore("/nonexistent_dir/s.sqlite"), IoError);
+}
+
+TEST_CASE("a store made before the analyses had the rule's line gains the column and keeps its analyses",
+          "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_old_schema.sqlite");
+  {  // the session-20 schema of the analyses, with one analysis in it
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+    const char* old_schema =
+        "CREATE TABLE runs (id INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL, scene TEXT NOT NULL, "
+        "scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER, started TEXT NOT NULL, ended TEXT, "
+        "status TEXT NOT NULL, reason TEXT, wall_s REAL, out_dir TEXT);"
+        "CREATE TABLE analyses (run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, "
+        "confidence REAL, evidence TEXT, analysed TEXT NOT NULL);"
+        "INSERT INTO runs (id, name, kind, scene, scene_hash, code_version, started, status) "
+        "VALUES (1, 'old', 'sinkhole', 'x', 'h', 'v', 'then', 'finished');"
+        "INSERT INTO analyses VALUES (1, 'dropout', 0.4, 'the roof fell', 'then');";
+    REQUIRE(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  data::ResultsStore store(db.string());
+  CHECK(store.regime(1) == "dropout");
+  CHECK(store.decided_by(1).empty());  // analysed before the column: not known until analysed again
+  store.set_analysis(1, "dropout", 0.4, "the roof fell", "roof fell", {});
+  CHECK(store.decided_by(1) == "roof fell");
+  data::ResultsStore again(db.string());  // opened again: the column is there, nothing added twice
+  CHECK(again.decided_by(1) == "roof fell");
+  CHECK(again.runs().size() == 1);
 }

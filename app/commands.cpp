@@ -272,15 +272,15 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 }
 
 // What the partial series of a failed continuation in `dir` (its failed_partial/) read, for the ensemble's
-// note on that seed: "; its partial series (not a result): dropout (0.9), t0 2.141 s, lambda 0.192 m", or
-// why they could not be read. The collapse that made the run fail often shows there (README, session 20).
+// note on that seed: "; its partial series (not a result, not stored): dropout (0.9, progressive climb),
+// t0 2.141 s, lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. The collapse that made the run fail often shows there (README, session 20).
 std::string partial_call(const std::string& dir) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
   std::string call = "; its partial series (not a result, not stored): ";
   try {
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, discarded, true);
     call += analysis::regime_name(a.regime.regime);
-    call += " (" + data::report_number(a.regime.confidence, 2) + ")";
+    call += " (" + data::report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
     if (a.regime.onset.found) {
       call += ", t0 ";
       call += data::report_number(a.regime.onset.t0);

@@ -403,7 +403,7 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   const std::string args = "ensemble " + scene + " --set run.duration=0.01 --out " + (dir / "e").string();
   const Outcome first = run(args + " --seeds 2");
   REQUIRE(first.code == 0);
-  CHECK_THAT(first.output, Catch::Contains("runs per regime:"));
+  CHECK_THAT(first.output, Catch::Contains("runs per regime:") && Catch::Contains("runs per line of the rule: no collapse 2"));
   auto rows = [&] { return lines_of(dir / "e" / "ensemble.csv"); };
   const std::vector<std::string> two = rows();
   REQUIRE(two.size() == 3);  // the header and seeds 1 and 2

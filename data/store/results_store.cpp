@@ -101,13 +101,16 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
       evidence TEXT, analysed TEXT NOT NULL, decided_by TEXT);
   )sql");
   // Stores made before session 21 lack decided_by: added, NULL for their analyses until a run is analysed
-  // again (suffosion analyse).
-  bool has_decided_by = false;
-  {  // finalized before the ALTER TABLE
-    Statement columns(db_, "PRAGMA table_info(analyses)", path_);
-    while (columns.step() == SQLITE_ROW) has_decided_by = has_decided_by || columns.column_text(1) == "decided_by";
-  }
-  if (!has_decided_by) exec("ALTER TABLE analyses ADD COLUMN decided_by TEXT;");
+  // again (suffosion analyse). Looked for and added in one write transaction, so that two runs opening the
+  // same old store at once add it once (the second waits, then finds it).
+  transaction([&] {
+    bool has_decided_by = false;
+    {  // finalized before the ALTER TABLE
+      Statement columns(db_, "PRAGMA table_info(analyses)", path_);
+      while (columns.step() == SQLITE_ROW) has_decided_by = has_decided_by || columns.column_text(1) == "decided_by";
+    }
+    if (!has_decided_by) exec("ALTER TABLE analyses ADD COLUMN decided_by TEXT;");
+  });
 }
 
 ResultsStore::~ResultsStore() { sqlite3_close(db_); }

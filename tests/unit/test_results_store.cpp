@@ -2,8 +2,11 @@
 #include <catch2/catch.hpp>
 #include <sqlite3.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "core/error.hpp"
 #include "store/results_store.hpp"
@@ -68,10 +71,10 @@ TEST_CASE("malformed time series are errors with the file and the line", "[unit]
   CHECK_THROWS_AS(data::ResultsStore("/nonexistent_dir/s.sqlite"), IoError);
 }
 
-TEST_CASE("a store made before the analyses had the rule's line gains the column and keeps its analyses",
-          "[unit][store]") {
-  const fs::path db = fresh("suffosion_test_store_old_schema.sqlite");
-  {  // the session-20 schema of the analyses, with one analysis in it
+namespace {
+// A store with the session-20 schema of the analyses (no decided_by), with one analysis in it.
+void write_old_store(const fs::path& db) {
+  {
     sqlite3* raw = nullptr;
     REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
     const char* old_schema =
@@ -86,6 +89,13 @@ TEST_CASE("a store made before the analyses had the rule's line gains the column
     REQUIRE(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr) == SQLITE_OK);
     sqlite3_close(raw);
   }
+}
+}  // namespace
+
+TEST_CASE("a store made before the analyses had the rule's line gains the column and keeps its analyses",
+          "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_old_schema.sqlite");
+  write_old_store(db);
   data::ResultsStore store(db.string());
   CHECK(store.regime(1) == "dropout");
   CHECK(store.decided_by(1).empty());  // analysed before the column: not known until analysed again
@@ -94,4 +104,28 @@ TEST_CASE("a store made before the analyses had the rule's line gains the column
   data::ResultsStore again(db.string());  // opened again: the column is there, nothing added twice
   CHECK(again.decided_by(1) == "roof fell");
   CHECK(again.runs().size() == 1);
+}
+
+TEST_CASE("runs opening one old store at once add the rule's line once", "[unit][store]") {
+  // Two ensembles' runs started together on a store of session 20: the second used to fail with
+  // "duplicate column name" (session 21).
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const fs::path db = fresh("suffosion_test_store_old_schema_shared.sqlite");
+    write_old_store(db);
+    std::atomic<int> opened{0};
+    std::vector<std::string> errors(4);
+    std::vector<std::thread> openers;
+    for (std::size_t k = 0; k < errors.size(); ++k)
+      openers.emplace_back([&, k] {
+        try {
+          data::ResultsStore store(db.string());
+          opened += store.regime(1) == "dropout";
+        } catch (const std::exception& e) {
+          errors[k] = e.what();
+        }
+      });
+    for (auto& t : openers) t.join();
+    for (const std::string& e : errors) CHECK(e.empty());
+    CHECK(opened == 4);
+  }
 }

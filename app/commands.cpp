@@ -76,8 +76,8 @@ data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t
                 (long long)id);
     return a;
   }
-  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence, a.regime.decided_by,
-                     a.numbers());
+  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence,
+                     a.regime.decided_by, a.numbers());
   std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
   return a;
 }
@@ -273,7 +273,8 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 
 // What the partial series of a failed continuation in `dir` (its failed_partial/) read, for the ensemble's
 // note on that seed: "; its partial series (not a result, not stored): dropout (0.9, progressive climb),
-// t0 2.141 s, lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. The collapse that made the run fail often shows there (README, session 20).
+// t0 2.141 s, lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. The collapse that made
+// the run fail often shows there (README, session 20).
 std::string partial_call(const std::string& dir) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
   std::string call = "; its partial series (not a result, not stored): ";

@@ -80,9 +80,8 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
   csv << std::setprecision(8);
   for (const EnsembleMember& m : members)  // decided_by has no commas (RegimeCall::decided_by)
     csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << ","
-        << m.decided_by << "," << m.t0
-        << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass << "," << m.variants_agreeing
-        << "," << m.variants << "," << m.wall_s << "\n";
+        << m.decided_by << "," << m.t0 << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass
+        << "," << m.variants_agreeing << "," << m.variants << "," << m.wall_s << "\n";
   io::write_file_atomic(dir + "/ensemble.csv", csv.str());
 
   std::ostringstream md;

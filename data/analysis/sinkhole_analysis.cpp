@@ -357,8 +357,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     log << "the run failed (" << a.failure << "); its partial series to " << a.partial_until
         << " s, read (not a result):\n";
   log << "regime: " << analysis::regime_name(a.regime.regime) << " (confidence " << a.regime.confidence << ", "
-      << a.regime.decided_by << "): "
-      << a.regime.evidence << "\n";
+      << a.regime.decided_by << "): " << a.regime.evidence << "\n";
   log << "the same regime with each of the rule's numbers moved: " << a.variants_agreeing() << " of "
       << a.rule_sensitivity.size();
   std::string changed;

@@ -403,7 +403,8 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   const std::string args = "ensemble " + scene + " --set run.duration=0.01 --out " + (dir / "e").string();
   const Outcome first = run(args + " --seeds 2");
   REQUIRE(first.code == 0);
-  CHECK_THAT(first.output, Catch::Contains("runs per regime:") && Catch::Contains("runs per line of the rule: no collapse 2"));
+  CHECK_THAT(first.output,
+             Catch::Contains("runs per regime:") && Catch::Contains("runs per line of the rule: no collapse 2"));
   auto rows = [&] { return lines_of(dir / "e" / "ensemble.csv"); };
   const std::vector<std::string> two = rows();
   REQUIRE(two.size() == 3);  // the header and seeds 1 and 2
@@ -420,9 +421,9 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   CHECK(grains1 != text(dir / "e" / "seed_2" / "grains_000000.vtp"));  // two packings, not one twice
   CHECK(fs::exists(dir / "e" / "ensemble.md"));
   CHECK(fs::exists(dir / "e" / "seed_2" / "analysis.md"));
-  CHECK_THAT(text(dir / "e" / "ensemble.md"),
-             Catch::Contains("the same with the rule's numbers moved") && Catch::Contains(" of 12 |") &&
-                 Catch::Contains("| runs per line of the rule | "));
+  CHECK_THAT(text(dir / "e" / "ensemble.md"), Catch::Contains("the same with the rule's numbers moved") &&
+                                                  Catch::Contains(" of 12 |") &&
+                                                  Catch::Contains("| runs per line of the rule | "));
 
   // Again with a third seed: the two finished runs are kept, not run again, and their rows are the same.
   const Outcome again = run(args + " --seeds 3");

@@ -466,13 +466,8 @@ int run_ensemble(const EnsembleOptions& o) {
     std::printf("; no regime has more than half of the %zu runs\n", sum.runs);
   else
     std::printf("; majority: %s (%.0f %%)\n", analysis::regime_name(sum.majority), 100.0 * sum.majority_share);
-  std::printf("runs per line of the rule:");
-  const char* separator = " ";
-  for (const auto& [line, count] : sum.lines) {
-    std::printf("%s%s %zu", separator, line.c_str(), count);
-    separator = ", ";
-  }
-  std::printf("\nreport: %s/ensemble.md, %s/ensemble.csv\n", root.c_str(), root.c_str());
+  std::printf("runs per line of the rule: %s\n", data::lines_text(sum).c_str());
+  std::printf("report: %s/ensemble.md, %s/ensemble.csv\n", root.c_str(), root.c_str());
   return runs.failed.empty() ? 0 : 4;
 }
 

@@ -52,6 +52,15 @@ const char* majority_label(const EnsembleSummary& s) {
   return 2 * s.count[int(analysis::Regime::undecided)] > s.runs ? "undecided" : "split";
 }
 
+std::string lines_text(const EnsembleSummary& s) {
+  std::string text;
+  for (const auto& [line, count] : s.lines) {
+    if (!text.empty()) text += ", ";
+    text += line + " " + std::to_string(count);
+  }
+  return text;
+}
+
 std::string report_number(double x, int digits) {
   if (std::isnan(x)) return "-";
   std::ostringstream o;
@@ -102,13 +111,7 @@ void write_ensemble_report(const std::string& dir, const std::string& scene_name
   md << "\n| summary | |\n|---|---|\n| runs per regime | ";
   for (int r = 0; r < 4; ++r)
     md << (r ? ", " : "") << analysis::regime_name(analysis::Regime(r)) << " " << summary.count[r];
-  md << " |\n| runs per line of the rule | ";
-  bool first_line = true;
-  for (const auto& [line, count] : summary.lines) {
-    md << (first_line ? "" : ", ") << line << " " << count;
-    first_line = false;
-  }
-  md << " |\n| majority (more than half of the runs) | "
+  md << " |\n| runs per line of the rule | " << lines_text(summary) << " |\n| majority (more than half of the runs) | "
      << (summary.majority == analysis::Regime::undecided
              ? std::string("none: the packings disagree, or most runs are undecided")
              : std::string(analysis::regime_name(summary.majority)) + " (" +

@@ -58,6 +58,9 @@ struct EnsembleSummary {
 
 EnsembleSummary summarise_ensemble(const std::vector<EnsembleMember>& members);
 
+// The summary's runs per line of the rule, "progressive climb 4, roof fell 1" (in the lines' order).
+std::string lines_text(const EnsembleSummary& summary);
+
 // The summary's majority as a word: its regime, "undecided" when more than half of the runs are,
 // "split" when no regime has more than half, "no run" for an empty ensemble.
 const char* majority_label(const EnsembleSummary& summary);

@@ -109,8 +109,8 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
         "regime).\n\n|";
   for (const std::string& k : keys) md << " " << k << " |";
   md << " runs | stable cavity | dropout | subsidence | undecided | majority | t0 mean (s) | lambda / H mean | "
-        "eroded mean (kg/m) | failed |\n|";
-  for (std::size_t k = 0; k < keys.size() + 10; ++k) md << "---|";
+        "eroded mean (kg/m) | failed | the rule's lines |\n|";
+  for (std::size_t k = 0; k < keys.size() + 11; ++k) md << "---|";
   md << "\n";
   for (const MapPoint& p : points) {
     const EnsembleSummary& s = p.summary;
@@ -120,7 +120,7 @@ void write_regime_map(const std::string& dir, const std::string& scene_name, con
        << " | " << majority_label(s);
     if (s.majority != analysis::Regime::undecided) md << " (" << report_number(100.0 * s.majority_share, 3) << " %)";
     md << " | " << report_number(s.t0.mean) << " | " << report_number(s.lambda.mean / p.cover_height, 3) << " | "
-       << report_number(s.eroded_mass.mean) << " | " << p.failed << " |\n";
+       << report_number(s.eroded_mass.mean) << " | " << p.failed << " | " << lines_text(s) << " |\n";
   }
   io::write_file_atomic(dir + "/map.md", md.str());
   write_map_png(dir + "/map.png", scene_name, keys, points);

@@ -622,6 +622,7 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
       data::EnsembleMember m;
       m.seed = k + 1, m.regime = regimes[k];
       if (regimes[k] == Regime::dropout) m.t0 = 0.4, m.lambda = 0.12;
+      m.decided_by = regimes[k] == Regime::dropout ? (k == 0 ? "roof fell" : "progressive climb") : "no collapse";
       p.members.push_back(m);
     }
     p.summary = data::summarise_ensemble(p.members);
@@ -647,7 +648,11 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   CHECK(lines[3].find(",0.4,1.2,") != std::string::npos);             // mean t0, and lambda / H = 0.12 / 0.1
   CHECK(lines[4].rfind("4000,95,3,0,0,0,1,2,undecided,0,", 0) == 0);  // most runs undecided: not "split"
   CHECK(std::filesystem::file_size(dir / "map.png") > 1000);
-  CHECK(std::filesystem::exists(dir / "map.md"));
+  REQUIRE(std::filesystem::exists(dir / "map.md"));
+  std::ifstream md_in(dir / "map.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  CHECK(md.find("| the rule's lines |") != std::string::npos);
+  CHECK(md.find("| no collapse 1, progressive climb 1, roof fell 1 |") != std::string::npos);  // the 2000 Pa point
   CHECK(data::map_point_folder({"fluid.inlet_pressure", "geometry.orifice"}, {"1000", "0.045"}) ==
         "fluid.inlet_pressure=1000__geometry.orifice=0.045");
 }

@@ -399,6 +399,11 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                 "first: %s; front first: %s); record the series more often (output.series_interval)",
                 t0, c.t_front, min_gap, rule.min_gap_samples, regime_name(a.regime), regime_name(b.regime));
   c.evidence = buf;
+  c.evidence += ". Surface first: ";  // the two readings' own numbers, as when they agree
+  c.evidence += a.evidence;
+  std::snprintf(buf, sizeof buf, ". Front first, caving in at most %.3g s after it: ", min_gap);
+  c.evidence += buf;
+  c.evidence += b.evidence;
   return c;
 }
 

@@ -470,6 +470,7 @@ TEST_CASE("a front and a surface that move within two samples are called when bo
   CHECK(std::abs(split.t_front - split.onset.t0) < 0.006);
   CHECK(split.regime == Regime::undecided);
   CHECK(split.evidence.find("series_interval") != std::string::npos);
+  CHECK(split.evidence.find("Surface first: the surface caved in") != std::string::npos);  // its own numbers
   CHECK(split.decided_by == "order untold (surface sank first; progressive climb)");
 }
 

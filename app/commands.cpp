@@ -271,15 +271,16 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   return r.status == "finished" ? 0 : 5;
 }
 
-// What the partial series of a failed continuation in `dir` (its failed_partial/) read, for the ensemble's
-// note on that seed: "; its partial series (not a result, not stored): dropout (0.9, progressive climb),
-// t0 2.141 s, lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. The collapse that made
-// the run fail often shows there (README, session 20).
-std::string partial_call(const std::string& dir) {
+// What the partial series of a failed run in `dir` (its failed_partial/) read, for the ensemble's note on
+// that seed: "its partial series (not a result, not stored): dropout (0.9, progressive climb), t0 2.141 s,
+// lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
+// continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
+// orifice the collapse drained, so the collapse before the failure shows there (README, sessions 20-21).
+std::string partial_call(const std::string& dir, bool continuation) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
-  std::string call = "; its partial series (not a result, not stored): ";
+  std::string call = "its partial series (not a result, not stored): ";
   try {
-    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, discarded, true);
+    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, discarded, continuation);
     call += analysis::regime_name(a.regime.regime);
     call += " (" + data::report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
     if (a.regime.onset.found) {
@@ -356,7 +357,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
       note += data::report_number(r.simulated);
       note += " s: ";
       note += r.message.substr(0, r.message.find('\n'));
-      note += partial_call(dir);
+      note += "; " + partial_call(dir, true);
       std::cout << "seed " << s.seed << ": the continuation failed; run " << last->id << " to "
                 << data::report_number(before) << " s counts" << std::endl;
       id = last->id;
@@ -393,7 +394,8 @@ namespace {
 // The runs of one ensemble: `seeds` packings of `base` from `first_seed`, into root/seed_N, in `store`.
 struct EnsembleRuns {
   std::vector<data::EnsembleMember> members;
-  std::vector<std::string> failed;  // "seed N: why", one per failed run (left out of the members)
+  // "seed N: why", and what its partial series read, one per failed run (left out of the members)
+  std::vector<std::string> failed;
   bool interrupted = false;         // a run was interrupted (SIGINT, SIGTERM): the seeds after it were not run
 };
 EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::SinkholeScene& base, int seeds,
@@ -409,7 +411,7 @@ EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::Sinkhole
       return out;
     }
     if (r.status == "failed") {
-      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message);
+      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(dir, false));
       continue;
     }
     out.members.push_back(r.member);

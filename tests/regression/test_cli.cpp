@@ -282,6 +282,27 @@ TEST_CASE("an ensemble whose continuation of a finished seed fails counts that s
                  !Catch::Contains("failed at 0 s"));  // the time it failed at, after the 0.004 s it went on from
 }
 
+TEST_CASE("an ensemble's failed run is left out and its report quotes what the partial series read",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_ensemble_failed_run";
+  fs::remove_all(dir);
+  // The flood of the tests above, asked for 0.05 s at once: the run goes unstable at about 0.02 s.
+  const Outcome failed = run("ensemble " + std::string(SUFFOSION_SOURCE_DIR) +
+                             "/data/scenes/demo_sinkhole.toml --set fluid.inlet_pressure=30000 "
+                             "--set lattice.max_compressibility=1 --set fluid.ramp_time=0.02 --seeds 1 "
+                             "--set run.duration=0.05 --out " +
+                             (dir / "e").string());
+  CHECK(failed.code == 4);
+  CHECK_THAT(failed.output, Catch::Contains("failed, left out: seed 1") && Catch::Contains("exceeded the hard limit"));
+  std::ifstream in(dir / "e" / "ensemble.md");
+  std::stringstream md;
+  md << in.rdbuf();
+  CHECK_THAT(md.str(), Catch::Contains("Left out, the run failed") &&
+                           Catch::Contains("its partial series (not a result, not stored): ") &&
+                           Catch::Contains("seed_1/failed_partial/analysis.md"));
+  CHECK(fs::exists(dir / "e" / "seed_1" / "failed_partial" / "analysis.md"));
+}
+
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
           "[regression][cli][sinkhole]") {
   const std::string out = (std::filesystem::temp_directory_path() / "suffosion_ladder.txt").string();

@@ -80,6 +80,16 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
     throw IoError(path, "cannot open the results store: " + why, "check the folder exists and is writable (--store)");
   }
   sqlite3_busy_timeout(db_, 5000);
+  try {
+    create_schema();
+  } catch (...) {  // a constructor that throws runs no destructor: the handle is closed here
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void ResultsStore::create_schema() {
   exec("PRAGMA journal_mode=WAL;");
   exec("PRAGMA foreign_keys=ON;");
   exec(R"sql(

@@ -64,6 +64,8 @@ class ResultsStore {
 
  private:
   void exec(const std::string& sql) const;
+  // The tables, and the columns a store made before gains (decided_by, session 21).
+  void create_schema();
   template <class Fn>
   void transaction(Fn&& body);  // body() inside BEGIN IMMEDIATE .. COMMIT, rolled back when it throws
   void put_results(std::int64_t id, const std::map<std::string, double>& results);

@@ -74,21 +74,19 @@ TEST_CASE("malformed time series are errors with the file and the line", "[unit]
 namespace {
 // A store with the session-20 schema of the analyses (no decided_by), with one analysis in it.
 void write_old_store(const fs::path& db) {
-  {
-    sqlite3* raw = nullptr;
-    REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
-    const char* old_schema =
-        "CREATE TABLE runs (id INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL, scene TEXT NOT NULL, "
-        "scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER, started TEXT NOT NULL, ended TEXT, "
-        "status TEXT NOT NULL, reason TEXT, wall_s REAL, out_dir TEXT);"
-        "CREATE TABLE analyses (run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, "
-        "confidence REAL, evidence TEXT, analysed TEXT NOT NULL);"
-        "INSERT INTO runs (id, name, kind, scene, scene_hash, code_version, started, status) "
-        "VALUES (1, 'old', 'sinkhole', 'x', 'h', 'v', 'then', 'finished');"
-        "INSERT INTO analyses VALUES (1, 'dropout', 0.4, 'the roof fell', 'then');";
-    REQUIRE(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr) == SQLITE_OK);
-    sqlite3_close(raw);
-  }
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+  const char* old_schema =
+      "CREATE TABLE runs (id INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL, scene TEXT NOT NULL, "
+      "scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER, started TEXT NOT NULL, ended TEXT, "
+      "status TEXT NOT NULL, reason TEXT, wall_s REAL, out_dir TEXT);"
+      "CREATE TABLE analyses (run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, "
+      "confidence REAL, evidence TEXT, analysed TEXT NOT NULL);"
+      "INSERT INTO runs (id, name, kind, scene, scene_hash, code_version, started, status) "
+      "VALUES (1, 'old', 'sinkhole', 'x', 'h', 'v', 'then', 'finished');"
+      "INSERT INTO analyses VALUES (1, 'dropout', 0.4, 'the roof fell', 'then');";
+  REQUIRE(sqlite3_exec(raw, old_schema, nullptr, nullptr, nullptr) == SQLITE_OK);
+  sqlite3_close(raw);
 }
 }  // namespace
 

@@ -72,11 +72,13 @@ TEST_CASE("malformed time series are errors with the file and the line", "[unit]
 }
 
 namespace {
-// A store with the session-20 schema of the analyses (no decided_by), with one analysis in it.
+// A store with the session-20 schema of the analyses (no decided_by), with one analysis in it; in WAL mode,
+// as every store the program made.
 void write_old_store(const fs::path& db) {
   sqlite3* raw = nullptr;
   REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
   const char* old_schema =
+      "PRAGMA journal_mode=WAL;"
       "CREATE TABLE runs (id INTEGER PRIMARY KEY, name TEXT NOT NULL, kind TEXT NOT NULL, scene TEXT NOT NULL, "
       "scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER, started TEXT NOT NULL, ended TEXT, "
       "status TEXT NOT NULL, reason TEXT, wall_s REAL, out_dir TEXT);"
@@ -107,7 +109,7 @@ TEST_CASE("a store made before the analyses had the rule's line gains the column
 TEST_CASE("runs opening one old store at once add the rule's line once", "[unit][store]") {
   // Two ensembles' runs started together on a store of session 20: the second used to fail with
   // "duplicate column name" (session 21).
-  for (int attempt = 0; attempt < 5; ++attempt) {
+  for (int attempt = 0; attempt < 25; ++attempt) {
     const fs::path db = fresh("suffosion_test_store_old_schema_shared.sqlite");
     write_old_store(db);
     std::atomic<int> opened{0};
@@ -123,7 +125,7 @@ TEST_CASE("runs opening one old store at once add the rule's line once", "[unit]
         }
       });
     for (auto& t : openers) t.join();
-    for (const std::string& e : errors) CHECK(e.empty());
+    for (const std::string& e : errors) CHECK(e == "");  // the message, when there is one
     CHECK(opened == 4);
   }
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -34,32 +35,57 @@ namespace suffosion::app {
 
 namespace {
 
-int run_and_report(scene::FluidScene scene, const std::string& out_dir) {
-  std::cout << "scene " << scene.name << " (" << scene.source << ") -> " << out_dir << "\n";
+// Runs fluid scene `scene` into `out_dir` as a run of the store (`store_path`, or beside the folder).
+int run_and_report(scene::FluidScene scene, const std::string& out_dir, const std::string& store_path) {
+  std::filesystem::create_directories(out_dir);
+  data::ResultsStore store(store_path.empty() ? default_store(out_dir) : store_path);
+  // Seed 0: a fluid scene has no packing of its own (a disk layer's seed is among the run's parameters).
+  const std::int64_t id =
+      store.begin_run(scene.name, "fluid", scene.resolved_toml(), 0, SUFFOSION_VERSION, out_dir);
+  std::cout << "scene " << scene.name << " (" << scene.source << ") -> " << out_dir << ", run " << id << " in "
+            << store.path() << "\n";
   sim::FluidRunOptions opt;
   opt.out_dir = out_dir;
   opt.progress = true;
-  const sim::FluidRunResult r = sim::run_fluid_scene(std::move(scene), opt, std::cout);
+  sim::FluidRunResult r;
+  try {
+    r = sim::run_fluid_scene(std::move(scene), opt, std::cout);
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
   if (r.status != "finished") {
+    store.end_run(id, "failed", r.message, r.wall_s, {});
     std::cerr << "error: " << r.message << "\n";
     return 4;
   }
+  std::map<std::string, double> results = {{"steps", double(r.steps)},
+                                           {"simulated_s", r.simulated_si},
+                                           {"mflups", r.mflups},
+                                           {"max_speed_m_s", r.max_speed_si},
+                                           {"grain_reynolds", r.reynolds},
+                                           {"mass_drift", r.mass_drift}};
+  for (const auto& f : r.fluxes) results["flux_" + f.side + "_m2_s"] = f.flux_si;
+  store.end_run(id, "finished", "", r.wall_s, results);
   std::printf("finished: %lld steps (%.4g s simulated) in %.3g s wall, %.1f MFLUPS\n", (long long)r.steps,
               r.simulated_si, r.wall_s, r.mflups);
   std::printf("max speed %.4g m/s, grain Reynolds number %.3g, fluid mass drift %.2e\n", r.max_speed_si, r.reynolds,
               r.mass_drift);
   for (const auto& f : r.fluxes) std::printf("flux in through %s: %.5g m^2/s per m\n", f.side.c_str(), f.flux_si);
-  std::printf("summary: %s/summary.md, fields: %s/fluid.pvd\n", out_dir.c_str(), out_dir.c_str());
+  std::printf("summary: %s/summary.md, fields: %s/fluid.pvd, store: %s (run %lld)\n", out_dir.c_str(),
+              out_dir.c_str(), store.path().c_str(), (long long)id);
   return 0;
 }
 
 }  // namespace
 
-int run_demo(const std::string& out_dir) {
-  return run_and_report(scene::read_fluid_scene(scene::demo_fluid_scene_text(), "embedded:demo_fluid"), out_dir);
+int run_demo(const std::string& out_dir, const std::string& store_path) {
+  return run_and_report(scene::read_fluid_scene(scene::demo_fluid_scene_text(), "embedded:demo_fluid"), out_dir,
+                        store_path);
 }
 
 std::string default_store(const std::string& out_dir) {
+  if (const char* env = std::getenv("SUFFOSION_STORE"); env && *env) return env;
   std::filesystem::path dir = std::filesystem::path(out_dir).lexically_normal();
   if (!dir.has_filename()) dir = dir.parent_path();  // "runs/a/" is the folder a, as "runs/a"
   const std::filesystem::path parent = dir.parent_path();
@@ -310,6 +336,7 @@ std::string partial_call(const std::string& dir, bool continuation) {
 struct Seeded {
   data::EnsembleMember member;
   std::string status, message;
+  std::int64_t run_id = -1;  // the run that counts for the seed
 };
 Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
   const std::string hash = data::ResultsStore::hash(s.resolved_toml());
@@ -365,6 +392,7 @@ Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const 
       out.member.wall_s = last->wall_s;
     }
   }
+  out.run_id = id;
   const std::map<std::string, double> results = store.results(id);
   auto result = [&](const char* key) {
     const auto it = results.find(key);
@@ -398,14 +426,17 @@ struct EnsembleRuns {
   std::vector<std::string> failed;
   bool interrupted = false;         // a run was interrupted (SIGINT, SIGTERM): the seeds after it were not run
 };
+// Each run is recorded as the sweep's at `point`.
 EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::SinkholeScene& base, int seeds,
-                                std::uint64_t first_seed, const std::string& root) {
+                                std::uint64_t first_seed, const std::string& root, std::int64_t sweep,
+                                const std::string& point) {
   EnsembleRuns out;
   for (int k = 0; k < seeds; ++k) {
     scene::SinkholeScene s = base;
     s.seed = first_seed + std::uint64_t(k);
     const std::string dir = (std::filesystem::path(root) / ("seed_" + std::to_string(s.seed))).string();
     const Seeded r = run_seed(store, s, dir);
+    if (r.run_id >= 0) store.add_sweep_run(sweep, r.run_id, point);
     if (r.status == "interrupted") {
       out.interrupted = true;
       return out;
@@ -447,7 +478,8 @@ int run_ensemble(const EnsembleOptions& o) {
   std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(), o.scene_path.c_str(),
               (unsigned long long)o.first_seed, (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1),
               root.c_str(), store.path().c_str());
-  const EnsembleRuns runs = run_ensemble_seeds(store, base, o.seeds, o.first_seed, root);
+  const std::int64_t sweep = store.sweep("ensemble", base.name, "", root);
+  const EnsembleRuns runs = run_ensemble_seeds(store, base, o.seeds, o.first_seed, root, sweep, "");
   if (runs.interrupted) {
     std::printf("interrupted: `suffosion ensemble` with the same arguments goes on from there\n");
     return 5;
@@ -544,6 +576,9 @@ int run_map(const MapOptions& o) {
   std::printf("regime map of %s (%s): %zu points x %d seeds from %llu -> %s, store %s\n", name.c_str(),
               o.scene_path.c_str(), points.size(), o.seeds, (unsigned long long)o.first_seed, root.c_str(),
               store.path().c_str());
+  std::string vary;
+  for (const std::string& v : o.vary) vary += (vary.empty() ? "" : "; ") + v;
+  const std::int64_t sweep = store.sweep("map", name, vary, root);
   std::vector<data::MapPoint> done;
   std::size_t failed = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -552,7 +587,9 @@ int run_map(const MapOptions& o) {
     const std::string dir = (std::filesystem::path(root) / folder).string();
     std::printf("point %zu of %zu: %s\n", k + 1, points.size(), folder.c_str());
     std::fflush(stdout);
-    const EnsembleRuns runs = run_ensemble_seeds(store, p.scene, o.seeds, o.first_seed, dir);
+    std::string point;
+    for (std::size_t v = 0; v < keys.size(); ++v) point += (v ? ", " : "") + keys[v] + "=" + p.texts[v];
+    const EnsembleRuns runs = run_ensemble_seeds(store, p.scene, o.seeds, o.first_seed, dir, sweep, point);
     if (runs.interrupted) {
       std::printf(
           "interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
@@ -593,12 +630,12 @@ int run_scene(const std::string& scene_path, const std::string& out_dir, const s
     throw SceneError("--resume", kind + " scenes run in one piece and keep no checkpoints", "run the scene without --resume");
   if (kind == "traction" || kind == "shear") return run_lab_test(scene_path, text, out_dir, store_path, settings);
   scene::FluidScene s = scene::read_fluid_scene(text, scene_path, settings);
-  return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir);
+  return run_and_report(s, out_dir.empty() ? "out/" + s.name : out_dir, store_path);
 }
 
 int analyse_run(const std::string& run, const std::string& store_path) {
   const bool is_id = !run.empty() && run.find_first_not_of("0123456789") == std::string::npos;
-  data::ResultsStore store(!store_path.empty() ? store_path : is_id ? "out/suffosion.sqlite" : default_store(run));
+  data::ResultsStore store(is_id ? store_to_read(store_path) : !store_path.empty() ? store_path : default_store(run));
   const std::vector<data::RunRow> rows = store.runs();
   const data::RunRow* row = nullptr;
   if (is_id) {
@@ -643,32 +680,61 @@ int analyse_run(const std::string& run, const std::string& store_path) {
   return 0;
 }
 
+std::string store_to_read(const std::string& store_path) {
+  const char* env = std::getenv("SUFFOSION_STORE");
+  const std::string path = !store_path.empty() ? store_path : env && *env ? std::string(env) : "out/suffosion.sqlite";
+  if (std::filesystem::exists(path)) return path;
+  // Say where stores are: a run's store is beside its output folder, so --out elsewhere puts it elsewhere.
+  std::string found;
+  std::error_code ec;
+  for (auto it = std::filesystem::recursive_directory_iterator(".", ec);
+       !ec && it != std::filesystem::recursive_directory_iterator() && found.size() < 400; it.increment(ec)) {
+    if (it.depth() > 3) it.disable_recursion_pending();
+    if (it->path().filename() == "suffosion.sqlite") found += (found.empty() ? "" : ", ") + it->path().string();
+  }
+  throw SceneError("--store", "no results store at " + path,
+                   found.empty() ? "a run's store is suffosion.sqlite beside its output folder: give it with --store"
+                                 : "stores under this folder: " + found + "; give one with --store");
+}
+
 int list_runs(const std::string& store_path) {
-  data::ResultsStore store(store_path);
+  data::ResultsStore store(store_to_read(store_path));
   const auto runs = store.runs();
-  std::printf("%5s  %-20s %-9s %-12s %-21s %10s %8s  %-14s %s\n", "id", "name", "kind", "status", "started", "wall s",
-              "sim. s", "regime", "notes");
+  std::printf("%5s  %-20s %-9s %-12s %6s  %-24s %10s %8s  %-14s %-28s %s\n", "id", "name", "kind", "status", "seed",
+              "point", "wall s", "sim. s", "regime", "folder", "notes");
   for (const auto& r : runs) {
     const std::map<std::string, double> results = store.results(r.id);
     const auto simulated = results.find("simulated_s");
     const auto continues = results.find("continues_run");
-    const std::string regime = store.regime(r.id);
+    const data::AnalysisRow a = store.analysis(r.id);
     std::string notes =
         continues == results.end() ? "" : "continues run " + std::to_string(std::llround(continues->second));
-    if (const std::string line = store.decided_by(r.id); !line.empty()) {
+    if (!a.decided_by.empty()) {
       if (!notes.empty()) notes += "; ";
-      notes += "the rule's line: " + line;
+      notes += "the rule's line: " + a.decided_by;
     }
     if (!r.reason.empty()) {
       if (!notes.empty()) notes += "; ";
       notes += r.reason.substr(0, 60);
     }
-    std::printf("%5lld  %-20s %-9s %-12s %-21s %10.2f %8s  %-14s %s\n", (long long)r.id, r.name.c_str(), r.kind.c_str(),
-                r.status.c_str(), r.started.c_str(), r.wall_s,
+    std::printf("%5lld  %-20s %-9s %-12s %6lld  %-24s %10.2f %8s  %-14s %-28s %s\n", (long long)r.id, r.name.c_str(),
+                r.kind.c_str(), r.status.c_str(), (long long)r.seed, r.point.empty() ? "-" : r.point.c_str(), r.wall_s,
                 simulated == results.end() ? "-" : data::report_number(simulated->second).c_str(),
-                regime.empty() ? "-" : regime.c_str(), notes.c_str());
+                a.regime.empty() ? "-" : a.regime.c_str(), r.out_dir.c_str(), notes.c_str());
   }
   std::printf("%zu runs in %s\n", runs.size(), store.path().c_str());
+  return 0;
+}
+
+int export_runs(const std::string& store_path, const std::string& out_file) {
+  const data::ResultsStore store(store_to_read(store_path));
+  const std::string csv = data::export_runs_csv(store);
+  if (out_file.empty() || out_file == "-") {
+    std::cout << csv;
+    return 0;
+  }
+  io::write_file_atomic(out_file, csv);
+  std::fprintf(stderr, "%zu runs of %s -> %s\n", store.runs().size(), store.path().c_str(), out_file.c_str());
   return 0;
 }
 

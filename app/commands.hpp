@@ -8,11 +8,19 @@
 
 namespace suffosion::app {
 
-int run_demo(const std::string& out_dir);
+// The store of every subcommand: --store FILE, else $SUFFOSION_STORE, else suffosion.sqlite beside the output
+// folder (out/suffosion.sqlite for the default folders out/<name>).
+int run_demo(const std::string& out_dir, const std::string& store_path = {});
 // settings: `--set table.key=value` over the scene file (scene/settings.hpp).
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
               const scene::Settings& settings = {});
+// The store a reading subcommand opens: `store_path`, else $SUFFOSION_STORE, else out/suffosion.sqlite; a
+// SceneError that lists the stores under the current folder when there is none there.
+std::string store_to_read(const std::string& store_path);
 int list_runs(const std::string& store_path);
+// Every run of the store with its parameters and results, as CSV (data::export_runs_csv), to `out_file`
+// ("" or "-": standard output).
+int export_runs(const std::string& store_path, const std::string& out_file);
 // RUN: a run id of the store, or a run folder.
 int analyse_run(const std::string& run, const std::string& store_path);
 // Reads and checks a scene (units, limits, DEM step) and prints what a run would allocate, without running.
@@ -74,7 +82,7 @@ int calibrate(const CalibrateOptions& options);
 int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, const scene::Settings& settings = {});
 
-// The results store beside an output folder: <parent of out_dir>/suffosion.sqlite.
+// The results store of a writing subcommand: $SUFFOSION_STORE when set, else <parent of out_dir>/suffosion.sqlite.
 std::string default_store(const std::string& out_dir);
 
 }  // namespace suffosion::app

@@ -15,13 +15,14 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/demo";
   auto* demo = app.add_subcommand("demo", "Run the embedded demo fluid scene (the README's main job)");
   demo->add_option("--out", out_dir, "Output folder")->capture_default_str();
+  std::string store_path;
+  demo->add_option("--store", store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 
   std::string scene_path, run_out;
   auto* run = app.add_subcommand("run", "Run a scene file");
   run->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   run->add_option("--out", run_out, "Output folder (default: out/<scene name>)");
-  std::string store_path;
-  run->add_option("--store", store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  run->add_option("--store", store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
   bool resume = false;
   run->add_flag("--resume", resume,
                 "Continue the sinkhole run in the output folder: an interrupted one from its checkpoint, a finished "
@@ -30,16 +31,22 @@ int main(int argc, char** argv) {
   run->add_option("--set", settings,
                   "table.key=value over the scene file, e.g. --set sample.cohesion_number=45 (repeatable; checked like "
                   "the file's keys; the resolved scene records it)");
-  std::string runs_store = "out/suffosion.sqlite";
-  auto* runs = app.add_subcommand("runs", "List the runs of a results store");
-  runs->add_option("--store", runs_store, "Results store")->capture_default_str()->check(CLI::ExistingFile);
+  const char* read_store_help = "Results store (default: $SUFFOSION_STORE, else out/suffosion.sqlite)";
+  std::string runs_store;
+  auto* runs = app.add_subcommand("runs", "List the runs of a results store: status, seed, map point, regime, folder");
+  runs->add_option("--store", runs_store, read_store_help);
+  std::string export_store, export_file;
+  auto* export_cmd =
+      app.add_subcommand("export", "Every run of a results store with its scene parameters and results, as CSV");
+  export_cmd->add_option("--store", export_store, read_store_help);
+  export_cmd->add_option("--out", export_file, "CSV file (default: standard output)");
 
   std::string analyse_target, analyse_store;
   auto* analyse = app.add_subcommand("analyse", "Erosion analysis of a sinkhole run: regime, t0, collapse width");
   analyse->add_option("run", analyse_target, "Run id in the store, or a run folder")->required();
   analyse->add_option("--store", analyse_store,
                       "Results store (default: for a run folder, suffosion.sqlite beside it, as `run` writes it; for "
-                      "an id, out/suffosion.sqlite)");
+                      "an id, $SUFFOSION_STORE, else out/suffosion.sqlite)");
 
   auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
   validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
@@ -73,7 +80,7 @@ int main(int argc, char** argv) {
   ensemble->add_option("--seeds", ens.seeds, "Number of packings")->capture_default_str()->check(CLI::Range(1, 1000));
   ensemble->add_option("--first-seed", ens.first_seed, "sample.seed of the first packing")->capture_default_str();
   ensemble->add_option("--out", ens.out_dir, "Output folder (default: out/<scene name>_ensemble), a seed_N folder per run");
-  ensemble->add_option("--store", ens.store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  ensemble->add_option("--store", ens.store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
   ensemble->add_option("--set", ens.settings, "table.key=value over the scene file (as for run)");
 
   suffosion::app::MapOptions map_opt;
@@ -86,7 +93,7 @@ int main(int argc, char** argv) {
   map->add_option("--seeds", map_opt.seeds, "Packings per point")->capture_default_str()->check(CLI::Range(1, 1000));
   map->add_option("--first-seed", map_opt.first_seed, "sample.seed of the first packing")->capture_default_str();
   map->add_option("--out", map_opt.out_dir, "Output folder (default: out/<scene name>_map), a folder per point");
-  map->add_option("--store", map_opt.store_path, "Results store (default: suffosion.sqlite beside the output folder)");
+  map->add_option("--store", map_opt.store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
   map->add_option("--set", map_opt.settings, "table.key=value over the scene file at every point (as for run)");
 
   suffosion::app::SampleOptions sample_opt;
@@ -115,13 +122,14 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
   calibrate->add_option("--out", cal.out_dir, "Output folder")->capture_default_str();
-  calibrate->add_option("--store", cal.store_path, "Results store (default: beside the output folder)");
+  calibrate->add_option("--store", cal.store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 
   CLI11_PARSE(app, argc, argv);
   try {
-    if (*demo) return suffosion::app::run_demo(out_dir);
+    if (*demo) return suffosion::app::run_demo(out_dir, store_path);
     if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, settings);
     if (*runs) return suffosion::app::list_runs(runs_store);
+    if (*export_cmd) return suffosion::app::export_runs(export_store, export_file);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path, settings);
     if (*units) return suffosion::app::print_units(scene_path, raise);

@@ -1,11 +1,28 @@
 # Three tiers (architecture.md rule 10), one executable each, labelled for CTest:
 #   unit, regression, validation (short form); validation_long runs on demand (ctest -L long).
+# The VTK read-back (tests/support/vtk_readback.hpp) runs a python3 that imports vtk (Debian's python3-vtk9,
+# for Debian's /usr/bin/python3; another python3 on the PATH, such as a pyenv one, does not see it).
+set(SUFFOSION_VTK_PYTHON "")
+find_program(SUFFOSION_PATH_PYTHON3 python3)
+foreach(candidate /usr/bin/python3 ${SUFFOSION_PATH_PYTHON3})
+  if(NOT SUFFOSION_VTK_PYTHON AND EXISTS "${candidate}")
+    execute_process(COMMAND "${candidate}" -c "import vtk" RESULT_VARIABLE no_vtk OUTPUT_QUIET ERROR_QUIET)
+    if(no_vtk EQUAL 0)
+      set(SUFFOSION_VTK_PYTHON "${candidate}")
+    endif()
+  endif()
+endforeach()
+if(NOT SUFFOSION_VTK_PYTHON)
+  message(WARNING "no python3 imports vtk: the VTK read-back tests will fail (apt-get install python3-vtk9)")
+endif()
+
 function(suffosion_test_tier name label)
   add_executable(${name} ${ARGN} main.cpp)
   target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_calibration suffosion_reports suffosion_warnings Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SUFFOSION_BINARY="$<TARGET_FILE:suffosion>")
+                                             SUFFOSION_BINARY="$<TARGET_FILE:suffosion>"
+                                             SUFFOSION_VTK_PYTHON="${SUFFOSION_VTK_PYTHON}")
   add_dependencies(${name} suffosion)
 endfunction()
 

@@ -12,6 +12,8 @@
 #include <ctime>
 #include <sstream>
 
+#include <toml++/toml.h>
+
 #include "core/error.hpp"
 
 namespace suffosion::data {
@@ -92,35 +94,99 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
 void ResultsStore::create_schema() {
   exec("PRAGMA journal_mode=WAL;");
   exec("PRAGMA foreign_keys=ON;");
-  exec(R"sql(
-    CREATE TABLE IF NOT EXISTS runs (
-      id INTEGER PRIMARY KEY,
-      name TEXT NOT NULL, kind TEXT NOT NULL,
-      scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
-      started TEXT NOT NULL, ended TEXT,
-      status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
-      reason TEXT, wall_s REAL, out_dir TEXT);
-    CREATE TABLE IF NOT EXISTS results (
-      run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL,
-      PRIMARY KEY (run_id, key));
-    CREATE TABLE IF NOT EXISTS timeseries (
-      run_id INTEGER NOT NULL REFERENCES runs(id), time_s REAL NOT NULL, quantity TEXT NOT NULL, value REAL);
-    CREATE INDEX IF NOT EXISTS timeseries_run ON timeseries (run_id, quantity, time_s);
-    CREATE TABLE IF NOT EXISTS analyses (
-      run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, confidence REAL,
-      evidence TEXT, analysed TEXT NOT NULL, decided_by TEXT);
-  )sql");
-  // Stores made before session 21 lack decided_by: added, NULL for their analyses until a run is analysed
-  // again (suffosion analyse). Looked for and added in one write transaction, so that two runs opening the
-  // same old store at once add it once (the second waits, then finds it).
+  // Read, migrated and stamped in one write transaction, so that two runs opening the same old store at
+  // once migrate it once (the second waits, then finds it current).
   transaction([&] {
+    int version = 0;
+    {
+      Statement v(db_, "PRAGMA user_version", path_);
+      if (v.step() == SQLITE_ROW) version = int(v.column_int(0));
+    }
+    if (version > schema_version)
+      throw IoError(path_,
+                    "the results store has schema version " + std::to_string(version) + ", newer than this program's (" +
+                        std::to_string(schema_version) + ")",
+                    "open it with the suffosion that wrote it, or give another --store");
+    if (version == schema_version) return;
+    // Version 0: a new file, or a store made before the version was kept (its tables as below but the
+    // last three, and perhaps without analyses.decided_by).
+    exec(R"sql(
+      CREATE TABLE IF NOT EXISTS runs (
+        id INTEGER PRIMARY KEY,
+        name TEXT NOT NULL, kind TEXT NOT NULL,
+        scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
+        started TEXT NOT NULL, ended TEXT,
+        status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
+        reason TEXT, wall_s REAL, out_dir TEXT);
+      CREATE TABLE IF NOT EXISTS results (
+        run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL,
+        PRIMARY KEY (run_id, key));
+      CREATE TABLE IF NOT EXISTS timeseries (
+        run_id INTEGER NOT NULL REFERENCES runs(id), time_s REAL NOT NULL, quantity TEXT NOT NULL, value REAL);
+      CREATE INDEX IF NOT EXISTS timeseries_run ON timeseries (run_id, quantity, time_s);
+      CREATE TABLE IF NOT EXISTS analyses (
+        run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, confidence REAL,
+        evidence TEXT, analysed TEXT NOT NULL, decided_by TEXT);
+      CREATE TABLE IF NOT EXISTS run_params (
+        run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL NOT NULL,
+        PRIMARY KEY (run_id, key));
+      CREATE TABLE IF NOT EXISTS sweeps (
+        id INTEGER PRIMARY KEY, kind TEXT NOT NULL CHECK (kind IN ('ensemble', 'map')), name TEXT NOT NULL,
+        vary TEXT NOT NULL, out_dir TEXT NOT NULL, created TEXT NOT NULL, UNIQUE (kind, out_dir));
+      CREATE TABLE IF NOT EXISTS sweep_runs (
+        sweep_id INTEGER NOT NULL REFERENCES sweeps(id), run_id INTEGER NOT NULL REFERENCES runs(id),
+        point TEXT NOT NULL, PRIMARY KEY (sweep_id, run_id));
+    )sql");
     bool has_decided_by = false;
     {  // finalized before the ALTER TABLE
       Statement columns(db_, "PRAGMA table_info(analyses)", path_);
       while (columns.step() == SQLITE_ROW) has_decided_by = has_decided_by || columns.column_text(1) == "decided_by";
     }
     if (!has_decided_by) exec("ALTER TABLE analyses ADD COLUMN decided_by TEXT;");
+    // The parameters of the runs stored before run_params, from their stored scenes.
+    std::vector<std::pair<std::int64_t, std::string>> scenes;
+    {
+      Statement old(db_, "SELECT id, scene FROM runs WHERE id NOT IN (SELECT run_id FROM run_params)", path_);
+      while (old.step() == SQLITE_ROW) scenes.emplace_back(old.column_int(0), old.column_text(1));
+    }
+    for (const auto& [id, scene] : scenes) put_parameters(id, scene);
+    exec("PRAGMA user_version = " + std::to_string(schema_version) + ";");
   });
+}
+
+std::map<std::string, double> numeric_parameters(const std::string& resolved_scene) {
+  std::map<std::string, double> out;
+  toml::table root;
+  try {
+    root = toml::parse(resolved_scene);
+  } catch (const toml::parse_error&) {
+    return out;  // not a scene file (a test's placeholder text): no parameters
+  }
+  auto visit = [&](auto&& self, const toml::node& node, const std::string& key) -> void {
+    if (const auto* t = node.as_table()) {
+      for (const auto& [k, v] : *t) self(self, v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()));
+    } else if (const auto* a = node.as_array()) {
+      for (std::size_t i = 0; i < a->size(); ++i) self(self, *a->get(i), key + "[" + std::to_string(i) + "]");
+    } else if (const auto* i = node.as_integer()) {
+      out[key] = double(i->get());
+    } else if (const auto* f = node.as_floating_point()) {
+      out[key] = f->get();
+    } else if (const auto* b = node.as_boolean()) {
+      out[key] = b->get() ? 1.0 : 0.0;
+    }
+  };
+  visit(visit, root, "");
+  return out;
+}
+
+void ResultsStore::put_parameters(std::int64_t id, const std::string& resolved_scene) {
+  Statement p(db_, "INSERT OR REPLACE INTO run_params (run_id, key, value) VALUES (?, ?, ?)", path_);
+  for (const auto& [k, v] : numeric_parameters(resolved_scene)) {
+    if (!std::isfinite(v)) continue;  // SQLite stores no NaN; a scene's non-finite value is refused anyway
+    p.integer(1, id).text(2, k).real(3, v);
+    if (p.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    p.reset();
+  }
 }
 
 ResultsStore::~ResultsStore() { sqlite3_close(db_); }
@@ -136,15 +202,20 @@ void ResultsStore::exec(const std::string& sql) const {
 
 std::int64_t ResultsStore::begin_run(const std::string& name, const std::string& kind, const std::string& scene,
                                      std::int64_t seed, const std::string& version, const std::string& out_dir) {
-  Statement s(db_,
-              "INSERT INTO runs (name, kind, scene, scene_hash, code_version, seed, started, status, out_dir) "
-              "VALUES (?, ?, ?, ?, ?, ?, ?, 'running', ?)",
-              path_);
-  s.text(1, name).text(2, kind).text(3, scene).text(4, hash(scene)).text(5, version).integer(6, seed);
-  s.text(7, now_utc()).text(8, out_dir);
-  if (s.step() != SQLITE_DONE)
-    throw IoError(path_, std::string("cannot record the run: ") + sqlite3_errmsg(db_), "free disk space");
-  return sqlite3_last_insert_rowid(db_);
+  std::int64_t id = 0;
+  transaction([&] {
+    Statement s(db_,
+                "INSERT INTO runs (name, kind, scene, scene_hash, code_version, seed, started, status, out_dir) "
+                "VALUES (?, ?, ?, ?, ?, ?, ?, 'running', ?)",
+                path_);
+    s.text(1, name).text(2, kind).text(3, scene).text(4, hash(scene)).text(5, version).integer(6, seed);
+    s.text(7, now_utc()).text(8, out_dir);
+    if (s.step() != SQLITE_DONE)
+      throw IoError(path_, std::string("cannot record the run: ") + sqlite3_errmsg(db_), "free disk space");
+    id = sqlite3_last_insert_rowid(db_);
+    put_parameters(id, scene);
+  });
+  return id;
 }
 
 void ResultsStore::reopen_run(std::int64_t id) {
@@ -232,6 +303,15 @@ std::string ResultsStore::regime(std::int64_t id) const {
   return s.step() == SQLITE_ROW ? s.column_text(0) : "";
 }
 
+AnalysisRow ResultsStore::analysis(std::int64_t id) const {
+  Statement s(db_, "SELECT regime, COALESCE(confidence, 0), COALESCE(decided_by, '') FROM analyses WHERE run_id = ?",
+              path_);
+  s.integer(1, id);
+  AnalysisRow a;
+  if (s.step() == SQLITE_ROW) a = {s.column_text(0), s.column_real(1), s.column_text(2)};
+  return a;
+}
+
 std::string ResultsStore::decided_by(std::int64_t id) const {
   Statement s(db_, "SELECT COALESCE(decided_by, '') FROM analyses WHERE run_id = ?", path_);
   s.integer(1, id);
@@ -241,7 +321,8 @@ std::string ResultsStore::decided_by(std::int64_t id) const {
 std::vector<RunRow> ResultsStore::runs() const {
   Statement s(db_,
               "SELECT id, name, kind, status, started, COALESCE(ended, ''), COALESCE(reason, ''), "
-              "COALESCE(out_dir, ''), scene_hash, code_version, COALESCE(seed, 0), COALESCE(wall_s, 0) "
+              "COALESCE(out_dir, ''), scene_hash, code_version, COALESCE(seed, 0), COALESCE(wall_s, 0), "
+              "COALESCE((SELECT point FROM sweep_runs WHERE run_id = runs.id ORDER BY sweep_id DESC LIMIT 1), '') "
               "FROM runs ORDER BY id",
               path_);
   std::vector<RunRow> out;
@@ -253,8 +334,59 @@ std::vector<RunRow> ResultsStore::runs() const {
     r.out_dir = s.column_text(7), r.scene_hash = s.column_text(8), r.code_version = s.column_text(9);
     r.seed = s.column_int(10);
     r.wall_s = s.column_real(11);
+    r.point = s.column_text(12);
     out.push_back(r);
   }
+  return out;
+}
+
+std::map<std::string, double> ResultsStore::parameters(std::int64_t id) const {
+  Statement s(db_, "SELECT key, value FROM run_params WHERE run_id = ?", path_);
+  s.integer(1, id);
+  std::map<std::string, double> out;
+  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
+  return out;
+}
+
+std::int64_t ResultsStore::sweep(const std::string& kind, const std::string& name, const std::string& vary,
+                                 const std::string& out_dir) {
+  std::int64_t id = 0;
+  transaction([&] {
+    Statement find(db_, "SELECT id FROM sweeps WHERE kind = ? AND out_dir = ?", path_);
+    find.text(1, kind).text(2, out_dir);
+    if (find.step() == SQLITE_ROW) {
+      id = find.column_int(0);
+      return;
+    }
+    Statement add(db_, "INSERT INTO sweeps (kind, name, vary, out_dir, created) VALUES (?, ?, ?, ?, ?)", path_);
+    add.text(1, kind).text(2, name).text(3, vary).text(4, out_dir).text(5, now_utc());
+    if (add.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+    id = sqlite3_last_insert_rowid(db_);
+  });
+  return id;
+}
+
+void ResultsStore::add_sweep_run(std::int64_t sweep, std::int64_t run, const std::string& point) {
+  transaction([&] {
+    Statement s(db_, "INSERT OR REPLACE INTO sweep_runs (sweep_id, run_id, point) VALUES (?, ?, ?)", path_);
+    s.integer(1, sweep).integer(2, run).text(3, point);
+    if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+  });
+}
+
+std::vector<SweepRow> ResultsStore::sweeps() const {
+  Statement s(db_, "SELECT id, kind, name, vary, out_dir FROM sweeps ORDER BY id", path_);
+  std::vector<SweepRow> out;
+  while (s.step() == SQLITE_ROW)
+    out.push_back({s.column_int(0), s.column_text(1), s.column_text(2), s.column_text(3), s.column_text(4)});
+  return out;
+}
+
+std::vector<std::int64_t> ResultsStore::sweep_runs(std::int64_t sweep) const {
+  Statement s(db_, "SELECT run_id FROM sweep_runs WHERE sweep_id = ? ORDER BY run_id", path_);
+  s.integer(1, sweep);
+  std::vector<std::int64_t> out;
+  while (s.step() == SQLITE_ROW) out.push_back(s.column_int(0));
   return out;
 }
 
@@ -264,6 +396,59 @@ std::map<std::string, double> ResultsStore::results(std::int64_t id) const {
   std::map<std::string, double> out;
   while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
   return out;
+}
+
+namespace {
+
+// A CSV field: quoted when it holds a comma, a quote or a line break (RFC 4180).
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::string csv_number(double x) {
+  if (!std::isfinite(x)) return "";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+}  // namespace
+
+std::string export_runs_csv(const ResultsStore& store) {
+  const std::vector<RunRow> rows = store.runs();
+  std::vector<std::map<std::string, double>> params, results;
+  std::map<std::string, int> param_keys, result_keys;  // ordered, every key any run has
+  for (const RunRow& r : rows) {
+    params.push_back(store.parameters(r.id));
+    results.push_back(store.results(r.id));
+    for (const auto& kv : params.back()) param_keys[kv.first];
+    for (const auto& kv : results.back()) result_keys[kv.first];
+  }
+  std::ostringstream out;
+  out << "id,name,kind,status,seed,point,folder,wall_s,regime,confidence,decided_by";
+  for (const auto& kv : param_keys) out << "," << csv_field("scene." + kv.first);
+  for (const auto& kv : result_keys) out << "," << csv_field("result." + kv.first);
+  out << "\n";
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const RunRow& r = rows[k];
+    const AnalysisRow a = store.analysis(r.id);
+    out << r.id << "," << csv_field(r.name) << "," << r.kind << "," << r.status << "," << r.seed << ","
+        << csv_field(r.point) << "," << csv_field(r.out_dir) << "," << csv_number(r.wall_s) << "," << a.regime
+        << "," << (a.regime.empty() ? "" : csv_number(a.confidence)) << "," << csv_field(a.decided_by);
+    for (const auto& kv : param_keys) {
+      const auto it = params[k].find(kv.first);
+      out << "," << (it == params[k].end() ? "" : csv_number(it->second));
+    }
+    for (const auto& kv : result_keys) {
+      const auto it = results[k].find(kv.first);
+      out << "," << (it == results[k].end() ? "" : csv_number(it->second));
+    }
+    out << "\n";
+  }
+  return out.str();
 }
 
 const std::vector<std::string>& sinkhole_series_columns() {

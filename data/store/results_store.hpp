@@ -2,7 +2,12 @@
 // The results store (architecture.md rule 12): one SQLite file, a row per run with its resolved scene,
 // scene hash, code version, seed, start and end, status and wall time, its scalar results, and its time
 // series. Written in WAL mode and in transactions, so that a killed run leaves a consistent store (its row
-// stays 'running') and a failed run is marked failed with its reason. Schema: see README ("Results store").
+// stays 'running') and a failed run is marked failed with its reason. Schema (docs/user/store.md):
+//   runs, results, timeseries, analyses   a row per run, its scalar results, its series, its analysis
+//   run_params                            every numeric value of the run's resolved scene, key "table.key"
+//   sweeps, sweep_runs                    ensembles and maps, and which runs are theirs at which point
+// The schema's version is SQLite's user_version (schema_version); an older store is migrated when opened,
+// a newer one is refused.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -18,6 +23,27 @@ struct RunRow {
   std::string name, kind, status, started, ended, reason, out_dir, scene_hash, code_version;
   std::int64_t seed = 0;
   double wall_s = 0.0;
+  std::string point;  // the varied values of the map point the run belongs to ("" outside a map)
+};
+
+// The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
+constexpr int schema_version = 1;
+
+// The numeric values of a resolved scene (TOML), one per key "table.key" ("table.key[i]" for the items of
+// an array, "obstacle[k].key" for arrays of tables); booleans as 0 and 1; text is left out.
+std::map<std::string, double> numeric_parameters(const std::string& resolved_scene);
+
+// A run's stored analysis; regime "" when it was not analysed.
+struct AnalysisRow {
+  std::string regime;
+  double confidence = 0.0;
+  std::string decided_by;
+};
+
+// An ensemble or a map as the store records it.
+struct SweepRow {
+  std::int64_t id = 0;
+  std::string kind, name, vary, out_dir;  // kind: "ensemble" or "map"; vary: the --vary arguments, "; "-joined
 };
 
 class ResultsStore {
@@ -47,7 +73,9 @@ class ResultsStore {
   void set_analysis(std::int64_t id, const std::string& regime, double confidence, const std::string& evidence,
                     const std::string& decided_by, const std::map<std::string, double>& numbers);
   std::string regime(std::int64_t id) const;  // "" when the run was not analysed
-  // The line of the rule that made the call; "" when the run was not analysed, or not since session 21.
+  AnalysisRow analysis(std::int64_t id) const;
+  // The line of the rule that made the call; "" when the run was not analysed, or by a version that did
+  // not record it.
   std::string decided_by(std::int64_t id) const;
 
   // A run continued by another (a finished run taken on to a longer duration from its final state, in
@@ -55,7 +83,16 @@ class ResultsStore {
   // row, results, series and analysis.
   void note_continuation(std::int64_t id, std::int64_t from);
 
+  // The ensemble or map of `kind` in `out_dir`, created on first use (an ensemble run again is the same one).
+  std::int64_t sweep(const std::string& kind, const std::string& name, const std::string& vary,
+                     const std::string& out_dir);
+  // Run `run` belongs to sweep `sweep` at `point` ("" for an ensemble; "key=value, ..." for a map's point).
+  void add_sweep_run(std::int64_t sweep, std::int64_t run, const std::string& point);
+  std::vector<SweepRow> sweeps() const;
+  std::vector<std::int64_t> sweep_runs(std::int64_t sweep) const;
+
   std::vector<RunRow> runs() const;
+  std::map<std::string, double> parameters(std::int64_t id) const;  // run_params of the run
   std::map<std::string, double> results(std::int64_t id) const;
   std::string scene(std::int64_t id) const;  // the resolved scene the run was begun with
   const std::string& path() const { return path_; }
@@ -64,14 +101,21 @@ class ResultsStore {
 
  private:
   void exec(const std::string& sql) const;
-  // The tables, and the columns a store made before gains (decided_by, session 21).
+  // The tables of schema_version, after migrating an older store to them; refuses a newer one.
   void create_schema();
   template <class Fn>
   void transaction(Fn&& body);  // body() inside BEGIN IMMEDIATE .. COMMIT, rolled back when it throws
   void put_results(std::int64_t id, const std::map<std::string, double>& results);
+  void put_parameters(std::int64_t id, const std::string& resolved_scene);  // run_params from the scene
   std::string path_;
   sqlite3* db_ = nullptr;
 };
+
+// Every run with its parameters and results as CSV, one row per run: the run's columns (id, name, kind,
+// status, seed, point, folder, wall_s, regime, confidence, decided_by), then `scene.<table.key>` for every
+// parameter and `result.<key>` for every result any run has (empty where a run has none). For the atlas
+// and the hazard module's data; read back with fast-cpp-csv-parser.
+std::string export_runs_csv(const ResultsStore& store);
 
 // The columns of a sinkhole run's timeseries.csv (the first is the time).
 const std::vector<std::string>& sinkhole_series_columns();

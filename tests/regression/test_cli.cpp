@@ -17,8 +17,9 @@ struct Outcome {
   std::string output;
 };
 
-Outcome run(const std::string& args) {
-  const std::string cmd = std::string(SUFFOSION_BINARY) + " " + args + " 2>&1";
+// A shell command line, its standard error with its output.
+Outcome run_shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   REQUIRE(pipe != nullptr);
   std::string out;
@@ -27,6 +28,8 @@ Outcome run(const std::string& args) {
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
+
+Outcome run(const std::string& args) { return run_shell(std::string(SUFFOSION_BINARY) + " " + args); }
 
 // The lines of a text file (none when it cannot be read).
 std::vector<std::string> lines_of(const fs::path& file) {
@@ -508,4 +511,40 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
   CHECK(kept == 2);  // both points' runs, none started again
   CHECK_THAT(again.output, !Catch::Contains("seed 1: run 3"));
   CHECK(rows() == written);
+  // The store records the map as a sweep and every run with its point; `runs` shows it, seed and folder.
+  const std::string store = (dir / "suffosion.sqlite").string();
+  const Outcome list = run("runs --store " + store);
+  CHECK_THAT(list.output, Catch::Contains("fluid.inlet_pressure=600") &&
+                              Catch::Contains((dir / "m" / "fluid.inlet_pressure=300" / "seed_1").string()));
+  const Outcome exported = run("export --store " + store);
+  REQUIRE(exported.code == 0);
+  CHECK_THAT(exported.output, Catch::Contains("scene.fluid.inlet_pressure") &&
+                                  Catch::Contains(",fluid.inlet_pressure=300,"));
+}
+
+TEST_CASE("the demo is stored beside its folder, where runs and export look by default; no store says where they are",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_default_store";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string in_dir = "cd " + dir.string() + " && env -u SUFFOSION_STORE ";
+  const Outcome none = run_shell(in_dir + SUFFOSION_BINARY + " runs");
+  CHECK(none.code == 2);
+  CHECK_THAT(none.output, Catch::Contains("no results store at out/suffosion.sqlite") && Catch::Contains("--store"));
+  const Outcome demo = run_shell(in_dir + SUFFOSION_BINARY + " demo");
+  REQUIRE(demo.code == 0);
+  CHECK_THAT(demo.output, Catch::Contains("run 1 in out/suffosion.sqlite"));
+  const Outcome list = run_shell(in_dir + SUFFOSION_BINARY + " runs");
+  CHECK(list.code == 0);
+  CHECK_THAT(list.output, Catch::Contains("demo") && Catch::Contains("fluid") && Catch::Contains("finished") &&
+                              Catch::Contains("1 runs in out/suffosion.sqlite"));
+  const Outcome exported = run_shell(in_dir + SUFFOSION_BINARY + " export --out runs.csv");
+  CHECK(exported.code == 0);
+  const std::vector<std::string> csv = lines_of(dir / "runs.csv");
+  REQUIRE(csv.size() == 2);
+  CHECK_THAT(csv[0], Catch::Contains("scene.fluid.viscosity") && Catch::Contains("result.mflups"));
+  // Elsewhere, with no store there: the message lists the stores it finds below.
+  const Outcome elsewhere = run_shell("cd " + dir.string() + "/out && env -u SUFFOSION_STORE " + SUFFOSION_BINARY + " runs");
+  CHECK(elsewhere.code == 2);
+  CHECK_THAT(elsewhere.output, Catch::Contains("./suffosion.sqlite"));
 }

@@ -8,6 +8,7 @@
 
 #include "dem/stress.hpp"
 #include "io/grain_output.hpp"
+#include "support/vtk_readback.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;
@@ -52,7 +53,7 @@ TEST_CASE("Love-Weber stress of a uniformly stretched lattice matches the bond f
   CHECK(st.determinant(interior) == Approx(st.xx[interior] * st.yy[interior]).margin(1e-6 * st.xx[interior] * st.xx[interior]));
 }
 
-TEST_CASE("grain outputs: a .vtp ParaView reads, and the two pictures", "[unit][dem][io]") {
+TEST_CASE("grain outputs: a .vtp VTK reads with its values, and the two pictures", "[unit][dem][io]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_vtp";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -64,24 +65,22 @@ TEST_CASE("grain outputs: a .vtp ParaView reads, and the two pictures", "[unit][
   io::write_stress_png((dir / "s.png").string(), s, st, v);
   CHECK(fs::file_size(dir / "f.png") > 100);
   CHECK(fs::file_size(dir / "s.png") > 100);
-  if (std::system("command -v pvpython > /dev/null 2>&1") != 0) {
-    WARN("pvpython not found (Debian package paraview): the ParaView read-back is skipped");
-    return;
-  }
-  std::ofstream(dir / "check.py") << "from paraview.simple import *\n"
-                                     "from paraview import servermanager as sm\n"
-                                     "r = XMLPolyDataReader(FileName=r'" << (dir / "g.vtp").string() << "')\n"
-                                     "d = sm.Fetch(r)\n"
-                                     "print('points', d.GetNumberOfPoints(), 'lines', d.GetNumberOfLines())\n"
-                                     "print('radius', d.GetPointData().GetArray('radius_m').GetValue(0))\n"
-                                     "print('has_force', d.GetCellData().GetArray('normal_force_n_m') is not None)\n";
-  const std::string cmd = "pvpython --force-offscreen-rendering " + (dir / "check.py").string() + " > " +
-                          (dir / "out.txt").string() + " 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(dir / "out.txt");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  INFO(text);
+  const std::string text = suffosion::testing::vtk_python(
+      dir, "r = vtk.vtkXMLPolyDataReader()\n"
+           "r.SetFileName(r'" + (dir / "g.vtp").string() + "')\n"
+           "r.Update()\n"
+           "d = r.GetOutput()\n"
+           "print('points', d.GetNumberOfPoints(), 'lines', d.GetNumberOfLines())\n"
+           "print('radius', d.GetPointData().GetArray('radius_m').GetValue(0))\n"
+           "print('x1', d.GetPoint(1)[0])\n"
+           "f = d.GetCellData().GetArray('normal_force_n_m')\n"
+           "print('has_force', f is not None)\n"
+           "print('max_force', max(abs(f.GetValue(k)) for k in range(f.GetNumberOfTuples())))\n");
   CHECK_THAT(text, Catch::Contains("points 48 lines " + std::to_string(s.interactions().size())));
   CHECK_THAT(text, Catch::Contains("radius 0.0015"));
   CHECK_THAT(text, Catch::Contains("has_force True"));
+  // The values, not only the arrays: the second grain's stretched position, and the row bonds' tension
+  // T = k_n 2 r e, the largest normal force of the patch.
+  CHECK(suffosion::testing::printed_number(text, "x1") == Approx(s.grains().x[1]).epsilon(1e-12));
+  CHECK(suffosion::testing::printed_number(text, "max_force") == Approx(4e6 * 2 * r0 * 1e-4).epsilon(1e-3));
 }

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "io/png_writer.hpp"
 #include "io/vtk_writer.hpp"
+#include "support/vtk_readback.hpp"
 
 using namespace suffosion::io;
 namespace fs = std::filesystem;
@@ -22,7 +23,7 @@ fs::path scratch(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("a .vti frame and its .pvd index are read back by ParaView", "[unit][io]") {
+TEST_CASE("a .vti frame and its .pvd index are read back by VTK with their values", "[unit][io]") {
   const fs::path dir = scratch("vti");
   const int nx = 7, ny = 5;
   ImageField scalar{"pressure_pa", 1, std::vector<float>(nx * ny)}, vector{"velocity_m_s", 3,
@@ -36,31 +37,29 @@ TEST_CASE("a .vti frame and its .pvd index are read back by ParaView", "[unit][i
   pvd.write((dir / "f.pvd").string());
   REQUIRE(fs::file_size(dir / "f_0.vti") > std::uintmax_t(nx * ny * 4 * 5));
 
-  if (std::system("command -v pvpython > /dev/null 2>&1") != 0) {
-    WARN("pvpython not found (Debian package paraview): the ParaView read-back is skipped");
-    return;
-  }
-  const fs::path script = dir / "check.py";
-  std::ofstream(script) << "from paraview.simple import *\n"
-                           "r = PVDReader(FileName=r'" << (dir / "f.pvd").string() << "')\n"
-                           "r.UpdatePipeline()\n"
-                           "from paraview import servermanager as sm\n"
-                           "d = sm.Fetch(r)\n"
-                           "p = d.GetPointData()\n"
-                           "print('dims', d.GetDimensions()[0], d.GetDimensions()[1])\n"
-                           "print('value', p.GetArray('pressure_pa').GetValue(12))\n"
-                           "print('vx', p.GetArray('velocity_m_s').GetComponent(12, 0))\n"
-                           "print('solid', p.GetArray('solid').GetValue(3))\n";
-  const fs::path out = dir / "out.txt";
-  const std::string cmd = "pvpython --force-offscreen-rendering " + script.string() + " > " + out.string() + " 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(out);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  INFO(text);
+  // The .pvd index names the frame and its time; the frame holds the values written, where written.
+  const std::string text = suffosion::testing::vtk_python(
+      dir, "import xml.etree.ElementTree as et, os\n"
+           "d = os.path.dirname(r'" + (dir / "f.pvd").string() + "')\n"
+           "sets = et.parse(os.path.join(d, 'f.pvd')).getroot().iter('DataSet')\n"
+           "for s in sets:\n"
+           "    print('frame', s.get('timestep'), s.get('file'))\n"
+           "    r = vtk.vtkXMLImageDataReader()\n"
+           "    r.SetFileName(os.path.join(d, s.get('file')))\n"
+           "    r.Update()\n"
+           "    g = r.GetOutput()\n"
+           "    p = g.GetPointData()\n"
+           "    print('dims', g.GetDimensions()[0], g.GetDimensions()[1])\n"
+           "    print('spacing', g.GetSpacing()[0])\n"
+           "    print('value', p.GetArray('pressure_pa').GetValue(12))\n"
+           "    print('vx', p.GetArray('velocity_m_s').GetComponent(12, 0))\n"
+           "    print('solid', p.GetArray('solid').GetValue(3), p.GetArray('solid').GetValue(4))\n");
+  CHECK_THAT(text, Catch::Contains("frame 0 f_0.vti"));
+  CHECK_THAT(text, Catch::Contains("spacing 0.001"));
   CHECK_THAT(text, Catch::Contains("dims 7 5"));
   CHECK_THAT(text, Catch::Contains("value 12"));
   CHECK_THAT(text, Catch::Contains("vx 6"));
-  CHECK_THAT(text, Catch::Contains("solid 1"));
+  CHECK_THAT(text, Catch::Contains("solid 1 0"));
 }
 
 TEST_CASE("a PNG is written with the field's size plus the colour bar", "[unit][io]") {
@@ -78,10 +77,8 @@ TEST_CASE("a PNG is written with the field's size plus the colour bar", "[unit][
 }
 
 TEST_CASE("a full disk gives an IoError naming the file, and leaves no partial file", "[unit][io]") {
-  if (!fs::exists("/dev/full")) {
-    WARN("/dev/full is absent: skipped");
-    return;
-  }
+  INFO("the full-disk check writes to /dev/full, which every Linux system has");
+  REQUIRE(fs::exists("/dev/full"));
   std::vector<float> big(1 << 20);
   CHECK_THROWS_AS(write_vti("/dev/full", {1024, 1024, 0, 0, 1}, {{"x", 1, big}}), suffosion::IoError);
   CHECK_THROWS_WITH(write_file_atomic("/nonexistent_dir/x.txt", "text"), Catch::Contains("/nonexistent_dir/x.txt"));

@@ -1,10 +1,14 @@
 // The SQLite results store and the time-series reader.
+// fast-cpp-csv-parser copies file names with strncpy, which GCC 12 reports as a possible truncation.
+#pragma GCC diagnostic ignored "-Wstringop-truncation"
+#include <libfccp/csv.h>
 #include <sqlite3.h>
 
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <thread>
 #include <vector>
 
@@ -128,4 +132,118 @@ TEST_CASE("runs opening one old store at once add the rule's line once", "[unit]
     for (const std::string& e : errors) CHECK(e == "");  // the message, when there is one
     CHECK(opened == 4);
   }
+}
+
+namespace {
+// A store built from an SQL dump (tests/data), as `sqlite3 FILE < dump.sql` would.
+fs::path store_from_dump(const std::string& dump, const std::string& name) {
+  const fs::path db = fresh(name);
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/tests/data/" + dump);
+  REQUIRE(in);
+  const std::string sql((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+  char* err = nullptr;
+  const int rc = sqlite3_exec(raw, sql.c_str(), nullptr, nullptr, &err);
+  INFO((err ? err : ""));
+  sqlite3_free(err);
+  sqlite3_close(raw);
+  REQUIRE(rc == SQLITE_OK);
+  return db;
+}
+
+int user_version(const fs::path& db) {
+  sqlite3* raw = nullptr;
+  REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(raw, "PRAGMA user_version", -1, &s, nullptr);
+  const int v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
+  sqlite3_finalize(s);
+  sqlite3_close(raw);
+  return v;
+}
+}  // namespace
+
+TEST_CASE("a store made before the schema had a version is migrated, its runs and analyses kept",
+          "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema0.sql", "suffosion_test_store_v0.sqlite");
+  REQUIRE(user_version(db) == 0);
+  {
+    data::ResultsStore store(db.string());
+    const auto runs = store.runs();
+    REQUIRE(runs.size() == 2);
+    CHECK(runs[0].kind == "sinkhole");
+    CHECK(runs[0].status == "finished");
+    CHECK(runs[1].kind == "traction");
+    CHECK(store.analysis(runs[0].id).regime == "stable cavity");
+    CHECK(store.results(runs[0].id).at("grains_initial") == 205);
+    // The migration filled run_params from the stored scenes: the short run's duration and seed.
+    const auto params = store.parameters(runs[0].id);
+    CHECK(params.at("run.duration") == 0.01);
+    CHECK(params.at("sample.seed") == 1);
+    CHECK(store.parameters(runs[1].id).count("sample.length") == 1);
+  }
+  CHECK(user_version(db) == data::schema_version);
+  // Opened again, nothing changes: the migration ran once.
+  data::ResultsStore again(db.string());
+  CHECK(again.parameters(1).size() == data::ResultsStore(db.string()).parameters(1).size());
+}
+
+TEST_CASE("a store of a newer schema is refused with what to do", "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_newer.sqlite");
+  {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+    sqlite3_exec(raw, "PRAGMA user_version = 99;", nullptr, nullptr, nullptr);
+    sqlite3_close(raw);
+  }
+  CHECK_THROWS_WITH(data::ResultsStore(db.string()),
+                    Catch::Contains("schema version 99") && Catch::Contains("the suffosion that wrote it"));
+}
+
+TEST_CASE("a run's scene values are its parameters; sweeps record their runs and points", "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_sweeps.sqlite");
+  data::ResultsStore store(db.string());
+  const std::string scene = "[fluid]\ninlet_pressure = 1000.0\nviscosity = 4e-5\n[output]\nvtk = true\n"
+                            "probes = [[0.1, 0.2]]\n[scene]\nname = \"m\"\n";
+  const std::int64_t a = store.begin_run("m", "sinkhole", scene, 1, "test", "/tmp/m/p=1/seed_1");
+  const std::int64_t b = store.begin_run("m", "sinkhole", scene, 2, "test", "/tmp/m/p=1/seed_2");
+  const auto p = store.parameters(a);
+  CHECK(p.at("fluid.inlet_pressure") == 1000.0);
+  CHECK(p.at("output.vtk") == 1.0);
+  CHECK(p.at("output.probes[0][1]") == 0.2);
+  CHECK(p.count("scene.name") == 0);  // text is not a parameter
+  const std::int64_t map = store.sweep("map", "m", "fluid.inlet_pressure=1", "/tmp/m");
+  CHECK(store.sweep("map", "m", "fluid.inlet_pressure=1", "/tmp/m") == map);  // run again: the same sweep
+  store.add_sweep_run(map, a, "fluid.inlet_pressure=1");
+  store.add_sweep_run(map, b, "fluid.inlet_pressure=1");
+  store.add_sweep_run(map, b, "fluid.inlet_pressure=1");  // a resumed seed is recorded once
+  CHECK(store.sweep_runs(map) == std::vector<std::int64_t>{a, b});
+  CHECK(store.runs()[1].point == "fluid.inlet_pressure=1");
+  REQUIRE(store.sweeps().size() == 1);
+  CHECK(store.sweeps()[0].kind == "map");
+}
+
+TEST_CASE("the export of the runs reads back with fast-cpp-csv-parser, parameters and results in place",
+          "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema0.sql", "suffosion_test_store_export.sqlite");
+  data::ResultsStore store(db.string());
+  const fs::path csv = fs::temp_directory_path() / "suffosion_test_export.csv";
+  std::ofstream(csv) << data::export_runs_csv(store);
+  io::CSVReader<6, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(csv.string());
+  in.read_header(io::ignore_extra_column, "id", "kind", "regime", "scene.run.duration", "result.grains_initial",
+                 "scene.sample.seed");
+  std::int64_t id = 0;
+  std::string kind, regime, duration, grains, seed;
+  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed));
+  CHECK(id == 1);
+  CHECK(kind == "sinkhole");
+  CHECK(regime == "stable cavity");
+  CHECK(std::stod(duration) == 0.01);
+  CHECK(std::stod(grains) == 205);
+  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed));
+  CHECK(kind == "traction");
+  CHECK(regime.empty());  // not analysed
+  CHECK(grains.empty());  // a result the lab test does not have
+  CHECK_FALSE(in.read_row(id, kind, regime, duration, grains, seed));
 }

@@ -1,4 +1,4 @@
-// The calibration subcommands of issue 6: `suffosion calibrate LAB.csv` and `suffosion verify calibration`.
+// The calibration subcommands: `suffosion calibrate LAB.csv` and `suffosion verify calibration`.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -210,7 +210,7 @@ int verify_calibration(bool long_form) {
   // samples (seeds 101-103) are fitted back on other samples (seeds 1..n): traction tests, and shear tests
   // at 1, 2 and 4 kPa, for sample sizes, seed counts and loading rates; and C with the friction from shear
   // at 1-16 kPa made at mu = 0.2 (the bonded friction angle of these disks follows mu only below about
-  // 0.35: README, "Calibration").
+  // 0.35: docs/model/calibration.md).
   std::printf("Calibration against virtual labs at C = 10 N/m (lab samples: seeds 101-103)\n");
   std::printf("%9s %10s %7s %6s %9s %11s %5s %9s %8s %8s %6s %8s %8s %6s %8s\n", "test", "sample", "grains", "seeds",
               "rate", "sigma_n kPa", "fit", "C N/m", "error %", "seed sd", "lab mu", "mu", "error %", "evals", "wall s");

@@ -301,7 +301,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 // that seed: "its partial series (not a result, not stored): dropout (0.9, progressive climb), t0 2.141 s,
 // lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
 // continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
-// orifice the collapse drained, so the collapse before the failure shows there (README, sessions 20-21).
+// orifice the collapse drained, so the collapse before the failure shows there (docs/model/analysis.md).
 std::string partial_call(const std::string& dir, bool continuation) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
   std::string call = "its partial series (not a result, not stored): ";
@@ -899,7 +899,7 @@ int make_sample(const SampleOptions& o) {
 }
 
 int verify_sinkhole(const std::string& scene_path, bool long_form) {
-  // The resolution ladder of issue 5: one scene at 5, 7 and 10 nodes per grain diameter in double, and at
+  // The resolution ladder: one scene at 5, 7 and 10 nodes per grain diameter in double, and at
   // 10 in float; regime, t0 and lambda from the program's own analysis, with the wall time of each run.
   const std::string path =
       !scene_path.empty() ? scene_path : long_form ? "data/scenes/paper_dropout.toml" : "data/scenes/small_sinkhole.toml";

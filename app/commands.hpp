@@ -74,7 +74,7 @@ struct CalibrateOptions {
   double c_min = 0.5, c_max = 200.0;
   int global_evaluations = 12;  // per fitted parameter (calibration::CalibrationSpec)
 };
-// Fits C (and mu, k_n on request) to the lab file's results (issue 6); writes the calibration report
+// Fits C (and mu, k_n on request) to the lab file's results; writes the calibration report
 // (reports/calibration_report.hpp) and stores every evaluation as it ends.
 int calibrate(const CalibrateOptions& options);
 

@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
 
   suffosion::app::CalibrateOptions cal;
   auto* calibrate = app.add_subcommand("calibrate", "Fit the bond strength C (and friction, stiffness) to lab traction and shear results (simulated tests, NLopt)");
-  calibrate->add_option("lab", cal.lab_file, "Lab results (CSV, see README)")->required()->check(CLI::ExistingFile);
+  calibrate->add_option("lab", cal.lab_file, "Lab results (CSV, docs/model/calibration.md)")->required()->check(CLI::ExistingFile);
   calibrate->add_option("--tests", cal.tests, "Lab tests to fit: traction, shear or traction,shear")->delimiter(',')->capture_default_str();
   calibrate->add_option("--fit", cal.fit, "Parameters fitted besides C: friction, stiffness")->delimiter(',');
   calibrate->add_option("--objective", cal.objective, "peaks, or curves (adds the misfit of the rows' lab curves)")

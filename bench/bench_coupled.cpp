@@ -66,7 +66,7 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   const double dem_steps_per_rebuild = rebuilds ? double(dem.steps() - dem_steps_before) / double(rebuilds) : 0.0;
   // The pure-fluid step with the same mask, frozen, its bodies held at rest: the same links and the same
   // work, without the grains' last velocities driving the fluid at walls that no longer move (over a
-  // thousand steps of the collapse that drove a jet past the lattice's velocity limit, session 19).
+  // thousand steps of the collapse that drove a jet past the lattice's velocity limit).
   for (lbm::Body& b : lattice.bodies()) b.ux = b.uy = b.omega = 0.0;
   clock.restart();
   for (int s = 0; s < steps; ++s) lattice.step();

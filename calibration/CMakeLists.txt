@@ -1,4 +1,4 @@
-# Calibration (issue 6): simulated lab tests on DEM-only samples, and (to come) the NLopt loop that fits the
+# Calibration: simulated lab tests on DEM-only samples, and (to come) the NLopt loop that fits the
 # bond strength to lab results (NLopt). Depends on the solver and the data layer.
 find_package(NLopt CONFIG REQUIRED)  # libnlopt-cxx-dev (its C library; nlopt.hpp wraps it)
 find_package(GSL REQUIRED)           # libgsl-dev: the Mohr-Coulomb fit

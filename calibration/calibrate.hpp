@@ -1,5 +1,5 @@
 #pragma once
-// The calibration loop of issue 6: the bond strength C (and, on request, the contact friction mu and the
+// The calibration loop: the bond strength C (and, on request, the contact friction mu and the
 // stiffness k_n) that makes simulated traction and direct shear tests reproduce lab peaks.
 //
 // Objective J = mean over the lab rows used and the seeds of ((peak_sim - peak_lab) / peak_lab)^2 (plus a

@@ -1,5 +1,5 @@
 #pragma once
-// The sample of a simulated lab test (issue 6), shared by the traction and the shear test: a rectangle of
+// The sample of a simulated lab test, shared by the traction and the shear test: a rectangle of
 // disks made by the same deposition as the sinkhole sample, relaxed without gravity in its mould, then
 // bonded. DEM only (no lattice) and no gravity during the tests: a grain's weight is about 1/100 of the bond
 // strengths of interest.

@@ -1,5 +1,5 @@
 #pragma once
-// A simulated lab test as a scene file (issue 6), run by `suffosion run` like any other scene:
+// A simulated lab test as a scene file, run by `suffosion run` like any other scene:
 //   [scene]    name, kind = "traction" | "shear"
 //   [sample]   length, height, mean_radius, radius_spread, seed, bond_strength (C, N/m), friction,
 //              normal_stiffness (N/m), grain_density (kg/m^3)

@@ -1,5 +1,5 @@
 #pragma once
-// The simulated direct shear test of issue 6: a bonded sample (lab_sample.hpp) in a split box. The bottom
+// The simulated direct shear test: a bonded sample (lab_sample.hpp) in a split box. The bottom
 // and the lower side walls are fixed; the upper side walls and the top platen move sideways together at a
 // constant speed, while a servo on the platen holds the normal stress sigma_n. Sequence: consolidate under
 // sigma_n, then shear. Output: the shear stress-displacement curve and its peak tau_p (per unit thickness,

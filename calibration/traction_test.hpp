@@ -1,5 +1,5 @@
 #pragma once
-// The simulated direct-tension (traction) test of issue 6: a bonded rectangular sample (lab_sample.hpp)
+// The simulated direct-tension (traction) test: a bonded rectangular sample (lab_sample.hpp)
 // gripped at both ends (the grains within grip_width of each end move with their platen), pulled apart at
 // a constant slow rate. Output: the force-displacement curve and the peak tensile stress sigma_t = F / H
 // (per unit thickness, Pa), and kappa = sigma_t d / C.

@@ -1,5 +1,5 @@
 #pragma once
-// The calibration report of issue 6: calibration.md (the fit, its uncertainty, simulated against measured
+// The calibration report: calibration.md (the fit, its uncertainty, simulated against measured
 // peaks, the Mohr-Coulomb lines of the shear rows), calibration.csv (every evaluation), and the plots
 // objective.png (objective against evaluation), peaks.png (simulated against measured), curves.png (the
 // simulated curves at the fit, with the lab's where it gave them) and, with shear rows at two or more

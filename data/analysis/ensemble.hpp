@@ -1,7 +1,7 @@
 #pragma once
 // An ensemble: one sinkhole scene run on several packings (sample.seed = first .. first + n - 1, everything
-// else the same). The packing alone decides which side of a regime frontier a cover falls on (README, "The
-// paper's three cases", session 11: the paper's dropout scene drops out on one packing of four), so a
+// else the same). The packing alone decides which side of a regime frontier a cover falls on (docs/results/
+// paper_cases.md: the paper's dropout scene drops out on four packings of nine), so a
 // regime at a point of the parameter space is a distribution over packings, not one run's call. This
 // summarises the runs' own analyses (data/analysis/sinkhole_analysis.hpp): how many runs fell in each
 // regime, the regime of a strict majority, and t0 and lambda over the runs that have them.

@@ -2,8 +2,8 @@
 // A regime map: a sinkhole scene over a grid of one or two varied scene keys (fluid.inlet_pressure,
 // geometry.orifice, sample.cohesion_number, ...), every point run on the same packings as an ensemble
 // (data/analysis/ensemble.hpp). The paper's phase diagrams (its Figs. 11 and 12: inlet pressure against
-// orifice size) draw one run a point; here the packing alone can move a cover across a frontier (README,
-// "The paper's three cases"), so each point shows how its runs split between the regimes.
+// orifice size) draw one run a point; here the packing alone can move a cover across a frontier (docs/results/
+// paper_cases.md), so each point shows how its runs split between the regimes.
 #include <string>
 #include <vector>
 

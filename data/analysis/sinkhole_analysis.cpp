@@ -89,7 +89,7 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   m["cavity_top_max_m"] = regime.max_cavity;
   m["broken_bond_max_m"] = regime.max_front;
   if (!std::isnan(regime.max_zone)) m["damaged_zone_max_m"] = regime.max_zone;
-  if (!std::isnan(regime.ageing_bonds)) {  // recorded since session 6; a bond life of +inf is stored as absent
+  if (!std::isnan(regime.ageing_bonds)) {  // recorded by all but the oldest runs; a bond life of +inf is stored as absent
     m["ageing_bonds_end"] = regime.ageing_bonds;
     if (std::isfinite(regime.bond_life)) m["bond_life_end_s"] = regime.bond_life;
   }
@@ -214,7 +214,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   const std::size_t nz = column.positions.size();
   const std::vector<double> column_reference(column.solid_at(0), column.solid_at(0) + nz);
   // The damaged zone needs the bond profile of a bonded cover (a cohesionless one, or a run recorded before
-  // session 5, has none: its damage front stays the highest broken bond).
+  // has none: its damage front stays the highest broken bond).
   const bool bonded = !column.bond_density.empty() &&
                       std::any_of(column.bonds_at(0), column.bonds_at(0) + nz, [](double v) { return v > 0.0; });
   const std::vector<double> bond_reference =
@@ -236,7 +236,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
     if (bonded && !column.break_density.empty())
       h.damaged_zone.push_back(analysis::damaged_zone_top_of_breaks(
           column.positions, std::vector<double>(column.breaks_at(k), column.breaks_at(k) + nz)));
-    else if (bonded)  // a run recorded before session 16: the zone from the intact bonds' loss
+    else if (bonded)  // a run recorded in earlier versions: the zone from the intact bonds' loss
       h.damaged_zone.push_back(analysis::damaged_zone_top(
           column.positions, bond_reference, std::vector<double>(column.bonds_at(k), column.bonds_at(k) + nz)));
   }
@@ -314,7 +314,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   if (!std::isnan(a.regime.max_zone))
     md << "| damaged zone over the orifice (the damage front), highest top | " << a.regime.max_zone
        << " m above the floor, from "
-       << (column.break_density.empty() ? "the intact bonds' loss (a run recorded before session 16)"
+       << (column.break_density.empty() ? "the intact bonds' loss (a run recorded before bond breaks were)"
                                         : "where bonds broke")
        << " |\n";
   md << "| cavity top (open void over the orifice), highest" << (a.regime.onset.found ? " before t0" : "") << " | "
@@ -335,7 +335,7 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
       md << "| width at t0, " << name << ", loss > " << 100 * th << " % | " << width_text(w) << " |\n";
     md << "| width at the end, " << name << ", loss > 10 % | " << width_text(z->at_end) << " |\n";
   }
-  md << "\nThe call with one of the rule's numbers moved (the others at their defaults; README, \"Erosion "
+  md << "\nThe call with one of the rule's numbers moved (the others at their defaults; docs/model/analysis.md, \"Erosion "
         "analysis\"): the same regime in "
      << a.variants_agreeing() << " of " << a.rule_sensitivity.size()
      << ".\n\n| number | moved to | regime (confidence) |\n|---|---|---|\n";

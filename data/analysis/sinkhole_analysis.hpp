@@ -1,12 +1,12 @@
 #pragma once
-// The erosion analysis of one sinkhole run folder (issue 5): reads what the run wrote (scene.resolved.toml,
+// The erosion analysis of one sinkhole run folder: reads what the run wrote (scene.resolved.toml,
 // timeseries.csv, profiles_column.csv, profiles_across.csv), applies the rules of solver/analysis, and writes
 // beside them:
 //   space_time_column.png   the spatio-temporal diagram: solid fraction of the central column against
 //                           height and time, with the surface level, the cavity top, the highest broken bond and t0
 //   space_time_bonds.png    the same for the intact-bond density (bonded covers)
 //   space_time_breaks.png   the same for the bonds broken so far, where they broke (bonded covers, runs
-//                           recorded since session 16)
+//                           that recorded where bonds broke)
 //   profile_at_t0.png       the horizontal profiles at t0 against the undisturbed ones, lambda marked
 //   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity, and the
 //                           call with each of the rule's numbers moved
@@ -40,8 +40,8 @@ struct ProfileSeries {
 };
 
 // Reads profiles_column.csv or profiles_across.csv (time_s, <position>_m, solid_fraction, and
-// bond_density_per_m2 and broken_bond_density_per_m2 when present: the first since session 5, the second
-// in the column's file since session 16) with fast-cpp-csv-parser; IoError with file, line and column on a
+// bond_density_per_m2 and broken_bond_density_per_m2 when present, the second in the column's file
+// only) with fast-cpp-csv-parser; IoError with file, line and column on a
 // malformed file or a ragged frame.
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column);
 

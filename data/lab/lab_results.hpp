@@ -1,5 +1,5 @@
 #pragma once
-// Lab results for the calibration (issue 6), one CSV file read with fast-cpp-csv-parser. Lines starting
+// Lab results for the calibration, one CSV file read with fast-cpp-csv-parser. Lines starting
 // with '#' are comments: a file says there which values are measured, on what, and from where. Columns
 // (SI units in their names; the order is free, unknown columns are errors):
 //   test              "traction" or "shear"

@@ -463,7 +463,7 @@ void read_series_csv(const std::string& path, std::vector<std::string>& quantiti
   quantities = sinkhole_series_columns();
   rows.clear();
   const auto& n = quantities;
-  constexpr std::size_t required = 9;  // the last two came in session 6: NaN in the runs made before
+  constexpr std::size_t required = 9;  // the last two came later: NaN in the runs made before
   try {
     io::CSVReader<11, io::trim_chars<' '>, io::no_quote_escape<','>, io::throw_on_overflow> in(path);
     in.read_header(io::ignore_missing_column, n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7], n[8], n[9], n[10]);

@@ -67,7 +67,7 @@ class ResultsStore {
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 
-  // The erosion analysis of a run (issue 5): its regime, confidence, evidence and the line of the rule that
+  // The erosion analysis of a run: its regime, confidence, evidence and the line of the rule that
   // decided (analysis::RegimeCall::decided_by), and its numbers (t0_s, lambda_m, ...) among the run's
   // results; a second analysis replaces the first.
   void set_analysis(std::int64_t id, const std::string& regime, double confidence, const std::string& evidence,

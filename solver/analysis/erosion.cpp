@@ -198,7 +198,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     const double life_margin = std::isnan(c.bond_life) ? 1.0 : 1.0 - horizon / c.bond_life;
     char ageing[160];
     if (std::isnan(c.bond_life))
-      std::snprintf(ageing, sizeof ageing, "; bond ageing not recorded (a run made before session 6)");
+      std::snprintf(ageing, sizeof ageing, "; bond ageing not recorded (a run recorded before bond ageing was)");
     else if (std::isinf(c.bond_life))
       std::snprintf(ageing, sizeof ageing, "; no bond near the orifice ages");
     else
@@ -315,7 +315,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
                     t0, caving);
     } else if (c.t_sinking < c.t_front) {
       // The climb and the caving-in of comparable length, but the surface was sinking before the front came
-      // (session 17): the issue's subsidence, a surface that "sinks steadily from early on, before the front
+      //: the issue's subsidence, a surface that "sinks steadily from early on, before the front
       // reaches it"; in a dropout the surface stays level while the front rises. Margin: the lead of t_s
       // over ten sample intervals.
       r.regime = Regime::subsidence;
@@ -360,7 +360,7 @@ RegimeCall classify_regime(const ErosionHistory& h, double d, const RegimeRule& 
     return c;
   }
   // t0 and t_f closer than min_gap: the order cannot be told. When both readings give one regime, the order
-  // does not matter (session 17). The surface-first reading then takes the damaged zone in the last sample
+  // does not matter. The surface-first reading then takes the damaged zone in the last sample
   // before the first of the two (at t0 the zone may already be at the surface: a roof is what stood over
   // the damage before it fell). The front-first reading takes the longest caving-in the series allows,
   // min_gap: a climb that is progressive_ratio times that is a dropout at any shorter caving-in too. A

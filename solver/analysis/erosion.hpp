@@ -1,5 +1,5 @@
 #pragma once
-// The erosion analysis of a sinkhole run (issue 5; physics.md section 6), done by the program where the
+// The erosion analysis of a sinkhole run (physics.md section 6), done by the program where the
 // paper's authors used ImageJ and their eyes:
 //   - the onset t0 of the surface's collapse, from the surface-level series;
 //   - the collapse width lambda, from a horizontal profile at t0;
@@ -53,7 +53,7 @@ struct Width {
   double width = 0.0, x_left = 0.0, x_right = 0.0;  // m
   // The zone reaches the profile's first or last bin (the sample's side walls): the sample bounds it, and
   // its width is a lower bound of the collapse's, not a measure of it. (At 4 kPa and Coh 95 the pressure
-  // front broke bonds across the paper's whole 40 cm sample: "lambda" 2.97 H, session 17.)
+  // front broke bonds across the paper's whole 40 cm sample: "lambda" 2.97 H.)
   bool at_edge = false;
 };
 
@@ -79,13 +79,13 @@ double cavity_top(const std::vector<double>& z, const std::vector<double>& refer
 // the floor (z = 0), the highest bin reached through damaged bins, bridging gaps of up to `bridged_bins`
 // bins (from the floor too); 0 when none is reached. A bin is damaged when a bond broke in it (the column's
 // broken-bond density, analysis/profiles.hpp: damaged_zone_top_of_breaks) or, for runs recorded before
-// session 16 that have no such profile, when it has lost more than `loss` of its undisturbed intact-bond
+// that have no such profile, when it has lost more than `loss` of its undisturbed intact-bond
 // density (the reference frame's: damaged_zone_top). The second also reads a bond whose grains carried it
 // into the next bin as lost (in the small scene at 4 kPa its zone rose from the floor at 1 ms, the first
 // bond broke at 7 ms); the first does not. This is the front the paper's spatio-temporal diagrams show rising
 // from the orifice. The highest broken bond over the orifice is not: bonds that break elsewhere move it (a
 // pressure applied at once breaks bonds at the cover's surface within 10 ms: paper_dropout with
-// fluid.ramp_time = 0, session 15). A column bin (one grain radius high, the orifice wide) holds about 16
+// fluid.ramp_time = 0). A column bin (one grain radius high, the orifice wide) holds about 16
 // bonds of the paper's cover, so 1 % is any bond lost; two bins are one grain diameter, the spacing of the
 // layers of bonds, so the zone is broken bonds in touch from the orifice up. (A loss of 10 % and gaps of one
 // bin missed the climb in the paper's dropout: its arches break a bond or two per bin, and the zone reached
@@ -114,13 +114,13 @@ struct ErosionHistory {
   // without bond profiles): the damage front is then the highest broken bond
   std::vector<double> damaged_zone;
   std::vector<double> eroded;   // kg/m
-  // Optional (empty, or NaN, for runs recorded before session 6): the intact bonds near the orifice that
+  // Optional (empty, or NaN, for runs recorded in earlier versions): the intact bonds near the orifice that
   // still age under subcritical damage, and 1 / the shortest remaining life among them (1/s; 0: none ages).
   std::vector<double> ageing_bonds, failure_rate;
 };
 
 // Rules (physics.md section 6). The damage front is the top of the damaged zone over the orifice (the highest
-// broken bond over the orifice before session 15): the paper's spatio-temporal diagrams are of force-network
+// broken bond over the orifice in earlier versions): the paper's spatio-temporal diagrams are of force-network
 // images, where a broken, unloaded zone goes dark, and both of its regimes break bonds up to the surface before
 // the surface moves. What tells them apart is how: in a
 // dropout "bonds progressively break from the orifice to the surface" while the surface holds, then the roof
@@ -166,7 +166,7 @@ struct ErosionHistory {
 // a stable cavity, the smallest of the margins 1 - late erosion / its limit, 1 - final drop / the onset
 // threshold and 1 - horizon / the weakest bond's remaining life. The cavity top (cavity_top above) is reported as
 // evidence: a vault's height for a cavity.
-// Why the hold (session 16): the issue's subsidence is a surface that "sinks steadily from early on, before
+// Why the hold: the issue's subsidence is a surface that "sinks steadily from early on, before
 // the front reaches it", and the paper's criterion is the surface's motion (its Fig. 13: an almost constant
 // level while the erosion advances from the bottom, or an almost linear decrease). Read from where bonds
 // broke, the paper's dropout case showed the third picture the earlier rule called a subsidence: the damaged
@@ -194,7 +194,7 @@ struct RegimeCall {
   double confidence = 0.0;
   Onset onset;
   // s, t_1: the first broken bond over the orifice (not the damaged zone's start: in runs recorded before
-  // session 16 the zone is read from the intact bonds' loss, and a bond whose midpoint moves to the next bin
+  // the zone is read from the intact bonds' loss, and a bond whose midpoint moves to the next bin
   // reads there as lost, so that zone may rise from the floor before any bond breaks); NaN: none
   double t_first_break = NAN;
   double t_front = NAN;        // s, t_f: the front within the margin of the surface; NaN: never
@@ -207,7 +207,7 @@ struct RegimeCall {
   double bond_life = NAN;      // s, the shortest remaining life of those bonds at the end (inf: none ages)
   std::string evidence;        // the rule that decided, with its numbers
   // The line of the rule above that made the call, in a few words, for tables over many runs (how often a
-  // line decides, the roof's above all: README, "The paper's three cases"): "no collapse", "roof fell",
+  // line decides, the roof's above all: docs/results/paper_cases.md): "no collapse", "roof fell",
   // "surface sank first", "progressive climb", "broken through", "sank before the front", "climb as long
   // as the caving-in", "fewer than two samples"; with the order untold "both orders (A; B)" or "order
   // untold (A; B)", A the surface-first reading's line and B the front-first one's (B may also be "a climb

@@ -1,5 +1,5 @@
 #pragma once
-// Profiles of a cover (issue 5): the quantities behind the spatio-temporal diagrams and the collapse width.
+// Profiles of a cover: the quantities behind the spatio-temporal diagrams and the collapse width.
 //   - Solid fraction: where the grains are. Defined for cohesionless covers too, and a cavity is a plain
 //     void in it whether its walls broke or not; but a cover that has cracked and not yet moved looks intact.
 //   - Intact-bond density (bonds per m^2, a bond counted at the midpoint of its grains' centres): where the

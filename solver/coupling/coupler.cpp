@@ -240,7 +240,7 @@ template <class T>
 std::size_t Coupler<T>::release_grain(std::size_t k, std::int32_t* left) {
   // The grain's nodes in a row lie on the chord of its disk where it was painted (painting, and an heir's
   // node, are inside it; its pockets are tagged already): those off the chord of its disk now leave it.
-  // (Until session 18 every node of its bounding box was read, and each of its own tested against its new
+  // (Formerly every node of its bounding box was read, and each of its own tested against its new
   // disk: nearly the whole disk, where only the nodes near its circle can leave.)
   const std::int32_t body = body_of_[k];
   const lbm::Body& b = lattice_.bodies()[std::size_t(body)];

@@ -26,7 +26,7 @@ struct CouplingConfig {
   int dem_substeps = 2;           // DEM steps per LBM step; dem time step x substeps must equal dt_si
   // Weight a of each new fluid load: F <- (1 - a) F + a F_new (1: none). The explicit momentum-exchange
   // coupling was seen to go unstable in packed bonded samples (1-node gaps between grains, or between a
-  // grain and a wall): a = 0.2 (a lag of about 5 LBM steps) kept the demo sinkhole stable; see README.
+  // grain and a wall): a = 0.2 (a lag of about 5 LBM steps) kept the demo sinkhole stable; see docs/decisions.md.
   double force_relaxation = 1.0;
   // Fluid nodes beside a grain with at most one open neighbour among their eight (dead ends: the 1-node
   // pockets a hydraulic radius of 0.8 r leaves between a grain and a wall) join that grain while they stay
@@ -37,7 +37,7 @@ struct CouplingConfig {
   bool fill_dead_ends = true;
   // The velocity of a grain's surface in the bounce-back is the mean of its velocities at the start of
   // this LBM step and of the last (the grain's mean velocity over the last step, as its displacement is).
-  // Off, the fluid sees the velocity of now. See README ("Findings worth keeping") for what it cures.
+  // Off, the fluid sees the velocity of now. docs/decisions.md says what it cures.
   bool average_wall_velocity = true;
 };
 
@@ -104,7 +104,7 @@ class Coupler {
   CouplingConfig config_;
   std::vector<std::int32_t> cover_;    // body covering each interior node (y * nx + x), or -1
   // Body of each grain. The DEM renumbers its grains when some are removed, the lattice's bodies keep their
-  // numbers: a removal then changes only the removed grains' nodes. (Until session 9 every grain after a
+  // numbers: a removal then changes only the removed grains' nodes. (Formerly every grain after a
   // removed one took a new number, and its nodes and links in the lattice with it: in the paper dropout's
   // collapse, grains leave every few steps, and each time most of the cover's links were rebuilt.)
   std::vector<std::int32_t> body_of_;

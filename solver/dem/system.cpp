@@ -469,7 +469,7 @@ void DemSystem::step() {
   // The lists hold every pair closer than r_i + r_j + skin and every grain closer than r + skin to a wall
   // at the build. A pair has closed in by at most the sum of its grains' displacements, a grain and a wall
   // by the sum of theirs: the lists are complete while the two largest grain displacements, and the
-  // largest grain and wall displacements, each sum to at most the skin. (Until session 18 each grain was
+  // largest grain and wall displacements, each sum to at most the skin. (Formerly each grain was
   // held to skin/2. Which pairs the list holds beyond those in contact changes no force: the trajectory is
   // the same, bit for bit, whenever the lists are rebuilt.)
   const double d1 = std::sqrt(moved2[0]), d2 = std::sqrt(moved2[1]), dw = std::sqrt(wall_moved2);
@@ -562,8 +562,8 @@ std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {
   index_bonds();
   // The pairs of the kept grains, renumbered, with their tangential springs (the numbering keeps the order,
   // so the list stays sorted by (i, j)), and their positions at the last build: the list is as complete as
-  // it was, and is kept. (Until session 9 the list was dropped, and every removal released the tangential
-  // spring of every contact in the sample; until session 18 it was built afresh, serially: in the paper
+  // it was, and is kept. (Formerly the list was dropped, and every removal released the tangential
+  // spring of every contact in the sample; formerly it was built afresh, serially: in the paper
   // dropout's collapse every fourth LBM step, 0.8 ms a build.)
   PairList kept_pairs;
   std::vector<double> kept_xi;

@@ -3,7 +3,7 @@
 // (and with them a coupled run) come out the same to the last bit whichever rows each thread sweeps, at
 // any thread count. Floating-point addition is not associative: summed per thread and then over threads,
 // a body cut by a block boundary got a sum that depended on where the boundary lay, so the rows could not
-// be re-balanced between threads as the work moved (session 9, see Lattice::partition_rows).
+// be re-balanced between threads as the work moved (see Lattice::partition_rows).
 //
 // Rows are grouped into load blocks of load_block_rows rows (the last may be shorter); a thread sweeps whole
 // blocks. Within a row the links into one body come in runs (node order), each summed from zero. Body b's

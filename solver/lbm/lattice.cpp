@@ -274,7 +274,7 @@ void Lattice<T>::update_topology() {
   // Momentum exchanged by the mapping (Ladd 1994; Wen et al. 2014): the fluid of a node a body covers goes
   // to the body, the fluid a body uncovers comes from it, so that fluid plus bodies keep their momentum.
   // Each covered node's momentum is read on the threads (a node reads its own slots only, nine cache lines),
-  // then handed to the bodies in the list's order: the sums of one pass. (Session 18: this and the refill
+  // then handed to the bodies in the list's order: the sums of one pass. (this and the refill
   // below, serial, were 0.15-0.18 ms of the 0.7-0.8 ms topology update in the paper dropout's collapse.)
   const auto covered = std::ptrdiff_t(turned_solid_.size());
   covered_momentum_.resize(turned_solid_.size());
@@ -610,7 +610,7 @@ void Lattice<T>::bounce_rows(int y0, int y1, bool next_odd) {
     const std::size_t e = links.size();
     // No link reads a slot another writes (a link writes a slot of a fluid node's own direction and reads one
     // of a solid node's, or the reverse), so the copies may run in any order: GCC gathers and scatters them
-    // (AVX-512). Session 18, bench_lbm's packing at 1 thread: float 322 -> 388 MFLUPS, double 217 -> 227;
+    // (AVX-512). Measured with bench_lbm's packing at 1 thread: float 322 -> 388 MFLUPS, double 217 -> 227;
     // at 2 threads within 1 %.
     if (next_odd) {
 #pragma GCC ivdep

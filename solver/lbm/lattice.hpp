@@ -291,7 +291,7 @@ class Lattice {
   };
   std::vector<Row> rows_;
   // The columns of each row whose links need rebuilding (a node beside them changed), one bit per column:
-  // changes apart in a row rebuild their own neighbourhoods, not the stretch between them. (Session 7 kept
+  // changes apart in a row rebuild their own neighbourhoods, not the stretch between them. (kept
   // at most four intervals per row, joined when closer than 8 columns: in a collapsing cover they grew over
   // most of a row, and their rebuild and the links set again were a quarter of the step in the paper dropout's
   // collapse: perf, 1 thread. What is left there is the copy of each rebuilt row's lists, about a tenth.)

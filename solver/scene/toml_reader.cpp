@@ -224,7 +224,7 @@ void TableReader::finish() const {
   if (!last || !keys.has_unknown) return;
   auto path_of = [](const std::string& table, const std::string& key) { return table.empty() ? key : table + "." + key; };
   // A key of that name in another table first (a key in the wrong table), then a close one in its own.
-  std::string fix = "remove it (see the README for the keys of this table)";
+  std::string fix = "remove it (docs/user/scenes.md lists the keys of each table)";
   std::size_t best = 4;  // suggest only close matches
   for (const auto& known : keys.read[keys.unknown_table]) {
     const std::size_t d = edit_distance(keys.unknown_key, known);

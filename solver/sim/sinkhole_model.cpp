@@ -11,7 +11,7 @@ namespace suffosion::sim {
 std::unique_ptr<units::UnitSystem> check_sinkhole_scene(scene::SinkholeScene& s, std::ostream& log) {
   std::unique_ptr<units::UnitSystem> u;
   double dt = s.dem_time_step * s.dem_substeps;  // a dry step is dem_substeps DEM steps, as a wet one
-  // Units, with the limits of issue 2, from the scene as it is now (its fields may have been edited since
+  // Units, with the limits, from the scene as it is now (its fields may have been edited since
   // it was read).
   if (s.fluid) {
     s.units.pressure_scale_si = std::abs(s.inlet_pressure - s.outlet_pressure);

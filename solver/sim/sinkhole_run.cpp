@@ -138,7 +138,7 @@ class Outputs {
     const dem::GrainStress stress = dem::grain_stress(dem);
     const FluidFields fluid = lat ? fluid_fields(*lat) : FluidFields{};
     // The files are independent: written on the threads, the longest (the fluid's VTK file, about 19 MB in
-    // the paper's scene) first. A frame of that scene took 0.38 s serially, 0.16 s so (session 20).
+    // the paper's scene) first. A frame of that scene took 0.38 s serially, 0.16 s so.
     std::vector<std::function<void()>> jobs;
     const std::string gname = numbered("grains", frame_, "vtp"), fname = numbered("fluid", frame_, "vti");
     if (sc.write_vtk && lat) {

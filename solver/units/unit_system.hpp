@@ -46,7 +46,7 @@ struct UnitLimits {
   double max_lattice_velocity = 0.1;  // bound on u_lb = U/c
   double max_compressibility = 0.05;  // bound on dP / (rho c_s^2)
   double tau_warning = 0.51;          // warn below this relaxation time
-  // Bound on the grid Reynolds number U dx / nu (= u_lb / nu_lb). Measured here (issue 2): a Taylor-Green
+  // Bound on the grid Reynolds number U dx / nu (= u_lb / nu_lb). Measured here: a Taylor-Green
   // vortex on 64^2 nodes ran 20 000-40 000 steps stably up to 90 at tau = 0.5001 ... 0.505 with Lambda =
   // 3/16 and 1/4, and blew up from 150 on; near tau = 1/2 this, not tau itself, decides stability.
   double max_grid_reynolds = 60.0;

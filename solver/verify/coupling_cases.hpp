@@ -1,5 +1,5 @@
 #pragma once
-// Validation cases of the LBM-DEM coupling (issue 4), shared by the tests and `suffosion verify coupling`.
+// Validation cases of the LBM-DEM coupling, shared by the tests and `suffosion verify coupling`.
 #include "verify/lbm_cases.hpp"
 
 namespace suffosion::verify {

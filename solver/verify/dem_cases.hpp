@@ -1,5 +1,5 @@
 #pragma once
-// Validation cases of the discrete elements (issue 3). Tests assert on them; `suffosion verify dem` prints
+// Validation cases of the discrete elements. Tests assert on them; `suffosion verify dem` prints
 // them as error-against-time-step tables. SI units.
 #include "verify/lbm_cases.hpp"
 

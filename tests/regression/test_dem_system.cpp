@@ -1,4 +1,4 @@
-// The DEM system as a whole: invariants, reproducibility, deposition, and the extreme cases of issue 3.
+// The DEM system as a whole: invariants, reproducibility, deposition, and the extreme cases.
 #include <omp.h>
 
 #include <algorithm>
@@ -109,7 +109,7 @@ TEST_CASE("removing a grain that touches nothing changes no other grain's motion
   // A pile settled under gravity with friction loads the contacts' tangential springs; a grain falling far
   // above it, number 0 so that every other grain is renumbered, is removed from one copy of the system,
   // and the other copy only rebuilds its lists and forces (moved()). Both must go on the same to the bit.
-  // (Until session 9 a removal dropped every tangential spring of the sample.)
+  // (Formerly a removal dropped every tangential spring of the sample.)
   DemConfig c = laws();
   Grains g;
   g.add(4 * r0, 0.2, r0, 2500.0);  // far above the pile

@@ -1,4 +1,4 @@
-// Stiff and extreme cases of issue 2: each runs stably or is refused before it starts, with the fix.
+// Stiff and extreme cases: each runs stably or is refused before it starts, with the fix.
 #include <catch2/catch.hpp>
 
 #include <cmath>

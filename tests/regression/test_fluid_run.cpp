@@ -42,7 +42,7 @@ TEST_CASE("the demo scene writes its fields, pictures, probes and summary", "[re
   const double in = r.fluxes[1].flux_si, out_flux = -r.fluxes[0].flux_si;
   CHECK(in > 0);
   CHECK(std::abs(in - out_flux) < 0.06 * in);
-  // Regression value, stored from the first run of this scene (issue 2, double, 5000 steps):
+  // Regression value, stored from the first run of this scene (double, 5000 steps):
   // 5.2023e-4 m^2/s through the top. A change beyond 1e-6 relative means the solver changed.
   CHECK(in == Approx(5.2023e-4).epsilon(1e-4));
 }

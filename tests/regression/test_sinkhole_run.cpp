@@ -119,7 +119,7 @@ TEST_CASE("a weak cover under a strong flood breaks and erodes", "[regression][s
   CHECK(r.bonds_broken > 0);
   CHECK(r.front_height > 0.0);
   CHECK(r.eroded_mass > 0.0);
-  // The series counts every bond broken so far, the eroded grains' too (until session 16 it counted the
+  // The series counts every bond broken so far, the eroded grains' too (formerly it counted the
   // broken bonds left in the sample, and fell as grains left): it never falls, and ends at the run's count.
   std::ifstream series(fs::temp_directory_path() / "suffosion_test_sinkhole_weak" / "timeseries.csv");
   std::string line;
@@ -443,7 +443,7 @@ TEST_CASE("a resumed run's time spent on outputs includes the time before its ch
   omp_set_num_threads(threads);
   REQUIRE(second.status == "finished");
   // The first leg wrote 7 series rows and 2 frames before its checkpoint, the second 1 and 1: the second's
-  // figures are the carried ones plus its own. (Until session 18 this compared them with the first leg's,
+  // figures are the carried ones plus its own. (Formerly this compared them with the first leg's,
   // which include the row and frame written after the checkpoint on the stop: on a loaded machine that one
   // row once took four times the seven before it, and the test failed with the code right.)
   CHECK(second.output_timing.series >= carried.series);
@@ -482,12 +482,12 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   scene::SinkholeScene s = scene::read_sinkhole_scene(text.str(), "small_sinkhole.toml");
   s.write_png = s.write_vtk = false;
   s.cohesion_number = 30.0;
-  s.smagorinsky = 0.1;          // the jet through the orifice once the cover has failed (README, fluid solver)
+  s.smagorinsky = 0.1;          // the jet through the orifice once the cover has failed (docs/model/fluid.md)
   s.series_interval = 0.001;    // t_1, t_f and t0 of a fast failure are a few ms apart
   std::ostringstream log;
 
   // 1 kPa: the cover holds to 0.5 s (a few bonds over the orifice break, no grain leaves, the bonds there
-  // age slowly): a stable cavity of no size. (Session 11: seeds 1-3 agree. At 1.5 kPa one of them leaves a
+  // age slowly): a stable cavity of no size. (seeds 1-3 agree. At 1.5 kPa one of them leaves a
   // cavity whose bonds still age, one subsides and one breaks through; at 2 kPa two subside. The window
   // where a cavity opens and then stops is narrower than this small cover can show robustly.)
   s.inlet_pressure = 1000.0;

@@ -389,14 +389,14 @@ TEST_CASE("bonds broken at the surface early do not make a progressive failure a
   CHECK(c.t_front == Approx(0.6 * (H - 2 * d) / H).margin(0.006));
   CHECK(c.max_zone == Approx(H - d));
   CHECK(c.max_front == Approx(H - d));
-  // Read from the highest broken bond, as before session 15, the same history is a subsidence.
+  // Read from the highest broken bond, as in earlier versions, the same history is a subsidence.
   h.damaged_zone.clear();
   CHECK(classify_regime(h, d).regime == Regime::subsidence);
 }
 
 TEST_CASE("a surface that held while the damage climbed and then caved in before it arrived is a dropout",
           "[unit][analysis]") {
-  // The picture of the paper's dropout read from where bonds broke (session 16): the damaged zone climbs
+  // The picture of the paper's dropout read from where bonds broke: the damaged zone climbs
   // from the orifice to 0.6 H by 0.5 s, the surface holds and then sinks from 0.5 s at 0.1 m/s (t0 at
   // 0.515 s, down by 0.1 d at 0.503 s); the roof breaks up as it falls and the damage reaches the surface
   // 40 ms after t0.

@@ -322,7 +322,7 @@ TEST_CASE("a partial topology update sets the moving links it adds as a full one
 TEST_CASE("a side density set between steps acts in the next sweep, whatever the mask did", "[unit][lbm]") {
   // Lattice a holds 1.01 at the top from its start; lattice b starts at 1.0 and is set to 1.01 before its
   // first step, with no change of mask (nothing else sets the pressure nodes again). Both must step alike
-  // to the bit. (Before session 7 the new density reached b's Zou-He nodes only after its first sweep.)
+  // to the bit. (in earlier versions the new density reached b's Zou-He nodes only after its first sweep.)
   LatticeConfig c = config(40, 20, 0.6);
   c.sides[3].type = SideType::pressure;
   c.sides[2].type = SideType::pressure;

@@ -76,7 +76,7 @@ TEST_CASE("malformed time series are errors with the file and the line", "[unit]
 }
 
 namespace {
-// A store with the session-20 schema of the analyses (no decided_by), with one analysis in it; in WAL mode,
+// A store with the older schema of the analyses (no decided_by), with one analysis in it; in WAL mode,
 // as every store the program made.
 void write_old_store(const fs::path& db) {
   sqlite3* raw = nullptr;
@@ -111,8 +111,8 @@ TEST_CASE("a store made before the analyses had the rule's line gains the column
 }
 
 TEST_CASE("runs opening one old store at once add the rule's line once", "[unit][store]") {
-  // Two ensembles' runs started together on a store of session 20: the second used to fail with
-  // "duplicate column name" (session 21).
+  // Two ensembles' runs started together on an older store: the second used to fail with
+  // "duplicate column name".
   for (int attempt = 0; attempt < 25; ++attempt) {
     const fs::path db = fresh("suffosion_test_store_old_schema_shared.sqlite");
     write_old_store(db);

@@ -1,4 +1,4 @@
-// Unit system: the paper's lattice numbers (physics.md section 2) and the refusals of issue 2.
+// Unit system: the paper's lattice numbers (physics.md section 2) and the refusals.
 #include <catch2/catch.hpp>
 
 #include "core/error.hpp"

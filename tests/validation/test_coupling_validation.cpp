@@ -1,4 +1,4 @@
-// The LBM-DEM coupling (issue 4): a grain at rest feels nothing, the momentum exchange on a fixed array of
+// The LBM-DEM coupling: a grain at rest feels nothing, the momentum exchange on a fixed array of
 // grains balances the driving force and gives the permeability of Sangani & Acrivos, and fluid plus grains
 // keep their momentum in a closed periodic box.
 #include <catch2/catch.hpp>

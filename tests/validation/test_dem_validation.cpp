@@ -1,4 +1,4 @@
-// Validation of the discrete elements against analytic results (issue 3); each case states its reference
+// Validation of the discrete elements against analytic results; each case states its reference
 // and its tolerance.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Validation of the fluid solver against analytic and published results (issue 2). Each case states its
+// Validation of the fluid solver against analytic and published results. Each case states its
 // reference and its tolerance; [long] cases run on demand (ctest -L long).
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// The simulated direct shear test of the calibration (issue 6): the servo holds the normal stress, bonds
+// The simulated direct shear test of the calibration: the servo holds the normal stress, bonds
 // add cohesion and leave the friction angle, the test is quasi-static, and the calibration finds the bond
 // strength of a virtual lab back from shear peaks alone.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// The simulated traction test of the calibration (issue 6): its peak scales linearly with the bond
+// The simulated traction test of the calibration: its peak scales linearly with the bond
 // strength, and it is quasi-static (the peak barely moves when the loading rate halves).
 #include <catch2/catch.hpp>
 

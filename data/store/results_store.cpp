@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <set>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -297,12 +298,6 @@ std::string ResultsStore::scene(std::int64_t id) const {
   return s.column_text(0);
 }
 
-std::string ResultsStore::regime(std::int64_t id) const {
-  Statement s(db_, "SELECT regime FROM analyses WHERE run_id = ?", path_);
-  s.integer(1, id);
-  return s.step() == SQLITE_ROW ? s.column_text(0) : "";
-}
-
 AnalysisRow ResultsStore::analysis(std::int64_t id) const {
   Statement s(db_, "SELECT regime, COALESCE(confidence, 0), COALESCE(decided_by, '') FROM analyses WHERE run_id = ?",
               path_);
@@ -310,12 +305,6 @@ AnalysisRow ResultsStore::analysis(std::int64_t id) const {
   AnalysisRow a;
   if (s.step() == SQLITE_ROW) a = {s.column_text(0), s.column_real(1), s.column_text(2)};
   return a;
-}
-
-std::string ResultsStore::decided_by(std::int64_t id) const {
-  Statement s(db_, "SELECT COALESCE(decided_by, '') FROM analyses WHERE run_id = ?", path_);
-  s.integer(1, id);
-  return s.step() == SQLITE_ROW ? s.column_text(0) : "";
 }
 
 std::vector<RunRow> ResultsStore::runs() const {
@@ -341,11 +330,7 @@ std::vector<RunRow> ResultsStore::runs() const {
 }
 
 std::map<std::string, double> ResultsStore::parameters(std::int64_t id) const {
-  Statement s(db_, "SELECT key, value FROM run_params WHERE run_id = ?", path_);
-  s.integer(1, id);
-  std::map<std::string, double> out;
-  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
-  return out;
+  return key_values("SELECT key, value FROM run_params WHERE run_id = ?", id);
 }
 
 std::int64_t ResultsStore::sweep(const std::string& kind, const std::string& name, const std::string& vary,
@@ -391,7 +376,11 @@ std::vector<std::int64_t> ResultsStore::sweep_runs(std::int64_t sweep) const {
 }
 
 std::map<std::string, double> ResultsStore::results(std::int64_t id) const {
-  Statement s(db_, "SELECT key, value FROM results WHERE run_id = ?", path_);
+  return key_values("SELECT key, value FROM results WHERE run_id = ?", id);
+}
+
+std::map<std::string, double> ResultsStore::key_values(const char* sql, std::int64_t id) const {
+  Statement s(db_, sql, path_);
   s.integer(1, id);
   std::map<std::string, double> out;
   while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
@@ -420,17 +409,17 @@ std::string csv_number(double x) {
 std::string export_runs_csv(const ResultsStore& store) {
   const std::vector<RunRow> rows = store.runs();
   std::vector<std::map<std::string, double>> params, results;
-  std::map<std::string, int> param_keys, result_keys;  // ordered, every key any run has
+  std::set<std::string> param_keys, result_keys;  // ordered, every key any run has
   for (const RunRow& r : rows) {
     params.push_back(store.parameters(r.id));
     results.push_back(store.results(r.id));
-    for (const auto& kv : params.back()) param_keys[kv.first];
-    for (const auto& kv : results.back()) result_keys[kv.first];
+    for (const auto& kv : params.back()) param_keys.insert(kv.first);
+    for (const auto& kv : results.back()) result_keys.insert(kv.first);
   }
   std::ostringstream out;
   out << "id,name,kind,status,seed,point,folder,wall_s,regime,confidence,decided_by";
-  for (const auto& kv : param_keys) out << "," << csv_field("scene." + kv.first);
-  for (const auto& kv : result_keys) out << "," << csv_field("result." + kv.first);
+  for (const std::string& key : param_keys) out << "," << csv_field("scene." + key);
+  for (const std::string& key : result_keys) out << "," << csv_field("result." + key);
   out << "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const RunRow& r = rows[k];
@@ -438,12 +427,12 @@ std::string export_runs_csv(const ResultsStore& store) {
     out << r.id << "," << csv_field(r.name) << "," << r.kind << "," << r.status << "," << r.seed << ","
         << csv_field(r.point) << "," << csv_field(r.out_dir) << "," << csv_number(r.wall_s) << "," << a.regime
         << "," << (a.regime.empty() ? "" : csv_number(a.confidence)) << "," << csv_field(a.decided_by);
-    for (const auto& kv : param_keys) {
-      const auto it = params[k].find(kv.first);
+    for (const std::string& key : param_keys) {
+      const auto it = params[k].find(key);
       out << "," << (it == params[k].end() ? "" : csv_number(it->second));
     }
-    for (const auto& kv : result_keys) {
-      const auto it = results[k].find(kv.first);
+    for (const std::string& key : result_keys) {
+      const auto it = results[k].find(key);
       out << "," << (it == results[k].end() ? "" : csv_number(it->second));
     }
     out << "\n";

@@ -72,11 +72,9 @@ class ResultsStore {
   // results; a second analysis replaces the first.
   void set_analysis(std::int64_t id, const std::string& regime, double confidence, const std::string& evidence,
                     const std::string& decided_by, const std::map<std::string, double>& numbers);
-  std::string regime(std::int64_t id) const;  // "" when the run was not analysed
+  // The run's analysis: regime "" when it was not analysed; decided_by "" also when a version that did not
+  // record the rule's line analysed it.
   AnalysisRow analysis(std::int64_t id) const;
-  // The line of the rule that made the call; "" when the run was not analysed, or by a version that did
-  // not record it.
-  std::string decided_by(std::int64_t id) const;
 
   // A run continued by another (a finished run taken on to a longer duration from its final state, in
   // the same folder): the continuation's results hold continues_run = `from`; the run `from` keeps its own
@@ -107,6 +105,8 @@ class ResultsStore {
   void transaction(Fn&& body);  // body() inside BEGIN IMMEDIATE .. COMMIT, rolled back when it throws
   void put_results(std::int64_t id, const std::map<std::string, double>& results);
   void put_parameters(std::int64_t id, const std::string& resolved_scene);  // run_params from the scene
+  // The (key, value) rows `sql` selects for run `id` (its one parameter).
+  std::map<std::string, double> key_values(const char* sql, std::int64_t id) const;
   std::string path_;
   sqlite3* db_ = nullptr;
 };

@@ -101,12 +101,12 @@ TEST_CASE("a store made before the analyses had the rule's line gains the column
   const fs::path db = fresh("suffosion_test_store_old_schema.sqlite");
   write_old_store(db);
   data::ResultsStore store(db.string());
-  CHECK(store.regime(1) == "dropout");
-  CHECK(store.decided_by(1).empty());  // analysed before the column: not known until analysed again
+  CHECK(store.analysis(1).regime == "dropout");
+  CHECK(store.analysis(1).decided_by.empty());  // analysed before the column: not known until analysed again
   store.set_analysis(1, "dropout", 0.4, "the roof fell", "roof fell", {});
-  CHECK(store.decided_by(1) == "roof fell");
+  CHECK(store.analysis(1).decided_by == "roof fell");
   data::ResultsStore again(db.string());  // opened again: the column is there, nothing added twice
-  CHECK(again.decided_by(1) == "roof fell");
+  CHECK(again.analysis(1).decided_by == "roof fell");
   CHECK(again.runs().size() == 1);
 }
 
@@ -123,7 +123,7 @@ TEST_CASE("runs opening one old store at once add the rule's line once", "[unit]
       openers.emplace_back([&, k] {
         try {
           data::ResultsStore store(db.string());
-          opened += store.regime(1) == "dropout";
+          opened += store.analysis(1).regime == "dropout";
         } catch (const std::exception& e) {
           errors[k] = e.what();
         }
@@ -168,6 +168,7 @@ TEST_CASE("a store made before the schema had a version is migrated, its runs an
           "[unit][store]") {
   const fs::path db = store_from_dump("store_schema0.sql", "suffosion_test_store_v0.sqlite");
   REQUIRE(user_version(db) == 0);
+  std::map<std::string, double> migrated;
   {
     data::ResultsStore store(db.string());
     const auto runs = store.runs();
@@ -182,11 +183,13 @@ TEST_CASE("a store made before the schema had a version is migrated, its runs an
     CHECK(params.at("run.duration") == 0.01);
     CHECK(params.at("sample.seed") == 1);
     CHECK(store.parameters(runs[1].id).count("sample.length") == 1);
+    migrated = store.parameters(runs[0].id);
   }
   CHECK(user_version(db) == data::schema_version);
   // Opened again, nothing changes: the migration ran once.
   data::ResultsStore again(db.string());
-  CHECK(again.parameters(1).size() == data::ResultsStore(db.string()).parameters(1).size());
+  CHECK(again.parameters(1) == migrated);
+  CHECK(user_version(db) == data::schema_version);
 }
 
 TEST_CASE("a store of a newer schema is refused with what to do", "[unit][store]") {

@@ -24,17 +24,18 @@ namespace fs = std::filesystem;
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column) {
   ProfileSeries p;
   try {
-    ::io::CSVReader<5, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
+    ::io::CSVReader<6, ::io::trim_chars<' '>, ::io::no_quote_escape<','>, ::io::throw_on_overflow> in(path);
     in.read_header(::io::ignore_missing_column, "time_s", position_column, "solid_fraction", "bond_density_per_m2",
-                   "broken_bond_density_per_m2");
+                   "broken_bond_density_per_m2", "surface_height_m");
     for (const char* c : {"time_s", position_column.c_str(), "solid_fraction"})
       if (!in.has_column(c))
         throw IoError(path + ":1", std::string("column ") + c + " is missing", "this is not a profile file of this version");
     const bool has_bonds = in.has_column("bond_density_per_m2");
     const bool has_breaks = in.has_column("broken_bond_density_per_m2");
-    double t = 0, x = 0, v = 0, b = 0, broken = 0;
+    const bool has_surface = in.has_column("surface_height_m");
+    double t = 0, x = 0, v = 0, b = 0, broken = 0, surface = 0;
     std::vector<double> frame_positions;
-    while (in.read_row(t, x, v, b, broken)) {
+    while (in.read_row(t, x, v, b, broken, surface)) {
       if (p.times.empty() || t != p.times.back()) {
         if (p.times.size() == 1) p.positions = frame_positions;
         if (p.times.size() > 1 && frame_positions.size() != p.positions.size())
@@ -50,6 +51,7 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
       p.solid_fraction.push_back(v);
       if (has_bonds) p.bond_density.push_back(b);
       if (has_breaks) p.break_density.push_back(broken);
+      if (has_surface) p.surface_height.push_back(surface);
     }
     if (p.times.size() == 1) p.positions = frame_positions;
     // a last frame cut short by a killed run is dropped, not read as data
@@ -58,6 +60,7 @@ ProfileSeries read_profile_csv(const std::string& path, const std::string& posit
       p.solid_fraction.resize(p.times.size() * p.positions.size());
       if (has_bonds) p.bond_density.resize(p.solid_fraction.size());
       if (has_breaks) p.break_density.resize(p.solid_fraction.size());
+      if (has_surface) p.surface_height.resize(p.solid_fraction.size());
     }
   } catch (const ::io::error::base& e) {
     throw IoError(path, std::string("malformed profile file: ") + e.what(), "fix or remove that line");

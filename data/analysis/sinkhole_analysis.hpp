@@ -33,15 +33,16 @@ namespace suffosion::data {
 // A profile series: solid_fraction[k * positions.size() + b] at times[k], positions[b]; bond_density the
 // same (empty for files of runs made before it was recorded).
 struct ProfileSeries {
-  std::vector<double> times, positions, solid_fraction, bond_density, break_density;
+  std::vector<double> times, positions, solid_fraction, bond_density, break_density, surface_height;
   const double* solid_at(std::size_t k) const { return solid_fraction.data() + k * positions.size(); }
   const double* bonds_at(std::size_t k) const { return bond_density.data() + k * positions.size(); }
   const double* breaks_at(std::size_t k) const { return break_density.data() + k * positions.size(); }
+  const double* surface_at(std::size_t k) const { return surface_height.data() + k * positions.size(); }
 };
 
 // Reads profiles_column.csv or profiles_across.csv (time_s, <position>_m, solid_fraction, and
-// bond_density_per_m2 and broken_bond_density_per_m2 when present, the second in the column's file
-// only) with fast-cpp-csv-parser; IoError with file, line and column on a
+// bond_density_per_m2, broken_bond_density_per_m2 and surface_height_m when present: the second in the
+// column's file only, the third in the horizontal one's only) with fast-cpp-csv-parser; IoError with file, line and column on a
 // malformed file or a ragged frame.
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column);
 

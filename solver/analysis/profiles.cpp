@@ -54,6 +54,18 @@ Profiles sample_profiles(const dem::Grains& g, const dem::Bonds& bonds, const st
         s += solid[std::size_t(j) * std::size_t(nx) + std::size_t(i)];
     out.across[b] = n ? double(s) / double(n) : 0.0;
   }
+  // The surface: per cell column the top of its highest solid cell, averaged over the bin's columns.
+  out.surface.assign(out.across.size(), 0.0);
+  for (std::size_t b = 0; b < out.surface.size(); ++b) {
+    double sum = 0.0;
+    for (int i = int(b) * cells_per_bin; i < int(b + 1) * cells_per_bin; ++i) {
+      int top = 0;  // rows below the highest solid cell's top; 0: no grain in this cell column
+      for (int j = ny - 1; j >= 0 && top == 0; --j)
+        if (solid[std::size_t(j) * std::size_t(nx) + std::size_t(i)]) top = j + 1;
+      sum += y0 + top * h - p.floor_y;
+    }
+    out.surface[b] = sum / cells_per_bin;
+  }
 
   // Intact bonds, each at the midpoint of its grains' centres, counted in the same bins (half-open); the
   // broken ones at the place they broke, in the column's bins.

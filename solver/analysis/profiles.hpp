@@ -6,6 +6,9 @@
 //     cover is still cemented. It shows the damage zone before anything moves, which is what the paper's
 //     force-network images show at t0 (a broken, unloaded zone draws no force lines), so the collapse width
 //     of a bonded cover is read from it (data/analysis/sinkhole_analysis.hpp).
+//   - Surface height of the cover (m above its base, per horizontal bin): the mean, over the bin's sampling
+//     cells' columns, of the top of the highest solid cell, or the bottom of the sampled range where a column
+//     holds no grain. The trough an engineer would see at the ground is read from it (data/analysis).
 //   - Broken-bond density of the column (bonds per m^2, each counted where it broke: the midpoint of its
 //     grains' centres then, dem::BondBreak): where the cover has been damaged so far. It only grows, and
 //     stays where the breaks happened however the grains move afterwards; the intact-bond density also
@@ -39,6 +42,7 @@ struct Profiles {
   std::vector<double> across;  // solid fraction of the layer 0 <= z < H, per x bin from x = 0
   std::vector<double> column_bonds, across_bonds;  // intact bonds per m^2, same bins
   std::vector<double> column_breaks;               // bonds broken so far per m^2, where they broke
+  std::vector<double> surface;  // m above the cover's base, per x bin (the bins of `across`)
 };
 
 Profiles sample_profiles(const dem::Grains& grains, const dem::Bonds& bonds, const std::vector<dem::BondBreak>& breaks,

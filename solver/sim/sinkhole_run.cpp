@@ -59,6 +59,7 @@ struct OutputProgress {
 };
 
 constexpr const char* series_files[3] = {"timeseries.csv", "profiles_column.csv", "profiles_across.csv"};
+constexpr const char* across_header = "time_s,x_m,solid_fraction,bond_density_per_m2,surface_height_m";
 
 // The outputs of a run: time series and profiles at the series interval, pictures and VTK frames at the
 // output interval. A resumed run cuts its series files back to what they held at the checkpoint (rows
@@ -86,6 +87,14 @@ class Outputs {
         if (fs::file_size(p, ec) < resumed->bytes[k] || ec)
           throw IoError(p, "the file is shorter than at the checkpoint", "run the scene again without --resume");
         fs::resize_file(p, resumed->bytes[k]);
+        if (k == 2) {  // a folder written by a version without the surface column cannot be appended to
+          std::ifstream in(p);
+          std::string header;
+          std::getline(in, header);
+          if (header != across_header)
+            throw IoError(p + ":1", "the profile file has the columns of another version (" + header + ")",
+                          "run the scene again without --resume, into a new folder");
+        }
       }
       files[k]->open(p, resumed ? std::ios::app : std::ios::trunc);
     }
@@ -100,7 +109,7 @@ class Outputs {
       series_ << "time_s,eroded_mass_kg_m,broken_bonds,surface_level_m,damage_front_m,orifice_flux_m2_s,"
                  "grain_kinetic_energy_j_m,grains,wall_s,ageing_bonds,bond_failure_rate_per_s\n";
       column_ << "time_s,height_m,solid_fraction,bond_density_per_m2,broken_bond_density_per_m2\n";
-      across_ << "time_s,x_m,solid_fraction,bond_density_per_m2\n";
+      across_ << across_header << "\n";
     }
     series_ << std::setprecision(8);
     column_ << std::setprecision(8);
@@ -122,7 +131,7 @@ class Outputs {
               << prof.column_bonds[b] << "," << prof.column_breaks[b] << "\n";
     for (std::size_t b = 0; b < prof.across.size(); ++b)
       across_ << t << "," << (double(b) + 0.5) * pg_.bin - 0.5 * pg_.length << "," << prof.across[b] << ","
-              << prof.across_bonds[b] << "\n";
+              << prof.across_bonds[b] << "," << prof.surface[b] << "\n";
     series_.flush();
     column_.flush();
     across_.flush();

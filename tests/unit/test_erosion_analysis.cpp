@@ -657,3 +657,31 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   CHECK(data::map_point_folder({"fluid.inlet_pressure", "geometry.orifice"}, {"1000", "0.045"}) ==
         "fluid.inlet_pressure=1000__geometry.orifice=0.045");
 }
+
+TEST_CASE("the surface profile follows a trough cut into a square packing", "[unit][analysis]") {
+  // 20 rows of 40 touching disks (r = 1 mm) from y = 1 cm; the disks of columns 15-24 above row 11 removed.
+  // A bin of 2 r holds one disk column; the mean, over the bin, of a disk's top is its centre plus the mean
+  // height of a half circle, pi r / 4, within one sampling cell (bin / 8).
+  dem::Grains g;
+  const double r = 1e-3;
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 40; ++i)
+      if (j < 12 || i < 15 || i >= 25) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
+  ProfileGeometry p;
+  p.length = 0.08;
+  p.column_x0 = 0.02, p.column_x1 = 0.06;
+  p.floor_y = 0.01;
+  p.cover_height = 0.04;
+  p.z_min = -0.01, p.z_max = 0.05;
+  p.bin = 2 * r;
+  const Profiles prof = sample_profiles(g, dem::Bonds{}, {}, p);
+  REQUIRE(prof.surface.size() == 40);
+  const double cap = M_PI / 4 * r - r;  // the mean top of a disk against its highest point
+  for (std::size_t b = 0; b < 40; ++b) {
+    const double top = (b >= 15 && b < 25) ? 24 * r : 40 * r;
+    CHECK(prof.surface[b] == Approx(top + cap).margin(p.bin / 8));
+  }
+  // A column with no grain at all reads the bottom of the sampled range.
+  const Profiles empty = sample_profiles(dem::Grains{}, dem::Bonds{}, {}, p);
+  for (double z : empty.surface) CHECK(z == Approx(p.z_min));
+}

@@ -1,9 +1,7 @@
 #include "commands.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -27,6 +25,7 @@
 #include "sim/sinkhole_model.hpp"
 #include "sim/sinkhole_run.hpp"
 #include "store/results_store.hpp"
+#include "study/sinkhole_study.hpp"
 #include "verify/coupling_cases.hpp"
 #include "verify/dem_cases.hpp"
 #include "verify/lbm_cases.hpp"
@@ -94,360 +93,30 @@ std::string default_store(const std::string& out_dir) {
 
 namespace {
 
-// The erosion analysis of a run folder, stored with the run; a failed run's partial series is read, not stored.
-data::SinkholeAnalysis analyse_and_store(data::ResultsStore& store, std::int64_t id, const std::string& dir) {
-  data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, std::cout);
-  if (a.partial) {
-    std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", a.folder.c_str(),
-                (long long)id);
-    return a;
-  }
-  store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence,
-                     a.regime.decided_by, a.numbers());
-  std::printf("analysis: %s/analysis.md, %s/space_time_column.png\n", dir.c_str(), dir.c_str());
-  return a;
-}
-
-// Set by SIGINT / SIGTERM while a run is going: the run stops after its step and is stored as interrupted.
-std::atomic<bool> stop_requested{false};
-extern "C" void request_stop(int) { stop_requested.store(true); }
-
-// A new run of sinkhole scene `s` in `dir`, in status running; returns its id.
-std::int64_t begin_sinkhole_run(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
-  return store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), SUFFOSION_VERSION, dir);
-}
-
-// The store's last run in folder `dir` whose files the folder holds; nullptr when there is none. A failed
-// continuation of a finished run is passed over: it gave the folder back as that run left it (the run
-// layer's before_continuation/).
-const data::RunRow* last_run_in(const data::ResultsStore& store, const std::vector<data::RunRow>& rows,
-                                const std::string& dir) {
-  std::error_code ec;  // a stored folder that is gone is simply not this one
-  const data::RunRow* last = nullptr;
-  for (const auto& row : rows)
-    if (std::filesystem::equivalent(row.out_dir, dir, ec) &&
-        !(row.status == "failed" && store.results(row.id).count("continues_run")))
-      last = &row;
-  return last;
-}
-
-// Run `row` failed continuing `holder`, which its folder holds again, and no run went there after it: its
-// partial series are still that folder's failed_partial/.
-bool is_failed_continuation_of(const data::ResultsStore& store, const std::vector<data::RunRow>& rows,
-                               const data::RunRow& row, const data::RunRow& holder) {
-  const std::map<std::string, double> results = store.results(row.id);
-  const auto from = results.find("continues_run");
-  if (row.status != "failed" || from == results.end() || std::llround(from->second) != holder.id) return false;
-  std::error_code ec;
-  for (const auto& later : rows)
-    if (later.id > row.id && std::filesystem::equivalent(later.out_dir, row.out_dir, ec)) return false;
-  return std::filesystem::exists(std::filesystem::path(row.out_dir) / "failed_partial" / "timeseries.csv");
-}
-
-// The first line where two texts differ, quoted from both, for a message; empty when they are equal.
-std::string first_difference(const std::string& ours, const std::string& theirs) {
-  std::istringstream a(ours), b(theirs);
-  std::string la, lb;
-  while (true) {
-    const bool more_a = bool(std::getline(a, la)), more_b = bool(std::getline(b, lb));
-    if (!more_a && !more_b) return "";
-    if (!more_a || !more_b || la != lb) return "`" + la + "` here, `" + lb + "` in the run's scene";
-  }
-}
-
-// The scene run `row` was begun with, as the store holds it.
-scene::SinkholeScene stored_scene(const data::ResultsStore& store, const data::RunRow& row) {
-  return scene::read_sinkhole_scene(store.scene(row.id),
-                                    "run " + std::to_string(row.id) + "'s scene in " + store.path());
-}
-
-// The first line where scene `s` differs from a run's scene `before`, both as the run sees them (checked: a
-// raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal); `any_duration`:
-// run.duration taken as the run's. Empty when they agree.
-std::string scene_difference(scene::SinkholeScene before, scene::SinkholeScene s, bool any_duration) {
-  if (any_duration) s.duration = before.duration;
-  std::ostringstream quiet;
-  sim::check_sinkhole_scene(before, quiet);
-  sim::check_sinkhole_scene(s, quiet);
-  return first_difference(s.resolved_toml(), before.resolved_toml());
-}
-
-// Throws SceneError unless the finished run `row` in `dir` can be continued as scene `s` from its final
-// state: the same scene but for a longer run.duration, and checkpoint.bin kept (output.keep_final_state).
-// The error says which of the three fails.
-void require_continuable(const data::ResultsStore& store, const data::RunRow& row, const scene::SinkholeScene& s,
-                         const std::string& dir) {
-  const std::string run = "run " + std::to_string(row.id);
-  const scene::SinkholeScene before = stored_scene(store, row);
-  const std::string difference = scene_difference(before, s, true);
-  if (!difference.empty())
-    throw SceneError(dir, "holds " + run + " of another scene: " + difference,
-                     "only run.duration may differ to continue a finished run (see " + dir +
-                         "/scene.resolved.toml); for another scene give another --out, or move that folder away");
-  const double reached = before.duration;
-  if (s.duration <= reached)
-    throw SceneError(s.source + ": run.duration",
-                     run + " in " + dir + " finished at run.duration = " + data::report_number(reached) +
-                         " s: nothing to continue to " + data::report_number(s.duration) + " s",
-                     "ask for a longer run.duration (--set run.duration=...), or give another --out");
-  if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
-    throw SceneError(dir, run + " kept no final state (output.keep_final_state = false, or checkpoint.bin removed)",
-                     "run the scene with the longer run.duration into another --out");
-}
-
-// Runs (or, with `resume`, continues) sinkhole scene `s` in `dir` as run `id` of `store`, and stores how it
-// ended: its status, scalar results and time series. A run that throws is stored as failed before the
-// error goes on. Notes, and the progress bar on a terminal, go to standard output.
-sim::SinkholeRunResult run_into_store(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir,
-                                      std::int64_t id, bool resume) {
-  sim::SinkholeRunResult r;
-  sim::SinkholeRunOptions opt;
-  opt.out_dir = dir;
-  opt.resume = resume;
-  opt.progress = true;
-  opt.stop = &stop_requested;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    r = sim::run_sinkhole_scene(s, opt, std::cout);
-  } catch (const std::exception& e) {
-    store.end_run(id, "failed", e.what(), 0.0, {});
-    throw;
-  }
-  if (r.status == "failed") {
-    store.end_run(id, "failed", r.message, r.wall_s, {});
-    return r;
-  }
-  std::vector<std::string> quantities;
-  std::vector<std::vector<double>> rows;
-  data::read_series_csv(dir + "/timeseries.csv", quantities, rows);
-  store.add_series(id, quantities, rows);
-  store.end_run(id, r.status, r.message, r.wall_s,
-                {{"eroded_mass_kg_m", r.eroded_mass},
-                 {"bonds_broken", double(r.bonds_broken)},
-                 {"bonds_initial", double(r.bonds_initial)},
-                 {"grains_initial", double(r.grains_initial)},
-                 {"grains_final", double(r.grains_final)},
-                 {"surface_initial_m", r.surface_initial},
-                 {"surface_final_m", r.surface_final},
-                 {"damage_front_m", r.front_height},
-                 {"bond_strength_n_m", r.bond_strength},
-                 {"simulated_s", r.simulated}});
-  return r;
-}
-
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, bool resume, const scene::Settings& settings) {
-  scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
+  const scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
-  std::int64_t id = -1, continued = -1;
-  if (resume) {  // the store's last run in this folder goes on
-    const std::vector<data::RunRow> rows = store.runs();
-    const data::RunRow* last = last_run_in(store, rows, dir);
-    if (!last)
-      throw SceneError("--resume", "the store " + store.path() + " has no run in " + dir,
-                       "give the --out and --store of the interrupted run");
-    if (last->status == "finished") {  // taken on to a longer run.duration, as a new run
-      require_continuable(store, *last, s, dir);
-      continued = last->id;
-    } else {
-      if (!std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin"))
-        throw SceneError("--resume",
-                         "run " + std::to_string(last->id) + " (" + last->status + ") left no checkpoint in " + dir,
-                         "run the scene again without --resume");
-      // Its row keeps the scene it was begun with: a longer run.duration comes after, as a continuation.
-      const std::string difference = scene_difference(stored_scene(store, *last), s, false);
-      if (!difference.empty())
-        throw SceneError(
-            "--resume",
-            "run " + std::to_string(last->id) + " in " + dir + " was begun with another scene: " + difference,
-            "resume it with its own scene (" + dir +
-                "/scene.resolved.toml); continue it to a longer "
-                "run.duration once it has finished");
-      id = last->id;
-      store.reopen_run(id);
-    }
-  }
-  if (id < 0) {
-    id = begin_sinkhole_run(store, s, dir);
-    if (continued >= 0) store.note_continuation(id, continued);
-  }
-  std::cout << "sinkhole scene " << s.name << " (" << scene_path << ") -> " << dir << ", run " << id << " in "
-            << store.path()
-            << (continued >= 0 ? " (continues run " + std::to_string(continued) + ")"
-                : resume       ? " (resumed)"
-                               : "")
-            << "\n";
-  const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, resume);
+  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::SinkholeRun run =
+      data::run_sinkhole(study, s, dir, resume ? data::RunRequest::resume : data::RunRequest::run);
+  const sim::SinkholeRunResult& r = run.result;
   if (r.status == "failed") {
     std::cerr << "error: " << r.message << "\n";
     return 4;
   }
   std::printf("%s: %.4g s simulated in %.3g s wall (%lld steps)\n", r.status.c_str(), r.simulated, r.wall_s,
               (long long)r.steps);
-  analyse_and_store(store, id, dir);
+  data::analyse_and_store(study, run.id, dir);
   std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
               r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
   std::printf("surface over the orifice %.4g -> %.4g m, highest broken bond %.4g m above the floor\n",
               r.surface_initial, r.surface_final, r.front_height);
   std::printf("summary: %s/summary.md, series: %s/timeseries.csv, store: %s (run %lld)\n", dir.c_str(), dir.c_str(),
-              store.path().c_str(), (long long)id);
+              store.path().c_str(), (long long)run.id);
   return r.status == "finished" ? 0 : 5;
-}
-
-// What the partial series of a failed run in `dir` (its failed_partial/) read, for the ensemble's note on
-// that seed: "its partial series (not a result, not stored): dropout (0.9, progressive climb), t0 2.141 s,
-// lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
-// continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
-// orifice the collapse drained, so the collapse before the failure shows there (docs/model/analysis.md).
-std::string partial_call(const std::string& dir, bool continuation) {
-  std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
-  std::string call = "its partial series (not a result, not stored): ";
-  try {
-    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, discarded, continuation);
-    call += analysis::regime_name(a.regime.regime);
-    call += " (" + data::report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
-    if (a.regime.onset.found) {
-      call += ", t0 ";
-      call += data::report_number(a.regime.onset.t0);
-      call += " s";
-    }
-    if (std::isfinite(a.lambda_width())) {
-      call += ", lambda ";
-      call += data::report_number(a.lambda_width());
-      call += " m";
-    }
-    call += " (" + a.folder + "/analysis.md)";
-  } catch (const std::exception& e) {
-    call += "not read (";
-    call += e.what();
-    call += ")";
-  }
-  return call;
-}
-
-// One seed of an ensemble in `dir`: a finished run of the same scene there is kept (an ensemble run again
-// goes on where it stopped), one of a shorter run.duration is continued from its final state, an
-// interrupted or killed one with its checkpoint is resumed, any other run of this scene there (failed, or
-// without a checkpoint) is run again; a folder holding another scene's finished run is refused. Returns the
-// member with its status: "finished", "failed" or "interrupted".
-struct Seeded {
-  data::EnsembleMember member;
-  std::string status, message;
-  std::int64_t run_id = -1;  // the run that counts for the seed
-};
-Seeded run_seed(data::ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
-  const std::string hash = data::ResultsStore::hash(s.resolved_toml());
-  const std::vector<data::RunRow> rows = store.runs();
-  const data::RunRow* last = last_run_in(store, rows, dir);
-  const bool same_scene = last && last->scene_hash == hash;
-  Seeded out;
-  std::int64_t id = -1;
-  if (same_scene && last->status == "finished") {
-    id = last->id;
-    out.status = "finished";
-    out.member.wall_s = last->wall_s;
-    std::cout << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
-  } else {
-    const bool continues = last && !same_scene && last->status == "finished";
-    if (continues) require_continuable(store, *last, s, dir);
-    // Interrupted, or killed while running (its status never left "running"): on from its last checkpoint.
-    const bool resumes = same_scene && (last->status == "interrupted" || last->status == "running") &&
-                         std::filesystem::exists(std::filesystem::path(dir) / "checkpoint.bin");
-    if (resumes) {
-      id = last->id;
-      store.reopen_run(id);
-    } else {
-      id = begin_sinkhole_run(store, s, dir);
-      if (continues) store.note_continuation(id, last->id);
-    }
-    // Flushed: an ensemble runs for hours, often into a log file, which should show where it is.
-    std::cout << "seed " << s.seed << ": run " << id << " -> " << dir
-              << (continues ? " (continues run " + std::to_string(last->id) + ")"
-                  : resumes ? " (resumed)"
-                            : "")
-              << std::endl;
-    const sim::SinkholeRunResult r = run_into_store(store, s, dir, id, continues || resumes);
-    out.status = r.status, out.message = r.message;
-    out.member.wall_s = r.wall_s;
-    if (continues && r.status == "failed") {
-      // The folder is the finished run's again (the run layer gave it back): that result counts, said so.
-      const double before = stored_scene(store, *last).duration;
-      std::string& note = out.member.shorter_run;  // appended piece by piece (GCC 12's -Wrestrict on + chains)
-      note = "to ";
-      note += data::report_number(before);
-      note += " s (run " + std::to_string(last->id) + "); its continuation to ";
-      note += data::report_number(s.duration);
-      note += " s (run " + std::to_string(id) + ") failed at ";
-      note += data::report_number(r.simulated);
-      note += " s: ";
-      note += r.message.substr(0, r.message.find('\n'));
-      note += "; " + partial_call(dir, true);
-      std::cout << "seed " << s.seed << ": the continuation failed; run " << last->id << " to "
-                << data::report_number(before) << " s counts" << std::endl;
-      id = last->id;
-      out.status = "finished";
-      out.member.wall_s = last->wall_s;
-    }
-  }
-  out.run_id = id;
-  const std::map<std::string, double> results = store.results(id);
-  auto result = [&](const char* key) {
-    const auto it = results.find(key);
-    return it == results.end() ? NAN : it->second;
-  };
-  data::EnsembleMember& m = out.member;
-  m.seed = s.seed;
-  m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
-  m.eroded_mass = result("eroded_mass_kg_m");
-  if (out.status != "finished") return out;
-  const data::SinkholeAnalysis a = analyse_and_store(store, id, dir);
-  m.regime = a.regime.regime;
-  m.confidence = a.regime.confidence;
-  m.decided_by = a.regime.decided_by;
-  m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
-  m.lambda = a.lambda_width();
-  m.variants_agreeing = a.variants_agreeing();
-  m.variants = a.rule_sensitivity.size();
-  std::fflush(stdout);
-  return out;
-}
-
-}  // namespace
-
-namespace {
-
-// The runs of one ensemble: `seeds` packings of `base` from `first_seed`, into root/seed_N, in `store`.
-struct EnsembleRuns {
-  std::vector<data::EnsembleMember> members;
-  // "seed N: why", and what its partial series read, one per failed run (left out of the members)
-  std::vector<std::string> failed;
-  bool interrupted = false;         // a run was interrupted (SIGINT, SIGTERM): the seeds after it were not run
-};
-// Each run is recorded as the sweep's at `point`.
-EnsembleRuns run_ensemble_seeds(data::ResultsStore& store, const scene::SinkholeScene& base, int seeds,
-                                std::uint64_t first_seed, const std::string& root, std::int64_t sweep,
-                                const std::string& point) {
-  EnsembleRuns out;
-  for (int k = 0; k < seeds; ++k) {
-    scene::SinkholeScene s = base;
-    s.seed = first_seed + std::uint64_t(k);
-    const std::string dir = (std::filesystem::path(root) / ("seed_" + std::to_string(s.seed))).string();
-    const Seeded r = run_seed(store, s, dir);
-    if (r.run_id >= 0) store.add_sweep_run(sweep, r.run_id, point);
-    if (r.status == "interrupted") {
-      out.interrupted = true;
-      return out;
-    }
-    if (r.status == "failed") {
-      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(dir, false));
-      continue;
-    }
-    out.members.push_back(r.member);
-  }
-  return out;
 }
 
 std::string read_scene_text(const std::string& path,
@@ -479,7 +148,8 @@ int run_ensemble(const EnsembleOptions& o) {
               (unsigned long long)o.first_seed, (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1),
               root.c_str(), store.path().c_str());
   const std::int64_t sweep = store.sweep("ensemble", base.name, "", root);
-  const EnsembleRuns runs = run_ensemble_seeds(store, base, o.seeds, o.first_seed, root, sweep, "");
+  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::EnsembleRuns runs = data::run_ensemble_seeds(study, base, o.seeds, o.first_seed, root, sweep, "");
   if (runs.interrupted) {
     std::printf("interrupted: `suffosion ensemble` with the same arguments goes on from there\n");
     return 5;
@@ -508,67 +178,10 @@ int run_ensemble(const EnsembleOptions& o) {
 int run_map(const MapOptions& o) {
   const std::string text = read_scene_text(o.scene_path);
   require_sinkhole(text, o.scene_path, o.settings, "a regime map");
-  if (o.vary.empty() || o.vary.size() > 2)
-    throw SceneError("--vary", "a map varies one or two scene keys, got " + std::to_string(o.vary.size()),
-                     "give --vary table.key=v1,v2,... once or twice (e.g. --vary fluid.inlet_pressure=500,1000,2000)");
-  // Each --vary: the key, and its values as written (they name the points' folders) and as numbers.
+  const std::vector<data::VariedKey> varied = data::parse_varied_keys(o.vary, o.settings);
   std::vector<std::string> keys;
-  std::vector<std::vector<std::string>> texts;
-  std::vector<std::vector<double>> numbers;
-  for (const std::string& spec : o.vary) {
-    const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
-      throw SceneError("--vary " + spec, "expected table.key=v1,v2,...",
-                       "write e.g. --vary fluid.inlet_pressure=500,1000");
-    const std::string key = spec.substr(0, eq);
-    if (key == "sample.seed")
-      throw SceneError("--vary sample.seed", "the seeds are every point's packings, not an axis of the map",
-                       "give the packings with --seeds and --first-seed");
-    if (std::find(keys.begin(), keys.end(), key) != keys.end())
-      throw SceneError("--vary " + key, "the key is varied twice", "give each key one --vary with all its values");
-    for (const std::string& set : o.settings)
-      if (set.rfind(key + "=", 0) == 0)
-        throw SceneError("--vary " + key, "the key is also given by --set " + set, "drop one of the two");
-    keys.push_back(key);
-    texts.emplace_back();
-    numbers.emplace_back();
-    std::stringstream list(spec.substr(eq + 1));
-    for (std::string v; std::getline(list, v, ',');) {
-      std::size_t used = 0;
-      double x = NAN;
-      try {
-        x = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (v.empty() || used != v.size() || !std::isfinite(x))
-        throw SceneError("--vary " + key, "the value \"" + v + "\" is not a number",
-                         "give numbers: " + key + "=500,1000");
-      texts.back().push_back(v);
-      numbers.back().push_back(x);
-    }
-  }
-  // Every point's scene is read (and checked) before the first run: a bad key or value fails now, not hours in.
-  struct Point {
-    std::vector<std::string> texts;
-    std::vector<double> values;
-    scene::SinkholeScene scene;
-  };
-  std::vector<Point> points;
-  const std::size_t n0 = numbers[0].size(), n1 = keys.size() > 1 ? numbers[1].size() : 1;
-  for (std::size_t i = 0; i < n0; ++i)
-    for (std::size_t j = 0; j < n1; ++j) {
-      Point p;
-      scene::Settings settings = o.settings;
-      for (std::size_t k = 0; k < keys.size(); ++k) {
-        const std::size_t at = k == 0 ? i : j;
-        p.texts.push_back(texts[k][at]);
-        p.values.push_back(numbers[k][at]);
-        settings.push_back(keys[k] + "=" + texts[k][at]);
-      }
-      p.scene = scene::read_sinkhole_scene(text, o.scene_path, settings);
-      points.push_back(std::move(p));
-    }
+  for (const data::VariedKey& v : varied) keys.push_back(v.key);
+  const std::vector<data::MapGridPoint> points = data::map_grid(text, o.scene_path, varied, o.settings);
   const std::string name = points.front().scene.name;
   const std::string root = o.out_dir.empty() ? "out/" + name + "_map" : o.out_dir;
   std::filesystem::create_directories(root);
@@ -579,46 +192,26 @@ int run_map(const MapOptions& o) {
   std::string vary;
   for (const std::string& v : o.vary) vary += (vary.empty() ? "" : "; ") + v;
   const std::int64_t sweep = store.sweep("map", name, vary, root);
-  std::vector<data::MapPoint> done;
-  std::size_t failed = 0;
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Point& p = points[k];
-    const std::string folder = data::map_point_folder(keys, p.texts);
-    const std::string dir = (std::filesystem::path(root) / folder).string();
-    std::printf("point %zu of %zu: %s\n", k + 1, points.size(), folder.c_str());
-    std::fflush(stdout);
-    std::string point;
-    for (std::size_t v = 0; v < keys.size(); ++v) point += (v ? ", " : "") + keys[v] + "=" + p.texts[v];
-    const EnsembleRuns runs = run_ensemble_seeds(store, p.scene, o.seeds, o.first_seed, dir, sweep, point);
-    if (runs.interrupted) {
-      std::printf(
-          "interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
-          "%zu points finished\n",
-          root.c_str(), done.size());
-      return 5;
-    }
-    data::MapPoint m;
-    m.values = p.values;
-    m.cover_height = p.scene.height;
-    m.members = runs.members;
-    m.summary = data::summarise_ensemble(runs.members);
-    m.failed = runs.failed.size();
-    failed += m.failed;
-    data::write_ensemble_report(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
-    done.push_back(std::move(m));
-    data::write_regime_map(root, name, keys, done);  // after every point: a stopped map keeps the finished ones
+  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::MapRuns runs = data::run_map_points(study, points, keys, o.seeds, o.first_seed, root, sweep);
+  if (runs.interrupted) {
+    std::printf(
+        "interrupted: `suffosion map` with the same arguments goes on from there; %s/map.md holds the "
+        "%zu points finished\n",
+        root.c_str(), runs.done.size());
+    return 5;
   }
   std::printf("\n%s", keys[0].c_str());
   if (keys.size() > 1) std::printf("  %s", keys[1].c_str());
   std::printf("  runs: cavity / dropout / subsidence / undecided, majority\n");
-  for (const data::MapPoint& m : done) {
+  for (const data::MapPoint& m : runs.done) {
     for (double v : m.values) std::printf("%-12.6g ", v);
     std::printf(" %zu: %zu / %zu / %zu / %zu, %s%s\n", m.summary.runs, m.summary.count[0], m.summary.count[1],
                 m.summary.count[2], m.summary.count[3], data::majority_label(m.summary),
                 m.failed ? " (runs failed: see the point's ensemble.md)" : "");
   }
   std::printf("report: %s/map.md, %s/map.csv, %s/map.png\n", root.c_str(), root.c_str(), root.c_str());
-  return failed ? 4 : 0;
+  return runs.failed ? 4 : 0;
 }
 
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
@@ -642,7 +235,7 @@ int analyse_run(const std::string& run, const std::string& store_path) {
     for (const auto& r : rows)
       if (std::to_string(r.id) == run) row = &r;
   } else {
-    row = last_run_in(store, rows, run);
+    row = data::last_run_in(store, rows, run);
   }
   if (row) {
     if (row->kind != "sinkhole")
@@ -650,8 +243,8 @@ int analyse_run(const std::string& run, const std::string& store_path) {
           "RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
           "give the id of a sinkhole run (suffosion runs lists them)");
     // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
-    const data::RunRow* holder = last_run_in(store, rows, row->out_dir);
-    if (holder && holder->id != row->id && is_failed_continuation_of(store, rows, *row, *holder)) {
+    const data::RunRow* holder = data::last_run_in(store, rows, row->out_dir);
+    if (holder && holder->id != row->id && data::is_failed_continuation_of(store, rows, *row, *holder)) {
       // It gave the folder back to the run it continued; its own series are in failed_partial/ until the
       // folder's next run: read as a failed run's are, nothing stored.
       std::cout << "run " << row->id << " (" << row->name << ", the failed continuation of run " << holder->id
@@ -668,7 +261,7 @@ int analyse_run(const std::string& run, const std::string& store_path) {
                        "analyse run " + std::to_string(holder->id) + "; run " + std::to_string(row->id) +
                            "'s own analysis and series stay in the store");
     std::cout << "run " << row->id << " (" << row->name << ", " << row->status << ") in " << row->out_dir << "\n";
-    analyse_and_store(store, row->id, row->out_dir);
+    data::analyse_and_store(data::Study{store, SUFFOSION_VERSION, std::cout}, row->id, row->out_dir);
     return 0;
   }
   if (is_id)
@@ -726,9 +319,12 @@ int list_runs(const std::string& store_path) {
   return 0;
 }
 
-int export_runs(const std::string& store_path, const std::string& out_file) {
+int export_runs(const std::string& store_path, const std::string& out_file, double kappa, std::int64_t kappa_run) {
   const data::ResultsStore store(store_to_read(store_path));
-  const std::string csv = data::export_runs_csv(store);
+  data::ExportGroups groups{kappa, -1};
+  if (kappa_run >= 0) groups = data::kappa_of_run(store, kappa_run);
+  const bool with_groups = groups.kappa > 0.0;
+  const std::string csv = data::export_runs_csv(store, with_groups ? &groups : nullptr);
   if (out_file.empty() || out_file == "-") {
     std::cout << csv;
     return 0;

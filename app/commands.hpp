@@ -20,7 +20,9 @@ std::string store_to_read(const std::string& store_path);
 int list_runs(const std::string& store_path);
 // Every run of the store with its parameters and results, as CSV (data::export_runs_csv), to `out_file`
 // ("" or "-": standard output).
-int export_runs(const std::string& store_path, const std::string& out_file);
+// kappa > 0 or kappa_run >= 0: with the dimensionless groups (data::ExportGroups).
+int export_runs(const std::string& store_path, const std::string& out_file, double kappa = 0.0,
+                std::int64_t kappa_run = -1);
 // RUN: a run id of the store, or a run folder.
 int analyse_run(const std::string& run, const std::string& store_path);
 // Reads and checks a scene (units, limits, DEM step) and prints what a run would allocate, without running.

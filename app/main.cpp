@@ -40,6 +40,13 @@ int main(int argc, char** argv) {
       app.add_subcommand("export", "Every run of a results store with its scene parameters and results, as CSV");
   export_cmd->add_option("--store", export_store, read_store_help);
   export_cmd->add_option("--out", export_file, "CSV file (default: standard output)");
+  double export_kappa = 0.0;
+  std::int64_t export_kappa_run = -1;
+  auto* kappa_opt = export_cmd->add_option(
+      "--kappa", export_kappa, "add the dimensionless groups (group.*) with this kappa = c d / C")->check(CLI::PositiveNumber);
+  export_cmd->add_option("--kappa-run", export_kappa_run,
+                         "add the groups with the kappa a traction test or calibration run of the store measured")
+      ->excludes(kappa_opt);
 
   std::string analyse_target, analyse_store;
   auto* analyse = app.add_subcommand("analyse", "Erosion analysis of a sinkhole run: regime, t0, collapse width");
@@ -129,7 +136,7 @@ int main(int argc, char** argv) {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
     if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, settings);
     if (*runs) return suffosion::app::list_runs(runs_store);
-    if (*export_cmd) return suffosion::app::export_runs(export_store, export_file);
+    if (*export_cmd) return suffosion::app::export_runs(export_store, export_file, export_kappa, export_kappa_run);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path, settings);
     if (*units) return suffosion::app::print_units(scene_path, raise);

@@ -24,6 +24,7 @@ add_library(suffosion_solver STATIC
   io/grain_output.cpp
   analysis/profiles.cpp
   analysis/erosion.cpp
+  analysis/groups.cpp
   sim/fluid_run.cpp
   sim/sinkhole_model.cpp
   sim/sinkhole_run.cpp

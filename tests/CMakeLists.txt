@@ -16,7 +16,18 @@ if(NOT SUFFOSION_VTK_PYTHON)
   message(WARNING "no python3 imports vtk: the VTK read-back tests will fail (apt-get install python3-vtk9)")
 endif()
 
+# CTest runs each Catch2 test case by its name: a name with ';' is cut there (a CMake list) and one that begins
+# with '-' is read as an option, and either then runs no test at all. Refused here, and `--warn NoTests`
+# below makes a name that matches nothing fail instead of passing empty.
 function(suffosion_test_tier name label)
+  foreach(source ${ARGN})
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${source}" cases REGEX "TEST_CASE\\(\"")
+    foreach(case IN LISTS cases)
+      if(case MATCHES "TEST_CASE\\(\"-" OR case MATCHES "TEST_CASE\\(\"[^\"]*;")
+        message(FATAL_ERROR "${source}: a test name with ';' or a leading '-' would run no test under CTest: ${case}")
+      endif()
+    endforeach()
+  endforeach()
   add_executable(${name} ${ARGN} main.cpp)
   target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_calibration suffosion_reports suffosion_warnings Catch2::Catch2)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -36,11 +47,13 @@ suffosion_test_tier(tests_unit unit
   unit/test_sinkhole_scene.cpp
   unit/test_results_store.cpp
   unit/test_erosion_analysis.cpp
+  unit/test_groups.cpp
+  unit/test_run_lifecycle.cpp
   unit/test_plot.cpp
   unit/test_coupler.cpp
   unit/test_lab_results.cpp
   unit/test_calibration_loop.cpp)
-catch_discover_tests(tests_unit TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+catch_discover_tests(tests_unit TEST_PREFIX "unit: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression
   regression/test_extreme_cases.cpp
@@ -48,7 +61,7 @@ suffosion_test_tier(tests_regression regression
   regression/test_cli.cpp
   regression/test_dem_system.cpp
   regression/test_sinkhole_run.cpp)
-catch_discover_tests(tests_regression TEST_PREFIX "regression: " PROPERTIES LABELS regression)
+catch_discover_tests(tests_regression TEST_PREFIX "regression: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS regression)
 
 suffosion_test_tier(tests_validation validation
   validation/test_lbm_validation.cpp
@@ -56,5 +69,7 @@ suffosion_test_tier(tests_validation validation
   validation/test_coupling_validation.cpp
   validation/test_traction.cpp
   validation/test_shear.cpp)
-catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " PROPERTIES LABELS validation)
-catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " PROPERTIES LABELS long)
+catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validation: " EXTRA_ARGS --warn NoTests
+                     PROPERTIES LABELS validation)
+catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " EXTRA_ARGS --warn NoTests
+                     PROPERTIES LABELS long)

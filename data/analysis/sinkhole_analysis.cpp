@@ -112,6 +112,23 @@ std::map<std::string, double> SinkholeAnalysis::numbers() const {
   put_width("lambda_bond_density_m", bonds.at_t0);
   put_width("disturbed_width_end_m", solid.at_end);
   put_width("damaged_width_end_m", bonds.at_end);
+  if (!std::isnan(porosity)) m["porosity"] = porosity;
+  // The trough's width under the same rule as lambda's: at a side wall, "_lower_bound".
+  const auto put_trough = [&m](const std::string& suffix, const analysis::Trough& t) {
+    m[t.at_edge ? "trough_width" + suffix + "_m_lower_bound" : "trough_width" + suffix + "_m"] = t.found ? t.width : 0.0;
+    m["trough_depth" + suffix + "_m"] = t.max_depth;
+    m["trough_area" + suffix + "_m2"] = t.area;
+  };
+  if (trough.available) {
+    put_trough("", trough.at_end);
+    if (regime.onset.found) put_trough("_t0", trough.at_t0);
+    const char* names[3] = {"_at_half_d", "_at_1_d", "_at_2_d"};
+    for (std::size_t k = 0; k < trough.sensitivity.size() && k < 3; ++k) {
+      const analysis::Trough& t = trough.sensitivity[k];
+      m[t.at_edge ? std::string("trough_width_m") + names[k] + "_lower_bound" : std::string("trough_width_m") + names[k]] =
+          t.found ? t.width : 0.0;
+    }
+  }
   return m;
 }
 
@@ -251,6 +268,23 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
   const auto bonds_at = [&](std::size_t k) { return across.bonds_at(k); };
   a.solid = zone_widths(across, solid_at, a.regime.onset);
   if (!across.bond_density.empty()) a.bonds = zone_widths(across, bonds_at, a.regime.onset);
+  {
+    const std::size_t nb = across.positions.size();
+    a.porosity = 1.0 - std::accumulate(across.solid_at(0), across.solid_at(0) + nb, 0.0) / double(nb);
+    if (!across.surface_height.empty()) {
+      const std::vector<double> reference(across.surface_at(0), across.surface_at(0) + nb);
+      const auto trough_at = [&](std::size_t k, double depth) {
+        return analysis::surface_trough(across.positions, reference,
+                                        std::vector<double>(across.surface_at(k), across.surface_at(k) + nb), 0.0,
+                                        0.5 * sc.orifice, depth);
+      };
+      const std::size_t last = across.times.size() - 1;
+      a.trough.available = true;
+      a.trough.at_end = trough_at(last, a.grain_diameter);
+      if (a.regime.onset.found) a.trough.at_t0 = trough_at(frame_at(across, a.regime.onset.t0), a.grain_diameter);
+      for (double f : {0.5, 1.0, 2.0}) a.trough.sensitivity.push_back(trough_at(last, f * a.grain_diameter));
+    }
+  }
 
   write_space_time_png(dir / "space_time_column.png", column, [&](std::size_t k) { return column.solid_at(k); }, 1.0,
                        "SOLID FRACTION", sc.name + ": CENTRAL COLUMN", h, a.regime.onset);
@@ -338,6 +372,24 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
       md << "| width at t0, " << name << ", loss > " << 100 * th << " % | " << width_text(w) << " |\n";
     md << "| width at the end, " << name << ", loss > 10 % | " << width_text(z->at_end) << " |\n";
   }
+  if (!std::isnan(a.porosity)) md << "| cover porosity at the start | " << a.porosity << " |\n";
+  if (a.trough.available) {
+    const auto trough_text = [](const analysis::Trough& t) {
+      if (!t.found) return std::string("none over the orifice");
+      std::ostringstream o;
+      o.precision(4);
+      o << t.width << (t.at_edge ? " m or more (it reaches a side wall)" : " m") << " wide, " << t.max_depth
+        << " m deep, " << t.area << " m2";
+      return o.str();
+    };
+    md << "| surface trough at the end (drop > d) | " << trough_text(a.trough.at_end) << " |\n";
+    if (a.regime.onset.found) md << "| surface trough at t0 (drop > d) | " << trough_text(a.trough.at_t0) << " |\n";
+    const char* names[3] = {"0.5 d", "d", "2 d"};
+    for (std::size_t k = 0; k < a.trough.sensitivity.size() && k < 3; ++k)
+      md << "| trough width at the end, drop > " << names[k] << " | "
+         << (a.trough.sensitivity[k].found ? std::to_string(a.trough.sensitivity[k].width) + " m" : std::string("none"))
+         << " |\n";
+  }
   md << "\nThe call with one of the rule's numbers moved (the others at their defaults; docs/model/analysis.md, \"Erosion "
         "analysis\"): the same regime in "
      << a.variants_agreeing() << " of " << a.rule_sensitivity.size()
@@ -373,6 +425,10 @@ SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& 
       changed += one.str();
     }
   log << changed << "\n";
+  if (a.trough.available && a.trough.at_end.found)
+    log << "surface trough at the end: " << a.trough.at_end.width << " m wide"
+        << (a.trough.at_end.at_edge ? " or more (it reaches a side wall)" : "") << ", " << a.trough.at_end.max_depth
+        << " m deep\n";
   if (!std::isnan(a.lambda_width()))
     log << "t0 = " << a.regime.onset.t0 << " s, lambda = " << lambda.width << " m = " << lambda.width / sc.height
         << " H (" << source << ")\n";

@@ -54,6 +54,14 @@ struct ZoneWidths {
   analysis::Width at_end;           // default threshold, last frame
 };
 
+// The surface trough (analysis::surface_trough) against the first frame's surface, over the orifice: at the
+// end and at t0 with a drop of one grain diameter, and at the end with half and twice that.
+struct TroughWidths {
+  bool available = false;  // the run recorded the surface profile (runs of earlier versions did not)
+  analysis::Trough at_end, at_t0;
+  std::vector<analysis::Trough> sensitivity;  // at the end: 0.5 d, 1 d, 2 d
+};
+
 struct SinkholeAnalysis {
   analysis::RegimeCall regime;
   // The call with each of the rule's numbers moved in turn (analysis::regime_sensitivity), and how many of
@@ -67,6 +75,8 @@ struct SinkholeAnalysis {
   double partial_until = 0.0;                       // s, the last row of the partial series
   std::string folder;                               // where the analysis files went: the run's, or failed_partial/
   ZoneWidths solid, bonds;                          // from the solid fraction and the intact-bond density
+  TroughWidths trough;
+  double porosity = NAN;  // of the cover at the start: 1 - the mean solid fraction of the layer 0 <= z < H
   bool lambda_from_bonds() const { return bonds.available; }
   const ZoneWidths& lambda_source() const { return lambda_from_bonds() ? bonds : solid; }
   const analysis::Width& lambda() const { return lambda_source().at_t0; }

@@ -12,9 +12,11 @@
 #include <ctime>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <toml++/toml.h>
 
+#include "analysis/groups.hpp"
 #include "core/error.hpp"
 
 namespace suffosion::data {
@@ -406,7 +408,50 @@ std::string csv_number(double x) {
 
 }  // namespace
 
-std::string export_runs_csv(const ResultsStore& store) {
+ExportGroups kappa_of_run(const ResultsStore& store, std::int64_t id) {
+  const std::map<std::string, double> r = store.results(id);
+  const auto it = r.find("kappa");
+  if (it == r.end() || !(it->second > 0.0))
+    throw SceneError("--kappa-run " + std::to_string(id), "run " + std::to_string(id) + " of " + store.path() +
+                                                              " has no measured kappa",
+                     "give a traction test or calibration run (suffosion runs lists them), or --kappa VALUE");
+  return {it->second, id};
+}
+
+namespace {
+
+// The groups of a sinkhole run from its parameters and results; false when it lacks one of them.
+bool run_groups(const std::map<std::string, double>& p, const std::map<std::string, double>& r, double kappa,
+                analysis::Groups& g) {
+  const auto get = [](const std::map<std::string, double>& m, const char* key, double& v) {
+    const auto it = m.find(key);
+    if (it == m.end()) return false;
+    v = it->second;
+    return true;
+  };
+  analysis::CoverQuantities q;
+  double inlet = 0, outlet = 0, radius = 0;
+  if (!get(p, "sample.height", q.cover_thickness) || !get(r, "porosity", q.porosity) ||
+      !get(p, "sample.solid_density", q.solid_density) || !get(p, "fluid.density", q.fluid_density) ||
+      !get(p, "fluid.inlet_pressure", inlet) || !get(p, "fluid.outlet_pressure", outlet) ||
+      !get(p, "geometry.orifice", q.conduit_width) || !get(p, "sample.mean_radius", radius) ||
+      !get(r, "bond_strength_n_m", q.bond_strength))
+    return false;
+  q.excess_pressure = inlet - outlet;
+  q.grain_diameter = 2.0 * radius;
+  q.kappa = kappa;
+  // the scenes' gravity (scene::SinkholeScene's bond strength from Coh, dem::DemSystem): 9.81 m/s^2
+  try {
+    g = analysis::groups(q);
+  } catch (const std::invalid_argument&) {
+    return false;  // a cohesionless cover (C = 0) has no Pi_c
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string export_runs_csv(const ResultsStore& store, const ExportGroups* groups) {
   const std::vector<RunRow> rows = store.runs();
   std::vector<std::map<std::string, double>> params, results;
   std::set<std::string> param_keys, result_keys;  // ordered, every key any run has
@@ -417,15 +462,19 @@ std::string export_runs_csv(const ResultsStore& store) {
     for (const auto& kv : results.back()) result_keys.insert(kv.first);
   }
   std::ostringstream out;
-  out << "id,name,kind,status,seed,point,folder,wall_s,regime,confidence,decided_by";
+  out << "id,name,kind,status,seed,point,folder,wall_s,code_version,scene_hash,regime,confidence,decided_by";
   for (const std::string& key : param_keys) out << "," << csv_field("scene." + key);
   for (const std::string& key : result_keys) out << "," << csv_field("result." + key);
+  if (groups)
+    out << ",group.kappa,group.kappa_run,group.buoyant_unit_weight_n_m3,group.macro_cohesion_pa,group.pi_p,"
+           "group.pi_delta,group.pi_c,group.pi_t,group.coh,group.h_over_d,group.p_h_pa_m,group.p_h_over_c";
   out << "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const RunRow& r = rows[k];
     const AnalysisRow a = store.analysis(r.id);
     out << r.id << "," << csv_field(r.name) << "," << r.kind << "," << r.status << "," << r.seed << ","
-        << csv_field(r.point) << "," << csv_field(r.out_dir) << "," << csv_number(r.wall_s) << "," << a.regime
+        << csv_field(r.point) << "," << csv_field(r.out_dir) << "," << csv_number(r.wall_s) << ","
+        << csv_field(r.code_version) << "," << r.scene_hash << "," << a.regime
         << "," << (a.regime.empty() ? "" : csv_number(a.confidence)) << "," << csv_field(a.decided_by);
     for (const std::string& key : param_keys) {
       const auto it = params[k].find(key);
@@ -434,6 +483,15 @@ std::string export_runs_csv(const ResultsStore& store) {
     for (const std::string& key : result_keys) {
       const auto it = results[k].find(key);
       out << "," << (it == results[k].end() ? "" : csv_number(it->second));
+    }
+    analysis::Groups g;
+    if (groups && r.kind == "sinkhole" && run_groups(params[k], results[k], groups->kappa, g)) {
+      out << "," << csv_number(groups->kappa) << "," << (groups->kappa_run >= 0 ? std::to_string(groups->kappa_run) : "");
+      for (double v : {g.buoyant_unit_weight, g.macro_cohesion, g.pressure, g.conduit, g.cohesion, g.trapdoor,
+                       g.cohesion_number, g.thickness_in_grains, g.pressure_thickness, g.pressure_thickness_per_bond})
+        out << "," << csv_number(v);
+    } else if (groups) {
+      out << std::string(12, ',');
     }
     out << "\n";
   }

@@ -111,11 +111,23 @@ class ResultsStore {
   sqlite3* db_ = nullptr;
 };
 
+// The groups of the export (analysis::groups) need kappa, the macroscopic cohesion per C / d that the
+// calibration's simulated tests measure: given as a number, or read from a traction test or calibration run
+// of the store (its result `kappa`).
+struct ExportGroups {
+  double kappa = 0.0;
+  std::int64_t kappa_run = -1;  // the run kappa was read from, or -1
+};
+// kappa from run `id` of the store (a traction test or a calibration); SceneError when it has none.
+ExportGroups kappa_of_run(const ResultsStore& store, std::int64_t id);
+
 // Every run with its parameters and results as CSV, one row per run: the run's columns (id, name, kind,
-// status, seed, point, folder, wall_s, regime, confidence, decided_by), then `scene.<table.key>` for every
-// parameter and `result.<key>` for every result any run has (empty where a run has none). For the atlas
-// and the hazard module's data; read back with fast-cpp-csv-parser.
-std::string export_runs_csv(const ResultsStore& store);
+// status, seed, point, folder, wall_s, code_version, scene_hash, regime, confidence, decided_by), then
+// `scene.<table.key>` for every parameter and `result.<key>` for every result any run has (empty where a
+// run has none). With `groups`: then `group.*`, the dimensionless groups of every sinkhole run whose
+// analysis measured the cover's porosity (empty for the others), with kappa and the run it came from. For
+// the atlas and the hazard module's data; read back with fast-cpp-csv-parser.
+std::string export_runs_csv(const ResultsStore& store, const ExportGroups* groups = nullptr);
 
 // The columns of a sinkhole run's timeseries.csv (the first is the time).
 const std::vector<std::string>& sinkhole_series_columns();

@@ -82,6 +82,41 @@ Width collapse_width(const std::vector<double>& x, const std::vector<double>& re
   return w;
 }
 
+Trough surface_trough(const std::vector<double>& x, const std::vector<double>& ref, const std::vector<double>& now,
+                      double centre, double half_span, double depth_threshold) {
+  Trough t;
+  t.depth_threshold = depth_threshold;
+  const std::size_t n = std::min({x.size(), ref.size(), now.size()});
+  if (n < 2) return t;
+  const auto deep = [&](long k) { return k >= 0 && k < long(n) && ref[std::size_t(k)] - now[std::size_t(k)] > depth_threshold; };
+  const double bin = x[1] - x[0];
+  long best_lo = -1, best_hi = -1;
+  for (long k = 0; k < long(n);) {
+    if (!deep(k)) {
+      ++k;
+      continue;
+    }
+    long hi = k;  // extend the run over one-bin gaps
+    while (deep(hi + 1) || deep(hi + 2)) hi += deep(hi + 1) ? 1 : 2;
+    const double left = x[std::size_t(k)] - 0.5 * bin, right = x[std::size_t(hi)] + 0.5 * bin;
+    const bool over_orifice = right >= centre - half_span && left <= centre + half_span;
+    if (over_orifice && (best_lo < 0 || hi - k > best_hi - best_lo)) best_lo = k, best_hi = hi;
+    k = hi + 1;
+  }
+  if (best_lo < 0) return t;
+  t.found = true;
+  t.x_left = x[std::size_t(best_lo)] - 0.5 * bin;
+  t.x_right = x[std::size_t(best_hi)] + 0.5 * bin;
+  t.width = t.x_right - t.x_left;
+  t.at_edge = best_lo == 0 || best_hi == long(n) - 1;
+  for (long k = best_lo; k <= best_hi; ++k) {
+    const double drop = ref[std::size_t(k)] - now[std::size_t(k)];
+    t.max_depth = std::max(t.max_depth, drop);
+    t.area += std::max(drop, 0.0) * bin;
+  }
+  return t;
+}
+
 double cavity_top(const std::vector<double>& z, const std::vector<double>& ref, const std::vector<double>& now,
                   double cover_height, const CavityRule& rule) {
   const std::size_t n = std::min({z.size(), ref.size(), now.size()});

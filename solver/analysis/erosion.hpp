@@ -60,6 +60,25 @@ struct Width {
 Width collapse_width(const std::vector<double>& x, const std::vector<double>& reference,
                      const std::vector<double>& profile, double centre, const WidthRule& rule = {});
 
+// ---- the surface trough ----
+// The crater an engineer would see at the ground: where the cover's surface (profiles.hpp, per horizontal
+// bin) has dropped below its first frame by more than `depth_threshold`. The trough is the run of such bins
+// (one-bin gaps bridged) that overlaps the orifice, |x - centre| <= half_span; of several, the widest. Its
+// width, its largest drop, and its area (the drop integrated over the trough, m^2 per metre of thickness:
+// the volume lost at the surface, pores included). Defined for every regime: a subsidence has no lambda
+// of its own but always a trough; a stable cavity has none (found = false).
+struct Trough {
+  bool found = false;
+  double depth_threshold = 0.0;                     // m
+  double width = 0.0, x_left = 0.0, x_right = 0.0;  // m
+  double max_depth = 0.0;                           // m, the largest drop inside the trough
+  double area = 0.0;                                // m^2
+  bool at_edge = false;                             // it reaches the first or last bin (a side wall)
+};
+
+Trough surface_trough(const std::vector<double>& x, const std::vector<double>& reference_surface,
+                      const std::vector<double>& surface, double centre, double half_span, double depth_threshold);
+
 // ---- the cavity ----
 // The top of the void over the orifice, in m above the floor: scanning the central column's solid fraction
 // up from the floor (z = 0), the highest bin reached through bins whose fraction is below `void_fraction` of

@@ -382,7 +382,7 @@ TEST_CASE("suffosion verify calibration prints its short table: traction and she
   CHECK(rows[2].c < 10.0 * 1.5);
 }
 
-TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it; a bad lab file exits 2",
+TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and a bad lab file exits 2",
           "[regression][cli][calibration]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_calibrate";
   fs::remove_all(dir);
@@ -400,7 +400,7 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it; a ba
   CHECK_THAT(refused.output, Catch::Contains("bad_lab.csv:2") && Catch::Contains("peak_stress_pa"));
 }
 
-TEST_CASE("suffosion run runs a traction test scene; a typo in a lab test scene exits 2 with the key",
+TEST_CASE("suffosion run runs a traction test scene, and a typo in a lab test scene exits 2 with the key",
           "[regression][cli][calibration]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_lab_scene";
   fs::remove_all(dir);
@@ -522,7 +522,7 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
                                   Catch::Contains(",fluid.inlet_pressure=300,"));
 }
 
-TEST_CASE("the demo is stored beside its folder, where runs and export look by default; no store says where they are",
+TEST_CASE("the demo is stored beside its folder, where runs and export look by default, and no store says where they are",
           "[regression][cli]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_default_store";
   fs::remove_all(dir);

@@ -502,6 +502,11 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   INFO(a.regime.evidence);
   CHECK(a.regime.regime == analysis::Regime::stable_cavity);
   CHECK_FALSE(a.regime.onset.found);
+  // No trough at the ground; the porosity of a 2D packing of disks (hexagonal: 0.093; random: 0.15-0.2).
+  CHECK(a.trough.available);
+  CHECK_FALSE(a.trough.at_end.found);
+  CHECK(a.porosity > 0.1);
+  CHECK(a.porosity < 0.3);
 
   // 4 kPa: the bonds break up to the surface within about 20 ms, then the cover drains through the orifice
   // and the surface sinks from about 40 ms (subsidence on seeds 1-3).
@@ -517,4 +522,14 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   CHECK(b.regime.max_front > 0.8 * s.height);  // the bonds broke through: the climb's speed decided
   CHECK(b.lambda_from_bonds());
   CHECK(b.lambda().found);
+  // The drained cover leaves a trough at least as wide as the orifice and deeper than a grain, and no
+  // shallower at a larger depth threshold.
+  INFO("trough " << b.trough.at_end.width << " m wide, " << b.trough.at_end.max_depth << " m deep");
+  REQUIRE(b.trough.at_end.found);
+  CHECK(b.trough.at_end.width >= s.orifice);
+  CHECK(b.trough.at_end.max_depth > 2.0 * b.grain_diameter);
+  CHECK(b.trough.at_end.area > 0.0);
+  REQUIRE(b.trough.sensitivity.size() == 3);
+  CHECK(b.trough.sensitivity[0].width >= b.trough.sensitivity[1].width);
+  CHECK(b.trough.sensitivity[1].width >= b.trough.sensitivity[2].width);
 }

@@ -685,3 +685,39 @@ TEST_CASE("the surface profile follows a trough cut into a square packing", "[un
   const Profiles empty = sample_profiles(dem::Grains{}, dem::Bonds{}, {}, p);
   for (double z : empty.surface) CHECK(z == Approx(p.z_min));
 }
+
+TEST_CASE("the surface trough over the orifice: its width, depth and area, its depth threshold and a wall",
+          "[unit][analysis]") {
+  // Bins of 1 cm from -10 to +10 cm; the surface at 0.1 m, a trough of 2 cm depth over x in [-3, 3) cm
+  // with a 0.3 cm dip (below the 0.5 cm threshold) at +1 cm, and a second, deeper one at +7 cm that is not
+  // over a 2 cm orifice.
+  std::vector<double> x, ref, now;
+  for (int k = 0; k < 20; ++k) {
+    x.push_back(-0.095 + 0.01 * k);
+    ref.push_back(0.1);
+    now.push_back(0.1);
+  }
+  for (int k = 7; k < 13; ++k) now[std::size_t(k)] = 0.08;
+  now[11] = 0.097;
+  now[17] = 0.05;
+  const Trough t = surface_trough(x, ref, now, 0.0, 0.01, 0.005);
+  REQUIRE(t.found);
+  CHECK(t.x_left == Approx(-0.03));
+  CHECK(t.x_right == Approx(0.03));
+  CHECK(t.width == Approx(0.06));
+  CHECK(t.max_depth == Approx(0.02));
+  CHECK(t.area == Approx(5 * 0.02 * 0.01 + 0.003 * 0.01));
+  CHECK_FALSE(t.at_edge);
+  // A threshold above the trough's depth finds none over the orifice (the deeper one elsewhere is not it).
+  CHECK_FALSE(surface_trough(x, ref, now, 0.0, 0.01, 0.025).found);
+  // The deeper one is found when the orifice is over it; a drop in the last bin is at a wall.
+  now[19] = 0.05;
+  now[18] = 0.05;
+  const Trough side = surface_trough(x, ref, now, 0.07, 0.005, 0.005);
+  REQUIRE(side.found);
+  CHECK(side.x_left == Approx(0.07));  // bins 17-19: [7, 10) cm
+  CHECK(side.at_edge);
+  CHECK(side.max_depth == Approx(0.05));
+  // A surface that held has no trough.
+  CHECK_FALSE(surface_trough(x, ref, ref, 0.0, 0.01, 0.005).found);
+}

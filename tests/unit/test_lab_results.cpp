@@ -60,7 +60,7 @@ TEST_CASE("bad lab files name the file, line and column, and what to change", "[
                     Contains("cannot read"));
 }
 
-TEST_CASE("a lab curve is read; a bad one names the file, line and column", "[unit][lab]") {
+TEST_CASE("a lab curve is read, and a bad one names the file, line and column", "[unit][lab]") {
   using Catch::Contains;
   const auto c = data::read_lab_curve(lab_file("curve_good.csv", "# displacement of the upper box\ndisplacement_m,stress_pa\n"
                                                                  "0,0\n1e-4,850\n2e-4,1200.5\n"));

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "analysis/groups.hpp"
 #include "store/results_store.hpp"
 
 using namespace suffosion;
@@ -204,7 +205,7 @@ TEST_CASE("a store of a newer schema is refused with what to do", "[unit][store]
                     Catch::Contains("schema version 99") && Catch::Contains("the suffosion that wrote it"));
 }
 
-TEST_CASE("a run's scene values are its parameters; sweeps record their runs and points", "[unit][store]") {
+TEST_CASE("a run's scene values are its parameters, and sweeps record their runs and points", "[unit][store]") {
   const fs::path db = fresh("suffosion_test_store_sweeps.sqlite");
   data::ResultsStore store(db.string());
   const std::string scene = "[fluid]\ninlet_pressure = 1000.0\nviscosity = 4e-5\n[output]\nvtk = true\n"
@@ -249,4 +250,40 @@ TEST_CASE("the export of the runs reads back with fast-cpp-csv-parser, parameter
   CHECK(regime.empty());  // not analysed
   CHECK(grains.empty());  // a result the lab test does not have
   CHECK_FALSE(in.read_row(id, kind, regime, duration, grains, seed));
+}
+
+TEST_CASE("the export's groups are those of analysis::groups, with the kappa a traction run measured",
+          "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema0.sql", "suffosion_test_store_groups.sqlite");
+  data::ResultsStore store(db.string());
+  // The sinkhole run analysed again with a measured porosity; run 2, the traction test, measured kappa.
+  store.set_analysis(1, "stable cavity", 1.0, "test", "test", {{"porosity", 0.2}});
+  const data::ExportGroups groups = data::kappa_of_run(store, 2);
+  CHECK(groups.kappa == Approx(0.5387).epsilon(1e-3));
+  CHECK_THROWS_WITH(data::kappa_of_run(store, 1), Catch::Contains("has no measured kappa"));
+  const fs::path csv = fs::temp_directory_path() / "suffosion_test_export_groups.csv";
+  std::ofstream(csv) << data::export_runs_csv(store, &groups);
+  io::CSVReader<5, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(csv.string());
+  in.read_header(io::ignore_extra_column, "id", "group.pi_p", "group.coh", "group.kappa_run", "group.pi_c");
+  std::int64_t id = 0;
+  std::string pi_p, coh, kappa_run, pi_c;
+  REQUIRE(in.read_row(id, pi_p, coh, kappa_run, pi_c));
+  const auto p = store.parameters(1);
+  analysis::CoverQuantities q;
+  q.cover_thickness = p.at("sample.height");
+  q.porosity = 0.2;
+  q.solid_density = p.at("sample.solid_density");
+  q.fluid_density = p.at("fluid.density");
+  q.excess_pressure = p.at("fluid.inlet_pressure") - p.at("fluid.outlet_pressure");
+  q.conduit_width = p.at("geometry.orifice");
+  q.grain_diameter = 2.0 * p.at("sample.mean_radius");
+  q.bond_strength = store.results(1).at("bond_strength_n_m");
+  q.kappa = groups.kappa;
+  const analysis::Groups g = analysis::groups(q);
+  CHECK(std::stod(pi_p) == Approx(g.pressure).epsilon(1e-15));
+  CHECK(std::stod(pi_c) == Approx(g.cohesion).epsilon(1e-15));
+  CHECK(std::stod(coh) == Approx(p.at("sample.cohesion_number")).epsilon(1e-12));  // the scene's own Coh
+  CHECK(kappa_run == "2");
+  REQUIRE(in.read_row(id, pi_p, coh, kappa_run, pi_c));
+  CHECK(pi_p.empty());  // a traction test has no groups
 }

@@ -1,0 +1,397 @@
+#include "study/sinkhole_study.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <map>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "sim/sinkhole_model.hpp"
+
+namespace suffosion::data {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Set by SIGINT / SIGTERM while a run is going: the run stops after its step and is stored as interrupted.
+std::atomic<bool> stop_requested{false};
+extern "C" void request_stop(int) { stop_requested.store(true); }
+
+std::int64_t begin_sinkhole_run(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
+  return study.store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), study.code_version, dir);
+}
+
+// The first line where two texts differ, quoted from both, for a message; empty when they are equal.
+std::string first_difference(const std::string& ours, const std::string& theirs) {
+  std::istringstream a(ours), b(theirs);
+  std::string la, lb;
+  while (true) {
+    const bool more_a = bool(std::getline(a, la)), more_b = bool(std::getline(b, lb));
+    if (!more_a && !more_b) return "";
+    if (!more_a || !more_b || la != lb) return "`" + la + "` here, `" + lb + "` in the run's scene";
+  }
+}
+
+// The scene run `row` was begun with, as the store holds it.
+scene::SinkholeScene stored_scene(const ResultsStore& store, const RunRow& row) {
+  return scene::read_sinkhole_scene(store.scene(row.id), "run " + std::to_string(row.id) + "'s scene in " + store.path());
+}
+
+// The first line where scene `s` differs from a run's scene `before`, both as the run sees them (checked: a
+// raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal); `any_duration`:
+// run.duration taken as the run's. Empty when they agree.
+std::string scene_difference(scene::SinkholeScene before, scene::SinkholeScene s, bool any_duration) {
+  if (any_duration) s.duration = before.duration;
+  std::ostringstream quiet;
+  sim::check_sinkhole_scene(before, quiet);
+  sim::check_sinkhole_scene(s, quiet);
+  return first_difference(s.resolved_toml(), before.resolved_toml());
+}
+
+// Runs (or, with `resume`, continues) sinkhole scene `s` in `dir` as run `id`, and stores how it ended: its
+// status, scalar results and time series. A run that throws is stored as failed before the error goes on.
+sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
+                                      std::int64_t id, bool resume) {
+  sim::SinkholeRunResult r;
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = dir;
+  opt.resume = resume;
+  opt.progress = true;
+  opt.stop = &stop_requested;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  try {
+    r = sim::run_sinkhole_scene(s, opt, study.log);
+  } catch (const std::exception& e) {
+    study.store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  if (r.status == "failed") {
+    study.store.end_run(id, "failed", r.message, r.wall_s, {});
+    return r;
+  }
+  std::vector<std::string> quantities;
+  std::vector<std::vector<double>> rows;
+  read_series_csv(dir + "/timeseries.csv", quantities, rows);
+  study.store.add_series(id, quantities, rows);
+  study.store.end_run(id, r.status, r.message, r.wall_s,
+                      {{"eroded_mass_kg_m", r.eroded_mass},
+                       {"bonds_broken", double(r.bonds_broken)},
+                       {"bonds_initial", double(r.bonds_initial)},
+                       {"grains_initial", double(r.grains_initial)},
+                       {"grains_final", double(r.grains_final)},
+                       {"surface_initial_m", r.surface_initial},
+                       {"surface_final_m", r.surface_final},
+                       {"damage_front_m", r.front_height},
+                       {"bond_strength_n_m", r.bond_strength},
+                       {"simulated_s", r.simulated}});
+  return r;
+}
+
+// What the partial series of a failed run in `dir` (its failed_partial/) read, for the ensemble's note on
+// that seed: "its partial series (not a result, not stored): dropout (0.9, progressive climb), t0 2.141 s,
+// lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
+// continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
+// orifice the collapse drained, so the collapse before the failure shows there (docs/model/analysis.md).
+std::string partial_call(const std::string& dir, bool continuation) {
+  std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
+  std::string call = "its partial series (not a result, not stored): ";
+  try {
+    const SinkholeAnalysis a = analyse_sinkhole_run(dir, discarded, continuation);
+    call += analysis::regime_name(a.regime.regime);
+    call += " (" + report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
+    if (a.regime.onset.found) {
+      call += ", t0 ";
+      call += report_number(a.regime.onset.t0);
+      call += " s";
+    }
+    if (std::isfinite(a.lambda_width())) {
+      call += ", lambda ";
+      call += report_number(a.lambda_width());
+      call += " m";
+    }
+    call += " (" + a.folder + "/analysis.md)";
+  } catch (const std::exception& e) {
+    call += "not read (";
+    call += e.what();
+    call += ")";
+  }
+  return call;
+}
+
+// One seed of an ensemble in `dir`, as decide_run says for a sweep. Returns the member with its status:
+// "finished", "failed" or "interrupted".
+struct Seeded {
+  EnsembleMember member;
+  std::string status, message;
+  std::int64_t run_id = -1;  // the run that counts for the seed
+};
+Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
+  ResultsStore& store = study.store;
+  const FolderRun last = folder_run(store, s, dir);
+  const RunDecision decision = decide_run(last, RunRequest::sweep, s.duration, dir);
+  if (decision.action == RunAction::refuse) throw SceneError(dir, decision.problem, decision.fix);
+  Seeded out;
+  std::int64_t id = -1;
+  if (decision.action == RunAction::keep) {
+    id = last.id;
+    out.status = "finished";
+    out.member.wall_s = last.wall_s;
+    study.log << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
+  } else {
+    const bool continues = decision.action == RunAction::continue_finished;
+    const bool resumes = decision.action == RunAction::resume;
+    if (resumes) {
+      id = last.id;
+      store.reopen_run(id);
+    } else {
+      id = begin_sinkhole_run(study, s, dir);
+      if (continues) store.note_continuation(id, last.id);
+    }
+    study.log << "seed " << s.seed << ": run " << id << " -> " << dir
+              << (continues ? " (continues run " + std::to_string(last.id) + ")"
+                  : resumes ? " (resumed)"
+                            : "")
+              << std::endl;
+    const sim::SinkholeRunResult r = run_into_store(study, s, dir, id, continues || resumes);
+    out.status = r.status, out.message = r.message;
+    out.member.wall_s = r.wall_s;
+    if (continues && r.status == "failed") {
+      // The folder is the finished run's again (the run layer gave it back): that result counts, said so.
+      std::string& note = out.member.shorter_run;  // appended piece by piece (GCC 12's -Wrestrict on + chains)
+      note = "to ";
+      note += report_number(last.duration);
+      note += " s (run " + std::to_string(last.id) + "); its continuation to ";
+      note += report_number(s.duration);
+      note += " s (run " + std::to_string(id) + ") failed at ";
+      note += report_number(r.simulated);
+      note += " s: ";
+      note += r.message.substr(0, r.message.find('\n'));
+      note += "; " + partial_call(dir, true);
+      study.log << "seed " << s.seed << ": the continuation failed; run " << last.id << " to "
+                << report_number(last.duration) << " s counts" << std::endl;
+      id = last.id;
+      out.status = "finished";
+      out.member.wall_s = last.wall_s;
+    }
+  }
+  out.run_id = id;
+  const std::map<std::string, double> results = store.results(id);
+  auto result = [&](const char* key) {
+    const auto it = results.find(key);
+    return it == results.end() ? NAN : it->second;
+  };
+  EnsembleMember& m = out.member;
+  m.seed = s.seed;
+  m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
+  m.eroded_mass = result("eroded_mass_kg_m");
+  if (out.status != "finished") return out;
+  const SinkholeAnalysis a = analyse_and_store(study, id, dir);
+  m.regime = a.regime.regime;
+  m.confidence = a.regime.confidence;
+  m.decided_by = a.regime.decided_by;
+  m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
+  m.lambda = a.lambda_width();
+  m.variants_agreeing = a.variants_agreeing();
+  m.variants = a.rule_sensitivity.size();
+  study.log.flush();
+  return out;
+}
+
+}  // namespace
+
+const RunRow* last_run_in(const ResultsStore& store, const std::vector<RunRow>& rows, const std::string& dir) {
+  std::error_code ec;  // a stored folder that is gone is simply not this one
+  const RunRow* last = nullptr;
+  for (const auto& row : rows)
+    if (fs::equivalent(row.out_dir, dir, ec) && !(row.status == "failed" && store.results(row.id).count("continues_run")))
+      last = &row;
+  return last;
+}
+
+bool is_failed_continuation_of(const ResultsStore& store, const std::vector<RunRow>& rows, const RunRow& row,
+                               const RunRow& holder) {
+  const std::map<std::string, double> results = store.results(row.id);
+  const auto from = results.find("continues_run");
+  if (row.status != "failed" || from == results.end() || std::llround(from->second) != holder.id) return false;
+  std::error_code ec;
+  for (const auto& later : rows)
+    if (later.id > row.id && fs::equivalent(later.out_dir, row.out_dir, ec)) return false;
+  return fs::exists(fs::path(row.out_dir) / "failed_partial" / "timeseries.csv");
+}
+
+SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const std::string& dir) {
+  SinkholeAnalysis a = analyse_sinkhole_run(dir, study.log);
+  if (a.partial) {
+    study.log << "analysis of the partial series: " << a.folder << "/analysis.md (not stored: run " << id
+              << " failed)\n";
+    return a;
+  }
+  study.store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence,
+                           a.regime.decided_by, a.numbers());
+  study.log << "analysis: " << dir << "/analysis.md, " << dir << "/space_time_column.png\n";
+  return a;
+}
+
+FolderRun folder_run(const ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
+  FolderRun f;
+  const std::vector<RunRow> rows = store.runs();
+  const RunRow* last = last_run_in(store, rows, dir);
+  if (!last) return f;
+  f.exists = true;
+  f.id = last->id;
+  f.status = last->status;
+  const scene::SinkholeScene before = stored_scene(store, *last);
+  f.duration = before.duration;
+  f.difference = scene_difference(before, s, false);
+  f.same_scene = last->scene_hash == ResultsStore::hash(s.resolved_toml()) || f.difference.empty();
+  f.only_duration_differs = !f.same_scene && scene_difference(before, s, true).empty();
+  f.has_checkpoint = fs::exists(fs::path(dir) / "checkpoint.bin");
+  f.wall_s = last->wall_s;
+  return f;
+}
+
+SinkholeRun run_sinkhole(const Study& study, const scene::SinkholeScene& s, const std::string& dir, RunRequest request) {
+  const FolderRun last = folder_run(study.store, s, dir);
+  const RunDecision decision = decide_run(last, request, s.duration, dir);
+  if (decision.action == RunAction::refuse)
+    throw SceneError(request == RunRequest::resume ? "--resume" : dir, decision.problem, decision.fix);
+  SinkholeRun out;
+  if (decision.action == RunAction::resume) {
+    out.id = last.id;
+    out.resumed = true;
+    study.store.reopen_run(out.id);
+  } else {
+    out.id = begin_sinkhole_run(study, s, dir);
+    if (decision.action == RunAction::continue_finished) {
+      out.continued = last.id;
+      study.store.note_continuation(out.id, last.id);
+    }
+  }
+  study.log << "sinkhole scene " << s.name << " (" << s.source << ") -> " << dir << ", run " << out.id << " in "
+            << study.store.path()
+            << (out.continued >= 0 ? " (continues run " + std::to_string(out.continued) + ")"
+                : out.resumed      ? " (resumed)"
+                                   : "")
+            << "\n";
+  out.result = run_into_store(study, s, dir, out.id, out.resumed || out.continued >= 0);
+  return out;
+}
+
+EnsembleRuns run_ensemble_seeds(const Study& study, const scene::SinkholeScene& base, int seeds,
+                                std::uint64_t first_seed, const std::string& root, std::int64_t sweep,
+                                const std::string& point) {
+  EnsembleRuns out;
+  for (int k = 0; k < seeds; ++k) {
+    scene::SinkholeScene s = base;
+    s.seed = first_seed + std::uint64_t(k);
+    const std::string dir = (fs::path(root) / ("seed_" + std::to_string(s.seed))).string();
+    const Seeded r = run_seed(study, s, dir);
+    if (r.run_id >= 0) study.store.add_sweep_run(sweep, r.run_id, point);
+    if (r.status == "interrupted") {
+      out.interrupted = true;
+      return out;
+    }
+    if (r.status == "failed") {
+      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(dir, false));
+      continue;
+    }
+    out.members.push_back(r.member);
+  }
+  return out;
+}
+
+std::vector<VariedKey> parse_varied_keys(const std::vector<std::string>& vary, const scene::Settings& settings) {
+  if (vary.empty() || vary.size() > 2)
+    throw SceneError("--vary", "a map varies one or two scene keys, got " + std::to_string(vary.size()),
+                     "give --vary table.key=v1,v2,... once or twice (e.g. --vary fluid.inlet_pressure=500,1000,2000)");
+  std::vector<VariedKey> keys;
+  for (const std::string& spec : vary) {
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == spec.size())
+      throw SceneError("--vary " + spec, "expected table.key=v1,v2,...", "write e.g. --vary fluid.inlet_pressure=500,1000");
+    VariedKey v;
+    v.key = spec.substr(0, eq);
+    if (v.key == "sample.seed")
+      throw SceneError("--vary sample.seed", "the seeds are every point's packings, not an axis of the map",
+                       "give the packings with --seeds and --first-seed");
+    if (std::any_of(keys.begin(), keys.end(), [&](const VariedKey& k) { return k.key == v.key; }))
+      throw SceneError("--vary " + v.key, "the key is varied twice", "give each key one --vary with all its values");
+    for (const std::string& set : settings)
+      if (set.rfind(v.key + "=", 0) == 0)
+        throw SceneError("--vary " + v.key, "the key is also given by --set " + set, "drop one of the two");
+    std::stringstream list(spec.substr(eq + 1));
+    for (std::string text; std::getline(list, text, ',');) {
+      std::size_t used = 0;
+      double x = NAN;
+      try {
+        x = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (text.empty() || used != text.size() || !std::isfinite(x))
+        throw SceneError("--vary " + v.key, "the value \"" + text + "\" is not a number",
+                         "give numbers: " + v.key + "=500,1000");
+      v.texts.push_back(text);
+      v.values.push_back(x);
+    }
+    keys.push_back(std::move(v));
+  }
+  return keys;
+}
+
+std::vector<MapGridPoint> map_grid(const std::string& text, const std::string& scene_path,
+                                   const std::vector<VariedKey>& keys, const scene::Settings& settings) {
+  std::vector<MapGridPoint> points;
+  std::vector<std::string> names;
+  for (const VariedKey& k : keys) names.push_back(k.key);
+  const std::size_t n0 = keys[0].values.size(), n1 = keys.size() > 1 ? keys[1].values.size() : 1;
+  for (std::size_t i = 0; i < n0; ++i)
+    for (std::size_t j = 0; j < n1; ++j) {
+      MapGridPoint p;
+      scene::Settings point_settings = settings;
+      for (std::size_t k = 0; k < keys.size(); ++k) {
+        const std::size_t at = k == 0 ? i : j;
+        p.texts.push_back(keys[k].texts[at]);
+        p.values.push_back(keys[k].values[at]);
+        point_settings.push_back(keys[k].key + "=" + keys[k].texts[at]);
+        p.label += (k ? ", " : "") + keys[k].key + "=" + keys[k].texts[at];
+      }
+      p.scene = scene::read_sinkhole_scene(text, scene_path, point_settings);
+      p.folder = map_point_folder(names, p.texts);
+      points.push_back(std::move(p));
+    }
+  return points;
+}
+
+MapRuns run_map_points(const Study& study, const std::vector<MapGridPoint>& points, const std::vector<std::string>& keys,
+                       int seeds, std::uint64_t first_seed, const std::string& root, std::int64_t sweep) {
+  MapRuns out;
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const MapGridPoint& p = points[k];
+    const std::string dir = (fs::path(root) / p.folder).string();
+    study.log << "point " << k + 1 << " of " << points.size() << ": " << p.folder << std::endl;
+    const EnsembleRuns runs = run_ensemble_seeds(study, p.scene, seeds, first_seed, dir, sweep, p.label);
+    if (runs.interrupted) {
+      out.interrupted = true;
+      return out;
+    }
+    MapPoint m;
+    m.values = p.values;
+    m.cover_height = p.scene.height;
+    m.members = runs.members;
+    m.summary = summarise_ensemble(runs.members);
+    m.failed = runs.failed.size();
+    out.failed += m.failed;
+    write_ensemble_report(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
+    out.done.push_back(std::move(m));
+    write_regime_map(root, p.scene.name, keys, out.done);  // after every point: a stopped map keeps the finished ones
+  }
+  return out;
+}
+
+}  // namespace suffosion::data

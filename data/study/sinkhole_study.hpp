@@ -1,0 +1,96 @@
+#pragma once
+// Sinkhole runs as a study sees them: a run in its folder with its row in the store (begun, resumed,
+// continued or kept by data::decide_run), its analysis stored beside it, and the ensembles over packings and
+// the regime maps over scene keys built from such runs. Notes go to `log` (flushed after each: a study
+// runs for hours, often into a log file); the reports are written by data/analysis.
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "analysis/ensemble.hpp"
+#include "analysis/regime_map.hpp"
+#include "analysis/sinkhole_analysis.hpp"
+#include "scene/settings.hpp"
+#include "scene/sinkhole_scene.hpp"
+#include "sim/sinkhole_run.hpp"
+#include "store/results_store.hpp"
+#include "study/run_lifecycle.hpp"
+
+namespace suffosion::data {
+
+struct Study {
+  ResultsStore& store;
+  std::string code_version;  // stored with every run
+  std::ostream& log;
+};
+
+// The erosion analysis of a run folder, stored with the run; a failed run's partial series is read, not stored.
+SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const std::string& dir);
+
+// The store's last run in folder `dir` whose files the folder holds; nullptr when there is none. A failed
+// continuation of a finished run is passed over: it gave the folder back as that run left it (the run
+// layer's before_continuation/).
+const RunRow* last_run_in(const ResultsStore& store, const std::vector<RunRow>& rows, const std::string& dir);
+
+// Run `row` failed continuing `holder`, which its folder holds again, and no run went there after it: its
+// partial series are still that folder's failed_partial/.
+bool is_failed_continuation_of(const ResultsStore& store, const std::vector<RunRow>& rows, const RunRow& row,
+                               const RunRow& holder);
+
+// What the folder `dir` and the store say about the last run there, for scene `s` (data::FolderRun).
+FolderRun folder_run(const ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir);
+
+// One sinkhole run in `dir` as `request` asks (`run` or `resume`): SceneError when decide_run refuses.
+struct SinkholeRun {
+  sim::SinkholeRunResult result;
+  std::int64_t id = -1, continued = -1;  // continued: the finished run this one continues, or -1
+  bool resumed = false;
+};
+SinkholeRun run_sinkhole(const Study& study, const scene::SinkholeScene& s, const std::string& dir, RunRequest request);
+
+// The runs of one ensemble: `seeds` packings of `base` from `first_seed`, into root/seed_N, each recorded as
+// the sweep's run at `point`, each analysed and stored. A seed goes on where the study stopped (RunRequest::sweep).
+struct EnsembleRuns {
+  std::vector<EnsembleMember> members;
+  // "seed N: why", and what its partial series read, one per failed run (left out of the members)
+  std::vector<std::string> failed;
+  bool interrupted = false;  // a run was interrupted (SIGINT, SIGTERM): the seeds after it were not run
+};
+EnsembleRuns run_ensemble_seeds(const Study& study, const scene::SinkholeScene& base, int seeds,
+                                std::uint64_t first_seed, const std::string& root, std::int64_t sweep,
+                                const std::string& point);
+
+// A varied key of a map with its values, as written (they name the points' folders) and as numbers, from
+// "table.key=v1,v2,...". SceneError for a malformed one, sample.seed, a key varied twice or also --set.
+struct VariedKey {
+  std::string key;
+  std::vector<std::string> texts;
+  std::vector<double> values;
+};
+std::vector<VariedKey> parse_varied_keys(const std::vector<std::string>& vary, const scene::Settings& settings);
+
+// The points of a map: the grid of one or two varied keys, each point's scene read (and checked) from
+// `text` before the first run, so that a bad key or value fails now and not hours in.
+struct MapGridPoint {
+  std::vector<std::string> texts;
+  std::vector<double> values;
+  scene::SinkholeScene scene;
+  std::string folder;  // under the map's folder (map_point_folder)
+  std::string label;   // "key=value, key=value", the sweep's point
+};
+std::vector<MapGridPoint> map_grid(const std::string& text, const std::string& scene_path,
+                                   const std::vector<VariedKey>& keys, const scene::Settings& settings);
+
+// Runs the map's points in turn into root/<point folder>, each an ensemble (its ensemble.md there), and
+// writes map.md, map.csv and map.png in `root` after every point, so that a stopped map keeps the finished
+// ones. `interrupted`: a run was stopped; the points after it were not run.
+struct MapRuns {
+  std::vector<MapPoint> done;
+  std::size_t failed = 0;
+  bool interrupted = false;
+};
+MapRuns run_map_points(const Study& study, const std::vector<MapGridPoint>& points, const std::vector<std::string>& keys,
+                       int seeds, std::uint64_t first_seed, const std::string& root, std::int64_t sweep);
+
+}  // namespace suffosion::data

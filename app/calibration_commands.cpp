@@ -11,19 +11,26 @@
 #include "calibration_report.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "dem/system.hpp"
 #include "io/plot.hpp"
 #include "io/png_writer.hpp"
 #include "io/vtk_writer.hpp"
 #include "lab/lab_results.hpp"
 #include "lab_test_scene.hpp"
 #include "store/results_store.hpp"
+#include "units/cohesion_number.hpp"
 
 namespace suffosion::app {
 
 namespace {
 
-// Coh = C / ((rho_s - rho_f) g pi r^2): the cohesion number of the sinkhole scene (physics.md section 2).
-double cohesion_number(double c, double mean_radius) { return c / (1500.0 * 9.81 * M_PI * mean_radius * mean_radius); }
+// The cohesion number of C for the lab sample's grains under water (the sinkhole scenes' fluid, 1000 kg/m^3)
+// and the grains' gravity: the Coh a sinkhole scene of these grains takes for this C.
+double cohesion_number(double c, const calibration::SampleSpec& sample) {
+  const dem::DemConfig dem;
+  return units::cohesion_number(c, sample.grain_density, 1000.0, std::hypot(dem.gravity[0], dem.gravity[1]),
+                                sample.mean_radius);
+}
 
 std::string joined(const std::vector<std::string>& v) {
   std::string s;
@@ -180,7 +187,7 @@ int calibrate(const CalibrateOptions& o) {
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
-  const double coh = cohesion_number(r.c, spec.traction.sample.mean_radius);
+  const double coh = cohesion_number(r.c, spec.traction.sample);
   store.end_run(id, "finished", "", r.wall_s,
                 {{"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
                  {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},

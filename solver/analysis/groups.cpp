@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "units/cohesion_number.hpp"
+
 namespace suffosion::analysis {
 
 namespace {
@@ -42,8 +44,8 @@ Groups groups(const CoverQuantities& q) {
   g.conduit = q.conduit_width / q.cover_thickness;
   g.cohesion = g.macro_cohesion / weight;
   g.trapdoor = g.macro_cohesion / (g.buoyant_unit_weight * q.conduit_width);
-  const double r = 0.5 * q.grain_diameter;
-  g.cohesion_number = q.bond_strength / (submerged * M_PI * r * r);
+  g.cohesion_number =
+      units::cohesion_number(q.bond_strength, q.solid_density, q.fluid_density, q.gravity, 0.5 * q.grain_diameter);
   g.thickness_in_grains = q.cover_thickness / q.grain_diameter;
   g.pressure_thickness = q.excess_pressure * q.cover_thickness;
   g.pressure_thickness_per_bond = g.pressure_thickness / q.bond_strength;

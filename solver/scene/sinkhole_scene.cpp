@@ -4,12 +4,16 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "dem/system.hpp"
 #include "scene/toml_reader.hpp"
+#include "units/cohesion_number.hpp"
 
 namespace suffosion::scene {
 
 double SinkholeScene::bond_strength() const {
-  return cohesion_number * (solid_density - units.fluid_density_si) * 9.81 * M_PI * mean_radius * mean_radius;
+  const dem::DemConfig dem;  // the grains' gravity, which the scene does not set
+  return units::bond_strength_for(cohesion_number, solid_density, units.fluid_density_si,
+                                  std::hypot(dem.gravity[0], dem.gravity[1]), mean_radius);
 }
 
 std::string scene_kind(const std::string& toml_text, const std::string& source_name, const Settings& settings) {

@@ -6,6 +6,7 @@
 #include "calibrate.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "scene/sinkhole_scene.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"suffosion: simulate and assess cover-collapse sinkholes (lattice Boltzmann + discrete elements)"};
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
                       "Results store (default: for a run folder, suffosion.sqlite beside it, as `run` writes it; for "
                       "an id, $SUFFOSION_STORE, else out/suffosion.sqlite)");
 
+  auto* keys = app.add_subcommand("keys", "The keys of a sinkhole scene as a Markdown table: unit, default, range, meaning");
   auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
   validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", settings, "table.key=value over the scene file (as for run)");
@@ -139,6 +141,10 @@ int main(int argc, char** argv) {
     if (*export_cmd) return suffosion::app::export_runs(export_store, export_file, export_kappa, export_kappa_run);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path, settings);
+    if (*keys) {
+      std::cout << suffosion::scene::sinkhole_key_reference();
+      return 0;
+    }
     if (*units) return suffosion::app::print_units(scene_path, raise);
     if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
     if (*verify_dem) return suffosion::app::verify_dem(long_form);

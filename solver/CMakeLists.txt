@@ -15,6 +15,7 @@ add_library(suffosion_solver STATIC
   dem/stress.cpp
   coupling/coupler.cpp
   scene/toml_reader.cpp
+  scene/scene_keys.cpp
   scene/fluid_scene.cpp
   scene/packing.cpp
   io/vtk_writer.cpp

@@ -1,10 +1,13 @@
 #include "scene/sinkhole_scene.hpp"
 
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "dem/system.hpp"
+#include "scene/scene_keys.hpp"
 #include "scene/toml_reader.hpp"
 #include "units/cohesion_number.hpp"
 
@@ -23,138 +26,116 @@ std::string scene_kind(const std::string& toml_text, const std::string& source_n
   return head.text("kind", "fluid", {"fluid", "sinkhole", "traction", "shear"});
 }
 
+namespace {
+
+// Every key of a sinkhole scene, once: the reader, the resolved scene and the key reference visit this list.
+// Scene is SinkholeScene (read into) or const SinkholeScene (written out, described).
+template <class Scene, class Keys>
+void sinkhole_keys(Scene& s, Keys& k) {
+  k.text("scene", "name", s.name, "sinkhole", {}, "the run's name: its default folder out/<name> and its row in the store");
+  k.fixed_text("scene", "kind", "sinkhole", "the scene kind (fluid, sinkhole, traction, shear)");
+
+  k.boolean("physics", "fluid", s.fluid, true, "false: dry, no lattice is made, a step is dem.substeps DEM steps of dem.time_step");
+  k.boolean("physics", "bonds", s.bonds, true, "false (or Coh = 0): cohesionless, no bonds are made");
+
+  k.number("sample", "length", s.length, 0.40, 0.005, 10.0, "m", "L, the sample's width between the side walls");
+  k.number("sample", "height", s.height, 0.135, 0.003, 10.0, "m", "H, the cover's thickness after deposition and trimming");
+  k.number("sample", "mean_radius", s.mean_radius, 1.5e-3, 1e-5, 0.1, "m", "r, the grains' mean radius");
+  k.number("sample", "radius_spread", s.radius_spread, 0.2, 0.0, 0.5, "–",
+           "radii uniform in r (1 ± spread); 0.2 gives the paper's r_max / r_min = 1.5");
+  k.number("sample", "solid_density", s.solid_density, 2500.0, 1.0, 1e5, "kg/m³", "ρs, the grains' density");
+  k.integer("sample", "seed", s.seed, 1, 0, INT64_MAX, "the packing: each seed deposits another one");
+  k.number("sample", "cohesion_number", s.cohesion_number, 95.0, 0.0, 1e9, "–",
+           "Coh = C / ((ρs − ρf) g π r²), which sets the bond strength C (N/m)");
+  k.number("sample", "deposition_step", s.deposition_step, 1.5e-5, 1e-9, 1.0, "s",
+           "the DEM step of the dry deposition, its own so that every lattice speed and resolution runs on one packing");
+
+  k.number("geometry", "orifice", s.orifice, 0.045, 0.0, 10.0, "m", "Δ, the orifice's width over the conduit");
+  k.number("geometry", "conduit_height", s.conduit_height, 0.06, 0.001, 10.0, "m", "the conduit's height below the floor");
+  k.number("geometry", "wall_thickness", s.wall_thickness, 0.003, 1e-4, 1.0, "m", "the floor slab's thickness");
+  k.number("geometry", "water_height", s.water_height, 0.052, 0.001, 10.0, "m", "the water above the cover");
+
+  k.number("fluid", "viscosity", s.units.viscosity_si, 4e-5, 1e-9, 1.0, "m²/s", "ν, kinematic (the paper's: 40 × water's)");
+  k.number("fluid", "density", s.units.fluid_density_si, 1000.0, 1e-3, 1e5, "kg/m³", "ρf");
+  k.number("fluid", "inlet_pressure", s.inlet_pressure, 1000.0, -1e7, 1e7, "Pa",
+           "P_inlet at the top, excess over hydrostatic (the flood)");
+  k.number("fluid", "outlet_pressure", s.outlet_pressure, 0.0, -1e7, 1e7, "Pa", "at the conduit's bottom, excess over hydrostatic");
+  k.number("fluid", "ramp_time", s.ramp_time, 0.02, 0.0, 1e4, "s", "the inlet pressure rises linearly to its value over this time");
+  k.number("fluid", "velocity_scale", s.units.velocity_scale_si, 0.5, 0.0, 1e4, "m/s",
+           "the largest speed expected, for the Mach check");
+
+  k.number("lattice", "nodes_per_diameter", s.units.nodes_per_diameter, 10.0, 2.0, 200.0, "–", "resolution: lattice nodes per mean grain diameter");
+  k.number("lattice", "lattice_speed", s.units.lattice_speed_si, 10.0, 1e-3, 1e5, "m/s", "c = dx / dt");
+  k.number("lattice", "magic", s.units.magic, 3.0 / 16.0, 1e-4, 10.0, "–", "Λ, the TRT magic parameter");
+  k.text("lattice", "precision", s.precision, "double", {"double", "float"}, "storage of the populations");
+  k.boolean("lattice", "raise_speed", s.raise_speed, false, "raise c to the smallest one that passes the Mach and compressibility checks");
+  k.number("lattice", "smagorinsky", s.smagorinsky, 0.0, 0.0, 1.0, "–", "C_s of the subgrid viscosity; 0: none");
+  k.boolean("lattice", "interpolated_bounce_back", s.interpolated_bounce_back, false, "Bouzidi's interpolation on the links into grains");
+  k.number("lattice", "max_lattice_velocity", s.limits.max_lattice_velocity, 0.1, 1e-4, 0.5, "–", "the Mach check's limit on U / c");
+  k.number("lattice", "max_compressibility", s.limits.max_compressibility, 0.05, 1e-4, 1.0, "–",
+           "the limit on ΔP / (ρ c_s²), the compressibility error");
+
+  k.number("dem", "normal_stiffness", s.normal_stiffness, 4e6, 1.0, 1e12, "N/m", "k_n of contacts and bonds, per metre of thickness");
+  k.number("dem", "stiffness_ratio", s.stiffness_ratio, 0.25, 0.0, 10.0, "–", "k_t / k_n");
+  k.number("dem", "restitution", s.restitution, 0.3, 0.01, 1.0, "–", "the normal coefficient of restitution");
+  k.number("dem", "friction", s.friction, 0.5, 0.0, 10.0, "–", "μ, the contacts' Coulomb friction");
+  k.number("dem", "moment_arm", s.moment_arm, 0.0, 0.0, 1.0, "m", "ℓ of the bonds' bending threshold C_m = ℓ C; 0: the mean radius");
+  k.number("dem", "damage_rate", s.damage_rate, 0.0, 0.0, 1e6, "1/s", "of the bonds' subcritical damage; 0: no damage");
+  k.number("dem", "damage_threshold", s.damage_threshold, 0.5, 0.0, 0.999, "–", "the load ratio below which a bond does not age");
+  k.number("dem", "damage_exponent", s.damage_exponent, 2.0, 0.0, 100.0, "–", "the power of the load ratio in the damage rate");
+  k.number("dem", "hydraulic_ratio", s.hydraulic_ratio, 0.8, 0.1, 1.0, "–", "the grains' radius as the fluid sees it, over their radius");
+  k.integer("dem", "substeps", s.dem_substeps, 2, 1, 1000, "DEM steps per fluid step");
+  k.number("dem", "time_step", s.dem_time_step, 1.5e-5, 1e-9, 1.0, "s", "the DEM step of a dry scene (a wet one: the fluid step / substeps)");
+  k.number("dem", "fluid_force_relaxation", s.force_relaxation, 1.0, 1e-3, 1.0, "–", "the weight of each new fluid load; 1: none");
+  k.boolean("dem", "fill_dead_ends", s.fill_dead_ends, true, "dead-end fluid nodes beside a grain join it");
+  k.boolean("dem", "average_wall_velocity", s.average_wall_velocity, true,
+            "the bounce-back sees the grain's mean velocity over the last step");
+
+  k.required_number("run", "duration", s.duration, 1e-6, 1e4, "s", "the simulated time");
+
+  k.number("output", "interval", s.output_interval, 0.01, 0.0, 1e4, "s", "between pictures and VTK frames");
+  k.number("output", "series_interval", s.series_interval, 0.005, 0.0, 1e4, "s", "between rows of the series and profiles; 0: at output.interval");
+  k.number("output", "checkpoint_interval", s.checkpoint_interval, 0.5, 0.0, 1e4, "s", "between checkpoints; 0: only when interrupted");
+  k.boolean("output", "keep_final_state", s.keep_final_state, true, "a finished run keeps checkpoint.bin, to be continued to a longer duration");
+  k.boolean("output", "vtk", s.write_vtk, true, "write VTK frames");
+  k.boolean("output", "png", s.write_png, true, "write pictures");
+}
+
+}  // namespace
+
 SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& source_name, const Settings& settings) {
   Document doc = Document::from_text(text, source_name, settings);
-  TableReader root = doc.root();
   SinkholeScene s;
   s.source = source_name;
-  TableReader head = root.table("scene");
-  s.name = head.text("name", "sinkhole", {});
-  head.text("kind", "sinkhole", {"sinkhole"});
-  head.finish();
-
-  TableReader physics = root.table("physics");
-  s.fluid = physics.boolean("fluid", true);
-  s.bonds = physics.boolean("bonds", true);
-  physics.finish();
-
-  TableReader sample = root.table("sample");
-  s.length = sample.number("length", 0.40, 0.005, 10.0);
-  s.height = sample.number("height", 0.135, 0.003, 10.0);
-  s.mean_radius = sample.number("mean_radius", 1.5e-3, 1e-5, 0.1);
-  s.radius_spread = sample.number("radius_spread", 0.2, 0.0, 0.5);
-  s.solid_density = sample.number("solid_density", 2500.0, 1.0, 1e5);
-  s.seed = std::uint64_t(sample.integer("seed", 1, 0, INT64_MAX));
-  s.cohesion_number = sample.number("cohesion_number", 95.0, 0.0, 1e9);
-  s.deposition_step = sample.number("deposition_step", 1.5e-5, 1e-9, 1.0);
-  sample.finish();
-
-  TableReader geo = root.table("geometry");
-  s.orifice = geo.number("orifice", 0.045, 0.0, 10.0);
-  s.conduit_height = geo.number("conduit_height", 0.06, 0.001, 10.0);
-  s.wall_thickness = geo.number("wall_thickness", 0.003, 1e-4, 1.0);
-  s.water_height = geo.number("water_height", 0.052, 0.001, 10.0);
-  geo.finish();
+  KeyReader reader(doc.root());
+  sinkhole_keys(s, reader);
+  reader.finish();
   if (s.orifice >= s.length)
     throw SceneError(source_name + ": geometry.orifice", "the orifice is as wide as the sample or wider",
                      "make geometry.orifice smaller than sample.length");
-
-  TableReader fluid = root.table("fluid");
-  s.units.viscosity_si = fluid.number("viscosity", 4e-5, 1e-9, 1.0);
-  s.units.fluid_density_si = fluid.number("density", 1000.0, 1e-3, 1e5);
-  s.inlet_pressure = fluid.number("inlet_pressure", 1000.0, -1e7, 1e7);
-  s.outlet_pressure = fluid.number("outlet_pressure", 0.0, -1e7, 1e7);
-  s.ramp_time = fluid.number("ramp_time", 0.02, 0.0, 1e4);
-  s.units.velocity_scale_si = fluid.number("velocity_scale", 0.5, 0.0, 1e4);
-  fluid.finish();
   if (s.units.fluid_density_si >= s.solid_density)
     throw SceneError(source_name + ": fluid.density", "the grains would float (fluid as dense as the grains)",
                      "use a fluid density below sample.solid_density");
   s.units.pressure_scale_si = std::abs(s.inlet_pressure - s.outlet_pressure);
   s.units.grain_diameter_si = 2.0 * s.mean_radius;
-
-  TableReader lat = root.table("lattice");
-  s.units.nodes_per_diameter = lat.number("nodes_per_diameter", 10.0, 2.0, 200.0);
-  s.units.lattice_speed_si = lat.number("lattice_speed", 10.0, 1e-3, 1e5);
-  s.units.magic = lat.number("magic", 3.0 / 16.0, 1e-4, 10.0);
-  s.precision = lat.text("precision", "double", {"double", "float"});
-  s.raise_speed = lat.boolean("raise_speed", false);
-  s.smagorinsky = lat.number("smagorinsky", 0.0, 0.0, 1.0);
-  s.interpolated_bounce_back = lat.boolean("interpolated_bounce_back", false);
-  s.limits.max_lattice_velocity = lat.number("max_lattice_velocity", 0.1, 1e-4, 0.5);
-  s.limits.max_compressibility = lat.number("max_compressibility", 0.05, 1e-4, 1.0);
-  lat.finish();
-
-  TableReader dem = root.table("dem");
-  s.normal_stiffness = dem.number("normal_stiffness", 4e6, 1.0, 1e12);
-  s.stiffness_ratio = dem.number("stiffness_ratio", 0.25, 0.0, 10.0);
-  s.restitution = dem.number("restitution", 0.3, 0.01, 1.0);
-  s.friction = dem.number("friction", 0.5, 0.0, 10.0);
-  s.moment_arm = dem.number("moment_arm", 0.0, 0.0, 1.0);
-  s.damage_rate = dem.number("damage_rate", 0.0, 0.0, 1e6);
-  s.damage_threshold = dem.number("damage_threshold", 0.5, 0.0, 0.999);
-  s.damage_exponent = dem.number("damage_exponent", 2.0, 0.0, 100.0);
-  s.hydraulic_ratio = dem.number("hydraulic_ratio", 0.8, 0.1, 1.0);
-  s.dem_substeps = int(dem.integer("substeps", 2, 1, 1000));
-  s.dem_time_step = dem.number("time_step", 1.5e-5, 1e-9, 1.0);
-  s.force_relaxation = dem.number("fluid_force_relaxation", 1.0, 1e-3, 1.0);
-  s.fill_dead_ends = dem.boolean("fill_dead_ends", true);
-  s.average_wall_velocity = dem.boolean("average_wall_velocity", true);
-  dem.finish();
-
-  TableReader run = root.table("run");
-  s.duration = run.number("duration", 1e-6, 1e4);
-  run.finish();
-  TableReader out = root.table("output");
-  s.output_interval = out.number("interval", 0.01, 0.0, 1e4);
-  s.series_interval = out.number("series_interval", 0.005, 0.0, 1e4);
-  s.checkpoint_interval = out.number("checkpoint_interval", 0.5, 0.0, 1e4);
-  s.keep_final_state = out.boolean("keep_final_state", true);
-  s.write_vtk = out.boolean("vtk", true);
-  s.write_png = out.boolean("png", true);
-  out.finish();
-  root.finish();
   return s;
 }
 
 std::string SinkholeScene::resolved_toml() const {
-  toml::table t;
-  t.insert("scene", toml::table{{"name", name}, {"kind", "sinkhole"}});
-  t.insert("physics", toml::table{{"fluid", fluid}, {"bonds", bonds}});
-  t.insert("sample", toml::table{{"length", length}, {"height", height}, {"mean_radius", mean_radius},
-                                 {"radius_spread", radius_spread}, {"solid_density", solid_density},
-                                 {"seed", std::int64_t(seed)}, {"cohesion_number", cohesion_number},
-                                 {"deposition_step", deposition_step}});
-  t.insert("geometry", toml::table{{"orifice", orifice}, {"conduit_height", conduit_height},
-                                   {"wall_thickness", wall_thickness}, {"water_height", water_height}});
-  t.insert("fluid", toml::table{{"viscosity", units.viscosity_si}, {"density", units.fluid_density_si},
-                                {"inlet_pressure", inlet_pressure}, {"outlet_pressure", outlet_pressure}, {"ramp_time", ramp_time},
-                                {"velocity_scale", units.velocity_scale_si}});
-  t.insert("lattice", toml::table{{"nodes_per_diameter", units.nodes_per_diameter},
-                                  {"lattice_speed", units.lattice_speed_si}, {"magic", units.magic},
-                                  {"precision", precision}, {"raise_speed", raise_speed}, {"smagorinsky", smagorinsky},
-                                  {"interpolated_bounce_back", interpolated_bounce_back},
-                                  {"max_lattice_velocity", limits.max_lattice_velocity},
-                                  {"max_compressibility", limits.max_compressibility}});
-  t.insert("dem", toml::table{{"normal_stiffness", normal_stiffness}, {"stiffness_ratio", stiffness_ratio},
-                              {"restitution", restitution}, {"friction", friction}, {"moment_arm", moment_arm},
-                              {"damage_rate", damage_rate}, {"damage_threshold", damage_threshold},
-                              {"damage_exponent", damage_exponent}, {"hydraulic_ratio", hydraulic_ratio},
-                              {"fluid_force_relaxation", force_relaxation}, {"fill_dead_ends", fill_dead_ends},
-                              {"average_wall_velocity", average_wall_velocity},
-                              {"substeps", std::int64_t(dem_substeps)}, {"time_step", dem_time_step}});
-  t.insert("run", toml::table{{"duration", duration}});
-  t.insert("output", toml::table{{"interval", output_interval},
-                                 {"series_interval", series_interval},
-                                 {"checkpoint_interval", checkpoint_interval},
-                                 {"keep_final_state", keep_final_state},
-                                 {"vtk", write_vtk},
-                                 {"png", write_png}});
+  KeyWriter writer;
+  sinkhole_keys(*this, writer);
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
     << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"
-    << t << "\n";
+    << writer.result() << "\n";
   return o.str();
+}
+
+std::string sinkhole_key_reference() {
+  const SinkholeScene defaults;
+  KeyDescriber describer;
+  sinkhole_keys(defaults, describer);
+  return describer.markdown();
 }
 
 }  // namespace suffosion::scene

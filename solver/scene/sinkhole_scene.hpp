@@ -33,8 +33,8 @@ struct SinkholeScene {
   // fluid
   double inlet_pressure = 1000.0, outlet_pressure = 0.0;  // Pa, excess over hydrostatic
   double ramp_time = 0.02;  // s over which the inlet pressure rises to its value
-  // lattice and fluid properties (units.*), and their limits
-  units::UnitInputs units;
+  // lattice and fluid properties (units.*), and their limits; the velocity scale of a sinkhole scene is checked
+  units::UnitInputs units{.velocity_scale_si = 0.5};
   units::UnitLimits limits;
   bool raise_speed = false;
   double smagorinsky = 0.0;  // C_s of the subgrid viscosity (lbm::LatticeConfig); 0: none
@@ -66,9 +66,14 @@ struct SinkholeScene {
   std::string resolved_toml() const;
 };
 
-// Reads and checks a sinkhole scene; SceneError (key, line, fix) on the first bad value.
+// Reads and checks a sinkhole scene; one SceneError naming every bad or unknown key (the first one's key,
+// line and fix, then the others).
 SinkholeScene read_sinkhole_scene(const std::string& toml_text, const std::string& source_name,
                                   const Settings& settings = {});
+
+// The sinkhole keys as a Markdown table (key, unit, default, range, meaning), from the one list the reader
+// and the resolved scene use: the reference in docs/user/scenes.md.
+std::string sinkhole_key_reference();
 
 // "fluid", "sinkhole", or a lab test of the calibration, "traction" or "shear" (calibration/lab_test_scene.hpp):
 // the [scene] kind of a scene text (default "fluid").

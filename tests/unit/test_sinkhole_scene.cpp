@@ -56,3 +56,37 @@ TEST_CASE("a bad sinkhole scene is refused with its key", "[unit][scene]") {
   // A typo after an unknown key of an earlier table: the first one is reported.
   CHECK_THROWS_WITH(read_sinkhole_scene(typo, "t.toml", {"run.durration=1"}), Catch::Contains("geometry.orifise"));
 }
+
+TEST_CASE("every problem of a sinkhole scene is reported at once, the first one first", "[unit][scene]") {
+  const std::string text = file("demo_sinkhole.toml");
+  try {
+    read_sinkhole_scene(text, "d.toml",
+                        {"sample.height=-1", "fluid.viscosity=\"thick\"", "lattice.precision=\"half\"", "dem.sub_steps=3"});
+    FAIL("accepted");
+  } catch (const suffosion::SceneError& e) {
+    const std::string m = e.what();
+    INFO(m);
+    CHECK(e.where() == "--set sample.height");  // the first in the order of the keys
+    CHECK_THAT(m, Catch::Contains("and 3 more:"));
+    CHECK_THAT(m, Catch::Contains("fluid.viscosity: expected a number"));
+    CHECK_THAT(m, Catch::Contains("\"half\" is not one of \"double\", \"float\""));
+    CHECK_THAT(m, Catch::Contains("dem.sub_steps") && Catch::Contains("did you mean dem.substeps"));
+  }
+}
+
+TEST_CASE("the key list's defaults are the scene type's own, and the reference in docs/user/scenes.md is the list's",
+          "[unit][scene]") {
+  // A scene giving only the one required key resolves to the default scene of the type.
+  SinkholeScene defaults;
+  defaults.duration = 0.1;
+  const SinkholeScene read = read_sinkhole_scene("[run]\nduration = 0.1\n", "minimal.toml");
+  CHECK(read.resolved_toml() == defaults.resolved_toml());
+  // The reference is generated from the list (suffosion keys sinkhole) and pasted into the user's page.
+  const std::string reference = sinkhole_key_reference();
+  CHECK_THAT(reference, Catch::Contains("| `sample.cohesion_number` | – | 95 | [0, 1e+09] |"));
+  CHECK_THAT(reference, Catch::Contains("| `run.duration` | s | required |"));
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/docs/user/scenes.md");
+  std::stringstream page;
+  page << in.rdbuf();
+  CHECK_THAT(page.str(), Catch::Contains(reference));
+}

@@ -1,0 +1,117 @@
+#include "scene/scene_keys.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+namespace suffosion::scene {
+
+namespace {
+std::string quoted(const std::string& text) {
+  std::string q = "\"";
+  q += text;
+  q += "\"";
+  return q;
+}
+}  // namespace
+
+TableReader& KeyReader::table(const std::string& name) {
+  for (auto& [n, t] : tables_)
+    if (n == name) return t;
+  tables_.emplace_back(name, root_.table(name));
+  return tables_.back().second;
+}
+
+void KeyReader::number(const char* table, const char* key, double& field, double fallback, double min, double max,
+                       const char*, const char*) {
+  field = fallback;
+  attempt([&] { field = this->table(table).number(key, fallback, min, max); });
+}
+
+void KeyReader::required_number(const char* table, const char* key, double& field, double min, double max, const char*,
+                                const char*) {
+  attempt([&] { field = this->table(table).number(key, min, max); });
+}
+
+void KeyReader::boolean(const char* table, const char* key, bool& field, bool fallback, const char*) {
+  field = fallback;
+  attempt([&] { field = this->table(table).boolean(key, fallback); });
+}
+
+void KeyReader::text(const char* table, const char* key, std::string& field, const std::string& fallback,
+                     const std::vector<std::string>& allowed, const char*) {
+  field = fallback;
+  attempt([&] { field = this->table(table).text(key, fallback, allowed); });
+}
+
+void KeyReader::fixed_text(const char* table, const char* key, const std::string& value, const char*) {
+  attempt([&] { this->table(table).text(key, value, {value}); });
+}
+
+void KeyReader::finish() {
+  for (auto& entry : tables_) attempt([&] { entry.second.finish(); });
+  attempt([&] { root_.finish(); });
+  if (problems_.empty()) return;
+  const SceneError& first = problems_.front();
+  std::string problem = first.problem();
+  if (problems_.size() > 1) {
+    problem += "\n  and " + std::to_string(problems_.size() - 1) + " more:";
+    for (std::size_t k = 1; k < problems_.size(); ++k) problem += "\n  - " + std::string(problems_[k].what());
+  }
+  throw SceneError(first.where(), problem, first.fix());
+}
+
+std::string key_number(double x) {
+  char buffer[64];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, r.ptr);
+}
+
+void KeyDescriber::number(const char* table, const char* key, double, double fallback, double min, double max,
+                          const char* unit, const char* meaning) {
+  rows_.push_back({table, key, unit, key_number(fallback), range(key_number(min), key_number(max)), meaning});
+}
+
+void KeyDescriber::required_number(const char* table, const char* key, double, double min, double max,
+                                   const char* unit, const char* meaning) {
+  rows_.push_back({table, key, unit, "required", range(key_number(min), key_number(max)), meaning});
+}
+
+std::string KeyDescriber::range(const std::string& min, const std::string& max) {
+  std::string r = "[";
+  r += min;
+  r += ", ";
+  r += max;
+  r += "]";
+  return r;
+}
+
+void KeyDescriber::boolean(const char* table, const char* key, bool, bool fallback, const char* meaning) {
+  rows_.push_back({table, key, "", fallback ? "true" : "false", "true, false", meaning});
+}
+
+void KeyDescriber::text(const char* table, const char* key, const std::string&, const std::string& fallback,
+                        const std::vector<std::string>& allowed, const char* meaning) {
+  std::string values;
+  for (const std::string& a : allowed) {
+    values += values.empty() ? "\"" : ", \"";
+    values += a;
+    values += "\"";
+  }
+  rows_.push_back({table, key, "", quoted(fallback), allowed.empty() ? "any text" : values, meaning});
+}
+
+void KeyDescriber::fixed_text(const char* table, const char* key, const std::string& value, const char* meaning) {
+  rows_.push_back({table, key, "", quoted(value), quoted(value), meaning});
+}
+
+std::string KeyDescriber::markdown() const {
+  std::ostringstream md;
+  md << "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";
+  for (const KeyDescription& r : rows_)
+    md << "| `" << r.table << "." << r.key << "` | " << (r.unit.empty() ? "–" : r.unit) << " | " << r.default_value
+       << " | " << r.range << " | " << r.meaning << " |\n";
+  return md.str();
+}
+
+}  // namespace suffosion::scene

@@ -1,0 +1,123 @@
+#pragma once
+// Each scene key declared once. A scene kind lists its keys in one function of a visitor (sinkhole_keys in
+// sinkhole_scene.cpp): table, key, field, default, range, unit and meaning. The visitors below read a scene
+// document into the fields (every problem collected, not only the first), write the resolved scene, and
+// describe the keys for the generated reference (docs/user/scenes.md, `suffosion keys`).
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "core/error.hpp"
+#include "scene/toml_reader.hpp"
+
+namespace suffosion::scene {
+
+// Reads every key into its field, a missing one taking its default; a bad value is collected and the
+// reading goes on, so that finish() reports every problem of the scene at once.
+class KeyReader {
+ public:
+  explicit KeyReader(TableReader root) : root_(std::move(root)) {}
+  void number(const char* table, const char* key, double& field, double fallback, double min, double max,
+              const char* unit, const char* meaning);
+  void required_number(const char* table, const char* key, double& field, double min, double max, const char* unit,
+                       const char* meaning);
+  template <class Int>
+  void integer(const char* table, const char* key, Int& field, std::int64_t fallback, std::int64_t min,
+               std::int64_t max, const char*) {
+    std::int64_t v = fallback;
+    attempt([&] { v = this->table(table).integer(key, fallback, min, max); });
+    field = Int(v);
+  }
+  void boolean(const char* table, const char* key, bool& field, bool fallback, const char* meaning);
+  void text(const char* table, const char* key, std::string& field, const std::string& fallback,
+            const std::vector<std::string>& allowed, const char* meaning);
+  // A key whose only value is `value` ([scene] kind of a scene read as one kind).
+  void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
+  // The unknown keys of every table, then: nothing when all is well; else one SceneError, the first problem's
+  // place, problem and fix, followed by every other problem, one per line.
+  void finish();
+
+ private:
+  TableReader& table(const std::string& name);
+  template <class F>
+  void attempt(F&& read) {
+    try {
+      read();
+    } catch (const SceneError& e) {
+      problems_.push_back(e);
+    }
+  }
+  TableReader root_;
+  std::vector<std::pair<std::string, TableReader>> tables_;
+  std::vector<SceneError> problems_;
+};
+
+// Writes every field as its key into a TOML table: the resolved scene.
+class KeyWriter {
+ public:
+  void number(const char* table, const char* key, double field, double, double, double, const char*, const char*) {
+    put(table, key, field);
+  }
+  void required_number(const char* table, const char* key, double field, double, double, const char*, const char*) {
+    put(table, key, field);
+  }
+  template <class Int>
+  void integer(const char* table, const char* key, const Int& field, std::int64_t, std::int64_t, std::int64_t,
+               const char*) {
+    put(table, key, std::int64_t(field));
+  }
+  void boolean(const char* table, const char* key, bool field, bool, const char*) { put(table, key, field); }
+  void text(const char* table, const char* key, const std::string& field, const std::string&,
+            const std::vector<std::string>&, const char*) {
+    put(table, key, field);
+  }
+  void fixed_text(const char* table, const char* key, const std::string& value, const char*) { put(table, key, value); }
+  const toml::table& result() const { return out_; }
+
+ private:
+  template <class V>
+  void put(const char* table, const char* key, V value) {
+    if (!out_.contains(table)) out_.insert(table, toml::table{});
+    out_[table].as_table()->insert(key, std::move(value));
+  }
+  toml::table out_;
+};
+
+// One row of the key reference.
+struct KeyDescription {
+  std::string table, key, unit, default_value, range, meaning;
+};
+
+// Describes every key: its default ("required" when it has none), its range or allowed values, its unit.
+class KeyDescriber {
+ public:
+  void number(const char* table, const char* key, double, double fallback, double min, double max, const char* unit,
+              const char* meaning);
+  void required_number(const char* table, const char* key, double, double min, double max, const char* unit,
+                       const char* meaning);
+  template <class Int>
+  void integer(const char* table, const char* key, const Int&, std::int64_t fallback, std::int64_t min,
+               std::int64_t max, const char* meaning) {
+    rows_.push_back({table, key, "", std::to_string(fallback), range(std::to_string(min), std::to_string(max)), meaning});
+  }
+  void boolean(const char* table, const char* key, bool, bool fallback, const char* meaning);
+  void text(const char* table, const char* key, const std::string&, const std::string& fallback,
+            const std::vector<std::string>& allowed, const char* meaning);
+  void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
+  const std::vector<KeyDescription>& rows() const { return rows_; }
+  // The rows as a Markdown table: table.key, unit, default, range, meaning.
+  std::string markdown() const;
+
+ private:
+  // "[min, max]", appended piece by piece (GCC 12's -Wrestrict warns on chains of + with literals)
+  static std::string range(const std::string& min, const std::string& max);
+  std::vector<KeyDescription> rows_;
+};
+
+// A number as the references show it: the shortest text that reads back to the same double.
+std::string key_number(double x);
+
+}  // namespace suffosion::scene

@@ -19,6 +19,7 @@ include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)
 include(cmake/sanitizers.cmake)
 include(cmake/version.cmake)
+include(cmake/layers.cmake)
 
 add_subdirectory(solver)
 add_subdirectory(data)

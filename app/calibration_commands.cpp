@@ -7,18 +7,19 @@
 #include <fstream>
 #include <sstream>
 
-#include "calibrate.hpp"
-#include "calibration_report.hpp"
-#include "commands.hpp"
-#include "core/error.hpp"
-#include "dem/system.hpp"
-#include "io/plot.hpp"
-#include "io/png_writer.hpp"
-#include "io/vtk_writer.hpp"
-#include "lab/lab_results.hpp"
-#include "lab_test_scene.hpp"
-#include "store/results_store.hpp"
-#include "units/cohesion_number.hpp"
+#include "calibration/calibrate.hpp"
+#include "reports/calibration_report.hpp"
+#include "reports/plot.hpp"
+#include "app/commands.hpp"
+#include "solver/core/error.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
+#include "data/lab/lab_results.hpp"
+#include "calibration/lab_test_scene.hpp"
+#include "data/store/results_store.hpp"
+#include "solver/units/cohesion_number.hpp"
+#include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
 
 namespace suffosion::app {
 
@@ -68,7 +69,7 @@ int run_lab_test(const std::string& scene_path, const std::string& text, const s
     md << "# " << s.kind << " test " << s.name << "\n\nSample " << 100 * s.sample().length << " cm x " << 100 * s.sample().height
        << " cm, " << sample.size() << " grains, seed " << s.sample().seed << ", C = " << s.sample().bond_strength
        << " N/m, mu = " << s.sample().friction << ", k_n = " << s.sample().normal_stiffness << " N/m.\n\n";
-    io::Range x, y;
+    reports::Range x, y;
     std::vector<std::vector<double>> curves_u, curves_s;
     std::vector<std::string> names;
     double wall = 0.0;
@@ -119,12 +120,12 @@ int run_lab_test(const std::string& scene_path, const std::string& text, const s
     }
     for (std::size_t k = 0; k < curves_u.size(); ++k)
       for (std::size_t i = 0; i < curves_u[k].size(); ++i) x.add(1e3 * curves_u[k][i]), y.add(curves_s[k][i]);
-    io::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true),
+    reports::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true),
                   s.kind == "traction" ? "TRACTION TEST" : "DIRECT SHEAR TEST");
     for (std::size_t k = 0; k < curves_u.size(); ++k) {
       std::vector<double> mm;
       for (double u : curves_u[k]) mm.push_back(1e3 * u);
-      plot.line(mm, curves_s[k], io::series_colour(int(k % 7)), names[k]);
+      plot.line(mm, curves_s[k], reports::series_colour(int(k % 7)), names[k]);
     }
     io::write_png(dir + "/curves.png", plot.finish());
     md << "\n![curves](curves.png)\n";

@@ -1,4 +1,4 @@
-#include "commands.hpp"
+#include "app/commands.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,25 +10,29 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/ensemble.hpp"
-#include "analysis/regime_map.hpp"
-#include "analysis/sinkhole_analysis.hpp"
-#include "core/error.hpp"
-#include "dem/stress.hpp"
-#include "io/grain_output.hpp"
-#include "io/plot.hpp"
-#include "io/vtk_writer.hpp"
-#include "scene/fluid_scene.hpp"
-#include "scene/packing.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "sim/fluid_run.hpp"
-#include "sim/sinkhole_model.hpp"
-#include "sim/sinkhole_run.hpp"
-#include "store/results_store.hpp"
-#include "study/sinkhole_study.hpp"
-#include "verify/coupling_cases.hpp"
-#include "verify/dem_cases.hpp"
-#include "verify/lbm_cases.hpp"
+#include "data/analysis/ensemble.hpp"
+#include "data/analysis/regime_map.hpp"
+#include "data/analysis/sinkhole_analysis.hpp"
+#include "solver/core/error.hpp"
+#include "solver/dem/stress.hpp"
+#include "solver/io/grain_output.hpp"
+#include "solver/io/vtk_writer.hpp"
+#include "solver/scene/fluid_scene.hpp"
+#include "solver/scene/packing.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/sim/fluid_run.hpp"
+#include "solver/sim/sinkhole_model.hpp"
+#include "solver/sim/sinkhole_run.hpp"
+#include "data/store/results_store.hpp"
+#include "data/study/sinkhole_study.hpp"
+#include "reports/ensemble_report.hpp"
+#include "reports/plot.hpp"
+#include "reports/sinkhole_report.hpp"
+#include "reports/study_reports.hpp"
+#include "solver/verify/coupling_cases.hpp"
+#include "solver/verify/dem_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
+#include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
 
 namespace suffosion::app {
 
@@ -99,7 +103,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
-  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
   const data::SinkholeRun run =
       data::run_sinkhole(study, s, dir, resume ? data::RunRequest::resume : data::RunRequest::run);
   const sim::SinkholeRunResult& r = run.result;
@@ -148,7 +152,7 @@ int run_ensemble(const EnsembleOptions& o) {
               (unsigned long long)o.first_seed, (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1),
               root.c_str(), store.path().c_str());
   const std::int64_t sweep = store.sweep("ensemble", base.name, "", root);
-  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
   const data::EnsembleRuns runs = data::run_ensemble_seeds(study, base, o.seeds, o.first_seed, root, sweep, "");
   if (runs.interrupted) {
     std::printf("interrupted: `suffosion ensemble` with the same arguments goes on from there\n");
@@ -156,7 +160,7 @@ int run_ensemble(const EnsembleOptions& o) {
   }
   const std::vector<data::EnsembleMember>& members = runs.members;
   const data::EnsembleSummary sum = data::summarise_ensemble(members);
-  data::write_ensemble_report(root, base.name, base.height, members, sum, runs.failed);
+  reports::write_ensemble_report(root, base.name, base.height, members, sum, runs.failed);
   std::printf("\n%6s %7s %15s %10s %10s %10s %9s %12s %9s\n", "seed", "grains", "regime", "confidence", "t0 s",
               "lambda m", "lambda/H", "eroded kg/m", "wall s");
   for (const data::EnsembleMember& m : members)
@@ -192,7 +196,7 @@ int run_map(const MapOptions& o) {
   std::string vary;
   for (const std::string& v : o.vary) vary += (vary.empty() ? "" : "; ") + v;
   const std::int64_t sweep = store.sweep("map", name, vary, root);
-  const data::Study study{store, SUFFOSION_VERSION, std::cout};
+  const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
   const data::MapRuns runs = data::run_map_points(study, points, keys, o.seeds, o.first_seed, root, sweep);
   if (runs.interrupted) {
     std::printf(
@@ -249,7 +253,8 @@ int analyse_run(const std::string& run, const std::string& store_path) {
       // folder's next run: read as a failed run's are, nothing stored.
       std::cout << "run " << row->id << " (" << row->name << ", the failed continuation of run " << holder->id
                 << ") in " << row->out_dir << "\n";
-      const data::SinkholeAnalysis a = data::analyse_sinkhole_run(row->out_dir, std::cout, true);
+      const data::SinkholeAnalysis a = data::analyse_sinkhole_run(row->out_dir, true);
+      reports::write_sinkhole_report(a, std::cout);
       std::printf("analysis of the partial series: %s/analysis.md (not stored: run %lld failed)\n", a.folder.c_str(),
                   (long long)row->id);
       return 0;
@@ -261,13 +266,14 @@ int analyse_run(const std::string& run, const std::string& store_path) {
                        "analyse run " + std::to_string(holder->id) + "; run " + std::to_string(row->id) +
                            "'s own analysis and series stay in the store");
     std::cout << "run " << row->id << " (" << row->name << ", " << row->status << ") in " << row->out_dir << "\n";
-    data::analyse_and_store(data::Study{store, SUFFOSION_VERSION, std::cout}, row->id, row->out_dir);
+    data::analyse_and_store(data::Study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()}, row->id, row->out_dir);
     return 0;
   }
   if (is_id)
     throw SceneError("RUN", "no run " + run + " in " + store.path(), "suffosion runs --store " + store.path() + " lists them");
   // a folder the store does not know: analysed, not stored
-  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(run, std::cout);
+  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(run);
+  reports::write_sinkhole_report(a, std::cout);
   std::printf("analysis: %s/analysis.md (the folder is not in %s: nothing stored)\n", a.folder.c_str(),
               store.path().c_str());
   return 0;
@@ -531,7 +537,8 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
       std::fflush(stdout);
       continue;
     }
-    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir, log);
+    const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir);
+    reports::write_sinkhole_report(a, log);
     // lambda, or ">=" its bound when the zone reaches a side wall of the sample (not a measure)
     char lambda[32], lambda_h[32];
     const bool bounded = a.lambda_at_wall();

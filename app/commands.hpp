@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/settings.hpp"
+#include "solver/scene/settings.hpp"
 
 namespace suffosion::app {
 

@@ -3,10 +3,11 @@
 
 #include <iostream>
 
-#include "calibrate.hpp"
-#include "commands.hpp"
-#include "core/error.hpp"
-#include "scene/sinkhole_scene.hpp"
+#include "calibration/calibrate.hpp"
+#include "app/commands.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
 
 int main(int argc, char** argv) {
   CLI::App app{"suffosion: simulate and assess cover-collapse sinkholes (lattice Boltzmann + discrete elements)"};

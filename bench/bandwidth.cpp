@@ -1,4 +1,4 @@
-#include "bandwidth.hpp"
+#include "bench/bandwidth.hpp"
 
 #include <omp.h>
 
@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "core/timer.hpp"
+#include "solver/core/timer.hpp"
 
 namespace suffosion::bench {
 

@@ -23,13 +23,13 @@
 #include <sstream>
 #include <string>
 
-#include "bandwidth.hpp"
-#include "core/error.hpp"
-#include "core/timer.hpp"
-#include "coupling/coupler.hpp"
-#include "scene/packing.hpp"
-#include "sim/sinkhole_run.hpp"
-#include "units/unit_system.hpp"
+#include "bench/bandwidth.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/coupling/coupler.hpp"
+#include "solver/scene/packing.hpp"
+#include "solver/sim/sinkhole_run.hpp"
+#include "solver/units/unit_system.hpp"
 
 using namespace suffosion;
 

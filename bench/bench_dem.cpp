@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "bandwidth.hpp"
-#include "core/timer.hpp"
-#include "dem/system.hpp"
-#include "scene/packing.hpp"
+#include "bench/bandwidth.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/scene/packing.hpp"
 
 using namespace suffosion;
 

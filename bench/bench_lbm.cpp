@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "bandwidth.hpp"
-#include "core/timer.hpp"
-#include "lbm/lattice.hpp"
+#include "bench/bandwidth.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/lbm/lattice.hpp"
 
 using namespace suffosion;
 

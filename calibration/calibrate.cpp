@@ -1,4 +1,4 @@
-#include "calibrate.hpp"
+#include "calibration/calibrate.hpp"
 
 #include <nlopt.hpp>
 
@@ -8,8 +8,8 @@
 #include <numeric>
 #include <tuple>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
 
 namespace suffosion::calibration {
 

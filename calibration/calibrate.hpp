@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "lab/lab_results.hpp"
-#include "shear_test.hpp"
-#include "traction_test.hpp"
+#include "data/lab/lab_results.hpp"
+#include "calibration/shear_test.hpp"
+#include "calibration/traction_test.hpp"
 
 namespace suffosion::calibration {
 

@@ -1,9 +1,9 @@
-#include "lab_sample.hpp"
+#include "calibration/lab_sample.hpp"
 
 #include <cmath>
 
-#include "core/error.hpp"
-#include "scene/packing.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/packing.hpp"
 
 namespace suffosion::calibration {
 

@@ -5,8 +5,8 @@
 // strengths of interest.
 #include <cstdint>
 
-#include "dem/grains.hpp"
-#include "dem/system.hpp"
+#include "solver/dem/grains.hpp"
+#include "solver/dem/system.hpp"
 
 namespace suffosion::calibration {
 

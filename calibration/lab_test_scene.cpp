@@ -1,8 +1,8 @@
-#include "lab_test_scene.hpp"
+#include "calibration/lab_test_scene.hpp"
 
 #include <sstream>
 
-#include "scene/toml_reader.hpp"
+#include "solver/scene/toml_reader.hpp"
 
 namespace suffosion::calibration {
 

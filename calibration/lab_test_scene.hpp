@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "scene/settings.hpp"
-#include "shear_test.hpp"
-#include "traction_test.hpp"
+#include "solver/scene/settings.hpp"
+#include "calibration/shear_test.hpp"
+#include "calibration/traction_test.hpp"
 
 namespace suffosion::calibration {
 

@@ -1,13 +1,13 @@
-#include "shear_test.hpp"
+#include "calibration/shear_test.hpp"
 
 #include <gsl/gsl_fit.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
-#include "scene/packing.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/scene/packing.hpp"
 
 namespace suffosion::calibration {
 

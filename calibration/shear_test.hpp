@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "lab_sample.hpp"
+#include "calibration/lab_sample.hpp"
 
 namespace suffosion::calibration {
 

@@ -1,11 +1,11 @@
-#include "traction_test.hpp"
+#include "calibration/traction_test.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
-#include "scene/packing.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/scene/packing.hpp"
 
 namespace suffosion::calibration {
 

@@ -1,11 +1,8 @@
-# The code version stored with every run: git describe when the tree is a checkout, else the project version.
-find_package(Git QUIET)
-set(SUFFOSION_GIT_VERSION "${PROJECT_VERSION}")
-if(GIT_FOUND AND EXISTS "${PROJECT_SOURCE_DIR}/.git")
-  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --tags
-                  WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}"
-                  OUTPUT_VARIABLE _describe OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(_describe)
-    set(SUFFOSION_GIT_VERSION "${PROJECT_VERSION}+${_describe}")
-  endif()
-endif()
+# The code version stored with every run: `git describe --always --dirty --tags` when the tree is a checkout,
+# else the project version. Written at every build, not at configure time, so that the version a run stores
+# is the code that ran (build/generated/suffosion_version.hpp, rewritten only when it changes).
+add_custom_target(suffosion_version_header
+  COMMAND "${CMAKE_COMMAND}" "-DSOURCE_DIR=${PROJECT_SOURCE_DIR}" "-DPROJECT_VERSION=${PROJECT_VERSION}"
+          "-DOUT=${PROJECT_BINARY_DIR}/generated/suffosion_version.hpp" -P "${PROJECT_SOURCE_DIR}/cmake/write_version.cmake"
+  BYPRODUCTS "${PROJECT_BINARY_DIR}/generated/suffosion_version.hpp"
+  COMMENT "code version")

@@ -1,4 +1,5 @@
-# Reports (architecture.md): Markdown, CSV and plots. Depends on the calibration and the data layer.
-add_library(suffosion_reports STATIC calibration_report.cpp)
-target_include_directories(suffosion_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(suffosion_reports PUBLIC suffosion_calibration suffosion_data PRIVATE suffosion_warnings)
+# Reports: every file a reader opens, Markdown, CSV and plots, from what the layers below return (data/ and
+# calibration/ write no reports of their own). Depends on the calibration and the data layer (cmake/layers.cmake).
+suffosion_module(suffosion_reports FOLDER reports
+  SOURCES plot.cpp calibration_report.cpp sinkhole_report.cpp ensemble_report.cpp study_reports.cpp
+  USES suffosion_calibration suffosion_study suffosion_io)

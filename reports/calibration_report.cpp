@@ -1,12 +1,12 @@
-#include "calibration_report.hpp"
+#include "reports/calibration_report.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "io/vtk_writer.hpp"
-#include "io/plot.hpp"
-#include "io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
+#include "reports/plot.hpp"
+#include "solver/io/png_writer.hpp"
 
 namespace suffosion::reports {
 
@@ -14,54 +14,54 @@ namespace {
 
 void objective_plot(const std::string& path, const calibration::CalibrationResult& r) {
   std::vector<double> k, j;
-  io::Range y;
+  Range y;
   for (std::size_t i = 0; i < r.evaluations.size(); ++i) {
     k.push_back(double(i + 1));
     j.push_back(std::log10(std::max(r.evaluations[i].objective, 1e-12)));
     y.add(j.back());
   }
-  io::Plot plot(1000, 560, {0.0, double(k.size()) + 1, "EVALUATION"}, {y.lo - 0.2, y.hi + 0.2, "LOG10 OBJECTIVE"},
+  Plot plot(1000, 560, {0.0, double(k.size()) + 1, "EVALUATION"}, {y.lo - 0.2, y.hi + 0.2, "LOG10 OBJECTIVE"},
                 "CALIBRATION: OBJECTIVE");
-  plot.line(k, j, io::series_colour(0));
-  plot.points(k, j, io::series_colour(1), "EVALUATIONS");
+  plot.line(k, j, series_colour(0));
+  plot.points(k, j, series_colour(1), "EVALUATIONS");
   io::write_png(path, plot.finish());
 }
 
 void peaks_plot(const std::string& path, const calibration::CalibrationResult& r) {
-  io::Range v;
+  Range v;
   for (std::size_t i = 0; i < r.rows.size(); ++i) v.add(r.rows[i].peak_stress), v.add(r.simulated[i]);
-  const io::Axis axis = v.axis("", true);
-  io::Plot plot(800, 700, {axis.min, axis.max, "MEASURED PEAK PA"}, {axis.min, axis.max, "SIMULATED PEAK PA"},
+  const Axis axis = v.axis("", true);
+  Plot plot(800, 700, {axis.min, axis.max, "MEASURED PEAK PA"}, {axis.min, axis.max, "SIMULATED PEAK PA"},
                 "SIMULATED AGAINST MEASURED");
   plot.line({axis.min, axis.max}, {axis.min, axis.max}, {150, 150, 150}, "EQUALITY");
   for (const char* test : {"traction", "shear"}) {
     std::vector<double> x, y;
     for (std::size_t i = 0; i < r.rows.size(); ++i)
       if (r.rows[i].test == test) x.push_back(r.rows[i].peak_stress), y.push_back(r.simulated[i]);
-    if (!x.empty()) plot.points(x, y, io::series_colour(test[0] == 't' ? 0 : 2), test[0] == 't' ? "TRACTION" : "SHEAR");
+    if (!x.empty()) plot.points(x, y, series_colour(test[0] == 't' ? 0 : 2), test[0] == 't' ? "TRACTION" : "SHEAR");
   }
   io::write_png(path, plot.finish());
 }
 
 void curves_plot(const std::string& path, const CalibrationReport& rep) {
   const auto& r = *rep.result;
-  io::Range x, y;
+  Range x, y;
   for (const auto& c : rep.simulated_curves)
     for (std::size_t k = 0; k < c.displacement.size(); ++k) x.add(1e3 * c.displacement[k]), y.add(c.stress[k]);
   for (const auto& row : r.rows)
     for (std::size_t k = 0; k < row.curve.displacement.size(); ++k) x.add(1e3 * row.curve.displacement[k]), y.add(row.curve.stress[k]);
-  io::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true), "CURVES AT THE FIT");
+  Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true), "CURVES AT THE FIT");
   for (std::size_t i = 0; i < rep.simulated_curves.size(); ++i) {
     std::vector<double> u;
     for (double d : rep.simulated_curves[i].displacement) u.push_back(1e3 * d);
     std::ostringstream name;
     name << (r.rows[i].test == "shear" ? "SHEAR " : "TRACTION ");
     if (r.rows[i].test == "shear") name << r.rows[i].normal_stress << " PA";
-    plot.line(u, rep.simulated_curves[i].stress, io::series_colour(int(i % 7)), i < 7 ? name.str() : "");
+    plot.line(u, rep.simulated_curves[i].stress, series_colour(int(i % 7)), i < 7 ? name.str() : "");
     if (!r.rows[i].curve.displacement.empty()) {
       std::vector<double> lu;
       for (double d : r.rows[i].curve.displacement) lu.push_back(1e3 * d);
-      plot.points(lu, r.rows[i].curve.stress, io::series_colour(int(i % 7)), i < 7 ? "LAB" : "");
+      plot.points(lu, r.rows[i].curve.stress, series_colour(int(i % 7)), i < 7 ? "LAB" : "");
     }
   }
   io::write_png(path, plot.finish());
@@ -86,19 +86,19 @@ ShearPoints shear_points(const calibration::CalibrationResult& r) {
 
 void mohr_coulomb_plot(const std::string& path, const ShearPoints& p, const calibration::MohrCoulomb& lab,
                        const calibration::MohrCoulomb& sim) {
-  io::Range x, y;
+  Range x, y;
   for (std::size_t i = 0; i < p.sigma.size(); ++i) x.add(p.sigma[i]), y.add(p.measured[i]), y.add(p.simulated[i]);
   y.add(lab.cohesion), y.add(sim.cohesion);
-  const io::Axis ax = x.axis("NORMAL STRESS PA", true);
-  io::Plot plot(900, 650, ax, y.axis("PEAK SHEAR STRESS PA", true), "MOHR-COULOMB");
+  const Axis ax = x.axis("NORMAL STRESS PA", true);
+  Plot plot(900, 650, ax, y.axis("PEAK SHEAR STRESS PA", true), "MOHR-COULOMB");
   auto line = [&](const calibration::MohrCoulomb& m) {
     const double t = std::tan(m.friction_angle * M_PI / 180.0);
     return std::vector<double>{m.cohesion + t * ax.min, m.cohesion + t * ax.max};
   };
-  plot.line({ax.min, ax.max}, line(lab), io::series_colour(0), "LAB FIT");
-  plot.points(p.sigma, p.measured, io::series_colour(0), "LAB");
-  plot.line({ax.min, ax.max}, line(sim), io::series_colour(2), "SIMULATED FIT");
-  plot.points(p.sigma, p.simulated, io::series_colour(2), "SIMULATED");
+  plot.line({ax.min, ax.max}, line(lab), series_colour(0), "LAB FIT");
+  plot.points(p.sigma, p.measured, series_colour(0), "LAB");
+  plot.line({ax.min, ax.max}, line(sim), series_colour(2), "SIMULATED FIT");
+  plot.points(p.sigma, p.simulated, series_colour(2), "SIMULATED");
   io::write_png(path, plot.finish());
 }
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "calibrate.hpp"
-#include "lab/lab_results.hpp"
+#include "calibration/calibrate.hpp"
+#include "data/lab/lab_results.hpp"
 
 namespace suffosion::reports {
 

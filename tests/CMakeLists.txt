@@ -29,8 +29,9 @@ function(suffosion_test_tier name label)
     endforeach()
   endforeach()
   add_executable(${name} ${ARGN} main.cpp)
-  target_link_libraries(${name} PRIVATE suffosion_solver suffosion_data suffosion_calibration suffosion_reports suffosion_warnings Catch2::Catch2)
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  suffosion_program_includes(${name} FOLDERS tests
+                             USES suffosion_solver suffosion_data suffosion_calibration suffosion_reports)
+  target_link_libraries(${name} PRIVATE suffosion_warnings Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SUFFOSION_BINARY="$<TARGET_FILE:suffosion>"
                                              SUFFOSION_VTK_PYTHON="${SUFFOSION_VTK_PYTHON}")
@@ -73,3 +74,20 @@ catch_discover_tests(tests_validation TEST_SPEC "~[long]" TEST_PREFIX "validatio
                      PROPERTIES LABELS validation)
 catch_discover_tests(tests_validation TEST_SPEC "[long]" TEST_PREFIX "validation long: " EXTRA_ARGS --warn NoTests
                      PROPERTIES LABELS long)
+
+# The layer rule, shown (cmake/layers.cmake): a file compiled with the grains' include tree that includes
+# the fluid's lattice does not compile, and one that includes the grains' and the core's headers does.
+foreach(probe dem_includes_lattice dem_includes_core)
+  add_library(layer_probe_${probe} OBJECT EXCLUDE_FROM_ALL layers/${probe}.cpp)
+  target_include_directories(layer_probe_${probe} PRIVATE "${PROJECT_BINARY_DIR}/include/suffosion_dem")
+  target_link_libraries(layer_probe_${probe} PRIVATE suffosion_codegen)
+endforeach()
+add_test(NAME "unit: the layer rule: the grains' module cannot include the fluid's lattice"
+         COMMAND ${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}" --target layer_probe_dem_includes_lattice)
+set_tests_properties("unit: the layer rule: the grains' module cannot include the fluid's lattice" PROPERTIES
+                     LABELS unit RESOURCE_LOCK build_tree
+                     PASS_REGULAR_EXPRESSION "solver/lbm/lattice.hpp: No such file or directory")
+add_test(NAME "unit: the layer rule: the grains' module includes its own and the core's headers"
+         COMMAND ${CMAKE_COMMAND} --build "${PROJECT_BINARY_DIR}" --target layer_probe_dem_includes_core)
+set_tests_properties("unit: the layer rule: the grains' module includes its own and the core's headers" PROPERTIES
+                     LABELS unit RESOURCE_LOCK build_tree)

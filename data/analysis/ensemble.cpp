@@ -1,4 +1,4 @@
-#include "analysis/ensemble.hpp"
+#include "data/analysis/ensemble.hpp"
 
 #include <gsl/gsl_statistics_double.h>
 
@@ -6,7 +6,6 @@
 #include <iomanip>
 #include <sstream>
 
-#include "io/vtk_writer.hpp"
 
 namespace suffosion::data {
 
@@ -66,72 +65,6 @@ std::string report_number(double x, int digits) {
   std::ostringstream o;
   o << std::setprecision(digits) << x;
   return o.str();
-}
-
-namespace {
-
-std::string spread_text(const SpreadOf& s, const char* unit) {
-  if (s.count == 0) return "none";
-  std::ostringstream o;
-  o << report_number(s.mean) << " " << unit << " (sd " << report_number(s.sd, 2) << ", " << report_number(s.min)
-    << " to " << report_number(s.max) << ", " << s.count << (s.count == 1 ? " run)" : " runs)");
-  return o.str();
-}
-
-}  // namespace
-
-void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,
-                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
-                           const std::vector<std::string>& failed) {
-  std::ostringstream csv;
-  csv << "seed,grains,regime,confidence,decided_by,t0_s,lambda_m,lambda_over_h,eroded_mass_kg_m,"
-         "rule_variants_agreeing,rule_variants,wall_s\n";
-  csv << std::setprecision(8);
-  for (const EnsembleMember& m : members)  // decided_by has no commas (RegimeCall::decided_by)
-    csv << m.seed << "," << m.grains << "," << analysis::regime_name(m.regime) << "," << m.confidence << ","
-        << m.decided_by << "," << m.t0 << "," << m.lambda << "," << m.lambda / cover_height << "," << m.eroded_mass
-        << "," << m.variants_agreeing << "," << m.variants << "," << m.wall_s << "\n";
-  io::write_file_atomic(dir + "/ensemble.csv", csv.str());
-
-  std::ostringstream md;
-  md << "# Ensemble of " << scene_name << " over " << summary.runs << " packings\n\n"
-     << "The same scene on the packings of seeds " << (members.empty() ? 0 : members.front().seed) << " to "
-     << (members.empty() ? 0 : members.back().seed)
-     << " (sample.seed), each run analysed as `suffosion run` does (its folder seed_N holds analysis.md).\n\n"
-     << "| seed | grains | regime | confidence | the rule's line | the same with the rule's numbers moved | t0 (s) "
-        "| lambda (m) | lambda / H | eroded (kg/m) | wall (s) |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (const EnsembleMember& m : members)
-    md << "| " << m.seed << " | " << m.grains << " | " << analysis::regime_name(m.regime) << " | "
-       << report_number(m.confidence, 2) << " | " << m.decided_by << " | "
-       << (m.variants ? std::to_string(m.variants_agreeing) + " of " + std::to_string(m.variants) : std::string("-"))
-       << " | " << report_number(m.t0) << " | " << report_number(m.lambda) << " | "
-       << report_number(m.lambda / cover_height, 3) << " | " << report_number(m.eroded_mass) << " | "
-       << report_number(m.wall_s) << " |\n";
-  md << "\n| summary | |\n|---|---|\n| runs per regime | ";
-  for (int r = 0; r < 4; ++r)
-    md << (r ? ", " : "") << analysis::regime_name(analysis::Regime(r)) << " " << summary.count[r];
-  md << " |\n| runs per line of the rule | " << lines_text(summary) << " |\n| majority (more than half of the runs) | "
-     << (summary.majority == analysis::Regime::undecided
-             ? std::string("none: the packings disagree, or most runs are undecided")
-             : std::string(analysis::regime_name(summary.majority)) + " (" +
-                   report_number(100.0 * summary.majority_share, 3) + " % of the runs)")
-     << " |\n| t0 | " << spread_text(summary.t0, "s") << " |\n| lambda at t0 | " << spread_text(summary.lambda, "m")
-     << (summary.lambda.count ? " = " + report_number(summary.lambda.mean / cover_height, 3) + " H" : std::string())
-     << " |\n| eroded mass at the end | " << spread_text(summary.eroded_mass, "kg/m") << " |\n";
-  bool shorter = false;
-  for (const EnsembleMember& m : members)
-    if (!m.shorter_run.empty()) {
-      if (!shorter)
-        md << "\nCounted from a shorter run (the continuation failed; its folder holds that run and FAILED.txt):\n\n";
-      shorter = true;
-      md << "- seed " << m.seed << ": " << m.shorter_run << "\n";
-    }
-  if (!failed.empty()) {
-    md << "\nLeft out, the run failed (its folder holds FAILED.txt):\n\n";
-    for (const std::string& f : failed) md << "- " << f << "\n";
-  }
-  io::write_file_atomic(dir + "/ensemble.md", md.str());
 }
 
 }  // namespace suffosion::data

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/erosion.hpp"
+#include "solver/analysis/erosion.hpp"
 
 namespace suffosion::data {
 
@@ -64,11 +64,5 @@ std::string lines_text(const EnsembleSummary& summary);
 // The summary's majority as a word: its regime, "undecided" when more than half of the runs are,
 // "split" when no regime has more than half, "no run" for an empty ensemble.
 const char* majority_label(const EnsembleSummary& summary);
-
-// ensemble.md (the table per seed and the summary, with the scene and its cover height, and the runs left
-// out: `failed`, one line each) and ensemble.csv (one row per seed) in `dir`; written atomically.
-void write_ensemble_report(const std::string& dir, const std::string& scene_name, double cover_height,
-                           const std::vector<EnsembleMember>& members, const EnsembleSummary& summary,
-                           const std::vector<std::string>& failed);
 
 }  // namespace suffosion::data

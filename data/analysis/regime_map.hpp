@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/ensemble.hpp"
+#include "data/analysis/ensemble.hpp"
 
 namespace suffosion::data {
 
@@ -21,12 +21,5 @@ struct MapPoint {
 
 // The folder of a point under the map's folder: "key=value" per varied key, joined by "__".
 std::string map_point_folder(const std::vector<std::string>& keys, const std::vector<std::string>& values);
-
-// map.csv (one row per point: the varied values, the runs per regime, the majority and its share, mean t0,
-// lambda / H and eroded mass), map.md (the same as a table, with the scene) and map.png (every run a marker
-// coloured by its regime: x the first key, y the second, or the seed when one key is varied; the seeds of
-// a point side by side), in `dir`, written atomically.
-void write_regime_map(const std::string& dir, const std::string& scene_name, const std::vector<std::string>& keys,
-                      const std::vector<MapPoint>& points);
 
 }  // namespace suffosion::data

@@ -1,7 +1,7 @@
 #pragma once
 // The erosion analysis of one sinkhole run folder: reads what the run wrote (scene.resolved.toml,
-// timeseries.csv, profiles_column.csv, profiles_across.csv), applies the rules of solver/analysis, and writes
-// beside them:
+// timeseries.csv, profiles_column.csv, profiles_across.csv) and applies the rules of solver/analysis. It writes
+// nothing: the report of it (reports/sinkhole_report.hpp) writes beside the series
 //   space_time_column.png   the spatio-temporal diagram: solid fraction of the central column against
 //                           height and time, with the surface level, the cavity top, the highest broken bond and t0
 //   space_time_bonds.png    the same for the intact-bond density (bonded covers)
@@ -21,12 +21,11 @@
 // a failed run, and says so (SinkholeAnalysis::partial): such a reading is evidence, not the run's result,
 // and is not stored with it. (A failed continuation gives the folder back to the run it continued, series
 // and all: that folder is analysed as that run.)
-#include <iosfwd>
 #include <map>
 #include <string>
 #include <vector>
 
-#include "analysis/erosion.hpp"
+#include "solver/analysis/erosion.hpp"
 
 namespace suffosion::data {
 
@@ -45,6 +44,9 @@ struct ProfileSeries {
 // column's file only, the third in the horizontal one's only) with fast-cpp-csv-parser; IoError with file, line and column on a
 // malformed file or a ragged frame.
 ProfileSeries read_profile_csv(const std::string& path, const std::string& position_column);
+
+// The first frame at or after time t (s).
+std::size_t frame_at(const ProfileSeries& p, double t);
 
 // The widths of the disturbed zone in one quantity's horizontal profile, against its first frame.
 struct ZoneWidths {
@@ -86,11 +88,16 @@ struct SinkholeAnalysis {
   // There is a collapse and its zone reaches a side wall: lambda().width is only a lower bound.
   bool lambda_at_wall() const { return regime.onset.found && lambda().found && lambda().at_edge; }
   std::map<std::string, double> numbers() const;    // for the results store: t0_s, lambda_m, ...
+  // What was read, for the report's figures: the scene's name and duration (s), the profiles, the history.
+  std::string scene_name;
+  double duration = 0.0;
+  ProfileSeries column, across;
+  analysis::ErosionHistory history;
 };
 
 // Throws IoError (file, fix) when a file the analysis needs is missing or malformed. failed_continuation:
 // read the partial series that a failed continuation left in failed_partial/ (the folder itself holds the
 // finished run it continued, given back; its FAILED.txt says why the continuation stopped).
-SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, std::ostream& log, bool failed_continuation = false);
+SinkholeAnalysis analyse_sinkhole_run(const std::string& run_dir, bool failed_continuation = false);
 
 }  // namespace suffosion::data

@@ -1,4 +1,4 @@
-#include "lab/lab_results.hpp"
+#include "data/lab/lab_results.hpp"
 
 #pragma GCC diagnostic ignored "-Wstringop-truncation"  // fast-cpp-csv-parser's strncpy, bounded by design
 #include <libfccp/csv.h>
@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::data {
 

@@ -1,4 +1,4 @@
-#include "store/results_store.hpp"
+#include "data/store/results_store.hpp"
 
 // fast-cpp-csv-parser copies file names with strncpy, which GCC 12 reports (in its inlined code, here) as a
 // possible truncation; the library bounds it by design.
@@ -16,8 +16,8 @@
 
 #include <toml++/toml.h>
 
-#include "analysis/groups.hpp"
-#include "core/error.hpp"
+#include "solver/analysis/groups.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::data {
 

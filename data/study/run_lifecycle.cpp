@@ -1,6 +1,6 @@
-#include "study/run_lifecycle.hpp"
+#include "data/study/run_lifecycle.hpp"
 
-#include "analysis/ensemble.hpp"
+#include "data/analysis/ensemble.hpp"
 
 namespace suffosion::data {
 

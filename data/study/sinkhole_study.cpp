@@ -1,4 +1,4 @@
-#include "study/sinkhole_study.hpp"
+#include "data/study/sinkhole_study.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -8,8 +8,8 @@
 #include <map>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "sim/sinkhole_model.hpp"
+#include "solver/core/error.hpp"
+#include "solver/sim/sinkhole_model.hpp"
 
 namespace suffosion::data {
 
@@ -97,11 +97,12 @@ sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeS
 // lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
 // continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
 // orifice the collapse drained, so the collapse before the failure shows there (docs/model/analysis.md).
-std::string partial_call(const std::string& dir, bool continuation) {
+std::string partial_call(const Study& study, const std::string& dir, bool continuation) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
   std::string call = "its partial series (not a result, not stored): ";
   try {
-    const SinkholeAnalysis a = analyse_sinkhole_run(dir, discarded, continuation);
+    const SinkholeAnalysis a = analyse_sinkhole_run(dir, continuation);
+    if (study.reports.analysis) study.reports.analysis(a, discarded);
     call += analysis::regime_name(a.regime.regime);
     call += " (" + report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
     if (a.regime.onset.found) {
@@ -171,7 +172,7 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
       note += report_number(r.simulated);
       note += " s: ";
       note += r.message.substr(0, r.message.find('\n'));
-      note += "; " + partial_call(dir, true);
+      note += "; " + partial_call(study, dir, true);
       study.log << "seed " << s.seed << ": the continuation failed; run " << last.id << " to "
                 << report_number(last.duration) << " s counts" << std::endl;
       id = last.id;
@@ -225,7 +226,8 @@ bool is_failed_continuation_of(const ResultsStore& store, const std::vector<RunR
 }
 
 SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const std::string& dir) {
-  SinkholeAnalysis a = analyse_sinkhole_run(dir, study.log);
+  SinkholeAnalysis a = analyse_sinkhole_run(dir);
+  if (study.reports.analysis) study.reports.analysis(a, study.log);
   if (a.partial) {
     study.log << "analysis of the partial series: " << a.folder << "/analysis.md (not stored: run " << id
               << " failed)\n";
@@ -297,7 +299,7 @@ EnsembleRuns run_ensemble_seeds(const Study& study, const scene::SinkholeScene& 
       return out;
     }
     if (r.status == "failed") {
-      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(dir, false));
+      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(study, dir, false));
       continue;
     }
     out.members.push_back(r.member);
@@ -387,9 +389,11 @@ MapRuns run_map_points(const Study& study, const std::vector<MapGridPoint>& poin
     m.summary = summarise_ensemble(runs.members);
     m.failed = runs.failed.size();
     out.failed += m.failed;
-    write_ensemble_report(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
+    if (study.reports.ensemble)
+      study.reports.ensemble(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
     out.done.push_back(std::move(m));
-    write_regime_map(root, p.scene.name, keys, out.done);  // after every point: a stopped map keeps the finished ones
+    // after every point: a stopped map keeps the finished ones
+    if (study.reports.map) study.reports.map(root, p.scene.name, keys, out.done);
   }
   return out;
 }

@@ -4,28 +4,44 @@
 // the regime maps over scene keys built from such runs. Notes go to `log` (flushed after each: a study
 // runs for hours, often into a log file); the reports are written by data/analysis.
 #include <cstdint>
+#include <functional>
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include "analysis/ensemble.hpp"
-#include "analysis/regime_map.hpp"
-#include "analysis/sinkhole_analysis.hpp"
-#include "scene/settings.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "sim/sinkhole_run.hpp"
-#include "store/results_store.hpp"
-#include "study/run_lifecycle.hpp"
+#include "data/analysis/ensemble.hpp"
+#include "data/analysis/regime_map.hpp"
+#include "data/analysis/sinkhole_analysis.hpp"
+#include "solver/scene/settings.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/sim/sinkhole_run.hpp"
+#include "data/store/results_store.hpp"
+#include "data/study/run_lifecycle.hpp"
 
 namespace suffosion::data {
+
+// The files a study writes beside its runs come from the reports layer above it (reports/study_reports.hpp):
+// the analysis of a run (into its folder), an ensemble's report (into its folder) and a map's (into its root,
+// after every point). Each may be empty: nothing is written.
+struct StudyReports {
+  std::function<void(const SinkholeAnalysis&, std::ostream& log)> analysis;
+  std::function<void(const std::string& dir, const std::string& scene_name, double cover_height,
+                     const std::vector<EnsembleMember>&, const EnsembleSummary&, const std::vector<std::string>& failed)>
+      ensemble;
+  std::function<void(const std::string& dir, const std::string& scene_name, const std::vector<std::string>& keys,
+                     const std::vector<MapPoint>&)>
+      map;
+};
 
 struct Study {
   ResultsStore& store;
   std::string code_version;  // stored with every run
   std::ostream& log;
+  StudyReports reports;
 };
 
-// The erosion analysis of a run folder, stored with the run; a failed run's partial series is read, not stored.
+// The erosion analysis of a run folder, reported and stored with the run; a failed run's partial series is
+// read and reported, not stored.
 SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const std::string& dir);
 
 // The store's last run in folder `dir` whose files the folder holds; nullptr when there is none. A failed

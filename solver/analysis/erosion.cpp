@@ -1,4 +1,4 @@
-#include "analysis/erosion.hpp"
+#include "solver/analysis/erosion.hpp"
 
 #include <algorithm>
 #include <cmath>

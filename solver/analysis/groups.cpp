@@ -1,10 +1,10 @@
-#include "analysis/groups.hpp"
+#include "solver/analysis/groups.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "units/cohesion_number.hpp"
+#include "solver/units/cohesion_number.hpp"
 
 namespace suffosion::analysis {
 

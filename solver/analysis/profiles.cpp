@@ -1,4 +1,4 @@
-#include "analysis/profiles.hpp"
+#include "solver/analysis/profiles.hpp"
 
 #include <algorithm>
 #include <cmath>

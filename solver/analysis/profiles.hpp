@@ -22,7 +22,7 @@
 
 #include <vector>
 
-#include "dem/grains.hpp"
+#include "solver/dem/grains.hpp"
 
 namespace suffosion::analysis {
 

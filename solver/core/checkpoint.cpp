@@ -1,11 +1,11 @@
-#include "core/checkpoint.hpp"
+#include "solver/core/checkpoint.hpp"
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion {
 

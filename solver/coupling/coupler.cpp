@@ -1,4 +1,4 @@
-#include "coupling/coupler.hpp"
+#include "solver/coupling/coupler.hpp"
 
 #include <omp.h>
 
@@ -8,8 +8,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
 
 namespace suffosion::coupling {
 

@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem/system.hpp"
-#include "lbm/lattice.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/lbm/lattice.hpp"
 
 namespace suffosion::coupling {
 

@@ -1,4 +1,4 @@
-#include "dem/neighbours.hpp"
+#include "solver/dem/neighbours.hpp"
 
 #include <omp.h>
 

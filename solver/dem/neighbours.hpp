@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "dem/grains.hpp"
+#include "solver/dem/grains.hpp"
 
 namespace suffosion::dem {
 

@@ -1,4 +1,4 @@
-#include "dem/stress.hpp"
+#include "solver/dem/stress.hpp"
 
 #include <cmath>
 

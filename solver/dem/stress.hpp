@@ -6,7 +6,7 @@
 #include <array>
 #include <vector>
 
-#include "dem/system.hpp"
+#include "solver/dem/system.hpp"
 
 namespace suffosion::dem {
 

@@ -1,4 +1,4 @@
-#include "dem/system.hpp"
+#include "solver/dem/system.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::dem {
 

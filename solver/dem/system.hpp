@@ -15,10 +15,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/checkpoint.hpp"
-#include "dem/contact_law.hpp"
-#include "dem/grains.hpp"
-#include "dem/neighbours.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/dem/contact_law.hpp"
+#include "solver/dem/grains.hpp"
+#include "solver/dem/neighbours.hpp"
 
 namespace suffosion::dem {
 

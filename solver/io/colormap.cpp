@@ -1,4 +1,4 @@
-#include "io/colormap.hpp"
+#include "solver/io/colormap.hpp"
 
 #include <cmath>
 

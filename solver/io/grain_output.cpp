@@ -1,11 +1,11 @@
-#include "io/grain_output.hpp"
+#include "solver/io/grain_output.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "io/png_writer.hpp"
-#include "io/vtk_writer.hpp"
+#include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
 
 namespace suffosion::io {
 

@@ -5,8 +5,8 @@
 // of the per-grain stress determinant.
 #include <string>
 
-#include "dem/stress.hpp"
-#include "dem/system.hpp"
+#include "solver/dem/stress.hpp"
+#include "solver/dem/system.hpp"
 
 namespace suffosion::io {
 

@@ -1,4 +1,4 @@
-#include "io/png_writer.hpp"
+#include "solver/io/png_writer.hpp"
 
 #include <png.h>
 
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::io {
 

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "io/colormap.hpp"
+#include "solver/io/colormap.hpp"
 
 namespace suffosion::io {
 

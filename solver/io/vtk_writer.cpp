@@ -1,4 +1,4 @@
-#include "io/vtk_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
 
 #include <cerrno>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::io {
 

@@ -1,4 +1,4 @@
-#include "lbm/lattice.hpp"
+#include "solver/lbm/lattice.hpp"
 
 #include <omp.h>
 
@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::lbm {
 

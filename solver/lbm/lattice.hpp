@@ -38,9 +38,9 @@
 #include <memory>
 #include <vector>
 
-#include "core/checkpoint.hpp"
-#include "lbm/body_loads.hpp"
-#include "lbm/trt.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/lbm/body_loads.hpp"
+#include "solver/lbm/trt.hpp"
 
 namespace suffosion::lbm {
 

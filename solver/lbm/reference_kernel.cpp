@@ -1,4 +1,4 @@
-#include "lbm/reference_kernel.hpp"
+#include "solver/lbm/reference_kernel.hpp"
 
 #include <cmath>
 

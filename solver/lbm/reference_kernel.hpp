@@ -5,7 +5,7 @@
 // and the Smagorinsky subgrid viscosity, written from the full sums over the nine populations.
 #include <vector>
 
-#include "lbm/lattice.hpp"
+#include "solver/lbm/lattice.hpp"
 
 namespace suffosion::lbm {
 

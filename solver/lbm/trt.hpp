@@ -14,7 +14,7 @@
 // Everything is in lattice units.
 #include <cmath>
 
-#include "lbm/d2q9.hpp"
+#include "solver/lbm/d2q9.hpp"
 
 namespace suffosion::lbm {
 

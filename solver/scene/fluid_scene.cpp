@@ -1,4 +1,4 @@
-#include "scene/fluid_scene.hpp"
+#include "solver/scene/fluid_scene.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <random>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "scene/toml_reader.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/toml_reader.hpp"
 
 namespace suffosion::scene {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "lbm/lattice.hpp"
-#include "scene/settings.hpp"
-#include "units/unit_system.hpp"
+#include "solver/lbm/lattice.hpp"
+#include "solver/scene/settings.hpp"
+#include "solver/units/unit_system.hpp"
 
 namespace suffosion::scene {
 

@@ -1,11 +1,11 @@
-#include "scene/packing.hpp"
+#include "solver/scene/packing.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
 
 namespace suffosion::scene {
 

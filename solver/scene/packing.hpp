@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "dem/system.hpp"
+#include "solver/dem/system.hpp"
 
 namespace suffosion::scene {
 

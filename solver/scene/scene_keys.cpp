@@ -1,4 +1,4 @@
-#include "scene/scene_keys.hpp"
+#include "solver/scene/scene_keys.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -10,8 +10,8 @@
 
 #include <toml++/toml.h>
 
-#include "core/error.hpp"
-#include "scene/toml_reader.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/toml_reader.hpp"
 
 namespace suffosion::scene {
 

@@ -1,15 +1,15 @@
-#include "scene/sinkhole_scene.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
 
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "dem/system.hpp"
-#include "scene/scene_keys.hpp"
-#include "scene/toml_reader.hpp"
-#include "units/cohesion_number.hpp"
+#include "solver/core/error.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/scene/scene_keys.hpp"
+#include "solver/scene/toml_reader.hpp"
+#include "solver/units/cohesion_number.hpp"
 
 namespace suffosion::scene {
 

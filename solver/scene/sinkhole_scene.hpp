@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
-#include "dem/contact_law.hpp"
-#include "scene/settings.hpp"
-#include "units/unit_system.hpp"
+#include "solver/dem/contact_law.hpp"
+#include "solver/scene/settings.hpp"
+#include "solver/units/unit_system.hpp"
 
 namespace suffosion::scene {
 

@@ -1,11 +1,11 @@
-#include "scene/toml_reader.hpp"
+#include "solver/scene/toml_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::scene {
 

@@ -10,7 +10,7 @@
 
 #include <toml++/toml.h>
 
-#include "scene/settings.hpp"
+#include "solver/scene/settings.hpp"
 
 namespace suffosion::scene {
 

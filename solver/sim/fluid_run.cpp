@@ -1,4 +1,4 @@
-#include "sim/fluid_run.hpp"
+#include "solver/sim/fluid_run.hpp"
 
 #include <unistd.h>
 
@@ -10,10 +10,10 @@
 #include <ostream>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "core/timer.hpp"
-#include "io/png_writer.hpp"
-#include "io/vtk_writer.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
 
 namespace suffosion::sim {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/fluid_scene.hpp"
+#include "solver/scene/fluid_scene.hpp"
 
 namespace suffosion::sim {
 

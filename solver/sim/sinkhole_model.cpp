@@ -1,10 +1,10 @@
-#include "sim/sinkhole_model.hpp"
+#include "solver/sim/sinkhole_model.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <ostream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::sim {
 

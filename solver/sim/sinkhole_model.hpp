@@ -10,13 +10,13 @@
 #include <memory>
 #include <string>
 
-#include "core/checkpoint.hpp"
-#include "coupling/coupler.hpp"
-#include "dem/system.hpp"
-#include "lbm/lattice.hpp"
-#include "scene/packing.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "units/unit_system.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/coupling/coupler.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/lbm/lattice.hpp"
+#include "solver/scene/packing.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/units/unit_system.hpp"
 
 namespace suffosion::sim {
 

@@ -1,4 +1,4 @@
-#include "sim/sinkhole_run.hpp"
+#include "solver/sim/sinkhole_run.hpp"
 
 #include <unistd.h>
 
@@ -13,16 +13,16 @@
 #include <ostream>
 #include <sstream>
 
-#include "analysis/profiles.hpp"
-#include "core/checkpoint.hpp"
-#include "core/concurrent.hpp"
-#include "core/error.hpp"
-#include "core/timer.hpp"
-#include "dem/stress.hpp"
-#include "io/grain_output.hpp"
-#include "io/png_writer.hpp"
-#include "io/vtk_writer.hpp"
-#include "sim/sinkhole_model.hpp"
+#include "solver/analysis/profiles.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/core/concurrent.hpp"
+#include "solver/core/error.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/dem/stress.hpp"
+#include "solver/io/grain_output.hpp"
+#include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
+#include "solver/sim/sinkhole_model.hpp"
 
 namespace suffosion::sim {
 

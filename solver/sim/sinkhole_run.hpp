@@ -10,9 +10,9 @@
 #include <memory>
 #include <string>
 
-#include "coupling/coupler.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "sim/sinkhole_model.hpp"
+#include "solver/coupling/coupler.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/sim/sinkhole_model.hpp"
 
 namespace suffosion::sim {
 

@@ -1,10 +1,10 @@
-#include "units/unit_system.hpp"
+#include "solver/units/unit_system.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::units {
 

@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "core/error.hpp"
+#include "solver/core/error.hpp"
 
 namespace suffosion::units {
 

@@ -1,10 +1,10 @@
-#include "verify/coupling_cases.hpp"
+#include "solver/verify/coupling_cases.hpp"
 
 #include <cmath>
 
-#include "core/timer.hpp"
-#include "coupling/coupler.hpp"
-#include "units/unit_system.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/coupling/coupler.hpp"
+#include "solver/units/unit_system.hpp"
 
 namespace suffosion::verify {
 

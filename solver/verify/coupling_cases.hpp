@@ -1,6 +1,6 @@
 #pragma once
 // Validation cases of the LBM-DEM coupling, shared by the tests and `suffosion verify coupling`.
-#include "verify/lbm_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
 
 namespace suffosion::verify {
 

@@ -1,11 +1,11 @@
-#include "verify/dem_cases.hpp"
+#include "solver/verify/dem_cases.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 
-#include "core/timer.hpp"
-#include "dem/system.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/dem/system.hpp"
 
 namespace suffosion::verify {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Validation cases of the discrete elements. Tests assert on them; `suffosion verify dem` prints
 // them as error-against-time-step tables. SI units.
-#include "verify/lbm_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
 
 namespace suffosion::verify {
 

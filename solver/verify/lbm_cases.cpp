@@ -1,9 +1,9 @@
-#include "verify/lbm_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
 
 #include <cmath>
 
-#include "core/timer.hpp"
-#include "lbm/lattice.hpp"
+#include "solver/core/timer.hpp"
+#include "solver/lbm/lattice.hpp"
 
 namespace suffosion::verify {
 

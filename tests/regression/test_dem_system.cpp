@@ -8,10 +8,10 @@
 #include <random>
 #include <tuple>
 
-#include "core/error.hpp"
-#include "dem/neighbours.hpp"
-#include "dem/system.hpp"
-#include "scene/packing.hpp"
+#include "solver/core/error.hpp"
+#include "solver/dem/neighbours.hpp"
+#include "solver/dem/system.hpp"
+#include "solver/scene/packing.hpp"
 
 using namespace suffosion;
 using namespace suffosion::dem;

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "core/error.hpp"
-#include "lbm/lattice.hpp"
-#include "scene/fluid_scene.hpp"
-#include "sim/fluid_run.hpp"
-#include "units/unit_system.hpp"
+#include "solver/core/error.hpp"
+#include "solver/lbm/lattice.hpp"
+#include "solver/scene/fluid_scene.hpp"
+#include "solver/sim/fluid_run.hpp"
+#include "solver/units/unit_system.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

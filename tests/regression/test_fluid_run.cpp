@@ -5,8 +5,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "scene/fluid_scene.hpp"
-#include "sim/fluid_run.hpp"
+#include "solver/scene/fluid_scene.hpp"
+#include "solver/sim/fluid_run.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

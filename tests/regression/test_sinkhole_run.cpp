@@ -9,11 +9,12 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/sinkhole_analysis.hpp"
-#include "core/checkpoint.hpp"
-#include "scene/sinkhole_scene.hpp"
-#include "sim/sinkhole_model.hpp"
-#include "sim/sinkhole_run.hpp"
+#include "data/analysis/sinkhole_analysis.hpp"
+#include "reports/sinkhole_report.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/sim/sinkhole_model.hpp"
+#include "solver/sim/sinkhole_run.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;
@@ -364,7 +365,8 @@ TEST_CASE("a failed run's partial series is read as such and not taken for its r
   REQUIRE_FALSE(fs::exists(out / "timeseries.csv"));
   REQUIRE(fs::exists(out / "failed_partial" / "timeseries.csv"));
   std::ostringstream log;
-  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(out.string(), log);
+  const data::SinkholeAnalysis a = data::analyse_sinkhole_run(out.string());
+  reports::write_sinkhole_report(a, log);
   CHECK(a.partial);
   CHECK(fs::equivalent(a.folder, out / "failed_partial"));
   CHECK_THAT(a.failure, Catch::Contains("step") && Catch::Contains("|u|"));
@@ -380,7 +382,7 @@ TEST_CASE("a failed run's partial series is read as such and not taken for its r
   CHECK_FALSE(fs::exists(out / "analysis.csv"));
   // A failed run with no series at all: a clear refusal.
   fs::remove(out / "failed_partial" / "timeseries.csv");
-  CHECK_THROWS_WITH(data::analyse_sinkhole_run(out.string(), log),
+  CHECK_THROWS_WITH(data::analyse_sinkhole_run(out.string()),
                     Catch::Contains("nothing to analyse") && Catch::Contains("run it again"));
 }
 
@@ -498,7 +500,8 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   REQUIRE(r.status == "finished");
   CHECK(r.grains_final == r.grains_initial);
   CHECK(std::abs(r.surface_final - r.surface_initial) < 1e-4);
-  const auto a = data::analyse_sinkhole_run(low.string(), log);
+  const auto a = data::analyse_sinkhole_run(low.string());
+  reports::write_sinkhole_report(a, log);
   INFO(a.regime.evidence);
   CHECK(a.regime.regime == analysis::Regime::stable_cavity);
   CHECK_FALSE(a.regime.onset.found);
@@ -515,7 +518,8 @@ TEST_CASE("the small scene's regimes: a cover of Coh 30 leaves a stable cavity a
   s.duration = 0.3;
   const fs::path high = fs::temp_directory_path() / "suffosion_test_regime_high";
   REQUIRE(run(s, high.filename().string()).status == "finished");
-  const auto b = data::analyse_sinkhole_run(high.string(), log);
+  const auto b = data::analyse_sinkhole_run(high.string());
+  reports::write_sinkhole_report(b, log);
   INFO(b.regime.evidence);
   CHECK(b.regime.regime == analysis::Regime::subsidence);
   CHECK(b.regime.onset.found);

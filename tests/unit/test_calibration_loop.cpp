@@ -2,8 +2,8 @@
 // friction) that match, and an evaluation that fails is marked infeasible without stopping the loop.
 #include <catch2/catch.hpp>
 
-#include "calibrate.hpp"
-#include "core/error.hpp"
+#include "calibration/calibrate.hpp"
+#include "solver/core/error.hpp"
 
 using namespace suffosion;
 

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "coupling/coupler.hpp"
+#include "solver/coupling/coupler.hpp"
 
 using namespace suffosion;
 

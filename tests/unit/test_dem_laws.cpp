@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/error.hpp"
-#include "dem/system.hpp"
+#include "solver/core/error.hpp"
+#include "solver/dem/system.hpp"
 
 using namespace suffosion::dem;
 

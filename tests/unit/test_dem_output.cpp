@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "dem/stress.hpp"
-#include "io/grain_output.hpp"
-#include "support/vtk_readback.hpp"
+#include "solver/dem/stress.hpp"
+#include "solver/io/grain_output.hpp"
+#include "tests/support/vtk_readback.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

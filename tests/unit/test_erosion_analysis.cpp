@@ -8,11 +8,12 @@
 #include <fstream>
 #include <random>
 
-#include "analysis/ensemble.hpp"
-#include "analysis/erosion.hpp"
-#include "analysis/profiles.hpp"
-#include "analysis/regime_map.hpp"
-#include "analysis/sinkhole_analysis.hpp"
+#include "data/analysis/ensemble.hpp"
+#include "solver/analysis/erosion.hpp"
+#include "solver/analysis/profiles.hpp"
+#include "data/analysis/regime_map.hpp"
+#include "data/analysis/sinkhole_analysis.hpp"
+#include "reports/ensemble_report.hpp"
 
 using namespace suffosion;
 using namespace suffosion::analysis;
@@ -637,7 +638,7 @@ TEST_CASE("a regime map writes a row per point with its runs per regime and its 
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "suffosion_test_regime_map";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  data::write_regime_map(dir.string(), "paper_dropout", {"fluid.inlet_pressure", "sample.cohesion_number"}, points);
+  reports::write_regime_map(dir.string(), "paper_dropout", {"fluid.inlet_pressure", "sample.cohesion_number"}, points);
   std::ifstream in(dir / "map.csv");
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);

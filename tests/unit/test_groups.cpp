@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "analysis/groups.hpp"
+#include "solver/analysis/groups.hpp"
 
 using namespace suffosion::analysis;
 

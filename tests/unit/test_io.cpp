@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
-#include "io/png_writer.hpp"
-#include "io/vtk_writer.hpp"
-#include "support/vtk_readback.hpp"
+#include "solver/core/error.hpp"
+#include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
+#include "tests/support/vtk_readback.hpp"
 
 using namespace suffosion::io;
 namespace fs = std::filesystem;

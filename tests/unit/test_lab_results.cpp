@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/error.hpp"
-#include "lab/lab_results.hpp"
+#include "solver/core/error.hpp"
+#include "data/lab/lab_results.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

@@ -6,10 +6,10 @@
 #include <memory>
 #include <random>
 
-#include "core/checkpoint.hpp"
-#include "core/error.hpp"
-#include "lbm/lattice.hpp"
-#include "lbm/reference_kernel.hpp"
+#include "solver/core/checkpoint.hpp"
+#include "solver/core/error.hpp"
+#include "solver/lbm/lattice.hpp"
+#include "solver/lbm/reference_kernel.hpp"
 
 using namespace suffosion::lbm;
 

@@ -3,9 +3,11 @@
 
 #include <cmath>
 
-#include "io/plot.hpp"
+#include "reports/plot.hpp"
 
-using namespace suffosion::io;
+using namespace suffosion::reports;
+using suffosion::io::Rgb;
+using suffosion::io::RgbImage;
 
 namespace {
 int dark_pixels(const RgbImage& im, int x0, int y0, int x1, int y1) {

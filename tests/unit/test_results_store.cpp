@@ -12,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "core/error.hpp"
-#include "analysis/groups.hpp"
-#include "store/results_store.hpp"
+#include "solver/core/error.hpp"
+#include "solver/analysis/groups.hpp"
+#include "data/store/results_store.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "study/run_lifecycle.hpp"
+#include "data/study/run_lifecycle.hpp"
 
 using namespace suffosion::data;
 

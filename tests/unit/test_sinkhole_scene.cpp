@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/error.hpp"
-#include "scene/sinkhole_scene.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
 
 using namespace suffosion::scene;
 

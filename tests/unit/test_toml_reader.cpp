@@ -1,8 +1,8 @@
 // Scene reading: every bad input gets the key, the line and the fix.
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
-#include "scene/fluid_scene.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/fluid_scene.hpp"
 
 using suffosion::SceneError;
 using namespace suffosion::scene;

@@ -1,8 +1,8 @@
 // Unit system: the paper's lattice numbers (physics.md section 2) and the refusals.
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
-#include "units/unit_system.hpp"
+#include "solver/core/error.hpp"
+#include "solver/units/unit_system.hpp"
 
 using suffosion::UnitsError;
 using namespace suffosion::units;

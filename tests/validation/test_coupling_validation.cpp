@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "coupling/coupler.hpp"
-#include "verify/coupling_cases.hpp"
-#include "verify/lbm_cases.hpp"
+#include "solver/coupling/coupler.hpp"
+#include "solver/verify/coupling_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
 
 using namespace suffosion;
 

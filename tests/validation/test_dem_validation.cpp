@@ -2,9 +2,9 @@
 // and its tolerance.
 #include <catch2/catch.hpp>
 
-#include "core/error.hpp"
-#include "scene/packing.hpp"
-#include "verify/dem_cases.hpp"
+#include "solver/core/error.hpp"
+#include "solver/scene/packing.hpp"
+#include "solver/verify/dem_cases.hpp"
 
 using namespace suffosion::verify;
 

@@ -2,7 +2,7 @@
 // reference and its tolerance; [long] cases run on demand (ctest -L long).
 #include <catch2/catch.hpp>
 
-#include "verify/lbm_cases.hpp"
+#include "solver/verify/lbm_cases.hpp"
 
 using namespace suffosion::verify;
 

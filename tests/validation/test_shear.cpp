@@ -3,9 +3,9 @@
 // strength of a virtual lab back from shear peaks alone.
 #include <catch2/catch.hpp>
 
-#include "calibrate.hpp"
-#include "lab/lab_results.hpp"
-#include "shear_test.hpp"
+#include "calibration/calibrate.hpp"
+#include "data/lab/lab_results.hpp"
+#include "calibration/shear_test.hpp"
 
 using namespace suffosion;
 

@@ -1,4 +1,4 @@
-#include "io/plot.hpp"
+#include "reports/plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <cstdio>
 
-namespace suffosion::io {
+namespace suffosion::reports {
 
 namespace {
 
@@ -51,15 +51,15 @@ const Glyph* find_glyph(char c) {
   return nullptr;  // a space, or a sign the font lacks: left blank
 }
 
-constexpr Rgb black{0, 0, 0};
+constexpr io::Rgb black{0, 0, 0};
 
-void fill(RgbImage& im, int x0, int y0, int x1, int y1, Rgb c) {
+void fill(io::RgbImage& im, int x0, int y0, int x1, int y1, io::Rgb c) {
   for (int y = std::max(0, y0); y < std::min(im.height, y1); ++y)
     for (int x = std::max(0, x0); x < std::min(im.width, x1); ++x) im.set(x, y, c);
 }
 
 // Bresenham's line, `thick` pixels wide.
-void draw_line(RgbImage& im, int x0, int y0, int x1, int y1, Rgb c, int thick = 1) {
+void draw_line(io::RgbImage& im, int x0, int y0, int x1, int y1, io::Rgb c, int thick = 1) {
   const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0), sx = x0 < x1 ? 1 : -1, sy = y0 < y1 ? 1 : -1;
   int err = dx + dy;
   for (;;) {
@@ -88,7 +88,7 @@ std::string tick_label(double v, double step) {
 
 int text_width(const std::string& text, int scale) { return int(text.size()) * 6 * scale; }
 
-void draw_text(RgbImage& im, int x, int y, const std::string& text, Rgb c, int scale, bool vertical) {
+void draw_text(io::RgbImage& im, int x, int y, const std::string& text, io::Rgb c, int scale, bool vertical) {
   for (std::size_t n = 0; n < text.size(); ++n) {
     const Glyph* g = find_glyph(text[n]);
     if (!g) continue;
@@ -119,8 +119,8 @@ std::vector<double> nice_ticks(double min, double max, int target) {
   return ticks;
 }
 
-Rgb series_colour(int k) {
-  static constexpr Rgb palette[] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115},  {204, 121, 167},
+io::Rgb series_colour(int k) {
+  static constexpr io::Rgb palette[] = {{0, 114, 178},  {213, 94, 0},   {0, 158, 115},  {204, 121, 167},
                                     {230, 159, 0},  {86, 180, 233}, {0, 0, 0},      {240, 228, 66}};
   return palette[std::size_t(k) % 8];
 }
@@ -146,15 +146,15 @@ void Plot::heatmap(const std::vector<double>& values, int nx, int ny, double vmi
       const int i = std::min(nx - 1, (x - left_) * nx / (right_ - left_));
       const int j = std::min(ny - 1, (bottom_ - 1 - y) * ny / (bottom_ - top_));
       const double v = values[std::size_t(j) * std::size_t(nx) + std::size_t(i)];
-      if (std::isfinite(v)) image_.set(x, y, viridis((v - bar_min_) / (bar_max_ - bar_min_)));
+      if (std::isfinite(v)) image_.set(x, y, io::viridis((v - bar_min_) / (bar_max_ - bar_min_)));
     }
 }
 
-void Plot::add_legend(const std::string& text, Rgb colour) {
+void Plot::add_legend(const std::string& text, io::Rgb colour) {
   if (!text.empty()) legend_.push_back({text, colour});
 }
 
-void Plot::line(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend) {
+void Plot::line(const std::vector<double>& x, const std::vector<double>& y, io::Rgb colour, const std::string& legend) {
   for (std::size_t k = 1; k < std::min(x.size(), y.size()); ++k) {
     if (!std::isfinite(y[k - 1]) || !std::isfinite(y[k])) continue;
     draw_line(image_, std::clamp(px(x[k - 1]), left_, right_), std::clamp(py(y[k - 1]), top_, bottom_),
@@ -163,7 +163,7 @@ void Plot::line(const std::vector<double>& x, const std::vector<double>& y, Rgb 
   add_legend(legend, colour);
 }
 
-void Plot::points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend,
+void Plot::points(const std::vector<double>& x, const std::vector<double>& y, io::Rgb colour, const std::string& legend,
                   int half) {
   for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k) {
     if (!std::isfinite(y[k])) continue;
@@ -174,21 +174,21 @@ void Plot::points(const std::vector<double>& x, const std::vector<double>& y, Rg
   add_legend(legend, colour);
 }
 
-void Plot::vertical_marker(double x, Rgb colour, const std::string& legend) {
+void Plot::vertical_marker(double x, io::Rgb colour, const std::string& legend) {
   const int c = px(x);
   if (c >= left_ && c <= right_)
     for (int y = top_; y < bottom_; y += 8) draw_line(image_, c, y, c, std::min(bottom_, y + 4), colour, 2);
   add_legend(legend, colour);
 }
 
-void Plot::horizontal_marker(double y, Rgb colour, const std::string& legend) {
+void Plot::horizontal_marker(double y, io::Rgb colour, const std::string& legend) {
   const int r = py(y);
   if (r >= top_ && r <= bottom_)
     for (int x = left_; x < right_; x += 8) draw_line(image_, x, r, std::min(right_, x + 4), r, colour, 2);
   add_legend(legend, colour);
 }
 
-RgbImage Plot::finish() {
+io::RgbImage Plot::finish() {
   // frame, ticks, grid-free
   draw_line(image_, left_, top_, right_, top_, black);
   draw_line(image_, left_, bottom_, right_, bottom_, black);
@@ -214,7 +214,7 @@ RgbImage Plot::finish() {
   if (colour_bar_) {
     const int bx0 = right_ + 20, bx1 = bx0 + 20;
     for (int y = top_; y < bottom_; ++y)
-      fill(image_, bx0, y, bx1, y + 1, viridis(double(bottom_ - 1 - y) / double(bottom_ - top_ - 1)));
+      fill(image_, bx0, y, bx1, y + 1, io::viridis(double(bottom_ - 1 - y) / double(bottom_ - top_ - 1)));
     draw_line(image_, bx0, top_, bx1, top_, black);
     draw_line(image_, bx0, bottom_, bx1, bottom_, black);
     draw_line(image_, bx0, top_, bx0, bottom_, black);
@@ -233,7 +233,7 @@ RgbImage Plot::finish() {
     int w = 0;
     for (const auto& e : legend_) w = std::max(w, text_width(e.text));
     const int x0 = right_ - w - 40, y0 = top_ + 8;
-    fill(image_, x0 - 6, y0 - 6, right_ - 6, y0 + 20 * int(legend_.size()), Rgb{245, 245, 245});
+    fill(image_, x0 - 6, y0 - 6, right_ - 6, y0 + 20 * int(legend_.size()), io::Rgb{245, 245, 245});
     for (std::size_t k = 0; k < legend_.size(); ++k) {
       const int y = y0 + 20 * int(k);
       fill(image_, x0, y + 5, x0 + 20, y + 9, legend_[k].colour);
@@ -243,4 +243,4 @@ RgbImage Plot::finish() {
   return image_;
 }
 
-}  // namespace suffosion::io
+}  // namespace suffosion::reports

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "io/png_writer.hpp"
+#include "solver/io/png_writer.hpp"
 
-namespace suffosion::io {
+namespace suffosion::reports {
 
 struct Axis {
   double min = 0.0, max = 1.0;
@@ -41,28 +41,28 @@ class Plot {
   // vmin and vmax; NaN cells stay white. Adds a colour bar labelled `bar_label`.
   void heatmap(const std::vector<double>& values, int nx, int ny, double vmin, double vmax,
                const std::string& bar_label);
-  void line(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "");
+  void line(const std::vector<double>& x, const std::vector<double>& y, io::Rgb colour, const std::string& legend = "");
   // Square markers 2 half + 1 pixels wide.
-  void points(const std::vector<double>& x, const std::vector<double>& y, Rgb colour, const std::string& legend = "",
+  void points(const std::vector<double>& x, const std::vector<double>& y, io::Rgb colour, const std::string& legend = "",
               int half = 3);
-  void vertical_marker(double x, Rgb colour, const std::string& legend = "");
-  void horizontal_marker(double y, Rgb colour, const std::string& legend = "");
+  void vertical_marker(double x, io::Rgb colour, const std::string& legend = "");
+  void horizontal_marker(double y, io::Rgb colour, const std::string& legend = "");
 
   // Draws the axes, ticks, labels, legend and title over what was plotted, and returns the picture.
-  RgbImage finish();
+  io::RgbImage finish();
 
  private:
   int px(double x) const;  // pixel column of abscissa x
   int py(double y) const;  // pixel row of ordinate y
-  void add_legend(const std::string& text, Rgb colour);
+  void add_legend(const std::string& text, io::Rgb colour);
 
-  RgbImage image_;
+  io::RgbImage image_;
   Axis x_, y_;
   std::string title_;
   int left_, right_, top_, bottom_;  // the plotting frame, in pixels
   struct Entry {
     std::string text;
-    Rgb colour;
+    io::Rgb colour;
   };
   std::vector<Entry> legend_;
   bool colour_bar_ = false;
@@ -72,10 +72,10 @@ class Plot {
 
 // Draws `text` with its top-left corner at (x, y), `scale` pixels per font pixel; vertical text runs
 // upwards from (x, y) (its bottom-left corner).
-void draw_text(RgbImage& image, int x, int y, const std::string& text, Rgb colour, int scale = 2, bool vertical = false);
+void draw_text(io::RgbImage& image, int x, int y, const std::string& text, io::Rgb colour, int scale = 2, bool vertical = false);
 int text_width(const std::string& text, int scale = 2);
 
 // Distinct line colours (Okabe & Ito 2008, colour-blind safe).
-Rgb series_colour(int k);
+io::Rgb series_colour(int k);
 
-}  // namespace suffosion::io
+}  // namespace suffosion::reports

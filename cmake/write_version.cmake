@@ -1,0 +1,17 @@
+# Run by the suffosion_version_header target (cmake/version.cmake): SOURCE_DIR, PROJECT_VERSION, OUT.
+set(version "${PROJECT_VERSION}")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${SOURCE_DIR}/.git")
+  execute_process(COMMAND "${GIT_EXECUTABLE}" describe --always --dirty --tags WORKING_DIRECTORY "${SOURCE_DIR}"
+                  OUTPUT_VARIABLE described OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(described)
+    set(version "${PROJECT_VERSION}+${described}")
+  endif()
+endif()
+set(text "#pragma once\n// Written by cmake/write_version.cmake at every build.\n#define SUFFOSION_VERSION \"${version}\"\n")
+if(EXISTS "${OUT}")
+  file(READ "${OUT}" old)
+endif()
+if(NOT old STREQUAL text)
+  file(WRITE "${OUT}" "${text}")
+endif()

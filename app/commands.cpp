@@ -98,14 +98,13 @@ std::string default_store(const std::string& out_dir) {
 namespace {
 
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
-                 const std::string& store_path, bool resume, const scene::Settings& settings) {
+                 const std::string& store_path, data::RunRequest request, const scene::Settings& settings) {
   const scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
   const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
-  const data::SinkholeRun run =
-      data::run_sinkhole(study, s, dir, resume ? data::RunRequest::resume : data::RunRequest::run);
+  const data::SinkholeRun run = data::run_sinkhole(study, s, dir, request);
   const sim::SinkholeRunResult& r = run.result;
   if (r.status == "failed") {
     std::cerr << "error: " << r.message << "\n";
@@ -113,6 +112,12 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
   }
   std::printf("%s: %.4g s simulated in %.3g s wall (%lld steps)\n", r.status.c_str(), r.simulated, r.wall_s,
               (long long)r.steps);
+  if (r.status == "interrupted") {  // a partial series is not the run's result: nothing is analysed or stored
+    std::printf("stored as interrupted at %.4g s of %.4g s, with no regime; its checkpoint is in %s: `suffosion run %s "
+                "--out %s --resume` goes on\n",
+                r.simulated, s.duration, dir.c_str(), scene_path.c_str(), dir.c_str());
+    return 5;
+  }
   data::analyse_and_store(study, run.id, dir);
   std::printf("eroded %.4g kg/m (%zu of %zu grains), %zu of %zu bonds broken\n", r.eroded_mass,
               r.grains_initial - r.grains_final, r.grains_initial, r.bonds_broken, r.bonds_initial);
@@ -219,10 +224,13 @@ int run_map(const MapOptions& o) {
 }
 
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
-              const scene::Settings& settings) {
+              bool force, const scene::Settings& settings) {
   const std::string text = read_scene_text(scene_path);
   const std::string kind = scene::scene_kind(text, scene_path, settings);
-  if (kind == "sinkhole") return run_sinkhole(scene_path, text, out_dir, store_path, resume, settings);
+  if (kind == "sinkhole")
+    return run_sinkhole(scene_path, text, out_dir, store_path,
+                        resume ? data::RunRequest::resume : force ? data::RunRequest::replace : data::RunRequest::run,
+                        settings);
   if (resume)
     throw SceneError("--resume", kind + " scenes run in one piece and keep no checkpoints", "run the scene without --resume");
   if (kind == "traction" || kind == "shear") return run_lab_test(scene_path, text, out_dir, store_path, settings);

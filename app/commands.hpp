@@ -11,9 +11,10 @@ namespace suffosion::app {
 // The store of every subcommand: --store FILE, else $SUFFOSION_STORE, else suffosion.sqlite beside the output
 // folder (out/suffosion.sqlite for the default folders out/<name>).
 int run_demo(const std::string& out_dir, const std::string& store_path = {});
-// settings: `--set table.key=value` over the scene file (scene/settings.hpp).
+// settings: `--set table.key=value` over the scene file (scene/settings.hpp). A sinkhole run into a folder
+// that holds a finished run is refused unless `force` (data::decide_run).
 int run_scene(const std::string& scene_path, const std::string& out_dir, const std::string& store_path, bool resume,
-              const scene::Settings& settings = {});
+              bool force = false, const scene::Settings& settings = {});
 // The store a reading subcommand opens: `store_path`, else $SUFFOSION_STORE, else out/suffosion.sqlite; a
 // SceneError that lists the stores under the current folder when there is none there.
 std::string store_to_read(const std::string& store_path);

@@ -29,6 +29,11 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", resume,
                 "Continue the sinkhole run in the output folder: an interrupted one from its checkpoint, a finished "
                 "one to a longer run.duration from its final state (a new run in the store)");
+  bool force = false;
+  run->add_flag("--force", force,
+                "Replace the finished sinkhole run the output folder holds (its row stays in the store; its files "
+                "are overwritten)")
+      ->excludes("--resume");
   std::vector<std::string> settings;
   run->add_option("--set", settings,
                   "table.key=value over the scene file, e.g. --set sample.cohesion_number=45 (repeatable; checked like "
@@ -137,7 +142,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
-    if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, settings);
+    if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, force, settings);
     if (*runs) return suffosion::app::list_runs(runs_store);
     if (*export_cmd) return suffosion::app::export_runs(export_store, export_file, export_kappa, export_kappa_run);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);

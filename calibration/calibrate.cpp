@@ -228,6 +228,14 @@ CalibrationResult calibrate(const std::vector<data::LabResult>& lab, const Calib
     } catch (const nlopt::roundoff_limited&) {  // converged as far as the objective's round-off allows
     }
   }
+  // No feasible evaluation: there is no fit, and no peaks to read one from.
+  if (std::none_of(p.evaluations.begin(), p.evaluations.end(), [](const Evaluation& e) { return e.feasible; })) {
+    const std::string note = p.evaluations.empty() ? std::string("no evaluation ran") : p.evaluations.back().note;
+    throw SceneError("calibration", "every one of the " + std::to_string(p.evaluations.size()) +
+                                        " simulated evaluations was infeasible (the last: " + note + ")",
+                     "check the lab file's sample size (a sample must hold many grains and fit in memory) and the "
+                     "bounds of C; `suffosion run` on a traction scene of that size shows why it fails");
+  }
   // The best evaluation seen (the optimiser's own point is one of them).
   const Evaluation best = *std::min_element(p.evaluations.begin(), p.evaluations.end(),
                                             [](const Evaluation& a, const Evaluation& b) { return a.objective < b.objective; });

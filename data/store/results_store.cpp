@@ -33,7 +33,7 @@ std::string now_utc() {
 // A prepared statement that finalises itself.
 class Statement {
  public:
-  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db) {
+  Statement(sqlite3* db, const std::string& sql, const std::string& path) : db_(db), path_(path) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &s_, nullptr) != SQLITE_OK)
       throw IoError(path, std::string("results store: ") + sqlite3_errmsg(db), "check the file is a suffosion store");
   }
@@ -50,7 +50,13 @@ class Statement {
     sqlite3_bind_double(s_, i, v);
     return *this;
   }
-  int step() { return sqlite3_step(s_); }
+  // SQLITE_ROW or SQLITE_DONE; any other outcome throws: a read error is never taken for the end of the rows.
+  int step() {
+    const int rc = sqlite3_step(s_);
+    if (rc == SQLITE_ROW || rc == SQLITE_DONE) return rc;
+    throw IoError(path_, std::string("results store: ") + sqlite3_errmsg(db_) + " (SQLite code " + std::to_string(rc) + ")",
+                  step_fix(rc));
+  }
   void reset() {
     sqlite3_reset(s_);
     sqlite3_clear_bindings(s_);
@@ -63,7 +69,18 @@ class Statement {
   double column_real(int i) const { return sqlite3_column_double(s_, i); }
 
  private:
+  static std::string step_fix(int rc) {
+    switch (rc & 0xff) {
+      case SQLITE_FULL: return "free disk space";
+      case SQLITE_BUSY: case SQLITE_LOCKED: return "another program holds the store: wait for it, or give another --store";
+      case SQLITE_READONLY: return "the store is read-only: make it writable, or give another --store";
+      case SQLITE_CORRUPT: case SQLITE_NOTADB:
+        return "the store is damaged (sqlite3 FILE 'PRAGMA integrity_check' says where): restore it from a copy";
+      default: return "check the file is a suffosion store on a local disk";
+    }
+  }
   sqlite3* db_;
+  std::string path_;
   sqlite3_stmt* s_ = nullptr;
 };
 

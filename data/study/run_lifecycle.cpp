@@ -32,6 +32,12 @@ RunDecision decide_run(const FolderRun& last, RunRequest request, double asked_d
   const bool stopped = last.status == "interrupted" || last.status == "running";
   switch (request) {
     case RunRequest::run:
+      if (last.exists && last.status == "finished")
+        return refuse(folder + " holds run " + std::to_string(last.id) +
+                          ", finished: a new run there would overwrite its series, frames and final state",
+                      "give another --out; or continue it (--resume --set run.duration=...); or replace it (--force)");
+      return {RunAction::begin, {}, {}};
+    case RunRequest::replace:
       return {RunAction::begin, {}, {}};
     case RunRequest::resume: {
       if (!last.exists)

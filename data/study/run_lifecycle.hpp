@@ -24,7 +24,8 @@ struct FolderRun {
 };
 
 enum class RunRequest {
-  run,     // `suffosion run`: a new run
+  run,     // `suffosion run`: a new run, refused over a finished one
+  replace, // `suffosion run --force`: a new run, over a finished one too
   resume,  // `suffosion run --resume`: the folder's run goes on
   sweep    // a seed of an ensemble or a map: go on where the sweep stopped
 };

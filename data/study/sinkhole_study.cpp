@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "data/study/folder_lock.hpp"
 #include "solver/core/error.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 
@@ -133,6 +134,8 @@ struct Seeded {
 };
 Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
   ResultsStore& store = study.store;
+  fs::create_directories(dir);
+  const FolderLock lock(dir);  // before the decision: two studies in one folder would both begin
   const FolderRun last = folder_run(store, s, dir);
   const RunDecision decision = decide_run(last, RunRequest::sweep, s.duration, dir);
   if (decision.action == RunAction::refuse) throw SceneError(dir, decision.problem, decision.fix);
@@ -258,6 +261,8 @@ FolderRun folder_run(const ResultsStore& store, const scene::SinkholeScene& s, c
 }
 
 SinkholeRun run_sinkhole(const Study& study, const scene::SinkholeScene& s, const std::string& dir, RunRequest request) {
+  fs::create_directories(dir);
+  const FolderLock lock(dir);  // before the decision: two runs in one folder would both begin
   const FolderRun last = folder_run(study.store, s, dir);
   const RunDecision decision = decide_run(last, request, s.duration, dir);
   if (decision.action == RunAction::refuse)

@@ -1,6 +1,7 @@
 #include "solver/scene/toml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -140,7 +141,11 @@ std::array<double, 2> TableReader::pair(const std::string& key, std::array<doubl
   if (!arr || arr->size() != 2 || !(*arr)[0].is_number() || !(*arr)[1].is_number())
     throw SceneError(where(source_, *node, key_path(key)), "expected a pair of numbers [x, y]",
                      "write " + key + " = [" + show(fallback[0]) + ", " + show(fallback[1]) + "]");
-  return {*(*arr)[0].value<double>(), *(*arr)[1].value<double>()};
+  const std::array<double, 2> v{*(*arr)[0].value<double>(), *(*arr)[1].value<double>()};
+  if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+    throw SceneError(where(source_, *node, key_path(key)), "[" + show(v[0]) + ", " + show(v[1]) + "] is not a pair of finite numbers",
+                     "write finite numbers (no nan or inf), e.g. " + key + " = [" + show(fallback[0]) + ", " + show(fallback[1]) + "]");
+  return v;
 }
 
 std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key) {
@@ -156,7 +161,11 @@ std::vector<std::array<double, 2>> TableReader::pairs(const std::string& key) {
     if (!p || p->size() != 2 || !(*p)[0].is_number() || !(*p)[1].is_number())
       throw SceneError(where(source_, item, key_path(key)), "expected a pair of numbers [x, y]",
                        "write each entry as [x, y] in metres");
-    out.push_back({*(*p)[0].value<double>(), *(*p)[1].value<double>()});
+    const std::array<double, 2> v{*(*p)[0].value<double>(), *(*p)[1].value<double>()};
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]))
+      throw SceneError(where(source_, item, key_path(key)), "[" + show(v[0]) + ", " + show(v[1]) + "] is not a pair of finite numbers",
+                       "write each entry as [x, y] in metres, finite numbers (no nan or inf)");
+    out.push_back(v);
   }
   return out;
 }
@@ -278,9 +287,50 @@ void apply_setting(toml::table& root, const std::string& setting) {
 }
 }  // namespace
 
+namespace {
+
+// The deepest nesting a scene may have: tables, dotted keys, arrays and inline tables together. Scene files
+// need three levels; the TOML parser recurses once per level, so a text nested 50 000 deep would overflow
+// its stack. Checked on the text before it is parsed: brackets and dots outside strings and comments.
+constexpr int max_nesting = 64;
+
+void check_nesting(const std::string& text, const std::string& source_name) {
+  int depth = 0, dots = 0, line = 1;
+  for (std::size_t k = 0; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '\n') {
+      ++line, dots = 0;
+    } else if (c == '#') {  // a comment, to the end of the line
+      while (k + 1 < text.size() && text[k + 1] != '\n') ++k;
+    } else if (c == '"' || c == '\'') {  // a string: one line, or multi-line between triple quotes
+      const bool triple = text.compare(k, 3, std::string(3, c)) == 0;
+      const std::string close = triple ? std::string(3, c) : std::string(1, c);
+      std::size_t end = k + close.size();
+      while (end < text.size() && text.compare(end, close.size(), close) != 0 && (triple || text[end] != '\n'))
+        end += (c == '"' && text[end] == '\\') ? 2 : 1;
+      for (std::size_t j = k; j < end && j < text.size(); ++j) line += text[j] == '\n';
+      const bool closed = end < text.size() && text.compare(end, close.size(), close) == 0;
+      k = closed ? end + close.size() - 1 : end - 1;  // an unclosed string: the parser will say where
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      depth = depth > 0 ? depth - 1 : 0;
+    } else if (c == '.' && !(k > 0 && std::isdigit(static_cast<unsigned char>(text[k - 1])))) {
+      ++dots;
+    }
+    if (depth + dots > max_nesting)
+      throw SceneError(source_name + ":" + std::to_string(line),
+                       "nested more than " + std::to_string(max_nesting) + " levels deep (tables, dotted keys, arrays)",
+                       "a scene needs three levels: check that line");
+  }
+}
+
+}  // namespace
+
 Document Document::from_text(const std::string& text, const std::string& source_name, const Settings& settings) {
   Document d;
   d.source_ = source_name;
+  check_nesting(text, source_name);
   try {
     d.table_ = std::make_unique<toml::table>(toml::parse(text, source_name));
   } catch (const toml::parse_error& e) {

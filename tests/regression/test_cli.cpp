@@ -1,4 +1,6 @@
 // The program as a user meets it: subcommands, help, exit codes and the error text.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
@@ -31,12 +33,19 @@ Outcome run_shell(const std::string& command) {
 
 Outcome run(const std::string& args) { return run_shell(std::string(SUFFOSION_BINARY) + " " + args); }
 
-// The lines of a text file (none when it cannot be read).
-std::vector<std::string> lines_of(const fs::path& file) {
-  std::ifstream in(file);
+// The lines of a text, and of a text file (none when it cannot be read).
+std::vector<std::string> lines_of_stream(std::istream& in) {
   std::vector<std::string> lines;
   for (std::string line; std::getline(in, line);) lines.push_back(line);
   return lines;
+}
+std::vector<std::string> lines_of_text(const std::string& text) {
+  std::istringstream in(text);
+  return lines_of_stream(in);
+}
+std::vector<std::string> lines_of(const fs::path& file) {
+  std::ifstream in(file);
+  return lines_of_stream(in);
 }
 
 std::string scene_path() { return std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_fluid.toml"; }
@@ -184,6 +193,17 @@ TEST_CASE("suffosion run --resume takes a finished run on to a longer duration a
   CHECK(other.code == 2);
   CHECK_THAT(other.output, Catch::Contains("another scene") && Catch::Contains("inlet_pressure = 900"));
   CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
+  // A plain run over the finished one is refused (it would overwrite it), and so is one while another
+  // process holds the folder (its lock names a live process: this test's shell).
+  const Outcome over = run("run " + scene + " --set run.duration=0.01" + into);
+  CHECK(over.code == 2);
+  CHECK_THAT(over.output, Catch::Contains("holds run 1, finished") && Catch::Contains("--force"));
+  std::ofstream(dir / "demo" / ".suffosion.lock") << ::getppid() << "\n";
+  const Outcome busy = run("run " + scene + " --set run.duration=0.02 --resume" + into);
+  CHECK(busy.code == 2);
+  CHECK_THAT(busy.output, Catch::Contains("is writing this folder"));
+  fs::remove(dir / "demo" / ".suffosion.lock");
+  CHECK(lines_of(dir / "demo" / "timeseries.csv") == first_series);
 
   const Outcome longer = run("run " + scene + " --set run.duration=0.02 --resume" + into);
   CHECK(longer.code == 0);
@@ -206,6 +226,14 @@ TEST_CASE("suffosion run --resume takes a finished run on to a longer duration a
   const Outcome interrupted =
       run("run " + scene + " --set run.duration=1.0" + stopped + " & pid=$!; sleep 3; kill -INT $pid; wait $pid");
   REQUIRE(interrupted.code == 5);
+  // It is stored as interrupted, with no regime: its partial series is not its result.
+  CHECK_THAT(interrupted.output, Catch::Contains("with no regime"));
+  std::string row;
+  for (const std::string& line : lines_of_text(run("export" + store).output))
+    if (line.rfind("3,", 0) == 0) row = line;
+  CHECK_THAT(row, Catch::Contains(",interrupted,"));
+  for (const char* regime : {"stable cavity", "dropout", "subsidence", "undecided"})
+    CHECK_THAT(row, !Catch::Contains(regime));
   const Outcome other_duration = run("run " + scene + " --set run.duration=2.0 --resume" + stopped);
   CHECK(other_duration.code == 2);
   CHECK_THAT(other_duration.output, Catch::Contains("begun with another scene") && Catch::Contains("duration = 2"));

@@ -113,6 +113,17 @@ TEST_CASE("an evaluation whose test fails is infeasible and the loop goes on", "
   CHECK(r.c == Approx(10.0).epsilon(0.02));
 }
 
+TEST_CASE("a calibration whose every evaluation is infeasible is refused with the last reason", "[unit][calibration]") {
+  // A sample the simulated test cannot make (smaller than a grain, or too big for memory) fails every time.
+  calibration::CalibrationSpec spec;
+  spec.runner = [](const calibration::LabTest&, const dem::Grains&) -> calibration::TestOutcome {
+    throw SceneError("sample.length", "the sample is smaller than a grain", "give a larger sample");
+  };
+  CHECK_THROWS_WITH(calibration::calibrate({row_of("traction", 0, 10.0, 0.5)}, spec),
+                    Catch::Contains("simulated evaluations was infeasible") &&
+                        Catch::Contains("the sample is smaller than a grain"));
+}
+
 TEST_CASE("unknown tests, unknown rows and impossible friction bounds are refused", "[unit][calibration]") {
   calibration::CalibrationSpec spec;
   spec.runner = runner;

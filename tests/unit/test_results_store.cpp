@@ -287,3 +287,26 @@ TEST_CASE("the export's groups are those of analysis::groups, with the kappa a t
   REQUIRE(in.read_row(id, pi_p, coh, kappa_run, pi_c));
   CHECK(pi_p.empty());  // a traction test has no groups
 }
+
+TEST_CASE("a damaged store is reported as damaged, never read as fewer runs", "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_corrupt.sqlite");
+  {
+    data::ResultsStore store(db.string());
+    const std::string scene = "[run]\nduration = 1.0\n# " + std::string(3000, 'x') + "\n";
+    for (int k = 0; k < 60; ++k) store.begin_run("r", "sinkhole", scene, k, "test", "/tmp/r" + std::to_string(k));
+  }
+  {
+    // Pages 6 to 20 (of 4 kB) overwritten: the table's rows and their index.
+    std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(5 * 4096);
+    const std::string garbage(15 * 4096, '\xA5');
+    f.write(garbage.data(), std::streamsize(garbage.size()));
+  }
+  try {
+    data::ResultsStore store(db.string());
+    const auto rows = store.runs();
+    FAIL("read " << rows.size() << " runs of 60 from a damaged store without a word");
+  } catch (const suffosion::IoError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("results store") && Catch::Contains("SQLite") || Catch::Contains("damaged"));
+  }
+}

@@ -1,5 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "data/study/folder_lock.hpp"
 #include "data/study/run_lifecycle.hpp"
 
 using namespace suffosion::data;
@@ -52,7 +59,7 @@ TEST_CASE("a finished run is continued only to a longer duration of the same sce
   CHECK(action(run_in_folder("finished", false, true), RunRequest::resume, 2.0) == RunAction::continue_finished);
 }
 
-TEST_CASE("resuming needs a run of this scene with a checkpoint, and a plain run always begins", "[unit][study]") {
+TEST_CASE("resuming needs a run of this scene with a checkpoint, and a plain run begins unless a finished one is there", "[unit][study]") {
   const RunDecision none = decide_run(FolderRun{}, RunRequest::resume, 1.0, "out/x");
   CHECK(none.action == RunAction::refuse);
   CHECK_THAT(none.problem, Catch::Contains("no run in out/x"));
@@ -64,7 +71,31 @@ TEST_CASE("resuming needs a run of this scene with a checkpoint, and a plain run
   const RunDecision other = decide_run(run_in_folder("interrupted", false, true), RunRequest::resume, 2.0, "out/x");
   CHECK(other.action == RunAction::refuse);
   CHECK_THAT(other.problem, Catch::Contains("begun with another scene"));
-  for (const char* status : {"finished", "interrupted", "failed"})
+  for (const char* status : {"interrupted", "failed", "running"})
     CHECK(action(run_in_folder(status, true, true), RunRequest::run) == RunAction::begin);
   CHECK(action(FolderRun{}, RunRequest::run) == RunAction::begin);
+  // A finished run is never overwritten by a plain run: only by --force.
+  const RunDecision over = decide_run(run_in_folder("finished", true, true), RunRequest::run, 1.0, "out/x");
+  CHECK(over.action == RunAction::refuse);
+  CHECK_THAT(over.problem, Catch::Contains("holds run 7, finished"));
+  CHECK_THAT(over.fix, Catch::Contains("--force"));
+  CHECK(action(run_in_folder("finished", true, true), RunRequest::replace) == RunAction::begin);
+}
+
+TEST_CASE("a run folder is held by one process at a time, and a killed run's lock is taken over", "[unit][study]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "suffosion_test_folder_lock";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    const FolderLock held(dir.string());
+    CHECK_THROWS_WITH(FolderLock(dir.string()), Catch::Contains("another run (process " + std::to_string(::getpid())) &&
+                                                    Catch::Contains("is writing this folder"));
+  }
+  CHECK_FALSE(std::filesystem::exists(dir / ".suffosion.lock"));  // released with its run
+  // The lock of a process that is gone (here a child that has exited) does not hold the folder.
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  std::ofstream(dir / ".suffosion.lock") << child << "\n";
+  CHECK_NOTHROW(FolderLock(dir.string()));
 }

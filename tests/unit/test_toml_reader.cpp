@@ -78,3 +78,22 @@ TEST_CASE("the disk layer is reproducible from its seed and reaches its area fra
   CHECK(fraction >= 0.5);
   CHECK(fraction < 0.52);
 }
+
+TEST_CASE("non-finite pairs and nesting deeper than a scene needs are refused before anything is built",
+          "[unit][scene]") {
+  // NaN and infinity pass a range check that compares; they are refused where pairs are read.
+  CHECK_THROWS_WITH(read_fluid_scene(with("[[0.03, 0.0157]", "[[nan, nan]"), "s.toml"),
+                    Catch::Contains("probes") && Catch::Contains("not a pair of finite numbers"));
+  CHECK_THROWS_WITH(read_fluid_scene(with("min = [0.0, 0.015]", "min = [-inf, 0.015]"), "s.toml"),
+                    Catch::Contains("min") && Catch::Contains("not a pair of finite numbers"));
+  // A dotted header 50 000 levels deep (the parser would recurse once per level) and deep inline arrays.
+  std::string deep = demo_fluid_scene_text() + "\n[a";
+  for (int k = 0; k < 50000; ++k) deep += ".a";
+  deep += "]\n";
+  CHECK_THROWS_WITH(read_fluid_scene(deep, "deep.toml"), Catch::Contains("deep.toml:") && Catch::Contains("levels deep"));
+  CHECK_THROWS_WITH(read_fluid_scene(demo_fluid_scene_text() + "\nx = " + std::string(100000, '[') + "\n", "d.toml"),
+                    Catch::Contains("levels deep"));
+  // Dots and brackets inside strings and comments, and in numbers, do not count.
+  CHECK_NOTHROW(read_fluid_scene(with("[fluid]", "# " + std::string(200, '.') + std::string(200, '[') + "\n[fluid]"),
+                                 "ok.toml"));
+}

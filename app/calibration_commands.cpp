@@ -7,17 +7,18 @@
 #include <fstream>
 #include <sstream>
 
-#include "calibration/calibrate.hpp"
-#include "reports/calibration_report.hpp"
-#include "reports/plot.hpp"
 #include "app/commands.hpp"
+#include "calibration/calibrate.hpp"
+#include "calibration/lab_test_scene.hpp"
+#include "data/lab/lab_results.hpp"
+#include "data/store/results_store.hpp"
+#include "reports/calibration_report.hpp"
+#include "reports/lab_test_report.hpp"
+#include "reports/plot.hpp"
 #include "solver/core/error.hpp"
 #include "solver/dem/system.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
-#include "data/lab/lab_results.hpp"
-#include "calibration/lab_test_scene.hpp"
-#include "data/store/results_store.hpp"
 #include "solver/units/cohesion_number.hpp"
 #include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
 
@@ -40,14 +41,6 @@ std::string joined(const std::vector<std::string>& v) {
 }
 
 // curve.csv-style text: a header and one row per point.
-std::string curve_csv(const std::string& header, const std::vector<std::vector<double>>& columns) {
-  std::ostringstream o;
-  o.precision(8);
-  o << header << "\n";
-  for (std::size_t k = 0; k < columns.front().size(); ++k)
-    for (std::size_t c = 0; c < columns.size(); ++c) o << columns[c][k] << (c + 1 < columns.size() ? "," : "\n");
-  return o.str();
-}
 
 }  // namespace
 
@@ -62,75 +55,21 @@ int run_lab_test(const std::string& scene_path, const std::string& text, const s
   std::printf("%s test %s (%s) -> %s (run %lld in %s)\n", s.kind.c_str(), s.name.c_str(), scene_path.c_str(), dir.c_str(),
               (long long)id, store.path().c_str());
   try {
-    const dem::Grains sample = calibration::make_test_sample(s.sample());
-    std::map<std::string, double> results;
-    std::ostringstream md;
-    md.precision(5);
-    md << "# " << s.kind << " test " << s.name << "\n\nSample " << 100 * s.sample().length << " cm x " << 100 * s.sample().height
-       << " cm, " << sample.size() << " grains, seed " << s.sample().seed << ", C = " << s.sample().bond_strength
-       << " N/m, mu = " << s.sample().friction << ", k_n = " << s.sample().normal_stiffness << " N/m.\n\n";
-    reports::Range x, y;
-    std::vector<std::vector<double>> curves_u, curves_s;
-    std::vector<std::string> names;
-    double wall = 0.0;
+    const calibration::LabSceneResult r = calibration::run_lab_scene(s);
     if (s.kind == "traction") {
-      const auto r = calibration::run_traction_test(s.traction, &sample);
-      io::write_file_atomic(dir + "/traction_curve.csv", curve_csv("displacement_m,stress_pa", {r.displacement, r.stress}));
-      results = {{"peak_stress_pa", r.peak_stress}, {"peak_displacement_m", r.peak_displacement}, {"kappa", r.kappa},
-                 {"grains", double(r.grains)}, {"bonds", double(r.bonds)}};
-      md << "| quantity | value |\n|---|---|\n| peak tensile stress sigma_t | " << r.peak_stress << " Pa |\n"
-         << "| at a grip separation of | " << 1e3 * r.peak_displacement << " mm |\n| kappa = sigma_t d / C | " << r.kappa
-         << " |\n| bonds | " << r.bonds << " |\n| steps, wall time | " << r.steps << ", " << r.wall_s << " s |\n";
-      std::printf("sigma_t = %.5g Pa at %.4g mm, kappa = %.4f, %zu grains, %zu bonds, %.2f s\n", r.peak_stress,
-                  1e3 * r.peak_displacement, r.kappa, r.grains, r.bonds, r.wall_s);
-      curves_u.push_back(r.displacement), curves_s.push_back(r.stress), names.push_back("TRACTION");
-      wall = r.wall_s;
-    } else {
-      std::vector<double> sigma, peak;
-      md << "| normal stress Pa | held Pa (sd) | peak tau Pa | at mm | bonds intact at shear | wall s |\n|---|---|---|---|---|---|\n";
-      for (double sn : s.normal_stresses) {
-        calibration::ShearSpec t = s.shear;
-        t.normal_stress = sn;
-        const auto r = calibration::run_shear_test(t, &sample);
-        char file[64];
-        std::snprintf(file, sizeof file, "/shear_curve_%.0fpa.csv", sn);
-        io::write_file_atomic(dir + file, curve_csv("displacement_m,shear_stress_pa,normal_stress_pa",
-                                                    {r.displacement, r.shear_stress, r.normal_stress}));
-        sigma.push_back(sn), peak.push_back(r.peak_shear_stress);
-        results["peak_shear_pa_at_" + std::to_string(int(sn))] = r.peak_shear_stress;
-        md << "| " << sn << " | " << r.normal_stress_held << " (" << r.normal_stress_spread << ") | " << r.peak_shear_stress
-           << " | " << 1e3 * r.peak_displacement << " | " << r.bonds_intact_at_shear << " of " << r.bonds << " | " << r.wall_s << " |\n";
-        std::printf("sigma_n = %.5g Pa (held %.5g +- %.3g): tau_p = %.5g Pa at %.4g mm, %zu of %zu bonds intact, %.2f s\n", sn,
-                    r.normal_stress_held, r.normal_stress_spread, r.peak_shear_stress, 1e3 * r.peak_displacement,
-                    r.bonds_intact_at_shear, r.bonds, r.wall_s);
-        curves_u.push_back(r.displacement), curves_s.push_back(r.shear_stress);
-        names.push_back("SIGMA N " + std::to_string(int(sn)) + " PA");
-        wall += r.wall_s;
-      }
-      const bool distinct = *std::max_element(sigma.begin(), sigma.end()) > *std::min_element(sigma.begin(), sigma.end());
-      if (distinct) {
-        const auto m = calibration::fit_mohr_coulomb(sigma, peak);
-        results["cohesion_pa"] = m.cohesion, results["cohesion_se_pa"] = m.cohesion_se;
-        results["friction_angle_deg"] = m.friction_angle, results["friction_angle_se_deg"] = m.friction_angle_se;
-        md << "\nMohr-Coulomb (GSL least squares): c = " << m.cohesion << " +- " << m.cohesion_se << " Pa, phi = "
-           << m.friction_angle << " +- " << m.friction_angle_se << " deg.\n";
-        std::printf("Mohr-Coulomb: c = %.4g +- %.3g Pa, phi = %.3g +- %.2g deg\n", m.cohesion, m.cohesion_se, m.friction_angle,
-                    m.friction_angle_se);
-      }
+      const calibration::TractionResult& t = r.traction;
+      std::printf("sigma_t = %.5g Pa at %.4g mm, kappa = %.4f, %zu grains, %zu bonds, %.2f s\n", t.peak_stress,
+                  1e3 * t.peak_displacement, t.kappa, t.grains, t.bonds, t.wall_s);
     }
-    for (std::size_t k = 0; k < curves_u.size(); ++k)
-      for (std::size_t i = 0; i < curves_u[k].size(); ++i) x.add(1e3 * curves_u[k][i]), y.add(curves_s[k][i]);
-    reports::Plot plot(1100, 650, x.axis("DISPLACEMENT MM", true), y.axis("STRESS PA", true),
-                  s.kind == "traction" ? "TRACTION TEST" : "DIRECT SHEAR TEST");
-    for (std::size_t k = 0; k < curves_u.size(); ++k) {
-      std::vector<double> mm;
-      for (double u : curves_u[k]) mm.push_back(1e3 * u);
-      plot.line(mm, curves_s[k], reports::series_colour(int(k % 7)), names[k]);
-    }
-    io::write_png(dir + "/curves.png", plot.finish());
-    md << "\n![curves](curves.png)\n";
-    io::write_file_atomic(dir + "/summary.md", md.str());
-    store.end_run(id, "finished", "", wall, results);
+    for (const auto& [sn, t] : r.shear)
+      std::printf("sigma_n = %.5g Pa (held %.5g +- %.3g): tau_p = %.5g Pa at %.4g mm, %zu of %zu bonds intact, %.2f s\n", sn,
+                  t.normal_stress_held, t.normal_stress_spread, t.peak_shear_stress, 1e3 * t.peak_displacement,
+                  t.bonds_intact_at_shear, t.bonds, t.wall_s);
+    if (r.has_mohr_coulomb)
+      std::printf("Mohr-Coulomb: c = %.4g +- %.3g Pa, phi = %.3g +- %.2g deg\n", r.mohr_coulomb.cohesion,
+                  r.mohr_coulomb.cohesion_se, r.mohr_coulomb.friction_angle, r.mohr_coulomb.friction_angle_se);
+    reports::write_lab_test_report(s, r, dir);
+    store.end_run(id, "finished", "", r.wall_s, r.numbers(s.kind));
     std::printf("wrote %s/summary.md, curves.png and the curve CSV files\n", dir.c_str());
   } catch (const std::exception& e) {
     store.end_run(id, "failed", e.what(), 0.0, {});

@@ -13,9 +13,13 @@
 #include "data/analysis/ensemble.hpp"
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
+#include "data/store/results_store.hpp"
+#include "data/study/sinkhole_study.hpp"
+#include "reports/ensemble_report.hpp"
+#include "reports/sample_report.hpp"
+#include "reports/sinkhole_report.hpp"
+#include "reports/study_reports.hpp"
 #include "solver/core/error.hpp"
-#include "solver/dem/stress.hpp"
-#include "solver/io/grain_output.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/scene/fluid_scene.hpp"
 #include "solver/scene/packing.hpp"
@@ -23,12 +27,6 @@
 #include "solver/sim/fluid_run.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 #include "solver/sim/sinkhole_run.hpp"
-#include "data/store/results_store.hpp"
-#include "data/study/sinkhole_study.hpp"
-#include "reports/ensemble_report.hpp"
-#include "reports/plot.hpp"
-#include "reports/sinkhole_report.hpp"
-#include "reports/study_reports.hpp"
 #include "solver/verify/coupling_cases.hpp"
 #include "solver/verify/dem_cases.hpp"
 #include "solver/verify/lbm_cases.hpp"
@@ -483,28 +481,10 @@ int make_sample(const SampleOptions& o) {
   scene::PackingReport r;
   const dem::DemSystem s = scene::make_packing(spec, &r);
   std::filesystem::create_directories(o.out_dir);
-  const dem::GrainStress stress = dem::grain_stress(s);
-  const std::string dir = o.out_dir + "/";
-  io::write_vtp(dir + "grains.vtp", s, stress);
-  const io::View view = io::view_of(s, std::min(4000.0, 1600.0 / o.length));
-  io::write_force_network_png(dir + "force_network.png", s, view);
-  io::write_stress_png(dir + "stress_determinant.png", s, stress, view);
-  const double weight = 1500.0 * 9.81 * M_PI * o.radius * o.radius;  // (rho_s - rho_f) g S, immersed
-  std::ostringstream md;
-  md.precision(5);
-  md << "# Sample\n\n| quantity | value |\n|---|---|\n"
-     << "| size | " << o.length << " m x " << o.height << " m |\n"
-     << "| grains | " << r.grains << " |\n| bonds | " << r.bonds << " (" << 2.0 * double(r.bonds) / double(r.grains)
-     << " per grain) |\n| solid fraction | " << r.solid_fraction << " |\n"
-     << "| bond strength C | " << o.strength << " N/m (cohesion number Coh = C / ((rho_s - rho_f) g pi r^2) = "
-     << o.strength / weight << ") |\n"
-     << "| deposition | " << r.settle_time << " s simulated, " << r.steps << " steps, " << r.wall_s << " s wall |\n"
-     << "\nFiles: `grains.vtp` (ParaView: Glyph filter, scale by radius_m), `force_network.png` (compression "
-        "blue, tension red), `stress_determinant.png`.\n";
-  io::write_file_atomic(dir + "sample.md", md.str());
+  reports::write_sample_report(o.out_dir, spec, o.strength, r, s);
   std::printf("%zu grains, %zu bonds, solid fraction %.4f, settled in %.3g s simulated (%.3g s wall)\n", r.grains,
               r.bonds, r.solid_fraction, r.settle_time, r.wall_s);
-  std::printf("written: %ssample.md, grains.vtp, force_network.png, stress_determinant.png\n", dir.c_str());
+  std::printf("written: %s/sample.md, grains.vtp, force_network.png, stress_determinant.png\n", o.out_dir.c_str());
   return 0;
 }
 

@@ -3,8 +3,9 @@
 
 #include <iostream>
 
-#include "calibration/calibrate.hpp"
 #include "app/commands.hpp"
+#include "calibration/calibrate.hpp"
+#include "calibration/lab_test_scene.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
 #include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
@@ -62,7 +63,11 @@ int main(int argc, char** argv) {
                       "Results store (default: for a run folder, suffosion.sqlite beside it, as `run` writes it; for "
                       "an id, $SUFFOSION_STORE, else out/suffosion.sqlite)");
 
-  auto* keys = app.add_subcommand("keys", "The keys of a sinkhole scene as a Markdown table: unit, default, range, meaning");
+  auto* keys = app.add_subcommand("keys", "The keys of a scene kind as a Markdown table: unit, default, range, meaning");
+  std::string keys_kind = "sinkhole";
+  keys->add_option("kind", keys_kind, "sinkhole, traction or shear")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"sinkhole", "traction", "shear"}));
   auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
   validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", settings, "table.key=value over the scene file (as for run)");
@@ -148,7 +153,8 @@ int main(int argc, char** argv) {
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path, settings);
     if (*keys) {
-      std::cout << suffosion::scene::sinkhole_key_reference();
+      std::cout << (keys_kind == "sinkhole" ? suffosion::scene::sinkhole_key_reference()
+                                            : suffosion::calibration::lab_key_reference(keys_kind));
       return 0;
     }
     if (*units) return suffosion::app::print_units(scene_path, raise);

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "data/lab/lab_results.hpp"
 #include "calibration/shear_test.hpp"
 #include "calibration/traction_test.hpp"
+#include "data/lab/lab_results.hpp"
 
 namespace suffosion::calibration {
 

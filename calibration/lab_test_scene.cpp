@@ -1,65 +1,131 @@
 #include "calibration/lab_test_scene.hpp"
 
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <sstream>
 
+#include "solver/core/error.hpp"
+#include "solver/scene/scene_keys.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
 #include "solver/scene/toml_reader.hpp"
 
 namespace suffosion::calibration {
 
+namespace {
+
+// Every key of a lab test scene, once (scene/scene_keys.hpp): the reader, the resolved scene and the key
+// reference visit this list. The sample's keys go to the test's own sample, whose defaults are its kind's;
+// a traction scene has no [shear] table and a shear scene no [traction] table.
+template <class Scene, class Sample, class Keys>
+void lab_keys(Scene& s, Sample& sample, const SampleSpec& defaults, Keys& k) {
+  k.fixed_text("scene", "kind", s.kind, "the scene kind: a simulated traction or direct shear test");
+  k.text("scene", "name", s.name, s.kind + "_test", {}, "the run's name: its default folder out/<name> and its row in the store");
+
+  k.number("sample", "length", sample.length, defaults.length, 0.005, 10.0, "m", "the sample's length");
+  k.number("sample", "height", sample.height, defaults.height, 0.003, 10.0, "m", "the sample's height");
+  k.number("sample", "mean_radius", sample.mean_radius, defaults.mean_radius, 1e-5, 0.1, "m", "r, the grains' mean radius");
+  k.number("sample", "radius_spread", sample.radius_spread, defaults.radius_spread, 0.0, 0.5, "–",
+           "radii uniform in r (1 ± spread)");
+  k.integer("sample", "seed", sample.seed, std::int64_t(defaults.seed), 0, INT64_MAX, "the packing");
+  k.number("sample", "bond_strength", sample.bond_strength, defaults.bond_strength, s.kind == "traction" ? 1e-9 : 0.0, 1e9,
+           "N/m", "C, the bonds' strength per metre of thickness (a traction test needs bonds)");
+  k.number("sample", "friction", sample.friction, defaults.friction, 0.0, 10.0, "–", "μ, the contacts' friction");
+  k.number("sample", "normal_stiffness", sample.normal_stiffness, defaults.normal_stiffness, 1.0, 1e12, "N/m",
+           "k_n of contacts and bonds (k_t = k_n / 4)");
+  k.number("sample", "grain_density", sample.grain_density, defaults.grain_density, 1.0, 1e5, "kg/m³", "ρs");
+
+  if (s.kind == "traction") {
+    const TractionSpec d;
+    k.number("traction", "grip_width", s.traction.grip_width, d.grip_width, 0.0, 10.0, "m", "the grips' width at each end");
+    k.number("traction", "wave_passes", s.traction.wave_passes, d.wave_passes, 1.0, 1e6, "–",
+             "loading rate: sound-wave passes along the sample until the nominal failure strain (larger: slower)");
+  } else {
+    const ShearSpec d;
+    k.numbers("shear", "normal_stresses", s.normal_stresses, {1000.0, 2000.0, 4000.0}, 0.0, 1e9, "Pa",
+              "σ_n of one test each; two or more give a Mohr–Coulomb line");
+    k.number("shear", "inertial_number", s.shear.inertial_number, d.inertial_number, 1e-5, 0.1, "–",
+             "the shearing rate as an inertial number (smaller: closer to quasi-static)");
+    k.number("shear", "max_travel", s.shear.max_travel, d.max_travel, 1e-3, 0.49, "–", "the shear travel, a fraction of the length");
+  }
+}
+
+SampleSpec default_sample(const std::string& kind) { return kind == "traction" ? TractionSpec{}.sample : ShearSpec{}.sample; }
+
+}  // namespace
+
 LabTestScene read_lab_test_scene(const std::string& text, const std::string& source_name,
                                  const scene::Settings& settings) {
-  scene::Document doc = scene::Document::from_text(text, source_name, settings);
-  scene::TableReader root = doc.root();
   LabTestScene s;
   s.source = source_name;
-  scene::TableReader head = root.table("scene");
-  s.kind = head.text("kind", "traction", {"traction", "shear"});
-  s.name = head.text("name", s.kind + "_test", {});
-  head.finish();
-
-  SampleSpec sample = s.kind == "traction" ? s.traction.sample : s.shear.sample;
-  scene::TableReader t = root.table("sample");
-  sample.length = t.number("length", sample.length, 0.005, 10.0);
-  sample.height = t.number("height", sample.height, 0.003, 10.0);
-  sample.mean_radius = t.number("mean_radius", sample.mean_radius, 1e-5, 0.1);
-  sample.radius_spread = t.number("radius_spread", sample.radius_spread, 0.0, 0.5);
-  sample.seed = std::uint64_t(t.integer("seed", std::int64_t(sample.seed), 0, INT64_MAX));
-  sample.bond_strength = t.number("bond_strength", sample.bond_strength, s.kind == "traction" ? 1e-9 : 0.0, 1e9);
-  sample.friction = t.number("friction", sample.friction, 0.0, 10.0);
-  sample.normal_stiffness = t.number("normal_stiffness", sample.normal_stiffness, 1.0, 1e12);
-  sample.grain_density = t.number("grain_density", sample.grain_density, 1.0, 1e5);
-  t.finish();
+  s.kind = scene::scene_kind(text, source_name, settings);
+  if (s.kind != "traction" && s.kind != "shear")
+    throw SceneError(source_name + ": scene.kind", "\"" + s.kind + "\" is not a lab test",
+                     "give kind = \"traction\" or \"shear\"");
+  scene::Document doc = scene::Document::from_text(text, source_name, settings);
+  scene::KeyReader reader(doc.root());
+  const SampleSpec defaults = default_sample(s.kind);
+  SampleSpec sample = defaults;
+  lab_keys(s, sample, defaults, reader);
+  reader.finish();
   s.traction.sample = s.shear.sample = sample;
-
-  scene::TableReader tr = root.table("traction");
-  s.traction.grip_width = tr.number("grip_width", s.traction.grip_width, 0.0, 10.0);
-  s.traction.wave_passes = tr.number("wave_passes", s.traction.wave_passes, 1.0, 1e6);
-  tr.finish();
-  scene::TableReader sh = root.table("shear");
-  s.normal_stresses = sh.numbers("normal_stresses", {1000.0, 2000.0, 4000.0}, 0.0, 1e9);
-  s.shear.inertial_number = sh.number("inertial_number", s.shear.inertial_number, 1e-5, 0.1);
-  s.shear.max_travel = sh.number("max_travel", s.shear.max_travel, 1e-3, 0.49);
-  sh.finish();
-  root.finish();
   return s;
 }
 
 std::string LabTestScene::resolved_toml() const {
-  const SampleSpec& p = sample();
+  scene::KeyWriter writer;
+  const SampleSpec defaults = default_sample(kind);
+  lab_keys(*this, sample(), defaults, writer);
   std::ostringstream o;
-  o.precision(10);
-  o << "[scene]\nname = \"" << name << "\"\nkind = \"" << kind << "\"\n\n[sample]\nlength = " << p.length
-    << "\nheight = " << p.height << "\nmean_radius = " << p.mean_radius << "\nradius_spread = " << p.radius_spread
-    << "\nseed = " << p.seed << "\nbond_strength = " << p.bond_strength << "\nfriction = " << p.friction
-    << "\nnormal_stiffness = " << p.normal_stiffness << "\ngrain_density = " << p.grain_density << "\n\n";
-  if (kind == "traction") {
-    o << "[traction]\ngrip_width = " << traction.grip_width << "\nwave_passes = " << traction.wave_passes << "\n";
-  } else {
-    o << "[shear]\nnormal_stresses = [";
-    for (std::size_t k = 0; k < normal_stresses.size(); ++k) o << (k ? ", " : "") << normal_stresses[k];
-    o << "]\ninertial_number = " << shear.inertial_number << "\nmax_travel = " << shear.max_travel << "\n";
-  }
+  o << writer.result() << "\n";
   return o.str();
+}
+
+LabSceneResult run_lab_scene(const LabTestScene& s) {
+  LabSceneResult out;
+  const dem::Grains sample = make_test_sample(s.sample());
+  out.grains = sample.size();
+  if (s.kind == "traction") {
+    out.traction = run_traction_test(s.traction, &sample);
+    out.wall_s = out.traction.wall_s;
+    return out;
+  }
+  std::vector<double> sigma, peak;
+  for (double sn : s.normal_stresses) {
+    ShearSpec t = s.shear;
+    t.normal_stress = sn;
+    out.shear.emplace_back(sn, run_shear_test(t, &sample));
+    sigma.push_back(sn), peak.push_back(out.shear.back().second.peak_shear_stress);
+    out.wall_s += out.shear.back().second.wall_s;
+  }
+  out.has_mohr_coulomb = *std::max_element(sigma.begin(), sigma.end()) > *std::min_element(sigma.begin(), sigma.end());
+  if (out.has_mohr_coulomb) out.mohr_coulomb = fit_mohr_coulomb(sigma, peak);
+  return out;
+}
+
+std::map<std::string, double> LabSceneResult::numbers(const std::string& kind) const {
+  if (kind == "traction")
+    return {{"peak_stress_pa", traction.peak_stress}, {"peak_displacement_m", traction.peak_displacement},
+            {"kappa", traction.kappa}, {"grains", double(traction.grains)}, {"bonds", double(traction.bonds)}};
+  std::map<std::string, double> m;
+  for (const auto& [sn, r] : shear) m["peak_shear_pa_at_" + std::to_string(int(sn))] = r.peak_shear_stress;
+  if (has_mohr_coulomb) {
+    m["cohesion_pa"] = mohr_coulomb.cohesion, m["cohesion_se_pa"] = mohr_coulomb.cohesion_se;
+    m["friction_angle_deg"] = mohr_coulomb.friction_angle, m["friction_angle_se_deg"] = mohr_coulomb.friction_angle_se;
+  }
+  return m;
+}
+
+std::string lab_key_reference(const std::string& kind) {
+  LabTestScene s;
+  s.kind = kind;
+  s.name = kind + "_test";
+  s.normal_stresses = {1000.0, 2000.0, 4000.0};
+  const SampleSpec defaults = default_sample(kind);
+  s.traction.sample = s.shear.sample = defaults;
+  scene::KeyDescriber describer;
+  lab_keys(s, s.sample(), defaults, describer);
+  return describer.markdown();
 }
 
 }  // namespace suffosion::calibration

@@ -8,12 +8,14 @@
 //              inertial_number, max_travel (fraction of the length)
 // SI units; unknown keys and out-of-range values are errors naming the key. The defaults are those of
 // TractionSpec and ShearSpec.
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "solver/scene/settings.hpp"
 #include "calibration/shear_test.hpp"
 #include "calibration/traction_test.hpp"
+#include "solver/scene/settings.hpp"
 
 namespace suffosion::calibration {
 
@@ -26,8 +28,25 @@ struct LabTestScene {
   std::string resolved_toml() const;   // every key, defaults filled in
 };
 
-// Throws SceneError naming the file and key for unknown keys, wrong types and values out of range.
+// Throws one SceneError naming the file and key of every unknown key, wrong type and value out of range.
 LabTestScene read_lab_test_scene(const std::string& toml_text, const std::string& source_name,
                                  const scene::Settings& settings = {});
+
+// A lab scene run: its sample's grains, the traction test's result, or one shear test per normal stress with
+// the Mohr-Coulomb line through their peaks (two distinct normal stresses or more).
+struct LabSceneResult {
+  std::size_t grains = 0;
+  TractionResult traction;                                // kind "traction"
+  std::vector<std::pair<double, ShearResult>> shear;      // kind "shear": (sigma_n, result)
+  bool has_mohr_coulomb = false;
+  MohrCoulomb mohr_coulomb;
+  double wall_s = 0.0;
+  std::map<std::string, double> numbers(const std::string& kind) const;  // for the results store
+};
+LabSceneResult run_lab_scene(const LabTestScene& scene);
+
+// The keys of a lab test scene of `kind` ("traction" or "shear") as a Markdown table, from the one list the
+// reader and the resolved scene use: the reference in docs/user/scenes.md.
+std::string lab_key_reference(const std::string& kind);
 
 }  // namespace suffosion::calibration

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "solver/io/vtk_writer.hpp"
 #include "reports/plot.hpp"
 #include "solver/io/png_writer.hpp"
+#include "solver/io/vtk_writer.hpp"
 
 namespace suffosion::reports {
 

@@ -53,6 +53,7 @@ suffosion_test_tier(tests_unit unit
   unit/test_plot.cpp
   unit/test_coupler.cpp
   unit/test_lab_results.cpp
+  unit/test_lab_test_scene.cpp
   unit/test_calibration_loop.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 

@@ -10,9 +10,9 @@
 #include <numeric>
 #include <sstream>
 
+#include "data/store/results_store.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
-#include "data/store/results_store.hpp"
 
 namespace suffosion::data {
 

@@ -12,11 +12,11 @@
 #include "data/analysis/ensemble.hpp"
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
+#include "data/store/results_store.hpp"
+#include "data/study/run_lifecycle.hpp"
 #include "solver/scene/settings.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
 #include "solver/sim/sinkhole_run.hpp"
-#include "data/store/results_store.hpp"
-#include "data/study/run_lifecycle.hpp"
 
 namespace suffosion::data {
 

@@ -38,6 +38,12 @@ void KeyReader::boolean(const char* table, const char* key, bool& field, bool fa
   attempt([&] { field = this->table(table).boolean(key, fallback); });
 }
 
+void KeyReader::numbers(const char* table, const char* key, std::vector<double>& field,
+                        const std::vector<double>& fallback, double min, double max, const char*, const char*) {
+  field = fallback;
+  attempt([&] { field = this->table(table).numbers(key, fallback, min, max); });
+}
+
 void KeyReader::text(const char* table, const char* key, std::string& field, const std::string& fallback,
                      const std::vector<std::string>& allowed, const char*) {
   field = fallback;
@@ -88,6 +94,20 @@ std::string KeyDescriber::range(const std::string& min, const std::string& max) 
 
 void KeyDescriber::boolean(const char* table, const char* key, bool, bool fallback, const char* meaning) {
   rows_.push_back({table, key, "", fallback ? "true" : "false", "true, false", meaning});
+}
+
+void KeyDescriber::numbers(const char* table, const char* key, const std::vector<double>&,
+                           const std::vector<double>& fallback, double min, double max, const char* unit,
+                           const char* meaning) {
+  std::string list = "[";
+  for (std::size_t k = 0; k < fallback.size(); ++k) {
+    if (k) list += ", ";
+    list += key_number(fallback[k]);
+  }
+  list += "]";
+  std::string each = "each in ";
+  each += range(key_number(min), key_number(max));
+  rows_.push_back({table, key, unit, list, each, meaning});
 }
 
 void KeyDescriber::text(const char* table, const char* key, const std::string&, const std::string& fallback,

@@ -32,6 +32,9 @@ class KeyReader {
     field = Int(v);
   }
   void boolean(const char* table, const char* key, bool& field, bool fallback, const char* meaning);
+  // A list of numbers, each in [min, max].
+  void numbers(const char* table, const char* key, std::vector<double>& field, const std::vector<double>& fallback,
+               double min, double max, const char* unit, const char* meaning);
   void text(const char* table, const char* key, std::string& field, const std::string& fallback,
             const std::vector<std::string>& allowed, const char* meaning);
   // A key whose only value is `value` ([scene] kind of a scene read as one kind).
@@ -70,6 +73,12 @@ class KeyWriter {
     put(table, key, std::int64_t(field));
   }
   void boolean(const char* table, const char* key, bool field, bool, const char*) { put(table, key, field); }
+  void numbers(const char* table, const char* key, const std::vector<double>& field, const std::vector<double>&,
+               double, double, const char*, const char*) {
+    toml::array list;
+    for (double v : field) list.push_back(v);
+    put(table, key, std::move(list));
+  }
   void text(const char* table, const char* key, const std::string& field, const std::string&,
             const std::vector<std::string>&, const char*) {
     put(table, key, field);
@@ -104,6 +113,8 @@ class KeyDescriber {
     rows_.push_back({table, key, "", std::to_string(fallback), range(std::to_string(min), std::to_string(max)), meaning});
   }
   void boolean(const char* table, const char* key, bool, bool fallback, const char* meaning);
+  void numbers(const char* table, const char* key, const std::vector<double>&, const std::vector<double>& fallback,
+               double min, double max, const char* unit, const char* meaning);
   void text(const char* table, const char* key, const std::string&, const std::string& fallback,
             const std::vector<std::string>& allowed, const char* meaning);
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);

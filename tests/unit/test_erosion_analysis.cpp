@@ -9,11 +9,11 @@
 #include <random>
 
 #include "data/analysis/ensemble.hpp"
-#include "solver/analysis/erosion.hpp"
-#include "solver/analysis/profiles.hpp"
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "reports/ensemble_report.hpp"
+#include "solver/analysis/erosion.hpp"
+#include "solver/analysis/profiles.hpp"
 
 using namespace suffosion;
 using namespace suffosion::analysis;

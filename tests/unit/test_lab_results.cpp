@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "solver/core/error.hpp"
 #include "data/lab/lab_results.hpp"
+#include "solver/core/error.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

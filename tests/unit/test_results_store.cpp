@@ -12,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "solver/core/error.hpp"
-#include "solver/analysis/groups.hpp"
 #include "data/store/results_store.hpp"
+#include "solver/analysis/groups.hpp"
+#include "solver/core/error.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include "calibration/calibrate.hpp"
-#include "data/lab/lab_results.hpp"
 #include "calibration/shear_test.hpp"
+#include "data/lab/lab_results.hpp"
 
 using namespace suffosion;
 

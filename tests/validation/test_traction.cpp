@@ -2,9 +2,9 @@
 // strength, and it is quasi-static (the peak barely moves when the loading rate halves).
 #include <catch2/catch.hpp>
 
-#include "data/lab/lab_results.hpp"
 #include "calibration/calibrate.hpp"
 #include "calibration/traction_test.hpp"
+#include "data/lab/lab_results.hpp"
 
 using namespace suffosion;
 

@@ -1,0 +1,49 @@
+// Lab test scenes: the shipped ones read and resolve to themselves, to the bit; every key declared once.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "calibration/lab_test_scene.hpp"
+#include "solver/core/error.hpp"
+
+using namespace suffosion;
+
+namespace {
+std::string text_of(const std::string& path) {
+  std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/" + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+}  // namespace
+
+TEST_CASE("the shipped lab scenes read, and resolve to scenes that read back to the bit", "[unit][calibration][scene]") {
+  for (const char* name : {"traction_test", "shear_test"}) {
+    const std::string path = std::string("data/scenes/") + name + ".toml";
+    const calibration::LabTestScene s = calibration::read_lab_test_scene(text_of(path), path);
+    CHECK(s.name == name);
+    const calibration::LabTestScene again = calibration::read_lab_test_scene(s.resolved_toml(), "resolved");
+    CHECK(again.resolved_toml() == s.resolved_toml());
+  }
+  // Every digit survives the resolved scene (it was written with 10 significant digits before).
+  const calibration::LabTestScene fine = calibration::read_lab_test_scene(
+      text_of("data/scenes/traction_test.toml"), "t", {"traction.wave_passes=40.123456789012345"});
+  CHECK(calibration::read_lab_test_scene(fine.resolved_toml(), "r").traction.wave_passes == fine.traction.wave_passes);
+  CHECK(fine.traction.wave_passes == 40.123456789012345);
+}
+
+TEST_CASE("a lab scene takes only its own kind's table, and names every bad key", "[unit][calibration][scene]") {
+  const std::string traction = text_of("data/scenes/traction_test.toml");
+  CHECK_THROWS_WITH(calibration::read_lab_test_scene(traction + "\n[shear]\ninertial_number = 1e-3\n", "t.toml"),
+                    Catch::Contains("t.toml:23: shear: unknown key"));
+  CHECK_THROWS_WITH(calibration::read_lab_test_scene(traction, "t.toml", {"sample.length=-1", "traction.grip_widht=1"}),
+                    Catch::Contains("sample.length") && Catch::Contains("and 1 more") &&
+                        Catch::Contains("traction.grip_widht"));
+}
+
+TEST_CASE("the lab scenes' key references in docs/user/scenes.md are the lists'", "[unit][calibration][scene]") {
+  const std::string page = text_of("docs/user/scenes.md");
+  CHECK_THAT(page, Catch::Contains(calibration::lab_key_reference("traction")));
+  CHECK_THAT(page, Catch::Contains(calibration::lab_key_reference("shear")));
+}

@@ -106,6 +106,31 @@ void write_sinkhole_report(const SinkholeAnalysis& a, std::ostream& log) {
     }
     io::write_png((dir / "profile_at_t0.png").string(), plot.finish());
   }
+  if (a.trough.available) {
+    // The ground as an engineer would see it: the cover's surface at the start, at t0 and at the end, in cm
+    // above the cover's base, with the trough at the end (drop > d) marked.
+    const std::size_t nb = across.positions.size(), last = across.times.size() - 1;
+    std::vector<double> x_cm;
+    for (double x : across.positions) x_cm.push_back(100 * x);
+    const auto surface_cm = [&](std::size_t k) {
+      std::vector<double> z(nb);
+      for (std::size_t b = 0; b < nb; ++b) z[b] = 100 * across.surface_at(k)[b];
+      return z;
+    };
+    Range y;
+    for (std::size_t k : {std::size_t(0), last})
+      for (double z : surface_cm(k)) y.add(z);
+    Plot plot(1100, 600, {x_cm.front(), x_cm.back(), "X FROM THE ORIFICE AXIS (CM)"}, y.axis("SURFACE ABOVE THE COVER BASE (CM)", true),
+              a.scene_name + ": THE SURFACE");
+    plot.line(x_cm, surface_cm(0), series_colour(4), "AT THE START");
+    if (a.regime.onset.found) plot.line(x_cm, surface_cm(data::frame_at(across, a.regime.onset.t0)), series_colour(2), "AT T0");
+    plot.line(x_cm, surface_cm(last), series_colour(0), "AT THE END");
+    if (a.trough.at_end.found) {
+      plot.vertical_marker(100 * a.trough.at_end.x_left, series_colour(1), "TROUGH (DROP > D)");
+      plot.vertical_marker(100 * a.trough.at_end.x_right, series_colour(1));
+    }
+    io::write_png((dir / "surface.png").string(), plot.finish());
+  }
 
   std::ostringstream md, csv;
   md.precision(4);
@@ -179,7 +204,7 @@ void write_sinkhole_report(const SinkholeAnalysis& a, std::ostream& log) {
                                : " (the cover has no bonds, or its run predates the bond profiles)")
      << ".\n\nPictures: `space_time_column.png`" << (a.bonds.available ? ", `space_time_bonds.png`" : "")
      << (column.break_density.empty() ? "" : ", `space_time_breaks.png`")
-     << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << ".\n";
+     << (a.regime.onset.found ? ", `profile_at_t0.png`" : "") << (a.trough.available ? ", `surface.png`" : "") << ".\n";
   csv << "key,value\n";
   if (a.partial) csv << "partial_series_of_failed_run_until_s," << a.partial_until << "\n";  // not a result
   for (const auto& [k, v] : a.numbers()) csv << k << "," << v << "\n";

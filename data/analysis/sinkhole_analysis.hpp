@@ -8,6 +8,7 @@
 //   space_time_breaks.png   the same for the bonds broken so far, where they broke (bonded covers, runs
 //                           that recorded where bonds broke)
 //   profile_at_t0.png       the horizontal profiles at t0 against the undisturbed ones, lambda marked
+//   surface.png             the cover's surface at the start, at t0 and at the end, the trough marked
 //   analysis.md, analysis.csv   the regime, its evidence and confidence, t0, lambda and its sensitivity, and the
 //                           call with each of the rule's numbers moved
 // The collapse width lambda of a bonded cover is read from the intact-bond density: the paper measured it on

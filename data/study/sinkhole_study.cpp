@@ -44,12 +44,16 @@ scene::SinkholeScene stored_scene(const ResultsStore& store, const RunRow& row) 
 
 // The first line where scene `s` differs from a run's scene `before`, both as the run sees them (checked: a
 // raised lattice speed filled in, so that a run's own scene.resolved.toml compares equal); `any_duration`:
-// run.duration taken as the run's. Empty when they agree.
+// run.duration taken as the run's. Empty when they agree. A scene the checks refuse is compared as written:
+// the run that follows fails on it and is recorded as failed, as a first attempt would be.
 std::string scene_difference(scene::SinkholeScene before, scene::SinkholeScene s, bool any_duration) {
   if (any_duration) s.duration = before.duration;
   std::ostringstream quiet;
-  sim::check_sinkhole_scene(before, quiet);
-  sim::check_sinkhole_scene(s, quiet);
+  try {
+    sim::check_sinkhole_scene(before, quiet);
+    sim::check_sinkhole_scene(s, quiet);
+  } catch (const Error&) {
+  }
   return first_difference(s.resolved_toml(), before.resolved_toml());
 }
 
@@ -273,6 +277,11 @@ SinkholeRun run_sinkhole(const Study& study, const scene::SinkholeScene& s, cons
     out.resumed = true;
     study.store.reopen_run(out.id);
   } else {
+    if (request == RunRequest::replace && last.exists) {
+      const std::size_t removed = sim::remove_run_outputs(dir);
+      study.log << "replacing run " << last.id << " (" << last.status << ") in " << dir << ": " << removed
+                << " of its files removed; its row stays in the store\n";
+    }
     out.id = begin_sinkhole_run(study, s, dir);
     if (decision.action == RunAction::continue_finished) {
       out.continued = last.id;

@@ -11,6 +11,7 @@
 #include <iomanip>
 #include <memory>
 #include <ostream>
+#include <set>
 #include <sstream>
 
 #include "solver/analysis/profiles.hpp"
@@ -583,6 +584,24 @@ template std::unique_ptr<SinkholeModel<float>> model_from_checkpoint(const scene
                                                                      std::ostream&);
 template std::unique_ptr<SinkholeModel<double>> model_from_checkpoint(const scene::SinkholeScene&, const std::string&,
                                                                       std::ostream&);
+
+std::size_t remove_run_outputs(const std::string& dir) {
+  static const std::set<std::string> files = {
+      "timeseries.csv",   "profiles_column.csv", "profiles_across.csv", "grains.pvd",    "fluid.pvd",
+      "run.pvd",          "scene.resolved.toml", "units.txt",           "summary.md",    "checkpoint.bin",
+      "FAILED.txt",       "analysis.md",         "analysis.csv",        "surface.png",   "profile_at_t0.png",
+      "space_time_column.png", "space_time_bonds.png", "space_time_breaks.png"};
+  std::vector<fs::path> gone;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_directory() ? (name == "failed_partial" || name == kept_run::folder)
+                             : (files.count(name) || kept_run::frame_number(entry.path()) >= 0))
+      gone.push_back(entry.path());
+  }
+  for (const fs::path& p : gone) fs::remove_all(p);
+  return gone.size();
+}
 
 SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene sc, const SinkholeRunOptions& opt, std::ostream& log) {
   return sc.precision == "float" ? run_model<float>(sc, opt, log) : run_model<double>(sc, opt, log);

@@ -50,6 +50,12 @@ struct SinkholeRunResult {
 
 SinkholeRunResult run_sinkhole_scene(scene::SinkholeScene scene, const SinkholeRunOptions& options, std::ostream& log);
 
+// Removes from `dir` every file and folder a sinkhole run and its analysis write there (series, profiles,
+// frames and their indices, the final state, the reports, failed_partial/ and before_continuation/), and
+// nothing else: a run that replaces a finished one starts from an empty folder, with no old frame left
+// beside its own. Returns how many entries went.
+std::size_t remove_run_outputs(const std::string& dir);
+
 // The model held in a run's checkpoint `file` (out_dir/checkpoint.bin), for a program that steps it on its
 // own (the coupled benchmark on a run's state); the run's own records at the file's head are read past.
 // SceneError when the checkpoint was written for another scene; T must be the scene's lattice precision.

@@ -576,3 +576,22 @@ TEST_CASE("the demo is stored beside its folder, where runs and export look by d
   CHECK(elsewhere.code == 2);
   CHECK_THAT(elsewhere.output, Catch::Contains("./suffosion.sqlite"));
 }
+
+TEST_CASE("suffosion run --force replaces a finished run, and no frame of the old one is left", "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_force";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml --set run.duration=0.004";
+  const std::string into = " --out " + (dir / "demo").string() + " --store " + (dir / "suffosion.sqlite").string();
+  // Frames every 1 ms, then every 2 ms: the first run leaves frames 0-4, the replacing one writes 0-2.
+  REQUIRE(run("run " + scene + " --set output.interval=0.001" + into).code == 0);
+  REQUIRE(fs::exists(dir / "demo" / "grains_000004.vtp"));
+  const Outcome refused = run("run " + scene + " --set output.interval=0.002" + into);
+  CHECK(refused.code == 2);
+  const Outcome replaced = run("run " + scene + " --set output.interval=0.002 --force" + into);
+  CHECK(replaced.code == 0);
+  CHECK_THAT(replaced.output, Catch::Contains("replacing run 1 (finished)") && Catch::Contains("run 2 in"));
+  CHECK(fs::exists(dir / "demo" / "grains_000002.vtp"));
+  CHECK_FALSE(fs::exists(dir / "demo" / "grains_000004.vtp"));
+  CHECK_FALSE(fs::exists(dir / "demo" / "speed_000004.png"));
+  CHECK_THAT(run("runs --store " + (dir / "suffosion.sqlite").string()).output, Catch::Contains("2 runs"));
+}

@@ -10,6 +10,7 @@
 #include <map>
 #include <sstream>
 
+#include "calibration/lab_test_scene.hpp"
 #include "data/analysis/ensemble.hpp"
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
@@ -348,7 +349,19 @@ int export_runs(const std::string& store_path, const std::string& out_file, doub
 
 int validate_scene(const std::string& scene_path, const scene::Settings& settings) {
   const std::string text = read_scene_text(scene_path);
-  if (scene::scene_kind(text, scene_path, settings) != "sinkhole") {
+  const std::string kind = scene::scene_kind(text, scene_path, settings);
+  if (kind == "traction" || kind == "shear") {  // a lab test: DEM only, no lattice
+    const calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
+    const calibration::SampleSpec& p = s.sample();
+    // grains: the packing's area fraction (about 0.83) over the mean grain area pi r^2 (1 + spread^2 / 3)
+    const double grains = 0.83 * p.length * p.height /
+                          (M_PI * p.mean_radius * p.mean_radius * (1.0 + p.radius_spread * p.radius_spread / 3.0));
+    std::printf("%s test %s: a %.4g m x %.4g m sample, about %.0f grains of r = %.4g m, C = %.4g N/m%s; scene ok\n",
+                s.kind.c_str(), s.name.c_str(), p.length, p.height, grains, p.mean_radius, p.bond_strength,
+                s.kind == "shear" ? (", " + std::to_string(s.normal_stresses.size()) + " normal stresses").c_str() : "");
+    return 0;
+  }
+  if (kind != "sinkhole") {
     scene::FluidScene s = scene::read_fluid_scene(text, scene_path, settings);
     std::string note;
     std::cout << units::UnitSystem(s.units).report(s.limits);

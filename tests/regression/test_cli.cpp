@@ -440,6 +440,12 @@ TEST_CASE("suffosion run runs a traction test scene, and a typo in a lab test sc
     CHECK(fs::exists(dir / "traction" / f));
   const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
   CHECK_THAT(list.output, Catch::Contains("traction_test") && Catch::Contains("finished"));
+  // validate reads a lab scene as a lab scene (it used to read it as a fluid scene and refuse it).
+  for (const std::string kind : {"traction", "shear"}) {
+    const Outcome checked = run("validate " + std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/" + kind + "_test.toml");
+    CHECK(checked.code == 0);
+    CHECK_THAT(checked.output, Catch::Contains(kind + " test " + kind + "_test") && Catch::Contains("scene ok"));
+  }
   const fs::path bad = dir / "bad_shear.toml";
   std::ofstream(bad) << "[scene]\nkind = \"shear\"\n[shear]\nnormal_stress = [1000]\n";
   const Outcome refused = run("run " + bad.string() + " --out " + (dir / "bad").string());

@@ -51,7 +51,8 @@ int run_lab_test(const std::string& scene_path, const std::string& text, const s
   std::filesystem::create_directories(dir);
   io::write_file_atomic(dir + "/scene.resolved.toml", s.resolved_toml());
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
-  const std::int64_t id = store.begin_run(s.name, s.kind, s.resolved_toml(), std::int64_t(s.sample().seed), SUFFOSION_VERSION, dir);
+  const std::int64_t id = store.begin_run(s.name, s.kind, s.resolved_toml(), std::int64_t(s.sample().seed),
+                                          SUFFOSION_VERSION, dir, calibration::lab_key_units(s.kind));
   std::printf("%s test %s (%s) -> %s (run %lld in %s)\n", s.kind.c_str(), s.name.c_str(), scene_path.c_str(), dir.c_str(),
               (long long)id, store.path().c_str());
   try {

@@ -116,6 +116,16 @@ std::map<std::string, double> LabSceneResult::numbers(const std::string& kind) c
   return m;
 }
 
+std::map<std::string, std::string> lab_key_units(const std::string& kind) {
+  LabTestScene s;
+  s.kind = kind;
+  const SampleSpec defaults = default_sample(kind);
+  s.traction.sample = s.shear.sample = defaults;
+  scene::KeyDescriber describer;
+  lab_keys(s, s.sample(), defaults, describer);
+  return describer.units();
+}
+
 std::string lab_key_reference(const std::string& kind) {
   LabTestScene s;
   s.kind = kind;

@@ -48,5 +48,7 @@ LabSceneResult run_lab_scene(const LabTestScene& scene);
 // The keys of a lab test scene of `kind` ("traction" or "shear") as a Markdown table, from the one list the
 // reader and the resolved scene use: the reference in docs/user/scenes.md.
 std::string lab_key_reference(const std::string& kind);
+// The unit of every numeric key of a lab scene of `kind`, for the store's run_params.
+std::map<std::string, std::string> lab_key_units(const std::string& kind);
 
 }  // namespace suffosion::calibration

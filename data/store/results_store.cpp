@@ -18,6 +18,7 @@
 
 #include "solver/analysis/groups.hpp"
 #include "solver/core/error.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
 
 namespace suffosion::data {
 
@@ -148,7 +149,7 @@ void ResultsStore::create_schema() {
         run_id INTEGER PRIMARY KEY REFERENCES runs(id), regime TEXT NOT NULL, confidence REAL,
         evidence TEXT, analysed TEXT NOT NULL, decided_by TEXT);
       CREATE TABLE IF NOT EXISTS run_params (
-        run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL NOT NULL,
+        run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL NOT NULL, unit TEXT,
         PRIMARY KEY (run_id, key));
       CREATE TABLE IF NOT EXISTS sweeps (
         id INTEGER PRIMARY KEY, kind TEXT NOT NULL CHECK (kind IN ('ensemble', 'map')), name TEXT NOT NULL,
@@ -169,7 +170,24 @@ void ResultsStore::create_schema() {
       Statement old(db_, "SELECT id, scene FROM runs WHERE id NOT IN (SELECT run_id FROM run_params)", path_);
       while (old.step() == SQLITE_ROW) scenes.emplace_back(old.column_int(0), old.column_text(1));
     }
-    for (const auto& [id, scene] : scenes) put_parameters(id, scene);
+    // Version 1 kept no units: the column, and the units of the sinkhole runs' keys (those of the lab
+    // tests' keys are the calibration's, which this layer does not know: NULL, as for any unknown key).
+    bool has_unit = false;
+    {
+      Statement columns(db_, "PRAGMA table_info(run_params)", path_);
+      while (columns.step() == SQLITE_ROW) has_unit = has_unit || columns.column_text(1) == "unit";
+    }
+    if (!has_unit) exec("ALTER TABLE run_params ADD COLUMN unit TEXT;");
+    for (const auto& [id, scene] : scenes) put_parameters(id, scene, {});
+    Statement fill(db_,
+                   "UPDATE run_params SET unit = ? WHERE unit IS NULL AND (key = ? OR key LIKE ? || '[%') AND "
+                   "run_id IN (SELECT id FROM runs WHERE kind = 'sinkhole')",
+                   path_);
+    for (const auto& [key, unit] : scene::sinkhole_key_units()) {
+      fill.text(1, unit).text(2, key).text(3, key);
+      fill.step();
+      fill.reset();
+    }
     exec("PRAGMA user_version = " + std::to_string(schema_version) + ";");
   });
 }
@@ -199,11 +217,13 @@ std::map<std::string, double> numeric_parameters(const std::string& resolved_sce
   return out;
 }
 
-void ResultsStore::put_parameters(std::int64_t id, const std::string& resolved_scene) {
-  Statement p(db_, "INSERT OR REPLACE INTO run_params (run_id, key, value) VALUES (?, ?, ?)", path_);
+void ResultsStore::put_parameters(std::int64_t id, const std::string& resolved_scene, const ParameterUnits& units) {
+  Statement p(db_, "INSERT OR REPLACE INTO run_params (run_id, key, value, unit) VALUES (?, ?, ?, ?)", path_);
   for (const auto& [k, v] : numeric_parameters(resolved_scene)) {
     if (!std::isfinite(v)) continue;  // SQLite stores no NaN; a scene's non-finite value is refused anyway
     p.integer(1, id).text(2, k).real(3, v);
+    const auto unit = units.find(k.substr(0, k.find('[')));
+    if (unit != units.end()) p.text(4, unit->second);
     if (p.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
     p.reset();
   }
@@ -221,7 +241,8 @@ void ResultsStore::exec(const std::string& sql) const {
 }
 
 std::int64_t ResultsStore::begin_run(const std::string& name, const std::string& kind, const std::string& scene,
-                                     std::int64_t seed, const std::string& version, const std::string& out_dir) {
+                                     std::int64_t seed, const std::string& version, const std::string& out_dir,
+                                     const ParameterUnits& units) {
   std::int64_t id = 0;
   transaction([&] {
     Statement s(db_,
@@ -233,7 +254,7 @@ std::int64_t ResultsStore::begin_run(const std::string& name, const std::string&
     if (s.step() != SQLITE_DONE)
       throw IoError(path_, std::string("cannot record the run: ") + sqlite3_errmsg(db_), "free disk space");
     id = sqlite3_last_insert_rowid(db_);
-    put_parameters(id, scene);
+    put_parameters(id, scene, units);
   });
   return id;
 }
@@ -350,6 +371,14 @@ std::vector<RunRow> ResultsStore::runs() const {
 
 std::map<std::string, double> ResultsStore::parameters(std::int64_t id) const {
   return key_values("SELECT key, value FROM run_params WHERE run_id = ?", id);
+}
+
+std::map<std::string, std::string> ResultsStore::parameter_units(std::int64_t id) const {
+  std::map<std::string, std::string> out;
+  Statement s(db_, "SELECT key, unit FROM run_params WHERE run_id = ? AND unit IS NOT NULL", path_);
+  s.integer(1, id);
+  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_text(1);
+  return out;
 }
 
 std::int64_t ResultsStore::sweep(const std::string& kind, const std::string& name, const std::string& vary,

@@ -27,7 +27,11 @@ struct RunRow {
 };
 
 // The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
-constexpr int schema_version = 1;
+constexpr int schema_version = 2;
+
+// The unit of each scene key of a kind ("sample.height" -> "m", "1" for a dimensionless one), from the
+// kind's key list (scene::sinkhole_key_units, calibration::lab_key_units); run_params keeps it per row.
+using ParameterUnits = std::map<std::string, std::string>;
 
 // The numeric values of a resolved scene (TOML), one per key "table.key" ("table.key[i]" for the items of
 // an array, "obstacle[k].key" for arrays of tables); booleans as 0 and 1; text is left out.
@@ -55,8 +59,10 @@ class ResultsStore {
   ResultsStore& operator=(const ResultsStore&) = delete;
 
   // A new run in status 'running'; returns its id.
+  // `units`: of the scene's keys (run_params.unit; NULL for a key it does not name).
   std::int64_t begin_run(const std::string& name, const std::string& kind, const std::string& resolved_scene,
-                         std::int64_t seed, const std::string& code_version, const std::string& out_dir);
+                         std::int64_t seed, const std::string& code_version, const std::string& out_dir,
+                         const ParameterUnits& units = {});
   // Ends a run: status 'finished', 'failed' or 'interrupted', with its reason, wall time and scalar results.
   void end_run(std::int64_t id, const std::string& status, const std::string& reason, double wall_s,
                const std::map<std::string, double>& results);
@@ -91,6 +97,7 @@ class ResultsStore {
 
   std::vector<RunRow> runs() const;
   std::map<std::string, double> parameters(std::int64_t id) const;  // run_params of the run
+  std::map<std::string, std::string> parameter_units(std::int64_t id) const;  // the units known of them
   std::map<std::string, double> results(std::int64_t id) const;
   std::string scene(std::int64_t id) const;  // the resolved scene the run was begun with
   const std::string& path() const { return path_; }
@@ -104,7 +111,8 @@ class ResultsStore {
   template <class Fn>
   void transaction(Fn&& body);  // body() inside BEGIN IMMEDIATE .. COMMIT, rolled back when it throws
   void put_results(std::int64_t id, const std::map<std::string, double>& results);
-  void put_parameters(std::int64_t id, const std::string& resolved_scene);  // run_params from the scene
+  // run_params from the scene, with the units known (a list's items "key[i]" take the key's unit)
+  void put_parameters(std::int64_t id, const std::string& resolved_scene, const ParameterUnits& units);
   // The (key, value) rows `sql` selects for run `id` (its one parameter).
   std::map<std::string, double> key_values(const char* sql, std::int64_t id) const;
   std::string path_;

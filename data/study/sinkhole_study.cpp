@@ -23,7 +23,8 @@ std::atomic<bool> stop_requested{false};
 extern "C" void request_stop(int) { stop_requested.store(true); }
 
 std::int64_t begin_sinkhole_run(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
-  return study.store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), study.code_version, dir);
+  return study.store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), study.code_version, dir,
+                               scene::sinkhole_key_units());
 }
 
 // The first line where two texts differ, quoted from both, for a message; empty when they are equal.

@@ -125,6 +125,20 @@ void KeyDescriber::fixed_text(const char* table, const char* key, const std::str
   rows_.push_back({table, key, "", quoted(value), quoted(value), meaning});
 }
 
+std::map<std::string, std::string> KeyDescriber::units() const {
+  std::map<std::string, std::string> out;
+  for (const KeyDescription& r : rows_) {
+    std::string key = r.table;  // appended piece by piece (GCC 12's -Wrestrict on + chains)
+    key += ".";
+    key += r.key;
+    static const std::string dimensionless = "1", flag = "bool";
+    if (!r.unit.empty()) out.emplace(key, r.unit == "–" ? dimensionless : r.unit);
+    else if (r.range == "true, false") out.emplace(key, flag);
+    else if (!r.range.empty() && r.range.front() == '[') out.emplace(key, dimensionless);  // a count or a seed
+  }
+  return out;
+}
+
 std::string KeyDescriber::markdown() const {
   std::ostringstream md;
   md << "| key | unit | default | range | meaning |\n|---|---|---|---|---|\n";

@@ -4,6 +4,7 @@
 // document into the fields (every problem collected, not only the first), write the resolved scene, and
 // describe the keys for the generated reference (docs/user/scenes.md, `suffosion keys`).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -121,6 +122,9 @@ class KeyDescriber {
   const std::vector<KeyDescription>& rows() const { return rows_; }
   // The rows as a Markdown table: table.key, unit, default, range, meaning.
   std::string markdown() const;
+  // The unit of every numeric key, "table.key" -> SI unit ("1" for a dimensionless number or a count,
+  // "bool" for a flag stored as 0 or 1); text keys have none.
+  std::map<std::string, std::string> units() const;
 
  private:
   // "[min, max]", appended piece by piece (GCC 12's -Wrestrict warns on chains of + with literals)

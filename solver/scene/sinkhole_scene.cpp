@@ -131,6 +131,13 @@ std::string SinkholeScene::resolved_toml() const {
   return o.str();
 }
 
+std::map<std::string, std::string> sinkhole_key_units() {
+  const SinkholeScene defaults;
+  KeyDescriber describer;
+  sinkhole_keys(defaults, describer);
+  return describer.units();
+}
+
 std::string sinkhole_key_reference() {
   const SinkholeScene defaults;
   KeyDescriber describer;

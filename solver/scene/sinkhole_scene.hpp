@@ -4,6 +4,7 @@
 // inlet_pressure, the conduit's bottom at outlet_pressure. SI units. Grains that reach the conduit's
 // bottom are removed and counted as eroded.
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "solver/dem/contact_law.hpp"
@@ -74,6 +75,8 @@ SinkholeScene read_sinkhole_scene(const std::string& toml_text, const std::strin
 // The sinkhole keys as a Markdown table (key, unit, default, range, meaning), from the one list the reader
 // and the resolved scene use: the reference in docs/user/scenes.md.
 std::string sinkhole_key_reference();
+// The unit of every numeric sinkhole key (KeyDescriber::units), for the store's run_params.
+std::map<std::string, std::string> sinkhole_key_units();
 
 // "fluid", "sinkhole", or a lab test of the calibration, "traction" or "shear" (calibration/lab_test_scene.hpp):
 // the [scene] kind of a scene text (default "fluid").

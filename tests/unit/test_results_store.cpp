@@ -193,6 +193,30 @@ TEST_CASE("a store made before the schema had a version is migrated, its runs an
   CHECK(user_version(db) == data::schema_version);
 }
 
+TEST_CASE("a store of schema version 1 gains the parameters' units, the sinkhole keys' filled in", "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema1.sql", "suffosion_test_store_v1.sqlite");
+  REQUIRE(user_version(db) == 1);
+  std::map<std::string, double> before;
+  {
+    data::ResultsStore store(db.string());
+    const auto units = store.parameter_units(1);
+    CHECK(units.at("sample.height") == "m");
+    CHECK(units.at("fluid.inlet_pressure") == "Pa");
+    CHECK(units.at("sample.cohesion_number") == "1");
+    CHECK(units.at("sample.seed") == "1");
+    CHECK(units.at("output.vtk") == "bool");
+    CHECK(units.size() == store.parameters(1).size());  // every number of a sinkhole scene has its unit
+    before = store.parameters(1);
+  }
+  CHECK(user_version(db) == data::schema_version);
+  data::ResultsStore again(db.string());
+  CHECK(again.parameters(1) == before);
+  // A new run stores the units it is given, a list's items taking their key's.
+  const std::int64_t id = again.begin_run("s", "shear", "[shear]\nnormal_stresses = [1000.0, 2000.0]\n", 1, "test", "/tmp/s",
+                                          {{"shear.normal_stresses", "Pa"}});
+  CHECK(again.parameter_units(id).at("shear.normal_stresses[1]") == "Pa");
+}
+
 TEST_CASE("a store of a newer schema is refused with what to do", "[unit][store]") {
   const fs::path db = fresh("suffosion_test_store_newer.sqlite");
   {

@@ -304,7 +304,7 @@ std::string store_to_read(const std::string& store_path) {
 }
 
 int list_runs(const std::string& store_path) {
-  data::ResultsStore store(store_to_read(store_path));
+  const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
   const auto runs = store.runs();
   std::printf("%5s  %-20s %-9s %-12s %6s  %-24s %10s %8s  %-14s %-28s %s\n", "id", "name", "kind", "status", "seed",
               "point", "wall s", "sim. s", "regime", "folder", "notes");
@@ -333,7 +333,7 @@ int list_runs(const std::string& store_path) {
 }
 
 int export_runs(const std::string& store_path, const std::string& out_file, double kappa, std::int64_t kappa_run) {
-  const data::ResultsStore store(store_to_read(store_path));
+  const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
   data::ExportGroups groups{kappa, -1};
   if (kappa_run >= 0) groups = data::kappa_of_run(store, kappa_run);
   const bool with_groups = groups.kappa > 0.0;

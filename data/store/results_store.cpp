@@ -112,6 +112,39 @@ ResultsStore::ResultsStore(const std::string& path) : path_(path) {
   }
 }
 
+ResultsStore::ResultsStore(const std::string& path, ReadOnly) : path_(path) {
+  if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    const std::string why = db_ ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw IoError(path, "cannot open the results store: " + why, "check the path (--store)");
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  try {
+    int version = -1;
+    bool has_runs = false;
+    {
+      Statement v(db_, "PRAGMA user_version", path_);
+      if (v.step() == SQLITE_ROW) version = int(v.column_int(0));
+      Statement t(db_, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'runs'", path_);
+      has_runs = t.step() == SQLITE_ROW && t.column_int(0) == 1;
+    }
+    if (!has_runs)
+      throw IoError(path_, "not a suffosion results store (it has no runs table)", "give the store of the runs (--store)");
+    if (version != schema_version)
+      throw IoError(path_,
+                    "the results store has schema version " + std::to_string(version) + ", this program reads " +
+                        std::to_string(schema_version),
+                    version < schema_version ? "open it once with a command that writes (suffosion analyse ID), "
+                                               "which migrates it, or with the suffosion that wrote it"
+                                             : "read it with the suffosion that wrote it");
+  } catch (...) {
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw;
+  }
+}
+
 void ResultsStore::create_schema() {
   exec("PRAGMA journal_mode=WAL;");
   exec("PRAGMA foreign_keys=ON;");

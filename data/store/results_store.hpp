@@ -54,6 +54,10 @@ class ResultsStore {
  public:
   // Opens or creates the store; throws IoError naming the file and the fix.
   explicit ResultsStore(const std::string& path);
+  // Opens an existing store read-only (`runs`, `export`): nothing is created or migrated, a read-only file
+  // reads, and a file that is not a suffosion store of this schema is refused unchanged.
+  struct ReadOnly {};
+  ResultsStore(const std::string& path, ReadOnly);
   ~ResultsStore();
   ResultsStore(const ResultsStore&) = delete;
   ResultsStore& operator=(const ResultsStore&) = delete;

@@ -334,3 +334,37 @@ TEST_CASE("a damaged store is reported as damaged, never read as fewer runs", "[
     CHECK_THAT(e.what(), Catch::Contains("results store") && Catch::Contains("SQLite") || Catch::Contains("damaged"));
   }
 }
+
+TEST_CASE("a store opened for reading is not written: another program's SQLite file is refused unchanged",
+          "[unit][store]") {
+  const fs::path other = fresh("suffosion_test_store_other.sqlite");
+  {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(other.string().c_str(), &raw) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(raw, "CREATE TABLE birds (name TEXT);", nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  const auto tables = [&] {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(other.string().c_str(), &raw) == SQLITE_OK);
+    sqlite3_stmt* s = nullptr;
+    sqlite3_prepare_v2(raw, "SELECT count(*) FROM sqlite_master", -1, &s, nullptr);
+    const int n = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
+    sqlite3_finalize(s);
+    sqlite3_close(raw);
+    return n;
+  };
+  REQUIRE(tables() == 1);
+  CHECK_THROWS_WITH(data::ResultsStore(other.string(), data::ResultsStore::ReadOnly{}),
+                    Catch::Contains("not a suffosion results store"));
+  CHECK(tables() == 1);  // nothing was added to it
+  // A store of an older version is not migrated by a reader: it says how.
+  const fs::path v1 = store_from_dump("store_schema1.sql", "suffosion_test_store_v1_read.sqlite");
+  CHECK_THROWS_WITH(data::ResultsStore(v1.string(), data::ResultsStore::ReadOnly{}),
+                    Catch::Contains("schema version 1") && Catch::Contains("migrates it"));
+  CHECK(user_version(v1) == 1);
+  // A current store reads.
+  const fs::path db = fresh("suffosion_test_store_read.sqlite");
+  { data::ResultsStore(db.string()).begin_run("r", "sinkhole", "[run]\nduration = 1.0\n", 1, "test", "/tmp/r"); }
+  CHECK(data::ResultsStore(db.string(), data::ResultsStore::ReadOnly{}).runs().size() == 1);
+}

@@ -507,19 +507,34 @@ TEST_CASE("a climb as long as the caving-in is a subsidence when the surface san
   CHECK(held.decided_by == "climb as long as the caving-in");
 }
 
-TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
+namespace {
+// A square packing of touching disks of r = 1 mm, 20 rows of 40 from y = 1 cm, those (column i, row j) that
+// `keep` says; and the profile geometry over it: the floor at 1 cm, a cover of 4 cm, bins of 2 r (one disk
+// column each), the column profile over x in [2, 6) cm from 1 cm below the floor to 1 cm above the cover.
+constexpr double square_r = 1e-3;
+template <class Keep>
+dem::Grains square_packing(Keep keep) {
   dem::Grains g;
-  const double r = 1e-3;
   for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 40; ++i) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
+    for (int i = 0; i < 40; ++i)
+      if (keep(i, j)) g.add((2 * i + 1) * square_r, 0.01 + (2 * j + 1) * square_r, square_r, 2500.0);
+  return g;
+}
+ProfileGeometry square_packing_geometry() {
   ProfileGeometry p;
   p.length = 0.08;
   p.column_x0 = 0.02, p.column_x1 = 0.06;
   p.floor_y = 0.01;
   p.cover_height = 0.04;
   p.z_min = -0.01, p.z_max = 0.05;
-  p.bin = 2 * r;  // one disk per bin
-  const Profiles prof = sample_profiles(g, dem::Bonds{}, {}, p);
+  p.bin = 2 * square_r;
+  return p;
+}
+}  // namespace
+
+TEST_CASE("the solid-fraction profiles of a square packing of touching disks are pi/4", "[unit][analysis]") {
+  const Profiles prof =
+      sample_profiles(square_packing([](int, int) { return true; }), dem::Bonds{}, {}, square_packing_geometry());
   REQUIRE(prof.column.size() == 30);
   REQUIRE(prof.across.size() == 40);
   CHECK(prof.column[0] == 0.0);   // the conduit, below the floor
@@ -663,19 +678,10 @@ TEST_CASE("the surface profile follows a trough cut into a square packing", "[un
   // 20 rows of 40 touching disks (r = 1 mm) from y = 1 cm; the disks of columns 15-24 above row 11 removed.
   // A bin of 2 r holds one disk column; the mean, over the bin, of a disk's top is its centre plus the mean
   // height of a half circle, pi r / 4, within one sampling cell (bin / 8).
-  dem::Grains g;
-  const double r = 1e-3;
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 40; ++i)
-      if (j < 12 || i < 15 || i >= 25) g.add((2 * i + 1) * r, 0.01 + (2 * j + 1) * r, r, 2500.0);
-  ProfileGeometry p;
-  p.length = 0.08;
-  p.column_x0 = 0.02, p.column_x1 = 0.06;
-  p.floor_y = 0.01;
-  p.cover_height = 0.04;
-  p.z_min = -0.01, p.z_max = 0.05;
-  p.bin = 2 * r;
-  const Profiles prof = sample_profiles(g, dem::Bonds{}, {}, p);
+  const double r = square_r;
+  const ProfileGeometry p = square_packing_geometry();
+  const Profiles prof = sample_profiles(square_packing([](int i, int j) { return j < 12 || i < 15 || i >= 25; }),
+                                        dem::Bonds{}, {}, p);
   REQUIRE(prof.surface.size() == 40);
   const double cap = M_PI / 4 * r - r;  // the mean top of a disk against its highest point
   for (std::size_t b = 0; b < 40; ++b) {

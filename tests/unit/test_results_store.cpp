@@ -153,16 +153,18 @@ fs::path store_from_dump(const std::string& dump, const std::string& name) {
   return db;
 }
 
-int user_version(const fs::path& db) {
+// The integer a one-row query of the file gives, read with SQLite itself (-1: none).
+int query_int(const fs::path& db, const char* sql) {
   sqlite3* raw = nullptr;
   REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
   sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(raw, "PRAGMA user_version", -1, &s, nullptr);
+  sqlite3_prepare_v2(raw, sql, -1, &s, nullptr);
   const int v = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
   sqlite3_finalize(s);
   sqlite3_close(raw);
   return v;
 }
+int user_version(const fs::path& db) { return query_int(db, "PRAGMA user_version"); }
 }  // namespace
 
 TEST_CASE("a store made before the schema had a version is migrated, its runs and analyses kept",
@@ -344,16 +346,7 @@ TEST_CASE("a store opened for reading is not written: another program's SQLite f
     REQUIRE(sqlite3_exec(raw, "CREATE TABLE birds (name TEXT);", nullptr, nullptr, nullptr) == SQLITE_OK);
     sqlite3_close(raw);
   }
-  const auto tables = [&] {
-    sqlite3* raw = nullptr;
-    REQUIRE(sqlite3_open(other.string().c_str(), &raw) == SQLITE_OK);
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(raw, "SELECT count(*) FROM sqlite_master", -1, &s, nullptr);
-    const int n = sqlite3_step(s) == SQLITE_ROW ? sqlite3_column_int(s, 0) : -1;
-    sqlite3_finalize(s);
-    sqlite3_close(raw);
-    return n;
-  };
+  const auto tables = [&] { return query_int(other, "SELECT count(*) FROM sqlite_master"); };
   REQUIRE(tables() == 1);
   CHECK_THROWS_WITH(data::ResultsStore(other.string(), data::ResultsStore::ReadOnly{}),
                     Catch::Contains("not a suffosion results store"));

@@ -2,7 +2,7 @@
 # suffosion's one entry point on a fresh Debian 12 machine: installs the Debian packages that are missing
 # (apt-get, non-interactive; nothing when all are there), configures and builds, then does what it is asked.
 #
-#   ./setup.sh run     build, then the main job: the embedded demo scene, written to out/demo
+#   ./setup.sh run     build, then the main job: the example site (the Chécy priors) assessed into out/checy_2016
 #   ./setup.sh test    build, then the tests: unit, regression and the short validation (CTest)
 #   ./setup.sh long    build, then the long validation cases (minutes)
 #   ./setup.sh bench   build, then the benchmarks of bench/ (JSON in build/bench/)
@@ -51,7 +51,7 @@ targets=()
 cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 
 case "$action" in
-  run)   "$build_dir/app/suffosion" demo --out out/demo ;;
+  run)   "$build_dir/app/suffosion" assess data/sites/checy_2016.toml --out out/checy_2016 ;;
   test)  ctest --test-dir "$build_dir" -L 'unit|regression|validation' -LE long --output-on-failure -j "$jobs" ;;
   long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
   bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json &&

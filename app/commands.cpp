@@ -25,6 +25,7 @@
 #include "solver/scene/fluid_scene.hpp"
 #include "solver/scene/packing.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
+#include "solver/scene/toml_reader.hpp"
 #include "solver/sim/fluid_run.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 #include "solver/sim/sinkhole_run.hpp"
@@ -129,11 +130,7 @@ int run_sinkhole(const std::string& scene_path, const std::string& text, const s
 
 std::string read_scene_text(const std::string& path,
                             const std::string& fix = "check the path and that it is readable") {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path, "cannot read the scene", fix);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return scene::read_text_file(path, "scene", fix);
 }
 
 void require_sinkhole(const std::string& text, const std::string& path, const scene::Settings& settings,

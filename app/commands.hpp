@@ -85,6 +85,13 @@ int calibrate(const CalibrateOptions& options);
 int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, const scene::Settings& settings = {});
 
+// A site assessment (hazard/assessment.hpp) into a risk report (reports/risk_report.hpp): risk.md,
+// risk.csv and figures in out_dir (default out/<site id>), stored as a run of kind "assessment".
+struct AssessOptions {
+  std::string site_path, out_dir, store_path;
+};
+int assess_site(const AssessOptions& options);
+
 // The results store of a writing subcommand: $SUFFOSION_STORE when set, else <parent of out_dir>/suffosion.sqlite.
 std::string default_store(const std::string& out_dir);
 

@@ -144,6 +144,16 @@ int main(int argc, char** argv) {
   calibrate->add_option("--out", cal.out_dir, "Output folder")->capture_default_str();
   calibrate->add_option("--store", cal.store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 
+  suffosion::app::AssessOptions assess_opt;
+  auto* assess = app.add_subcommand(
+      "assess", "Assess a site (data/sites/*.toml): regime probabilities and sinkhole diameter with their uncertainty, "
+                "on the regime atlas, beside the engineering rules; writes risk.md, risk.csv and figures");
+  assess->add_option("site", assess_opt.site_path, "Site file (TOML, docs/user/sites.md)")->required()->check(CLI::ExistingFile);
+  assess->add_option("--out", assess_opt.out_dir, "Output folder (default: out/<site id>)");
+  assess->add_option("--store", assess_opt.store_path,
+                     "Results store: where the assessment is stored, and a calibration_run is read (default: "
+                     "$SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
@@ -167,6 +177,7 @@ int main(int argc, char** argv) {
     if (*ensemble) return suffosion::app::run_ensemble(ens);
     if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
+    if (*assess) return suffosion::app::assess_site(assess_opt);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

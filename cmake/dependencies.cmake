@@ -6,6 +6,7 @@ find_package(PNG REQUIRED)            # libpng-dev: pictures
 find_package(Threads REQUIRED)
 find_package(SQLite3 REQUIRED)        # libsqlite3-dev: the results store
 find_package(GSL REQUIRED)            # libgsl-dev: the ensembles' statistics, the Mohr-Coulomb fit
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # libeigen3-dev: the hazard module's regressions
 find_package(NLopt CONFIG REQUIRED)   # libnlopt-cxx-dev: the calibration (its C library; nlopt.hpp wraps it)
 if(SUFFOSION_TESTS)
   find_package(Catch2 2 REQUIRED)     # catch2 (v2): tests

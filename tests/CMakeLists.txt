@@ -30,7 +30,7 @@ function(suffosion_test_tier name label)
   endforeach()
   add_executable(${name} ${ARGN} main.cpp)
   suffosion_program_includes(${name} FOLDERS tests
-                             USES suffosion_solver suffosion_data suffosion_calibration suffosion_reports)
+                             USES suffosion_solver suffosion_data suffosion_calibration suffosion_hazard suffosion_reports)
   target_link_libraries(${name} PRIVATE suffosion_warnings Catch2::Catch2)
   target_compile_definitions(${name} PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SUFFOSION_BINARY="$<TARGET_FILE:suffosion>"
@@ -54,7 +54,10 @@ suffosion_test_tier(tests_unit unit
   unit/test_coupler.cpp
   unit/test_lab_results.cpp
   unit/test_lab_test_scene.cpp
-  unit/test_calibration_loop.cpp)
+  unit/test_calibration_loop.cpp
+  unit/test_hazard_rules.cpp
+  unit/test_site.cpp
+  unit/test_assessment.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression
@@ -62,7 +65,8 @@ suffosion_test_tier(tests_regression regression
   regression/test_fluid_run.cpp
   regression/test_cli.cpp
   regression/test_dem_system.cpp
-  regression/test_sinkhole_run.cpp)
+  regression/test_sinkhole_run.cpp
+  regression/test_assess.cpp)
 catch_discover_tests(tests_regression TEST_PREFIX "regression: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS regression)
 
 suffosion_test_tier(tests_validation validation

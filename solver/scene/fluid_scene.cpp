@@ -135,11 +135,7 @@ FluidScene read_fluid_scene(const std::string& toml_text, const std::string& sou
 }
 
 FluidScene read_fluid_scene_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw SceneError(path, "cannot open the scene file", "check the path and the permissions");
-  std::stringstream text;
-  text << in.rdbuf();
-  return read_fluid_scene(text.str(), path);
+  return read_fluid_scene(read_text_file(path, "scene file"), path);
 }
 
 units::UnitSystem resolve_units(FluidScene& scene, std::string& note) {

@@ -57,14 +57,7 @@ void KeyReader::fixed_text(const char* table, const char* key, const std::string
 void KeyReader::finish() {
   for (auto& entry : tables_) attempt([&] { entry.second.finish(); });
   attempt([&] { root_.finish(); });
-  if (problems_.empty()) return;
-  const SceneError& first = problems_.front();
-  std::string problem = first.problem();
-  if (problems_.size() > 1) {
-    problem += "\n  and " + std::to_string(problems_.size() - 1) + " more:";
-    for (std::size_t k = 1; k < problems_.size(); ++k) problem += "\n  - " + std::string(problems_[k].what());
-  }
-  throw SceneError(first.where(), problem, first.fix());
+  throw_problems(problems_);
 }
 
 std::string key_number(double x) {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <fstream>
 #include <sstream>
 
 #include "solver/core/error.hpp"
@@ -56,6 +57,7 @@ std::string show(double v) {
 struct KeyRegistry {
   std::map<std::string, std::set<std::string>> read;
   bool has_unknown = false;
+  std::string reference = "docs/user/scenes.md";  // the page that lists the keys
   std::string unknown_where, unknown_table, unknown_key;
 };
 
@@ -64,6 +66,20 @@ TableReader::TableReader(const toml::table* table, std::string path, std::string
     : table_(table), path_(std::move(path)), source_(std::move(source)), keys_(std::move(keys)) {}
 
 bool TableReader::has(const std::string& key) const { return table_ && table_->contains(key); }
+
+bool TableReader::is_table(const std::string& key) const {
+  const toml::node* node = table_ ? table_->get(key) : nullptr;
+  return node && node->is_table();
+}
+
+std::string TableReader::place(const std::string& key) const {
+  const toml::node* node = table_ ? table_->get(key) : nullptr;
+  if (node) return where(source_, *node, key_path(key));
+  std::string at = source_;
+  at += ": ";
+  at += key_path(key);
+  return at;
+}
 
 const toml::node* TableReader::get(const std::string& key) {
   read_.insert(key);
@@ -233,7 +249,9 @@ void TableReader::finish() const {
   if (!last || !keys.has_unknown) return;
   auto path_of = [](const std::string& table, const std::string& key) { return table.empty() ? key : table + "." + key; };
   // A key of that name in another table first (a key in the wrong table), then a close one in its own.
-  std::string fix = "remove it (docs/user/scenes.md lists the keys of each table)";
+  std::string fix = "remove it (";
+  fix += keys.reference;
+  fix += " lists the keys of each table)";
   std::size_t best = 4;  // suggest only close matches
   for (const auto& known : keys.read[keys.unknown_table]) {
     const std::size_t d = edit_distance(keys.unknown_key, known);
@@ -342,6 +360,29 @@ Document Document::from_text(const std::string& text, const std::string& source_
   return d;
 }
 
-TableReader Document::root() { return TableReader(table_.get(), "", source_, std::make_shared<KeyRegistry>()); }
+std::string read_text_file(const std::string& path, const std::string& what, const std::string& fix) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) throw SceneError(path, "cannot read the " + what, fix);
+  return text.str();
+}
+
+void throw_problems(const std::vector<SceneError>& problems) {
+  if (problems.empty()) return;
+  const SceneError& first = problems.front();
+  std::string problem = first.problem();
+  if (problems.size() > 1) {
+    problem += "\n  and " + std::to_string(problems.size() - 1) + " more:";
+    for (std::size_t k = 1; k < problems.size(); ++k) problem += "\n  - " + std::string(problems[k].what());
+  }
+  throw SceneError(first.where(), problem, first.fix());
+}
+
+TableReader Document::root() {
+  auto keys = std::make_shared<KeyRegistry>();
+  keys->reference = key_reference_;
+  return TableReader(table_.get(), "", source_, std::move(keys));
+}
 
 }  // namespace suffosion::scene

@@ -6,10 +6,12 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
 
+#include "solver/core/error.hpp"
 #include "solver/scene/settings.hpp"
 
 namespace suffosion::scene {
@@ -27,6 +29,9 @@ class TableReader {
               std::shared_ptr<KeyRegistry> keys = nullptr);
 
   bool has(const std::string& key) const;
+  bool is_table(const std::string& key) const;  // present and a table (an inline one too)
+  // "file:line: table.key" where the key is written (without the line when it is absent), for messages.
+  std::string place(const std::string& key) const;
   double number(const std::string& key, double fallback, double min, double max);
   double number(const std::string& key, double min, double max);  // required
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max);
@@ -59,6 +64,8 @@ class TableReader {
 class Document {
  public:
   static Document from_text(const std::string& text, const std::string& source_name, const Settings& settings = {});
+  // The page that lists the document's keys, named in the fix for an unknown key (default: the scenes').
+  void set_key_reference(std::string page) { key_reference_ = std::move(page); }
   ~Document();
   Document(Document&&) noexcept;
   TableReader root();
@@ -68,7 +75,16 @@ class Document {
   Document();
   std::unique_ptr<toml::table> table_;
   std::string source_;
+  std::string key_reference_ = "docs/user/scenes.md";
 };
+
+// The whole text of an input file; SceneError naming the file, `what` it is and `fix` when it cannot be read.
+std::string read_text_file(const std::string& path, const std::string& what,
+                           const std::string& fix = "check the path and that it is readable");
+
+// Nothing when `problems` is empty; else one SceneError: the first problem's place, problem and fix, followed
+// by every other problem, one per line (readers that collect every problem of a file before they stop).
+void throw_problems(const std::vector<SceneError>& problems);
 
 // Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);

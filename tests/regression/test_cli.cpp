@@ -11,25 +11,14 @@
 #include <vector>
 #include <sys/wait.h>
 
+#include "tests/support/shell.hpp"
+
 namespace fs = std::filesystem;
 
-namespace {
-struct Outcome {
-  int code;
-  std::string output;
-};
+using suffosion::testing::Outcome;
+using suffosion::testing::run_shell;
 
-// A shell command line, its standard error with its output.
-Outcome run_shell(const std::string& command) {
-  const std::string cmd = command + " 2>&1";
-  FILE* pipe = popen(cmd.c_str(), "r");
-  REQUIRE(pipe != nullptr);
-  std::string out;
-  char buf[4096];
-  while (std::fgets(buf, sizeof buf, pipe)) out += buf;
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+namespace {
 
 Outcome run(const std::string& args) { return run_shell(std::string(SUFFOSION_BINARY) + " " + args); }
 

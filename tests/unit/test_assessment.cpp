@@ -1,0 +1,159 @@
+// The assessment's properties on the shipped atlas: the same bits for the same seed, invariance under a
+// change of scale, monotone in the loads and the strength, out-of-domain sites flagged or refused, and the
+// regime model ahead of the class frequencies on a held-out cover thickness.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+#include "hazard/assessment.hpp"
+#include "hazard/regime_model.hpp"
+#include "solver/core/error.hpp"
+
+using namespace suffosion;
+using namespace suffosion::hazard;
+
+namespace {
+
+// A site of fixed values (the Checy priors' middle), in SI.
+Site fixed_site() {
+  Site s;
+  s.file = "fixed.toml", s.id = "fixed", s.name = "fixed";
+  s.thickness.value = Distribution::fixed(8.0);
+  s.unit_weight.value = Distribution::fixed(19500.0);
+  s.porosity.value = Distribution::fixed(0.35);
+  s.grain_diameter.value = Distribution::fixed(2e-4);
+  s.cohesion.value = Distribution::fixed(8000.0);
+  s.friction_angle.value = Distribution::fixed(30.0);
+  s.conduit_width.value = Distribution::fixed(0.5);
+  s.water_table_depth.value = Distribution::fixed(5.0);
+  s.shape_factor.value = Distribution::fixed(1.0);
+  Flood f;
+  f.name = "flood";
+  f.peak_head.value = Distribution::fixed(1.5);
+  s.floods = {f};
+  s.samples = 64;
+  return s;
+}
+
+double collapse(const Site& s, const Atlas& atlas) { return assess(s, atlas, 20).scenarios[0].routes[0].collapse; }
+
+}  // namespace
+
+TEST_CASE("An assessment gives the same bits for the same seed", "[hazard]") {
+  const Atlas atlas = shipped_atlas();
+  Site s = read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml");
+  s.samples = 800;
+  const Assessment a = assess(s, atlas, 30), b = assess(s, atlas, 30);
+  for (std::size_t f = 0; f < a.scenarios.size(); ++f)
+    for (std::size_t r = 0; r < a.scenarios[f].routes.size(); ++r) {
+      const RouteResult &x = a.scenarios[f].routes[r], &y = b.scenarios[f].routes[r];
+      CHECK(x.probability == y.probability);
+      CHECK(x.low == y.low);
+      CHECK(x.collapse_diameter.p50 == y.collapse_diameter.p50);
+      double sum = 0.0;
+      for (double p : x.probability) sum += p;
+      CHECK(sum == Approx(1.0).epsilon(1e-12));
+    }
+  s.seed = 2;
+  CHECK(assess(s, atlas, 30).scenarios[0].routes[0].collapse_diameter.p50 != a.scenarios[0].routes[0].collapse_diameter.p50);
+}
+
+TEST_CASE("Scaling a site's lengths and stresses together leaves its groups, probabilities and D / H alone", "[hazard]") {
+  const Atlas atlas = shipped_atlas();
+  Site s = read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml");
+  s.samples = 400;
+  s.observed.clear();
+  Site k = s;
+  const double scale = 3.0;
+  const auto times = [&](Distribution d) {  // every parameter of these kinds is a length or a stress
+    if (d.kind == DistributionKind::log_uniform) d.a += std::log10(scale), d.b += std::log10(scale);
+    else if (d.kind == DistributionKind::lognormal) d.a *= scale;
+    else d.a *= scale, d.b *= scale, d.c *= scale;
+    return d;
+  };
+  k.thickness.value = times(s.thickness.value);
+  k.conduit_width.value = times(s.conduit_width.value);
+  k.water_table_depth.value = times(s.water_table_depth.value);
+  k.cohesion.value = times(s.cohesion.value);
+  for (Flood& f : k.floods) f.peak_head.value = times(f.peak_head.value);
+  const Assessment a = assess(s, atlas, 20), b = assess(k, atlas, 20);
+  for (std::size_t f = 0; f < a.scenarios.size(); ++f) {
+    const RouteResult &x = a.scenarios[f].routes[0], &y = b.scenarios[f].routes[0];  // the similarity route
+    for (int c = 0; c < 3; ++c) CHECK(y.probability[std::size_t(c)] == Approx(x.probability[std::size_t(c)]).margin(1e-12));
+    CHECK(b.scenarios[f].pi_c.p50 == Approx(a.scenarios[f].pi_c.p50).epsilon(1e-12));
+    CHECK(y.collapse_diameter.p50 == Approx(scale * x.collapse_diameter.p50).epsilon(1e-12));
+    CHECK(b.scenarios[f].rules[2].diameter.p50 == Approx(scale * a.scenarios[f].rules[2].diameter.p50).epsilon(1e-12));
+    CHECK(b.scenarios[f].rules[3].diameter.p50 == Approx(scale * a.scenarios[f].rules[3].diameter.p50).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("P(collapse) does not fall with the flood or the conduit, nor rise with the cohesion", "[hazard]") {
+  const Atlas atlas = shipped_atlas();
+  Site s = fixed_site();
+  double last = -1.0;
+  for (double head : {0.0, 0.5, 1.0, 2.0, 3.0, 5.0}) {
+    s.floods[0].peak_head.value = Distribution::fixed(head);
+    const double p = collapse(s, atlas);
+    CHECK(p >= last - 1e-12);
+    last = p;
+  }
+  s = fixed_site(), last = -1.0;
+  for (double width : {0.05, 0.1, 0.3, 1.0, 2.0, 4.0}) {
+    s.conduit_width.value = Distribution::fixed(width);
+    const double p = collapse(s, atlas);
+    CHECK(p >= last - 1e-12);
+    last = p;
+  }
+  s = fixed_site(), last = 2.0;
+  for (double c : {1e3, 3e3, 8e3, 20e3, 60e3, 150e3}) {
+    s.cohesion.value = Distribution::fixed(c);
+    const double p = collapse(s, atlas);
+    CHECK(p <= last + 1e-12);
+    last = p;
+  }
+}
+
+TEST_CASE("A site outside the atlas is flagged, and refused when it asks", "[hazard]") {
+  const Atlas atlas = shipped_atlas();
+  Site s = fixed_site();
+  s.thickness.value = Distribution::fixed(100.0);
+  const Assessment a = assess(s, atlas, 10);
+  CHECK(a.out_of_domain);
+  CHECK(std::find(a.warnings.begin(), a.warnings.end(), "OUT_OF_DOMAIN") != a.warnings.end());
+  s.out_of_domain = OutOfDomain::refuse;
+  try {
+    assess(s, atlas, 10);
+    FAIL("accepted");
+  } catch (const SceneError& e) {
+    CHECK(e.problem().find("outside the atlas") != std::string::npos);
+    CHECK(e.fix().find("out_of_domain") != std::string::npos);
+  }
+}
+
+TEST_CASE("Trained without the tallest cover, the regime model predicts its runs better than the class frequencies", "[hazard]") {
+  const Assessment a = assess(fixed_site(), shipped_atlas(), 10);
+  for (const ModelFit& f : a.fits) {
+    INFO(route_name(f.route) << ": " << f.held_out_runs << " runs at H = " << f.held_out_thickness);
+    REQUIRE(f.held_out_runs > 0);
+    CHECK(f.held_out_brier < f.baseline_brier);
+  }
+}
+
+TEST_CASE("The regime model: separable runs are fitted, absent classes get no probability", "[hazard]") {
+  // Stable cavities at low pressure, subsidences at high: a ridge fit stays finite and orders them.
+  std::vector<Features> x;
+  std::vector<int> labels;
+  for (int k = 0; k < 10; ++k) {
+    x.push_back({-1.0 + 0.05 * k, 0.0, 0.0}), labels.push_back(0);
+    x.push_back({1.0 + 0.05 * k, 0.0, 0.0}), labels.push_back(2);
+  }
+  const RegimeModel m = RegimeModel::fit(x, labels);
+  CHECK(m.has_class(0));
+  CHECK_FALSE(m.has_class(1));
+  const RegimeProbabilities low = m.probabilities({-1.0, 0.0, 0.0}), high = m.probabilities({1.5, 0.0, 0.0});
+  CHECK(low[0] > 0.8);
+  CHECK(high[2] > 0.8);
+  CHECK(low[1] == 0.0);
+  CHECK(std::isfinite(m.probabilities({100.0, 0.0, 0.0})[2]));
+}

@@ -91,6 +91,13 @@ struct AssessOptions {
   std::string site_path, out_dir, store_path;
 };
 int assess_site(const AssessOptions& options);
+// The risk report of assessment `id` of the store made again into out_dir (default out/report_<id>): the
+// same files, byte for byte, from the stored site, the same atlas and survey (checked by their hashes) and
+// the stored wall times.
+int report_run(std::int64_t id, const std::string& out_dir, const std::string& store_path);
+// The hazard module's error against run time (the samples doubled), its held-out score and the field check
+// of a site with a survey (default data/sites/checy_2016.toml).
+int verify_hazard(const std::string& site_path);
 
 // The results store of a writing subcommand: $SUFFOSION_STORE when set, else <parent of out_dir>/suffosion.sqlite.
 std::string default_store(const std::string& out_dir);

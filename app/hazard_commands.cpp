@@ -63,18 +63,63 @@ hazard::SiteInput calibrated_cohesion(const hazard::Site& site, const std::strin
   return in;
 }
 
+// What a rebuild of the report needs beside the site's text, kept with it in the store as closing comment
+// lines (the site reader ignores them): "# suffosion assess: key = value".
+constexpr const char* provenance_prefix = "# suffosion assess: ";
+
+std::string provenance_value(const std::string& stored, const std::string& key) {
+  const std::string start = std::string(provenance_prefix) + key + " = ";
+  const std::size_t at = stored.find(start);
+  if (at == std::string::npos) return "";
+  const std::size_t from = at + start.size();
+  return stored.substr(from, stored.find('\n', from) - from);
+}
+
+std::string file_hash(const std::string& path) {
+  return path.empty() ? "none" : data::ResultsStore::hash(scene::read_text_file(path, "survey"));
+}
+
+// The site's atlas, named in the report as the site file names it.
+hazard::Atlas atlas_of(const hazard::Site& site) {
+  if (site.atlas.empty()) return hazard::shipped_atlas();
+  hazard::Atlas atlas = hazard::read_atlas_file(site.atlas);
+  atlas.source = site.atlas_as_written;
+  return atlas;
+}
+
+// Writes the report, returns its files.
+std::vector<std::string> write_report(const std::string& out_dir, const hazard::Assessment& a, const std::string& command,
+                                      std::int64_t id) {
+  reports::RiskProvenance p;
+  p.command = command;
+  p.code_version = SUFFOSION_VERSION;
+  p.stored_run = id;
+  return reports::write_risk_report(out_dir, a, p);
+}
+
 }  // namespace
 
 int assess_site(const AssessOptions& o) {
   const std::string text = scene::read_text_file(o.site_path, "site file", "check the path (data/sites/ holds examples)");
   hazard::Site site = hazard::read_site(text, o.site_path);
   if (site.calibration_run >= 0) site.cohesion = calibrated_cohesion(site, o.store_path);
-  const hazard::Atlas atlas = site.atlas.empty() ? hazard::shipped_atlas() : hazard::read_atlas_file(site.atlas);
+  const hazard::Atlas atlas = atlas_of(site);
   const std::string out_dir = o.out_dir.empty() ? "out/" + site.id : o.out_dir;
   std::filesystem::create_directories(out_dir);
   data::ResultsStore store(o.store_path.empty() ? default_store(out_dir) : o.store_path);
-  // The stored "scene" is the site file, with the atlas it was assessed on in a closing comment.
-  const std::string stored = text + "\n# assessed on " + atlas.source + ", hash " + atlas.hash + "\n";
+  const std::string command = "suffosion assess " + o.site_path + " --out " + out_dir;
+  // The stored "scene" is the site file, and what `suffosion report` needs to make its report again.
+  std::string stored = text;
+  stored += "\n";
+  const auto note = [&](const std::string& key, const std::string& value) {
+    stored += provenance_prefix;
+    stored += key + " = " + value + "\n";
+  };
+  note("site_file", std::filesystem::absolute(o.site_path).lexically_normal().string());
+  note("command", command);
+  note("atlas", site.atlas.empty() ? "shipped" : std::filesystem::absolute(site.atlas).string());
+  note("atlas_hash", atlas.hash);
+  note("survey_hash", file_hash(site.observed));
   const std::int64_t id = store.begin_run(site.id, "assessment", stored, site.seed, SUFFOSION_VERSION, out_dir);
   std::cout << "site " << site.name << " (" << o.site_path << "): " << site.samples << " samples x "
             << site.floods.size() << " floods on " << atlas.source << " (" << atlas.runs.size() << " runs) -> "
@@ -83,11 +128,7 @@ int assess_site(const AssessOptions& o) {
   std::vector<std::string> files;
   try {
     a = hazard::assess(site, atlas);
-    reports::RiskProvenance p;
-    p.command = "suffosion assess " + o.site_path + " --out " + out_dir;
-    p.code_version = SUFFOSION_VERSION;
-    p.stored_run = id;
-    files = reports::write_risk_report(out_dir, a, p);
+    files = write_report(out_dir, a, command, id);
   } catch (const std::exception& e) {
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
@@ -101,6 +142,8 @@ int assess_site(const AssessOptions& o) {
       results[k + "p_collapse_lo"] = r.collapse_low, results[k + "p_collapse_hi"] = r.collapse_high;
       results[k + "d_collapse_p50_m"] = r.collapse_diameter.p50, results[k + "in_domain_share"] = r.in_domain;
     }
+  for (std::size_t k = 0; k < a.convergence.size(); ++k)  // the report's wall times, for its rebuild
+    results["convergence_" + std::to_string(k + 1) + "_seconds"] = a.convergence[k].seconds;
   for (auto it = results.begin(); it != results.end();) it = std::isfinite(it->second) ? std::next(it) : results.erase(it);
   store.end_run(id, "finished", "", a.seconds, results);
   std::cout << reports::risk_verdict(a) << "\n";
@@ -110,6 +153,83 @@ int assess_site(const AssessOptions& o) {
     std::cout << "\n";
   }
   std::cout << "report: " << out_dir << "/risk.md (" << files.size() << " files, " << a.seconds << " s)\n";
+  return 0;
+}
+
+int report_run(std::int64_t id, const std::string& out_dir, const std::string& store_path) {
+  const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
+  const std::string where = store.path() + ": run " + std::to_string(id);
+  data::RunRow row;
+  for (const data::RunRow& r : store.runs())
+    if (r.id == id) row = r;
+  if (row.id != id) throw SceneError(where, "no such run", "`suffosion runs --store " + store.path() + "` lists them");
+  if (row.kind != "assessment")
+    throw SceneError(where, "a " + row.kind + " run: report rebuilds assessments",
+                     row.kind == "sinkhole" ? "`suffosion analyse " + std::to_string(id) + "` writes a sinkhole run's analysis again"
+                                            : "give the id of an assessment");
+  if (row.status != "finished")
+    throw SceneError(where, "the assessment is " + row.status + ": it has no report", "assess the site again");
+  const std::string stored = store.scene(id);
+  const std::string site_file = provenance_value(stored, "site_file"), command = provenance_value(stored, "command");
+  if (site_file.empty() || command.empty())
+    throw SceneError(where, "the assessment was stored without what a rebuild needs", "assess the site again with this version");
+  hazard::Site site = hazard::read_site(stored, site_file);
+  if (site.calibration_run >= 0) site.cohesion = calibrated_cohesion(site, store.path());
+  const hazard::Atlas atlas = atlas_of(site);
+  if (atlas.hash != provenance_value(stored, "atlas_hash"))
+    throw SceneError(where, "the atlas " + atlas.source + " is not the one assessed on (hash " + atlas.hash + ", then " +
+                                provenance_value(stored, "atlas_hash") + ")",
+                     "rebuild with the program that made the assessment (code version " + row.code_version + ")");
+  if (file_hash(site.observed) != provenance_value(stored, "survey_hash"))
+    throw SceneError(where, "the survey " + site.observed + " changed since the assessment", "assess the site again");
+  if (row.code_version != SUFFOSION_VERSION)
+    std::cerr << "warning: run " << id << " was assessed by " << row.code_version << ", this is " << SUFFOSION_VERSION
+              << ": the numbers may differ\n";
+  hazard::Assessment a = hazard::assess(site, atlas);
+  // The wall times are the assessment's own, as it stored them.
+  const auto results = store.results(id);
+  for (std::size_t k = 0; k < a.convergence.size(); ++k) {
+    const auto it = results.find("convergence_" + std::to_string(k + 1) + "_seconds");
+    if (it != results.end()) a.convergence[k].seconds = it->second;
+  }
+  a.seconds = row.wall_s;
+  const std::string dir = out_dir.empty() ? "out/report_" + std::to_string(id) : out_dir;
+  const std::vector<std::string> files = write_report(dir, a, command, id);
+  std::cout << reports::risk_verdict(a) << "\nreport of run " << id << " rebuilt from " << store.path() << ": " << dir
+            << "/risk.md (" << files.size() << " files)\n";
+  return 0;
+}
+
+int verify_hazard(const std::string& site_path) {
+  hazard::Site site = hazard::read_site_file(site_path);
+  if (site.calibration_run >= 0)
+    throw SceneError(site_path + ": cover.calibration_run", "verify hazard reads no store",
+                     "give the site a cohesion_kpa, or assess it with `suffosion assess --store`");
+  const hazard::Atlas atlas = atlas_of(site);
+  std::printf("%s on %s (%zu runs, hash %s)\n\n", site.name.c_str(), atlas.source.c_str(), atlas.runs.size(),
+              atlas.hash.c_str());
+  // Error against run time: the first flood's P(collapse) and median diameter as the samples double.
+  std::printf("samples   P(collapse)   Monte Carlo error   D50 given collapse (m)   wall (s)   [%s, similarity route]\n",
+              site.floods.front().name.c_str());
+  hazard::Assessment a;
+  for (std::int64_t n = 512; n <= 16384; n *= 2) {
+    site.samples = n;
+    a = hazard::assess(site, atlas);
+    const hazard::RouteResult& r = a.scenarios.front().routes.front();
+    std::printf("%7lld   %11.4f   %17.2e   %22.4g   %8.3f\n", static_cast<long long>(n), r.collapse, r.collapse_error,
+                r.collapse_diameter.p50, a.seconds);
+  }
+  std::printf("\nheld-out cover thickness (trained without it), Brier score of the model against the class frequencies:\n");
+  for (const hazard::ModelFit& f : a.fits)
+    std::printf("  %-22s H = %.3f m, %zu runs: %.4g against %.4g\n", hazard::route_name(f.route), f.held_out_thickness,
+                f.held_out_runs, f.held_out_brier, f.baseline_brier);
+  if (a.field_checks.empty()) {
+    std::printf("\nno field check: the site names no observed.field survey\n");
+    return 0;
+  }
+  std::printf("\nfield check against %s:\n", site.observed.c_str());
+  for (const hazard::FieldCheck& c : a.field_checks)
+    std::printf("  %-7s %-13s %-50s %s\n", c.check.c_str(), c.outcome.c_str(), c.route.c_str(), c.explanation.c_str());
   return 0;
 }
 

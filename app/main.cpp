@@ -90,6 +90,12 @@ int main(int argc, char** argv) {
   auto* verify_calibration = verify->add_subcommand("calibration", "Fitted C (and mu) against virtual labs: test, size, seeds, rate, wall time");
   verify_calibration->add_flag("--long", long_form, "Add larger samples and more seeds");
   std::string ladder_scene;
+  std::string hazard_site = "data/sites/checy_2016.toml";
+  auto* verify_hazard = verify->add_subcommand(
+      "hazard", "The Chécy check per route and rule, the Monte Carlo error against run time, the held-out score");
+  verify_hazard->add_option("--site", hazard_site, "Another site with an observed.field survey")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
   auto* verify_sinkhole = verify->add_subcommand("sinkhole", "Resolution ladder of a sinkhole scene: regime, t0, lambda, wall time");
   verify_sinkhole->add_flag("--long", long_form, "The paper's dropout scene (hours) instead of the small scene");
   verify_sinkhole->add_option("--scene", ladder_scene, "Another sinkhole scene")->check(CLI::ExistingFile);
@@ -154,6 +160,13 @@ int main(int argc, char** argv) {
                      "Results store: where the assessment is stored, and a calibration_run is read (default: "
                      "$SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 
+  std::int64_t report_id = 0;
+  std::string report_out, report_store;
+  auto* report = app.add_subcommand("report", "Make the risk report of an assessment of the store again, byte for byte");
+  report->add_option("run", report_id, "The assessment's run id (`suffosion runs`)")->required();
+  report->add_option("--out", report_out, "Output folder (default: out/report_<id>)");
+  report->add_option("--store", report_store, read_store_help);
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
@@ -172,12 +185,14 @@ int main(int argc, char** argv) {
     if (*verify_dem) return suffosion::app::verify_dem(long_form);
     if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
     if (*verify_calibration) return suffosion::app::verify_calibration(long_form);
+    if (*verify_hazard) return suffosion::app::verify_hazard(hazard_site);
     if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
     if (*sample) return suffosion::app::make_sample(sample_opt);
     if (*ensemble) return suffosion::app::run_ensemble(ens);
     if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
     if (*assess) return suffosion::app::assess_site(assess_opt);
+    if (*report) return suffosion::app::report_run(report_id, report_out, report_store);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

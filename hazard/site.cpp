@@ -288,9 +288,15 @@ Site read_site(const std::string& text, const std::string& path) {
                        "write probability_classes = [0.1, 0.5] (low below the first, high from the second)");
     s.probability_moderate = t[0], s.probability_high = t[1];
   });
-  r.attempt([&] { s.atlas = resolve(path, assessment.text("atlas", "", {})); });
+  r.attempt([&] {
+    s.atlas_as_written = assessment.text("atlas", "", {});
+    s.atlas = resolve(path, s.atlas_as_written);
+  });
   TableReader& observed = r.table("observed");
-  r.attempt([&] { s.observed = resolve(path, observed.text("field", "", {})); });
+  r.attempt([&] {
+    s.observed_as_written = observed.text("field", "", {});
+    s.observed = resolve(path, s.observed_as_written);
+  });
   r.finish();
   return s;
 }

@@ -55,6 +55,7 @@ struct Site {
   double probability_moderate = 0.1, probability_high = 0.5;  // P(collapse) class thresholds
   std::string atlas;     // an atlas export CSV (resolved against the site file's folder); "" = the shipped one
   std::string observed;  // a field survey CSV (data/field/*.csv) for the field check; "" = none
+  std::string atlas_as_written, observed_as_written;  // the two paths as the site file gives them (for reports)
 };
 
 // Reads and checks a site file; throws SceneError with the first problem's place, problem and fix.

@@ -369,7 +369,7 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
         "not an official threshold).\n\n";
 
   if (!a.field_checks.empty()) {
-    md << "## Field check\n\nAgainst " << a.site.observed << " (" << first.flood << " for size and regime):\n\n"
+    md << "## Field check\n\nAgainst " << a.site.observed_as_written << " (the site file's observed.field; " << first.flood << " for size and regime):\n\n"
        << "| check | route or rule | outcome | why |\n|---|---|---|---|\n";
     for (const hazard::FieldCheck& c : a.field_checks)
       md << "| " << c.check << " | " << c.route << " | " << c.outcome << " | " << c.explanation << " |\n";

@@ -1,7 +1,5 @@
 #include "solver/sim/fluid_run.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include "solver/core/timer.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
+#include "solver/sim/progress.hpp"
 
 namespace suffosion::sim {
 
@@ -59,29 +58,26 @@ class FluidRun {
     probes_.open(path("probes.csv"));
     probes_ << "time_s,probe,x_m,y_m,pressure_pa,ux_m_s,uy_m_s\n";
     const double mass0 = lattice_->total_mass();
-    const bool show_progress = opt_.progress && isatty(STDERR_FILENO);
-    Stopwatch clock, since_print;
+    ProgressLine progress(opt_.progress, 1, total_steps);
+    Stopwatch clock;
     try {
       observe();
       for (std::int64_t s = 1; s <= total_steps; ++s) {
         lattice_->step();
         if (s % interval == 0 || s == total_steps) observe();
-        if (show_progress && since_print.seconds() > 1.0) {
-          since_print.restart();
-          const double rate = double(s) / clock.seconds();
-          std::fprintf(stderr, "\r  t = %.4f / %.4f s   %lld / %lld steps   %.0f steps/s   ETA %.0f s   ",
-                       double(s) * units_.dt_si(), scene_.duration_si, (long long)s, (long long)total_steps, rate,
-                       double(total_steps - s) / rate);
+        if (progress.due()) {
+          const std::string steps = std::to_string(s) + " / " + std::to_string(total_steps) + " steps";
+          progress.update(s, double(s) * units_.dt_si(), scene_.duration_si, steps);
         }
       }
     } catch (const InstabilityError& e) {
-      if (show_progress) std::fprintf(stderr, "\n");
+      progress.finish();
       fail(units::describe_instability(e, units_, scene_.limits));
       result_.steps = lattice_->steps();
       result_.wall_s = clock.seconds();
       return result_;
     }
-    if (show_progress) std::fprintf(stderr, "\n");
+    progress.finish();
     result_.wall_s = clock.seconds();
     result_.steps = lattice_->steps();
     result_.simulated_si = double(result_.steps) * units_.dt_si();

@@ -1,7 +1,5 @@
 #include "solver/sim/sinkhole_run.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +21,7 @@
 #include "solver/io/grain_output.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
+#include "solver/sim/progress.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 
 namespace suffosion::sim {
@@ -425,8 +424,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
       sc.series_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.series_interval / dt)) : interval;
   const auto checkpoint_interval =
       sc.checkpoint_interval > 0 ? std::max<std::int64_t>(1, std::llround(sc.checkpoint_interval / dt)) : -1;
-  const bool show = opt.progress && isatty(STDERR_FILENO);
-  Stopwatch clock, since_print;
+  Stopwatch clock;
   auto wall = [&] { return wall_before + clock.seconds(); };
   OutputTiming& spent = result.output_timing;
   auto timed = [](double& into, auto&& write) {
@@ -436,6 +434,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   };
   if (!resume) result.surface_initial = model.surface_level();
   const std::int64_t first = model.steps() + 1;
+  ProgressLine progress(opt.progress, first, total_steps);
   const double head_time = model.time();  // where this leg starts: 0, or the checkpoint's time
   if (resume) log << "resumed at t = " << model.time() << " s (step " << model.steps() << ")\n";
   try {
@@ -468,15 +467,14 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
                          "); continue with --resume";
         break;
       }
-      if (show && since_print.seconds() > 1.0) {
-        since_print.restart();
-        const double rate = double(s - first + 1) / clock.seconds();
-        std::fprintf(stderr, "\r  t = %.4f / %.4f s   %.0f steps/s   eroded %.3g kg/m   ETA %.0f s   ", model.time(),
-                     sc.duration, rate, model.eroded_mass(), double(total_steps - s) / rate);
+      if (progress.due()) {
+        char eroded[48];
+        std::snprintf(eroded, sizeof eroded, "eroded %.3g kg/m", model.eroded_mass());
+        progress.update(s, model.time(), sc.duration, eroded);
       }
     }
   } catch (const InstabilityError& e) {
-    if (show) std::fprintf(stderr, "\n");
+    progress.finish();
     result.status = "failed";
     result.message = model.units() ? units::describe_instability(e, *model.units(), sc.limits) : e.what();
     out.close();
@@ -522,7 +520,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
   out.close();
   if (result.status.empty() && !sc.keep_final_state) fs::remove(checkpoint);  // finished: nothing to continue
   if (result.status.empty() && continuation) fs::remove_all(dir / kept_run::folder);
-  if (show) std::fprintf(stderr, "\n");
+  progress.finish();
   if (result.status.empty()) result.status = "finished";
   const dem::DemSystem& dem = model.dem();
   result.steps = model.steps();

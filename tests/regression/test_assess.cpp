@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "data/store/results_store.hpp"
 #include "tests/support/shell.hpp"
 
 namespace fs = std::filesystem;
@@ -20,7 +21,7 @@ using testing::Outcome;
 const auto shell = testing::run_shell;
 
 std::string text_of(const fs::path& p) {
-  std::ifstream in(p);
+  std::ifstream in(p, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -109,6 +110,18 @@ TEST_CASE("assess: the Checy site's risk report, its CSV equal to its Markdown, 
                               " --store " + (dir / "store.sqlite").string());
   REQUIRE(again.code == 0);
   CHECK(text_of(dir / "again/risk.csv") == csv);
+  // Rebuilt from the store, from another folder: every file equal to the first report's, byte for byte.
+  const Outcome rebuilt = shell("cd " + fs::temp_directory_path().string() + " && " + SUFFOSION_BINARY + " report 1 --out " +
+                                (dir / "rebuilt").string() + " --store " + (dir / "store.sqlite").string());
+  INFO(rebuilt.output);
+  REQUIRE(rebuilt.code == 0);
+  for (const auto& entry : fs::directory_iterator(dir / "checy")) {
+    INFO(entry.path().filename());
+    CHECK(text_of(dir / "rebuilt" / entry.path().filename()) == text_of(entry.path()));
+  }
+  const Outcome none = shell(std::string(SUFFOSION_BINARY) + " report 7 --store " + (dir / "store.sqlite").string());
+  CHECK(none.code == 2);
+  CHECK(none.output.find("no such run") != std::string::npos);
   fs::remove_all(dir);
 }
 
@@ -122,5 +135,51 @@ TEST_CASE("assess: a broken site file is refused with its line and no report", "
   CHECK(r.code == 2);
   CHECK(r.output.find("bad.toml:5: cover.thickness_m") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out/risk.md"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("assess: a site takes its cohesion from a calibration of the store, and says how", "[hazard]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_assess_calibrated";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string store_path = (dir / "store.sqlite").string();
+  std::int64_t calibration = 0, fluid = 0;
+  {
+    // A calibration's row as `suffosion calibrate` leaves it: its lab scene's grain radius, its fitted C, the
+    // seeds' spread of C and the traction tests' kappa.
+    data::ResultsStore store(store_path);
+    fluid = store.begin_run("demo", "fluid", "[domain]\nlength = 1.0\n", 0, "test", (dir / "demo").string());
+    store.end_run(fluid, "finished", "", 1.0, {});
+    calibration = store.begin_run("lab", "calibration", "[sample]\nmean_radius = 0.0015\n", 1, "test", (dir / "cal").string());
+    store.end_run(calibration, "finished", "", 1.0, {{"c_n_m", 10.0}, {"c_seed_sd_n_m", 0.5}, {"kappa", 0.3}});
+  }
+  const std::string site_text = text_of(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml");
+  const auto site_with = [&](const std::string& run) {
+    std::string t = site_text;
+    const std::size_t at = t.find("cohesion_kpa = ");
+    t.replace(at, t.find('\n', at) - at, "calibration_run = " + run);
+    const std::size_t field = t.find("field = ");
+    t.replace(field, t.find('\n', field) - field, "");  // no survey beside this copy
+    const fs::path p = dir / ("site_" + run + ".toml");
+    std::ofstream(p) << t;
+    return p.string();
+  };
+  const auto assess = [&](const std::string& site) {
+    return testing::run_shell(std::string(SUFFOSION_BINARY) + " assess " + site + " --out " + (dir / "out").string() +
+                              " --store " + store_path);
+  };
+  const testing::Outcome ok = assess(site_with(std::to_string(calibration)));
+  INFO(ok.output);
+  REQUIRE(ok.code == 0);
+  const std::string md = text_of(dir / "out/risk.md");
+  // c = kappa C / d = 0.3 x 10 / 0.003 = 1000 Pa, sd 0.3 x 0.5 / 0.003 = 50 Pa.
+  CHECK(md.find("| cohesion c (Pa) | normal(mean 1000, sd 50) | calibration run " + std::to_string(calibration) +
+                ": C = 10 +- 0.5 N/m, kappa = 0.300") != std::string::npos);
+  const testing::Outcome missing = assess(site_with("99"));
+  CHECK(missing.code == 2);
+  CHECK(missing.output.find("no run 99") != std::string::npos);
+  const testing::Outcome not_calibration = assess(site_with(std::to_string(fluid)));
+  CHECK(not_calibration.code == 2);
+  CHECK(not_calibration.output.find("not a finished calibration") != std::string::npos);
   fs::remove_all(dir);
 }

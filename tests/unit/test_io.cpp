@@ -1,14 +1,20 @@
 // Output files: VTK ImageData that ParaView reads, PNG pictures, and clear errors on a full disk.
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "solver/core/error.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
+#include "solver/sim/progress.hpp"
 #include "tests/support/vtk_readback.hpp"
 
 using namespace suffosion::io;
@@ -82,4 +88,31 @@ TEST_CASE("a full disk gives an IoError naming the file, and leaves no partial f
   std::vector<float> big(1 << 20);
   CHECK_THROWS_AS(write_vti("/dev/full", {1024, 1024, 0, 0, 1}, {{"x", 1, big}}), suffosion::IoError);
   CHECK_THROWS_WITH(write_file_atomic("/nonexistent_dir/x.txt", "text"), Catch::Contains("/nonexistent_dir/x.txt"));
+}
+
+TEST_CASE("Progress into a log file: a line of its own per interval, with step, time, speed and ETA", "[io]") {
+  const std::string file = (std::filesystem::temp_directory_path() / "suffosion_progress_test.log").string();
+  std::fflush(stderr);
+  const int saved = dup(STDERR_FILENO);
+  const int log = ::open(file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  REQUIRE(log >= 0);
+  dup2(log, STDERR_FILENO);
+  {
+    suffosion::sim::ProgressLine progress(true, 1, 100, 0.0);  // not a terminal: a line at every update
+    progress.update(10, 0.1, 1.0, "eroded 0 kg/m");
+    progress.update(20, 0.2, 1.0, "eroded 1 kg/m");
+    progress.finish();
+    suffosion::sim::ProgressLine quiet(false, 1, 100, 0.0);
+    quiet.update(30, 0.3, 1.0);
+  }
+  std::fflush(stderr);
+  dup2(saved, STDERR_FILENO);
+  ::close(saved), ::close(log);
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  REQUIRE(lines.size() == 2);
+  CHECK(lines[0].rfind("progress: step 10 / 100, t = 0.1000 / 1.0000 s, ", 0) == 0);
+  CHECK(lines[1].find("eroded 1 kg/m, ETA ") != std::string::npos);
+  std::filesystem::remove(file);
 }

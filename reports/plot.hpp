@@ -1,13 +1,13 @@
 #pragma once
 // Plots as PNG pictures, with axes, ticks, labels and colour bars, for the analysis and the reports: a
 // heat map (spatio-temporal diagrams) and line plots (series against time, objective against evaluation).
-// Text is drawn with a built-in 5 x 7 pixel font (upper case, digits, a few signs; lower case is drawn as
-// upper case), so that pictures need nothing beyond libpng.
+// Text is drawn with the built-in font of solver/io/picture_text.hpp.
 #include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "solver/io/picture_text.hpp"
 #include "solver/io/png_writer.hpp"
 
 namespace suffosion::reports {
@@ -70,10 +70,8 @@ class Plot {
   std::string bar_label_;
 };
 
-// Draws `text` with its top-left corner at (x, y), `scale` pixels per font pixel; vertical text runs
-// upwards from (x, y) (its bottom-left corner).
-void draw_text(io::RgbImage& image, int x, int y, const std::string& text, io::Rgb colour, int scale = 2, bool vertical = false);
-int text_width(const std::string& text, int scale = 2);
+using io::draw_text;  // solver/io/picture_text.hpp
+using io::text_width;
 
 // Distinct line colours (Okabe & Ito 2008, colour-blind safe).
 io::Rgb series_colour(int k);

@@ -14,7 +14,7 @@ suffosion_module(suffosion_dem FOLDER solver/dem SOURCES dem/neighbours.cpp dem/
 suffosion_module(suffosion_analysis FOLDER solver/analysis
   SOURCES analysis/profiles.cpp analysis/erosion.cpp analysis/groups.cpp USES suffosion_dem suffosion_units)
 suffosion_module(suffosion_io FOLDER solver/io
-  SOURCES io/vtk_writer.cpp io/png_writer.cpp io/colormap.cpp io/grain_output.cpp USES suffosion_dem)
+  SOURCES io/vtk_writer.cpp io/png_writer.cpp io/picture_text.cpp io/frame_labels.cpp io/colormap.cpp io/grain_output.cpp USES suffosion_dem)
 target_link_libraries(suffosion_io PRIVATE PNG::PNG)
 suffosion_module(suffosion_coupling FOLDER solver/coupling SOURCES coupling/coupler.cpp USES suffosion_dem suffosion_lbm)
 suffosion_module(suffosion_scene FOLDER solver/scene

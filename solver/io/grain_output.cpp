@@ -1,5 +1,9 @@
 #include "solver/io/grain_output.hpp"
 
+#include <cstdio>
+
+#include "solver/io/frame_labels.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -93,7 +97,7 @@ struct Canvas {
 
 }  // namespace
 
-void write_force_network_png(const std::string& path, const dem::DemSystem& s, const View& v) {
+void write_force_network_png(const std::string& path, const dem::DemSystem& s, const View& v, double time_s) {
   Canvas cv(v);
   const dem::Grains& g = s.grains();
   for (std::size_t k = 0; k < g.size(); ++k)
@@ -109,10 +113,15 @@ void write_force_network_png(const std::string& path, const dem::DemSystem& s, c
     const Rgb colour = c.normal > 0 ? Rgb{30, 70, 200} : Rgb{220, 40, 30};  // compression blue, tension red
     cv.line(cv.px(g.x[i]), cv.py(g.y[i]), cv.px(g.x[j]), cv.py(g.y[j]), w, colour);
   }
-  write_png(path, cv.img);
+  char title[120];
+  std::snprintf(title, sizeof title, "NORMAL FORCES: BLUE COMPRESSION, RED TENSION, WIDTH TO %.3g N/M", f_max);
+  FrameLabels labels;
+  labels.title = title, labels.time_s = time_s, labels.width_m = v.x1 - v.x0;
+  write_png(path, labelled_frame(cv.img, labels));
 }
 
-void write_stress_png(const std::string& path, const dem::DemSystem& s, const dem::GrainStress& stress, const View& v) {
+void write_stress_png(const std::string& path, const dem::DemSystem& s, const dem::GrainStress& stress, const View& v,
+                      double time_s) {
   Canvas cv(v);
   const dem::Grains& g = s.grains();
   double scale = 0.0;
@@ -122,7 +131,11 @@ void write_stress_png(const std::string& path, const dem::DemSystem& s, const de
     const double t = scale > 0 ? 0.5 + 0.5 * std::copysign(std::sqrt(std::abs(d)), d) / scale : 0.5;
     cv.disk(cv.px(g.x[k]), cv.py(g.y[k]), g.r[k] * v.pixels_per_metre, viridis(t));
   }
-  write_png(path, cv.img);
+  FrameLabels labels;
+  labels.title = "GRAIN STRESS: SIGN(DET) TIMES SQRT(ABS DET) (PA), DET THE STRESS DETERMINANT";
+  labels.time_s = time_s, labels.width_m = v.x1 - v.x0;
+  labels.colour_bar = true, labels.bar_min = -scale, labels.bar_max = scale, labels.bar_label = "PA";
+  write_png(path, labelled_frame(cv.img, labels));
 }
 
 }  // namespace suffosion::io

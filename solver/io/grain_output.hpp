@@ -3,6 +3,7 @@
 // interactions as lines with their normal force), and PNG pictures of the normal-force network
 // (compression and tension in two colours, line width by magnitude, like Luu et al. 2019 Figs. 8-10) and
 // of the per-grain stress determinant.
+#include <cmath>
 #include <string>
 
 #include "solver/dem/stress.hpp"
@@ -20,7 +21,10 @@ struct View {
 };
 View view_of(const dem::DemSystem& s, double pixels_per_metre = 4000);
 
-void write_force_network_png(const std::string& path, const dem::DemSystem& s, const View& v);
-void write_stress_png(const std::string& path, const dem::DemSystem& s, const dem::GrainStress& stress, const View& v);
+// The pictures of a packing, labelled (frame_labels.hpp) with the simulated time `time_s` (NaN: a packing
+// outside a run).
+void write_force_network_png(const std::string& path, const dem::DemSystem& s, const View& v, double time_s = NAN);
+void write_stress_png(const std::string& path, const dem::DemSystem& s, const dem::GrainStress& stress, const View& v,
+                      double time_s = NAN);
 
 }  // namespace suffosion::io

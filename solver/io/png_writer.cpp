@@ -43,8 +43,7 @@ void write_png(const std::string& path, const RgbImage& image) {
 
 RgbImage render_field(const std::vector<float>& values, const std::vector<std::uint8_t>& solid, int nx, int ny,
                       double vmin, double vmax) {
-  const int bar_gap = 6, bar_width = 14;
-  RgbImage img(nx + bar_gap + bar_width, ny);
+  RgbImage img(nx, ny);
   const double span = vmax > vmin ? vmax - vmin : 1.0;
   for (int y = 0; y < ny; ++y)
     for (int x = 0; x < nx; ++x) {
@@ -55,9 +54,6 @@ RgbImage render_field(const std::vector<float>& values, const std::vector<std::u
       else
         img.set(x, row, viridis((values[k] - vmin) / span));
     }
-  for (int row = 0; row < ny; ++row)
-    for (int x = nx + bar_gap; x < nx + bar_gap + bar_width; ++x)
-      img.set(x, row, viridis(1.0 - double(row) / std::max(1, ny - 1)));
   return img;
 }
 

@@ -1,5 +1,5 @@
 #pragma once
-// PNG pictures (libpng): an RGB image, and a scalar field rendered with a colour map and a colour bar.
+// PNG pictures (libpng): an RGB image, and a scalar field rendered with a colour map.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -22,7 +22,7 @@ struct RgbImage {
 void write_png(const std::string& path, const RgbImage& image);
 
 // A field of nx x ny values (node (0,0) at the bottom left, y up) drawn with viridis between vmin and
-// vmax, solid nodes (mask != 0) in grey, with a vertical colour bar on the right.
+// vmax, solid nodes (mask != 0) in grey, one pixel a node (frame_labels.hpp adds the bar and the labels).
 RgbImage render_field(const std::vector<float>& values, const std::vector<std::uint8_t>& solid, int nx, int ny,
                       double vmin, double vmax);
 

@@ -10,6 +10,7 @@
 
 #include "solver/core/error.hpp"
 #include "solver/core/timer.hpp"
+#include "solver/io/frame_labels.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/progress.hpp"
@@ -130,7 +131,11 @@ class FluidRun {
     }
     if (scene_.write_png) {
       const std::string name = frame_name("speed", frame_, "png");
-      io::write_png(path(name), io::render_field(speed, grid_.solid, nx, ny, 0.0, vmax > 0 ? vmax : 1.0));
+      io::FrameLabels labels;
+      labels.title = "FLUID SPEED (M/S), SOLIDS GREY";
+      labels.time_s = t, labels.width_m = nx * grid_.dx_si;
+      labels.colour_bar = true, labels.bar_max = vmax > 0 ? vmax : 1.0, labels.bar_label = "M/S";
+      io::write_png(path(name), io::labelled_frame(io::render_field(speed, grid_.solid, nx, ny, 0.0, labels.bar_max), labels));
     }
     ++frame_;
   }

@@ -18,6 +18,7 @@
 #include "solver/core/error.hpp"
 #include "solver/core/timer.hpp"
 #include "solver/dem/stress.hpp"
+#include "solver/io/frame_labels.hpp"
 #include "solver/io/grain_output.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
@@ -161,15 +162,21 @@ class Outputs {
     v.x0 = 0.0, v.x1 = sc.length, v.y0 = 0.0, v.y1 = sc.total_height();
     v.pixels_per_metre = std::min(4000.0, 1600.0 / sc.length);
     if (sc.write_png) {
-      jobs.push_back([&] { io::write_force_network_png(path(numbered("force_network", frame_, "png")), dem, v); });
+      const double t = m_.time();
+      jobs.push_back([&, t] { io::write_force_network_png(path(numbered("force_network", frame_, "png")), dem, v, t); });
       if (lat)
-        jobs.push_back([&] {
-          io::write_png(
-              path(numbered("speed", frame_, "png")),
-              io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0, fluid.vmax > 0 ? fluid.vmax : 1.0));
+        jobs.push_back([&, t] {
+          io::FrameLabels labels;
+          labels.title = "FLUID SPEED (M/S), GRAINS AND WALLS GREY";
+          labels.time_s = t, labels.width_m = lat->nx() * m_.units()->dx_si();
+          labels.colour_bar = true, labels.bar_max = fluid.vmax > 0 ? fluid.vmax : 1.0, labels.bar_label = "M/S";
+          io::write_png(path(numbered("speed", frame_, "png")),
+                        io::labelled_frame(io::render_field(fluid.speed, fluid.solid, lat->nx(), lat->ny(), 0.0,
+                                                            labels.bar_max),
+                                           labels));
         });
       jobs.push_back(
-          [&] { io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v); });
+          [&, t] { io::write_stress_png(path(numbered("stress_determinant", frame_, "png")), dem, stress, v, t); });
     }
     if (sc.write_vtk) jobs.push_back([&] { io::write_vtp(path(gname), dem, stress); });
     run_concurrently(jobs);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "data/store/results_store.hpp"
+#include "tests/support/png.hpp"
 #include "tests/support/shell.hpp"
 
 namespace fs = std::filesystem;
@@ -39,13 +40,6 @@ std::vector<std::string> cells(const std::string& line) {
   }
   out.push_back(cell);
   return out;
-}
-
-unsigned png_width(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  unsigned char header[24] = {};
-  in.read(reinterpret_cast<char*>(header), 24);
-  return (unsigned(header[16]) << 24) | (unsigned(header[17]) << 16) | (unsigned(header[18]) << 8) | unsigned(header[19]);
 }
 
 }  // namespace
@@ -99,7 +93,7 @@ TEST_CASE("assess: the Checy site's risk report, its CSV equal to its Markdown, 
   for (const char* png : {"regime_probabilities.png", "diameters.png", "phase_diagram.png", "size_over_thickness.png"}) {
     INFO(png);
     REQUIRE(fs::exists(dir / "checy" / png));
-    CHECK(png_width(dir / "checy" / png) >= 800);
+    CHECK(testing::png_width(dir / "checy" / png) >= 800);
   }
   const Outcome runs = shell(std::string(SUFFOSION_BINARY) + " runs --store " + (dir / "store.sqlite").string());
   INFO(runs.output);

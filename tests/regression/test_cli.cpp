@@ -11,6 +11,7 @@
 #include <vector>
 #include <sys/wait.h>
 
+#include "tests/support/png.hpp"
 #include "tests/support/shell.hpp"
 
 namespace fs = std::filesystem;
@@ -119,6 +120,10 @@ TEST_CASE("suffosion sample deposits, bonds and writes its pictures and report",
   CHECK_THAT(r.output, Catch::Contains("grains") && Catch::Contains("bonds"));
   for (const char* f : {"sample.md", "grains.vtp", "force_network.png", "stress_determinant.png"})
     CHECK(fs::exists(out / f));
+  for (const auto& [png, width] : suffosion::testing::png_widths(out)) {
+    INFO(png);
+    CHECK(width >= 800);
+  }
   const Outcome bad = run("sample --length -1");
   CHECK(bad.code != 0);
 }
@@ -557,6 +562,12 @@ TEST_CASE("the demo is stored beside its folder, where runs and export look by d
   const Outcome demo = run_shell(in_dir + SUFFOSION_BINARY + " demo");
   REQUIRE(demo.code == 0);
   CHECK_THAT(demo.output, Catch::Contains("run 1 in out/suffosion.sqlite"));
+  const auto pictures = suffosion::testing::png_widths(dir / "out/demo");
+  CHECK(pictures.size() >= 6);
+  for (const auto& [png, width] : pictures) {  // the speed frames, labelled and scaled up from 220 nodes
+    INFO(png);
+    CHECK(width >= 800);
+  }
   const Outcome list = run_shell(in_dir + SUFFOSION_BINARY + " runs");
   CHECK(list.code == 0);
   CHECK_THAT(list.output, Catch::Contains("demo") && Catch::Contains("fluid") && Catch::Contains("finished") &&

@@ -15,6 +15,7 @@
 #include "solver/scene/sinkhole_scene.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 #include "solver/sim/sinkhole_run.hpp"
+#include "tests/support/png.hpp"
 
 using namespace suffosion;
 namespace fs = std::filesystem;
@@ -91,6 +92,10 @@ TEST_CASE("the demo sinkhole runs, holds at 1 kPa and writes its series and pict
                         "fluid.pvd", "run.pvd", "fluid_000005.vti", "force_network_000005.png",
                         "stress_determinant_000005.png", "speed_000005.png", "scene.resolved.toml", "units.txt"})
     CHECK(fs::exists(out / f));
+  for (const auto& [png, width] : testing::png_widths(out)) {  // every picture readable on its own
+    INFO(png);
+    CHECK(width >= 800);
+  }
   std::ifstream series(out / "timeseries.csv");
   std::string line;
   int rows = -1;

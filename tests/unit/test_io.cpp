@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "solver/core/error.hpp"
+#include "solver/io/frame_labels.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/progress.hpp"
@@ -21,6 +22,10 @@ using namespace suffosion::io;
 namespace fs = std::filesystem;
 
 namespace {
+Rgb img_pixel(const RgbImage& im, int x, int y) {
+  const std::size_t k = (std::size_t(y) * std::size_t(im.width) + std::size_t(x)) * 3;
+  return {im.pixels[k], im.pixels[k + 1], im.pixels[k + 2]};
+}
 fs::path scratch(const std::string& name) {
   fs::path p = fs::temp_directory_path() / ("suffosion_test_io_" + name);
   fs::remove_all(p);
@@ -68,13 +73,28 @@ TEST_CASE("a .vti frame and its .pvd index are read back by VTK with their value
   CHECK_THAT(text, Catch::Contains("solid 1 0"));
 }
 
-TEST_CASE("a PNG is written with the field's size plus the colour bar", "[unit][io]") {
+TEST_CASE("a field is drawn one pixel a node, and labelled at 800 pixels or more with its bar and scale", "[unit][io]") {
   const fs::path dir = scratch("png");
   std::vector<float> v(20 * 10);
   for (std::size_t k = 0; k < v.size(); ++k) v[k] = float(k);
   const RgbImage img = render_field(v, {}, 20, 10, 0.0, 199.0);
-  CHECK(img.width == 40);
+  CHECK(img.width == 20);
   CHECK(img.height == 10);
+  FrameLabels labels;
+  labels.title = "SPEED (M/S)", labels.time_s = 0.25, labels.width_m = 0.02;
+  labels.colour_bar = true, labels.bar_max = 199.0, labels.bar_label = "M/S";
+  const RgbImage framed = labelled_frame(img, labels);
+  CHECK(framed.width >= 800);
+  CHECK(framed.width == 16 + 20 * 40 + 170);  // scaled by 40 whole pixels, margins, the bar and its numbers
+  const auto at = [&](int x, int y) {
+    const std::size_t k = (std::size_t(y) * std::size_t(framed.width) + std::size_t(x)) * 3;
+    return Rgb{framed.pixels[k], framed.pixels[k + 1], framed.pixels[k + 2]};
+  };
+  CHECK(at(16 + 5, 56 + 5) == img_pixel(img, 0, 0));  // the field's top-left node, 40 x 40 pixels wide
+  bool title_drawn = false;
+  for (int x = 16; x < 16 + 140; ++x) title_drawn = title_drawn || at(x, 14) == Rgb{0, 0, 0};
+  CHECK(title_drawn);
+  write_png((dir / "framed.png").string(), framed);
   write_png((dir / "f.png").string(), img);
   std::ifstream in(dir / "f.png", std::ios::binary);
   char magic[8];

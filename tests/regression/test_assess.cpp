@@ -87,6 +87,23 @@ TEST_CASE("assess: the Checy site's risk report, its CSV equal to its Markdown, 
     CHECK(md.find(row[column("d_collapse_p50_m")]) != std::string::npos);
   }
   CHECK(md.find("## Field check") != std::string::npos);
+  // docs/results/checy_2016 is this report as the program writes it: every cell but the code version.
+  {
+    std::istringstream shipped(text_of(std::string(SUFFOSION_SOURCE_DIR) + "/docs/results/checy_2016/risk.csv"));
+    std::string shipped_line;
+    std::getline(shipped, shipped_line);
+    CHECK(cells(shipped_line) == header);
+    const std::size_t version = column("code_version");
+    for (const auto& row : rows) {
+      REQUIRE(std::getline(shipped, shipped_line));
+      std::vector<std::string> a = cells(shipped_line), b = row;
+      REQUIRE(a.size() == b.size());
+      a[version] = b[version] = "";
+      INFO("docs/results/checy_2016 is out of date: make it again with `suffosion assess data/sites/checy_2016.toml "
+           "--out docs/results/checy_2016`");
+      CHECK(a == b);
+    }
+  }
   // The site is outside the atlas (its conduits are narrow against its cover): the report leads with it.
   CHECK(md.find("Outside the atlas") < md.find("## What this says"));
   CHECK(md.find("## The reference rules (first") < md.find("## Inputs"));

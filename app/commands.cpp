@@ -1,5 +1,7 @@
 #include "app/commands.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +30,7 @@
 #include "solver/scene/toml_reader.hpp"
 #include "solver/sim/fluid_run.hpp"
 #include "solver/sim/sinkhole_model.hpp"
+#include "solver/sim/resources.hpp"
 #include "solver/sim/sinkhole_run.hpp"
 #include "solver/verify/coupling_cases.hpp"
 #include "solver/verify/dem_cases.hpp"
@@ -350,9 +353,7 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
   if (kind == "traction" || kind == "shear") {  // a lab test: DEM only, no lattice
     const calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
     const calibration::SampleSpec& p = s.sample();
-    // grains: the packing's area fraction (about 0.83) over the mean grain area pi r^2 (1 + spread^2 / 3)
-    const double grains = 0.83 * p.length * p.height /
-                          (M_PI * p.mean_radius * p.mean_radius * (1.0 + p.radius_spread * p.radius_spread / 3.0));
+    const double grains = sim::expected_grains(p.length, p.height, p.mean_radius, p.radius_spread);
     std::printf("%s test %s: a %.4g m x %.4g m sample, about %.0f grains of r = %.4g m, C = %.4g N/m%s; scene ok\n",
                 s.kind.c_str(), s.name.c_str(), p.length, p.height, grains, p.mean_radius, p.bond_strength,
                 s.kind == "shear" ? (", " + std::to_string(s.normal_stresses.size()) + " normal stresses").c_str() : "");
@@ -384,6 +385,12 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
     std::printf("%.0f steps of %d DEM steps (%.3g s each) for %.4g s\n",
                 std::ceil(s.duration / (s.dem_time_step * s.dem_substeps)), s.dem_substeps, s.dem_time_step, s.duration);
   }
+  const sim::RunResources r = sim::estimate_resources(s, u.get(), omp_get_max_threads());
+  std::printf("resources: about %s of memory (this machine has %s), %s of disk (%.0f frames of %s, and the final "
+              "state), %.0f-%.0f s of wall time on %d thread%s\n",
+              sim::bytes_text(r.memory_bytes).c_str(), sim::bytes_text(sim::machine_memory_bytes()).c_str(),
+              sim::bytes_text(r.disk_bytes).c_str(), r.frames, sim::bytes_text(r.frame_bytes).c_str(), r.wall_low_s,
+              r.wall_high_s, r.threads, r.threads > 1 ? "s" : "");
   std::printf("bond strength C = %.4g N/m (Coh = %.4g); scene ok\n", s.bond_strength(), s.cohesion_number);
   return 0;
 }

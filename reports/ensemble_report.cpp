@@ -117,8 +117,8 @@ void write_map_png(const std::string& path, const std::string& scene_name, const
   const double y_top = *y_hi + hy + 0.4 * (*y_hi - *y_lo + 2.0 * hy);
   Plot plot(900, 560, {*x_lo - hx, *x_hi + hx, keys[0]}, {*y_lo - hy, y_top, two_keys ? keys[1] : "SEED"},
                 "REGIMES OF " + scene_name);
-  // One marker per run: at (value, seed) with one key; with two, the seeds of a point side by side over
-  // 0.8 of the room between points.
+  // One marker per run: at (value, seed) with one key; with two, the seeds of a point side by side, close
+  // (over a quarter of the half gap to the next point), so that a point's seeds read as one point.
   const std::vector<std::uint64_t> seed_order(seeds.begin(), seeds.end());
   for (int r = 0; r < 4; ++r) {
     std::vector<double> mx, my;
@@ -131,7 +131,7 @@ void write_map_png(const std::string& path, const std::string& scene_name, const
         }
         const auto at = double(std::find(seed_order.begin(), seed_order.end(), m.seed) - seed_order.begin());
         const double n = double(seed_order.size());
-        mx.push_back(p.values[0] + (n > 1 ? 0.8 * hx * (2.0 * at / (n - 1) - 1.0) : 0.0));
+        mx.push_back(p.values[0] + (n > 1 ? 0.25 * hx * (2.0 * at / (n - 1) - 1.0) : 0.0));
         my.push_back(p.values[1]);
       }
     const auto regime = analysis::Regime(r);

@@ -21,7 +21,7 @@ suffosion_module(suffosion_scene FOLDER solver/scene
   SOURCES scene/toml_reader.cpp scene/scene_keys.cpp scene/fluid_scene.cpp scene/packing.cpp scene/sinkhole_scene.cpp
           ${CMAKE_CURRENT_BINARY_DIR}/embedded_scenes.cpp
   USES suffosion_dem suffosion_lbm suffosion_units LIBRARIES tomlplusplus::tomlplusplus)
-suffosion_module(suffosion_sim FOLDER solver/sim SOURCES sim/fluid_run.cpp sim/progress.cpp sim/sinkhole_model.cpp sim/sinkhole_run.cpp
+suffosion_module(suffosion_sim FOLDER solver/sim SOURCES sim/fluid_run.cpp sim/progress.cpp sim/resources.cpp sim/sinkhole_model.cpp sim/sinkhole_run.cpp
   USES suffosion_analysis suffosion_coupling suffosion_io suffosion_scene)
 suffosion_module(suffosion_verify FOLDER solver/verify
   SOURCES verify/lbm_cases.cpp verify/dem_cases.cpp verify/coupling_cases.cpp USES suffosion_coupling suffosion_units)

@@ -1,5 +1,7 @@
 #include "solver/sim/sinkhole_model.hpp"
 
+#include "solver/sim/resources.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -48,6 +50,7 @@ std::unique_ptr<units::UnitSystem> check_sinkhole_scene(scene::SinkholeScene& s,
                      "the deposition's DEM step " + std::to_string(s.deposition_step) + " s exceeds the largest stable " +
                          std::to_string(dt_max) + " s for the lightest grain",
                      "lower sample.deposition_step to " + std::to_string(dt_max) + " s or less");
+  check_memory(s, estimate_resources(s, u.get(), 1));  // before anything is allocated
   return u;
 }
 

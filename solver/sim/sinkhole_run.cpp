@@ -23,6 +23,7 @@
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/sim/progress.hpp"
+#include "solver/sim/resources.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 
 namespace suffosion::sim {
@@ -398,6 +399,12 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
     result.surface_initial = head.surface_initial;
   }
   const double wall_before = head.wall_s;
+  if (!opt.resume) {  // the files of the whole run must fit on the disk, before the packing is made
+    scene::SinkholeScene probe = scene;
+    std::ostringstream quiet;
+    const auto u = check_sinkhole_scene(probe, quiet);
+    check_disk(estimate_resources(probe, u.get(), 1), opt.out_dir);
+  }
   SinkholeModel<T> model(scene, log, resume.get());
   if (resume) expect_end_of_checkpoint(*resume, checkpoint);
   const scene::SinkholeScene& sc = model.scene();

@@ -145,9 +145,23 @@ ResultsStore::ResultsStore(const std::string& path, ReadOnly) : path_(path) {
   }
 }
 
+namespace {
+// The runs table's columns, without the closing parenthesis. AUTOINCREMENT: an id is never given twice, so that a run whose row was deleted
+// by hand (its results, series and analysis left behind) never lends them to a new run.
+constexpr const char* runs_columns = R"sql(
+        id INTEGER PRIMARY KEY AUTOINCREMENT,
+        name TEXT NOT NULL, kind TEXT NOT NULL,
+        scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
+        started TEXT NOT NULL, ended TEXT,
+        status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
+        reason TEXT, wall_s REAL, out_dir TEXT)sql";
+}  // namespace
+
 void ResultsStore::create_schema() {
   exec("PRAGMA journal_mode=WAL;");
-  exec("PRAGMA foreign_keys=ON;");
+  // Off while the schema is made or migrated: rebuilding the runs table (version 2 to 3) drops the table the
+  // others refer to (SQLite's procedure for a table change, https://sqlite.org/lang_altertable.html).
+  exec("PRAGMA foreign_keys=OFF;");
   // Read, migrated and stamped in one write transaction, so that two runs opening the same old store at
   // once migrate it once (the second waits, then finds it current).
   transaction([&] {
@@ -164,14 +178,8 @@ void ResultsStore::create_schema() {
     if (version == schema_version) return;
     // Version 0: a new file, or a store made before the version was kept (its tables as below but the
     // last three, and perhaps without analyses.decided_by).
+    exec(std::string("CREATE TABLE IF NOT EXISTS runs (") + runs_columns + ");");
     exec(R"sql(
-      CREATE TABLE IF NOT EXISTS runs (
-        id INTEGER PRIMARY KEY,
-        name TEXT NOT NULL, kind TEXT NOT NULL,
-        scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
-        started TEXT NOT NULL, ended TEXT,
-        status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
-        reason TEXT, wall_s REAL, out_dir TEXT);
       CREATE TABLE IF NOT EXISTS results (
         run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL,
         PRIMARY KEY (run_id, key));
@@ -221,8 +229,28 @@ void ResultsStore::create_schema() {
       fill.step();
       fill.reset();
     }
+    // Versions 0-2 gave ids again: the runs table rebuilt with AUTOINCREMENT, its next id above every id
+    // any table holds (the rows a deleted run left behind included).
+    bool autoincrement = false;
+    {
+      Statement sql(db_, "SELECT sql FROM sqlite_master WHERE type = 'table' AND name = 'runs'", path_);
+      autoincrement = sql.step() == SQLITE_ROW && sql.column_text(0).find("AUTOINCREMENT") != std::string::npos;
+    }
+    if (!autoincrement) {
+      exec(std::string("CREATE TABLE runs_autoincrement (") + runs_columns + ");");
+      exec("INSERT INTO runs_autoincrement (id, name, kind, scene, scene_hash, code_version, seed, started, ended, "
+           "status, reason, wall_s, out_dir) SELECT id, name, kind, scene, scene_hash, code_version, seed, started, "
+           "ended, status, reason, wall_s, out_dir FROM runs;");
+      exec("DROP TABLE runs; ALTER TABLE runs_autoincrement RENAME TO runs;");
+      exec("DELETE FROM sqlite_sequence WHERE name = 'runs';");
+      exec("INSERT INTO sqlite_sequence (name, seq) SELECT 'runs', COALESCE(MAX(id), 0) FROM (SELECT MAX(id) AS id FROM "
+           "runs UNION ALL SELECT MAX(run_id) FROM results UNION ALL SELECT MAX(run_id) FROM timeseries UNION ALL "
+           "SELECT MAX(run_id) FROM analyses UNION ALL SELECT MAX(run_id) FROM run_params UNION ALL SELECT "
+           "MAX(run_id) FROM sweep_runs);");
+    }
     exec("PRAGMA user_version = " + std::to_string(schema_version) + ";");
   });
+  exec("PRAGMA foreign_keys=ON;");
 }
 
 std::map<std::string, double> numeric_parameters(const std::string& resolved_scene) {

@@ -27,7 +27,7 @@ struct RunRow {
 };
 
 // The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
-constexpr int schema_version = 2;
+constexpr int schema_version = 3;
 
 // The unit of each scene key of a kind ("sample.height" -> "m", "1" for a dimensionless one), from the
 // kind's key list (scene::sinkhole_key_units, calibration::lab_key_units); run_params keeps it per row.

@@ -219,6 +219,51 @@ TEST_CASE("a store of schema version 1 gains the parameters' units, the sinkhole
   CHECK(again.parameter_units(id).at("shear.normal_stresses[1]") == "Pa");
 }
 
+TEST_CASE("a store of schema version 2 keeps its runs, and no id is given twice after a row is deleted by hand",
+          "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema2.sql", "suffosion_test_store_v2.sqlite");
+  REQUIRE(user_version(db) == 2);
+  std::map<std::string, double> results;
+  {
+    data::ResultsStore store(db.string());
+    REQUIRE(store.runs().size() == 2);
+    results = store.results(2);
+    REQUIRE_FALSE(results.empty());
+  }
+  CHECK(user_version(db) == data::schema_version);
+  // Run 2 deleted the way a user would (sqlite3, whose foreign keys are off): its results stay behind.
+  REQUIRE(query_int(db, "SELECT COUNT(*) FROM results WHERE run_id = 2") > 0);
+  {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(raw, "DELETE FROM runs WHERE id = 2;", nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  data::ResultsStore store(db.string());
+  CHECK(store.results(1).size() == results.size());  // the other run is whole
+  const std::int64_t id = store.begin_run("new", "fluid", "[fluid]\nviscosity = 1e-6\n", 0, "test", "/tmp/new");
+  CHECK(id == 3);
+  CHECK(store.results(id).empty());  // not run 2's
+  // A store made new does the same.
+  const fs::path made = fresh("suffosion_test_store_ids.sqlite");
+  {
+    data::ResultsStore s(made.string());
+    s.begin_run("a", "fluid", "[fluid]\nviscosity = 1e-6\n", 0, "test", "/tmp/a");
+    const std::int64_t b = s.begin_run("b", "fluid", "[fluid]\nviscosity = 1e-6\n", 0, "test", "/tmp/b");
+    s.end_run(b, "finished", "", 1.0, {{"x", 1.0}});
+  }
+  {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(made.string().c_str(), &raw) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(raw, "DELETE FROM runs WHERE id = 2;", nullptr, nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  data::ResultsStore s(made.string());
+  const std::int64_t c = s.begin_run("c", "fluid", "[fluid]\nviscosity = 1e-6\n", 0, "test", "/tmp/c");
+  CHECK(c == 3);
+  CHECK(s.results(c).empty());
+}
+
 TEST_CASE("a store of a newer schema is refused with what to do", "[unit][store]") {
   const fs::path db = fresh("suffosion_test_store_newer.sqlite");
   {

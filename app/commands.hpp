@@ -95,6 +95,8 @@ int assess_site(const AssessOptions& options);
 // same files, byte for byte, from the stored site, the same atlas and survey (checked by their hashes) and
 // the stored wall times.
 int report_run(std::int64_t id, const std::string& out_dir, const std::string& store_path);
+// The regime atlas's report (reports/atlas_report.hpp) of an export (default: the shipped atlas) into out_dir.
+int atlas_report(const std::string& atlas_path, const std::string& out_dir);
 // The hazard module's error against run time (the samples doubled), its held-out score and the field check
 // of a site with a survey (default data/sites/checy_2016.toml).
 int verify_hazard(const std::string& site_path);

@@ -9,6 +9,8 @@
 #include "app/commands.hpp"
 #include "data/store/results_store.hpp"
 #include "hazard/assessment.hpp"
+#include "hazard/atlas_summary.hpp"
+#include "reports/atlas_report.hpp"
 #include "reports/risk_report.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/toml_reader.hpp"
@@ -197,6 +199,23 @@ int report_run(std::int64_t id, const std::string& out_dir, const std::string& s
   const std::vector<std::string> files = write_report(dir, a, command, id);
   std::cout << reports::risk_verdict(a) << "\nreport of run " << id << " rebuilt from " << store.path() << ": " << dir
             << "/risk.md (" << files.size() << " files)\n";
+  return 0;
+}
+
+int atlas_report(const std::string& atlas_path, const std::string& out_dir) {
+  const hazard::Atlas atlas = atlas_path.empty() ? hazard::shipped_atlas() : hazard::read_atlas_file(atlas_path);
+  const hazard::AtlasSummary summary = hazard::summarise_atlas(atlas);
+  std::string command = "suffosion atlas";
+  if (!atlas_path.empty()) command += " --atlas " + atlas_path;
+  command += " --out " + out_dir;
+  const auto files = reports::write_atlas_report(out_dir, atlas, summary, command);
+  std::printf("%zu runs: %zu stable cavities, %zu dropouts, %zu subsidences, %zu undecided, at %zu points\n",
+              atlas.runs.size(), summary.regimes[0], summary.regimes[1], summary.regimes[2], summary.regimes[3],
+              summary.points.size());
+  if (summary.collapse_width.fitted)
+    std::printf("lambda = %.3g H (+- %.2g, %zu dropouts)\n", summary.collapse_width.slope,
+                summary.collapse_width.slope_error, summary.collapse_width.runs);
+  std::printf("report: %s/atlas.md (%zu files)\n", out_dir.c_str(), files.size());
   return 0;
 }
 

@@ -167,6 +167,12 @@ int main(int argc, char** argv) {
   report->add_option("--out", report_out, "Output folder (default: out/report_<id>)");
   report->add_option("--store", report_store, read_store_help);
 
+  std::string atlas_path, atlas_out = "out/atlas";
+  auto* atlas = app.add_subcommand("atlas", "The regime atlas's report: its points and regimes, phase diagrams, size-law fits");
+  atlas->add_option("--atlas", atlas_path, "An atlas export (`suffosion export --kappa-run ID`; default: the shipped one)")
+      ->check(CLI::ExistingFile);
+  atlas->add_option("--out", atlas_out, "Output folder")->capture_default_str();
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
@@ -192,6 +198,7 @@ int main(int argc, char** argv) {
     if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
     if (*assess) return suffosion::app::assess_site(assess_opt);
+    if (*atlas) return suffosion::app::atlas_report(atlas_path, atlas_out);
     if (*report) return suffosion::app::report_run(report_id, report_out, report_store);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

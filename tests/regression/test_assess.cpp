@@ -194,3 +194,31 @@ TEST_CASE("assess: a site takes its cohesion from a calibration of the store, an
   CHECK(not_calibration.output.find("not a finished calibration") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("atlas: the shipped atlas's report, its points, fits and figures", "[hazard]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_atlas_report";
+  fs::remove_all(dir);
+  const Outcome r = shell(std::string(SUFFOSION_BINARY) + " atlas --out " + dir.string());
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const std::string md = text_of(dir / "atlas.md");
+  CHECK(md.find("| H (m) | L (m) | Coh | P_inlet (Pa) |") != std::string::npos);
+  CHECK(md.find("## Size laws") != std::string::npos);
+  for (const auto& [png, width] : testing::png_widths(dir)) {
+    INFO(png);
+    CHECK(width >= 800);
+  }
+  CHECK(testing::png_widths(dir).size() == 3);
+  // docs/results/atlas is this report as the program writes it (but for the folder it was written to).
+  std::string shipped = text_of(std::string(SUFFOSION_SOURCE_DIR) + "/docs/results/atlas/atlas.md");
+  const std::string written = "--out docs/results/atlas";
+  REQUIRE(shipped.find(written) != std::string::npos);
+  shipped.replace(shipped.find(written), written.size(), "--out " + dir.string());
+  INFO("docs/results/atlas is out of date: make it again with `suffosion atlas --out docs/results/atlas`");
+  CHECK(shipped == md);
+  const Outcome bad = shell(std::string(SUFFOSION_BINARY) + " atlas --atlas " + std::string(SUFFOSION_SOURCE_DIR) +
+                            "/data/field/checy_2016.csv --out " + dir.string());
+  CHECK(bad.code == 2);
+  CHECK(bad.output.find("not an atlas export") != std::string::npos);
+  fs::remove_all(dir);
+}

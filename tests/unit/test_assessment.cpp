@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hazard/assessment.hpp"
+#include "hazard/atlas_summary.hpp"
 #include "hazard/regime_model.hpp"
 #include "solver/core/error.hpp"
 
@@ -156,4 +157,32 @@ TEST_CASE("The regime model: separable runs are fitted, absent classes get no pr
   CHECK(high[2] > 0.8);
   CHECK(low[1] == 0.0);
   CHECK(std::isfinite(m.probabilities({100.0, 0.0, 0.0})[2]));
+}
+
+TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made from", "[hazard]") {
+  Atlas atlas;
+  for (double h : {0.085, 0.135, 0.185}) {
+    AtlasRun drop;
+    drop.regime = analysis::Regime::dropout, drop.cover_thickness = h, drop.collapse_width = 1.2 * h;
+    atlas.runs.push_back(drop);
+    AtlasRun sub;
+    sub.regime = analysis::Regime::subsidence, sub.cover_thickness = h, sub.trough_width = 0.3 + 0.5 * h;
+    atlas.runs.push_back(sub);
+  }
+  AtlasRun walls;  // a collapse the side walls cut short: a lower bound, left out of the fit
+  walls.regime = analysis::Regime::dropout, walls.cover_thickness = 0.1, walls.collapse_width = 0.4;
+  walls.collapse_width_lower_bound = true;
+  atlas.runs.push_back(walls);
+  const AtlasSummary s = summarise_atlas(atlas);
+  REQUIRE(s.collapse_width.fitted);
+  CHECK(s.collapse_width.runs == 3);
+  CHECK(s.collapse_width_lower_bounds == 1);
+  CHECK(s.collapse_width.slope == Approx(1.2).epsilon(1e-12));
+  CHECK(s.collapse_width.slope_error == Approx(0.0).margin(1e-12));
+  REQUIRE(s.trough_width.fitted);
+  CHECK(s.trough_width.intercept == Approx(0.3).epsilon(1e-12));
+  CHECK(s.trough_width.slope == Approx(0.5).epsilon(1e-12));
+  CHECK(s.points.size() == 4);  // three thicknesses, and the lower bound's own
+  CHECK(s.regimes[1] == 4);
+  CHECK(s.regimes[2] == 3);
 }

@@ -87,8 +87,10 @@ int run_lab_test(const std::string& scene_path, const std::string& text, const s
 
 // A site assessment (hazard/assessment.hpp) into a risk report (reports/risk_report.hpp): risk.md,
 // risk.csv and figures in out_dir (default out/<site id>), stored as a run of kind "assessment".
+// With a district (hazard/district.hpp): the site once per row, into out_dir/<id> (out_dir default
+// out/<site id>_district), and district.md and district.csv beside them.
 struct AssessOptions {
-  std::string site_path, out_dir, store_path;
+  std::string site_path, out_dir, store_path, district;
 };
 int assess_site(const AssessOptions& options);
 // The risk report of assessment `id` of the store made again into out_dir (default out/report_<id>): the

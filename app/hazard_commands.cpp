@@ -10,6 +10,7 @@
 #include "data/store/results_store.hpp"
 #include "hazard/assessment.hpp"
 #include "hazard/atlas_summary.hpp"
+#include "hazard/district.hpp"
 #include "reports/atlas_report.hpp"
 #include "reports/risk_report.hpp"
 #include "solver/core/error.hpp"
@@ -77,8 +78,9 @@ std::string provenance_value(const std::string& stored, const std::string& key) 
   return stored.substr(from, stored.find('\n', from) - from);
 }
 
+// The hash of an input file the assessment read (a survey, a district), "none" without one.
 std::string file_hash(const std::string& path) {
-  return path.empty() ? "none" : data::ResultsStore::hash(scene::read_text_file(path, "survey"));
+  return path.empty() ? "none" : data::ResultsStore::hash(scene::read_text_file(path, "input file"));
 }
 
 // The site's atlas, named in the report as the site file names it.
@@ -101,31 +103,24 @@ std::vector<std::string> write_report(const std::string& out_dir, const hazard::
 
 }  // namespace
 
-int assess_site(const AssessOptions& o) {
-  const std::string text = scene::read_text_file(o.site_path, "site file", "check the path (data/sites/ holds examples)");
-  hazard::Site site = hazard::read_site(text, o.site_path);
-  if (site.calibration_run >= 0) site.cohesion = calibrated_cohesion(site, o.store_path);
-  const hazard::Atlas atlas = atlas_of(site);
-  const std::string out_dir = o.out_dir.empty() ? "out/" + site.id : o.out_dir;
-  std::filesystem::create_directories(out_dir);
-  data::ResultsStore store(o.store_path.empty() ? default_store(out_dir) : o.store_path);
-  const std::string command = "suffosion assess " + o.site_path + " --out " + out_dir;
-  // The stored "scene" is the site file, and what `suffosion report` needs to make its report again.
-  std::string stored = text;
-  stored += "\n";
+namespace {
+
+// One site assessed, reported into out_dir and stored; `stored` is the text the store keeps for it.
+hazard::Assessment assess_and_store(const hazard::Site& site, const hazard::Atlas& atlas, std::string stored,
+                                    const std::string& command, const std::string& out_dir, data::ResultsStore& store) {
   const auto note = [&](const std::string& key, const std::string& value) {
     stored += provenance_prefix;
     stored += key + " = " + value + "\n";
   };
-  note("site_file", std::filesystem::absolute(o.site_path).lexically_normal().string());
   note("command", command);
   note("atlas", site.atlas.empty() ? "shipped" : std::filesystem::absolute(site.atlas).string());
   note("atlas_hash", atlas.hash);
   note("survey_hash", file_hash(site.observed));
+  std::filesystem::create_directories(out_dir);
   const std::int64_t id = store.begin_run(site.id, "assessment", stored, site.seed, SUFFOSION_VERSION, out_dir);
-  std::cout << "site " << site.name << " (" << o.site_path << "): " << site.samples << " samples x "
-            << site.floods.size() << " floods on " << atlas.source << " (" << atlas.runs.size() << " runs) -> "
-            << out_dir << ", run " << id << " in " << store.path() << "\n";
+  std::cout << "site " << site.name << ": " << site.samples << " samples x " << site.floods.size() << " floods on "
+            << atlas.source << " (" << atlas.runs.size() << " runs) -> " << out_dir << ", run " << id << " in "
+            << store.path() << "\n";
   hazard::Assessment a;
   std::vector<std::string> files;
   try {
@@ -155,6 +150,46 @@ int assess_site(const AssessOptions& o) {
     std::cout << "\n";
   }
   std::cout << "report: " << out_dir << "/risk.md (" << files.size() << " files, " << a.seconds << " s)\n";
+  return a;
+}
+
+}  // namespace
+
+int assess_site(const AssessOptions& o) {
+  const std::string text = scene::read_text_file(o.site_path, "site file", "check the path (data/sites/ holds examples)");
+  hazard::Site site = hazard::read_site(text, o.site_path);
+  if (site.calibration_run >= 0) site.cohesion = calibrated_cohesion(site, o.store_path);
+  const hazard::Atlas atlas = atlas_of(site);
+  // The stored "scene" is the site file, and what `suffosion report` needs to make its report again.
+  std::string stored = text;
+  stored += "\n";
+  stored += provenance_prefix;
+  stored += "site_file = " + std::filesystem::absolute(o.site_path).lexically_normal().string() + "\n";
+  if (o.district.empty()) {
+    const std::string out_dir = o.out_dir.empty() ? "out/" + site.id : o.out_dir;
+    data::ResultsStore store(o.store_path.empty() ? default_store(out_dir) : o.store_path);
+    assess_and_store(site, atlas, stored, "suffosion assess " + o.site_path + " --out " + out_dir, out_dir, store);
+    return 0;
+  }
+  // A district: the site once per row, each into a folder of its own, and the district's summary.
+  const std::vector<hazard::Site> sites = hazard::read_district(site, o.district);
+  const std::string out_dir = o.out_dir.empty() ? "out/" + site.id + "_district" : o.out_dir;
+  std::filesystem::create_directories(out_dir);
+  data::ResultsStore store(o.store_path.empty() ? default_store(out_dir) : o.store_path);
+  const std::string command = "suffosion assess " + o.site_path + " --district " + o.district + " --out " + out_dir;
+  stored += provenance_prefix;
+  stored += "district = " + std::filesystem::absolute(o.district).lexically_normal().string() + "\n";
+  stored += provenance_prefix;
+  stored += "district_hash = " + file_hash(o.district) + "\n";
+  std::vector<hazard::Assessment> assessments;
+  for (const hazard::Site& s : sites) {
+    std::string row = stored;
+    row += provenance_prefix;
+    row += "district_row = " + s.id + "\n";
+    assessments.push_back(assess_and_store(s, atlas, row, command, out_dir + "/" + s.id, store));
+  }
+  const auto files = reports::write_district_summary(out_dir, assessments, SUFFOSION_VERSION, command);
+  std::cout << "district: " << assessments.size() << " sites -> " << files.front() << "\n";
   return 0;
 }
 
@@ -176,6 +211,13 @@ int report_run(std::int64_t id, const std::string& out_dir, const std::string& s
   if (site_file.empty() || command.empty())
     throw SceneError(where, "the assessment was stored without what a rebuild needs", "assess the site again with this version");
   hazard::Site site = hazard::read_site(stored, site_file);
+  if (const std::string district = provenance_value(stored, "district"); !district.empty()) {
+    if (file_hash(district) != provenance_value(stored, "district_hash"))
+      throw SceneError(where, "the district " + district + " changed since the assessment", "assess the district again");
+    const std::string district_row = provenance_value(stored, "district_row");
+    for (const hazard::Site& s : hazard::read_district(site, district))
+      if (s.id == district_row) site = s;
+  }
   if (site.calibration_run >= 0) site.cohesion = calibrated_cohesion(site, store.path());
   const hazard::Atlas atlas = atlas_of(site);
   if (atlas.hash != provenance_value(stored, "atlas_hash"))

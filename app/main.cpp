@@ -155,7 +155,10 @@ int main(int argc, char** argv) {
       "assess", "Assess a site (data/sites/*.toml): regime probabilities and sinkhole diameter with their uncertainty, "
                 "on the regime atlas, beside the engineering rules; writes risk.md, risk.csv and figures");
   assess->add_option("site", assess_opt.site_path, "Site file (TOML, docs/user/sites.md)")->required()->check(CLI::ExistingFile);
-  assess->add_option("--out", assess_opt.out_dir, "Output folder (default: out/<site id>)");
+  assess->add_option("--out", assess_opt.out_dir, "Output folder (default: out/<site id>, out/<site id>_district)");
+  assess->add_option("--district", assess_opt.district,
+                     "A CSV of sites, one row each, that share the site file's priors (docs/user/sites.md)")
+      ->check(CLI::ExistingFile);
   assess->add_option("--store", assess_opt.store_path,
                      "Results store: where the assessment is stored, and a calibration_run is read (default: "
                      "$SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");

@@ -9,6 +9,6 @@ add_custom_command(OUTPUT "${shipped_atlas}"
   DEPENDS "${PROJECT_SOURCE_DIR}/data/atlas/atlas_runs.csv" "${PROJECT_SOURCE_DIR}/cmake/embed_file.cmake"
   COMMENT "Building the shipped atlas into the program")
 suffosion_module(suffosion_hazard FOLDER hazard
-  SOURCES distribution.cpp site.cpp sampling.cpp rules.cpp atlas.cpp atlas_summary.cpp regime_model.cpp assessment.cpp "${shipped_atlas}"
+  SOURCES distribution.cpp site.cpp sampling.cpp rules.cpp atlas.cpp atlas_summary.cpp district.cpp regime_model.cpp assessment.cpp "${shipped_atlas}"
   USES suffosion_analysis suffosion_scene)
 target_link_libraries(suffosion_hazard PRIVATE Eigen3::Eigen GSL::gsl)

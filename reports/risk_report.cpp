@@ -59,9 +59,8 @@ std::string verdict_of(const Assessment& a, const ScenarioResult& s, const Route
   return v;
 }
 
-std::string csv_text(const Assessment& a, const RiskProvenance& p) {
-  std::ostringstream o;
-  o << "schema_version,site_id,flood,route,samples,seed,atlas_hash,code_version,"
+const char* csv_header =
+    "schema_version,site_id,flood,route,samples,seed,atlas_hash,code_version,"
        "cover_thickness_m_p05,cover_thickness_m_p50,cover_thickness_m_p95,peak_head_m_p50,head_drop_m_p50,"
        "conduit_width_m_p50,cohesion_pa_p50,grain_diameter_m_p50,pi_p_p50,pi_c_p50,pi_delta_p50,in_domain_share,"
        "p_stable,p_stable_lo,p_stable_hi,p_dropout,p_dropout_lo,p_dropout_hi,p_subsidence,p_subsidence_lo,"
@@ -69,6 +68,9 @@ std::string csv_text(const Assessment& a, const RiskProvenance& p) {
        "d_p05_m,d_p50_m,d_p95_m,d_collapse_p10_m,d_collapse_p50_m,d_collapse_p90_m,p_d_gt_3m,p_d_gt_10m,"
        "d_sowers_p50_m,d_paper_p50_m,d_terzaghi_p50_m,d_drumm_undrained_p50_m,d_drumm_drained_p50_m,"
        "class_diameter,class_probability,warnings\n";
+
+std::string csv_rows(const Assessment& a, const RiskProvenance& p) {
+  std::ostringstream o;
   for (const ScenarioResult& s : a.scenarios)
     for (const RouteResult& r : s.routes) {
       const auto n = [](double x) { return risk_number(x); };
@@ -88,6 +90,8 @@ std::string csv_text(const Assessment& a, const RiskProvenance& p) {
     }
   return o.str();
 }
+
+std::string csv_text(const Assessment& a, const RiskProvenance& p) { return csv_header + csv_rows(a, p); }
 
 std::string rules_table(const ScenarioResult& s) {
   std::ostringstream md;
@@ -241,7 +245,53 @@ void figure_heads(const std::string& path, const Assessment& a) {
   io::write_png(path, plot.finish());
 }
 
+void figure_district(const std::string& path, const std::vector<Assessment>& sites) {
+  const double n = double(sites.size());
+  Plot plot(std::max(960, int(60 * sites.size()) + 200), 600, {0.5, n + 0.5, "SITE (THE ORDER OF DISTRICT.MD)"},
+            {0.0, 1.3, "P(COLLAPSE)"}, "P(COLLAPSE) PER SITE, FIRST FLOOD, 5-95 % BANDS: SIMILARITY (LEFT), P H (RIGHT)");
+  for (std::size_t route = 0; route < 2; ++route) {
+    std::vector<double> x, y;
+    for (std::size_t k = 0; k < sites.size(); ++k) {
+      const RouteResult& r = sites[k].scenarios.front().routes[route];
+      const double at = double(k + 1) + (route == 0 ? -0.1 : 0.1);
+      x.push_back(at), y.push_back(r.collapse);
+      plot.line({at, at}, {r.collapse_low, r.collapse_high}, series_colour(int(route)));
+    }
+    plot.points(x, y, series_colour(int(route)), route == 0 ? "SIMILARITY GROUPS" : "P H GROUPING", 5);
+  }
+  io::write_png(path, plot.finish());
+}
+
 }  // namespace
+
+std::vector<std::string> write_district_summary(const std::string& dir, const std::vector<Assessment>& sites,
+                                                const std::string& code_version, const std::string& command) {
+  std::filesystem::create_directories(dir);
+  RiskProvenance p;
+  p.code_version = code_version;
+  std::string csv = csv_header;
+  std::ostringstream md;
+  md << "# District: " << sites.size() << " sites\n\nEach site's report is in its folder; the first flood and the "
+        "similarity route here.\n\n| site | H (m) | conduit (m) | P(collapse) | D50 given a collapse (m) | classes | "
+        "inside the atlas | flags |\n|---|---|---|---|---|---|---|---|\n";
+  for (const Assessment& a : sites) {
+    csv += csv_rows(a, p);
+    const ScenarioResult& s = a.scenarios.front();
+    const RouteResult& r = s.routes.front();
+    md << "| [" << a.site.name << "](" << a.site.id << "/risk.md) | " << md_number(s.thickness.p50) << " | "
+       << md_number(s.conduit.p50) << " | " << md_number(r.collapse) << " " << band(r.collapse_low, r.collapse_high)
+       << " | " << md_number(r.collapse_diameter.p50) << " " << band(r.collapse_diameter.p10, r.collapse_diameter.p90)
+       << " | " << r.diameter_class << " / " << r.probability_class << " | " << pct(r.in_domain) << " | "
+       << warnings_text(a) << " |\n";
+  }
+  md << "\nFigure: `district.png`. All rows of every site: `district.csv` (the risk.csv schema).\n\n## Reproduce\n\n"
+        "```sh\n" << command << "\n```\n\n- code version " << code_version << ".\n";
+  const std::string d = dir + "/";
+  io::write_file_atomic(d + "district.md", md.str());
+  io::write_file_atomic(d + "district.csv", csv);
+  figure_district(d + "district.png", sites);
+  return {d + "district.md", d + "district.csv", d + "district.png"};
+}
 
 std::string risk_verdict(const Assessment& a) {
   return verdict_of(a, a.scenarios.front(), a.scenarios.front().routes.front());

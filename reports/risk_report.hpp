@@ -23,6 +23,12 @@ std::string risk_verdict(const hazard::Assessment& a);
 std::vector<std::string> write_risk_report(const std::string& dir, const hazard::Assessment& a,
                                            const RiskProvenance& provenance);
 
+// A district's summary: district.md (a row per site: its inputs, verdict, classes and report) and
+// district.csv (every site's risk.csv rows under one header), and district.png (P(collapse) per site with
+// its band). Returns the files written, district.md first.
+std::vector<std::string> write_district_summary(const std::string& dir, const std::vector<hazard::Assessment>& sites,
+                                                const std::string& code_version, const std::string& command);
+
 // A number as both risk.md and risk.csv show it: 3 significant digits ("0.62", "1.4e+03"), "" for NaN in the
 // CSV and "-" in the Markdown.
 std::string risk_number(double x);

@@ -222,3 +222,57 @@ TEST_CASE("atlas: the shipped atlas's report, its points, fits and figures", "[h
   CHECK(bad.output.find("not an atlas export") != std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST_CASE("assess --district: a report per row, the district's summary, a row rebuilt, and broken rows refused", "[hazard]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_district_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string src = SUFFOSION_SOURCE_DIR;
+  const std::string store = (dir / "store.sqlite").string();
+  const auto assess = [&](const std::string& district, const std::string& out) {
+    return shell(std::string(SUFFOSION_BINARY) + " assess " + src + "/data/sites/checy_2016.toml --district " + district +
+                 " --out " + (dir / out).string() + " --store " + store);
+  };
+  const Outcome r = assess(src + "/data/sites/checy_streets.csv", "streets");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  const std::string md = text_of(dir / "streets/district.md");
+  for (const char* id : {"levee_toe", "canal_bank", "school", "east_fields", "thin_cover"}) {
+    CHECK(md.find(std::string("](") + id + "/risk.md)") != std::string::npos);
+    CHECK(fs::exists(dir / "streets" / id / "risk.csv"));
+  }
+  std::istringstream csv(text_of(dir / "streets/district.csv"));
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  CHECK(lines.size() == 1 + 5 * 3 * 2);  // a header, then 5 sites x 3 floods x 2 routes
+  // The row's thickness is the site's: the school's 10 m cover, fixed.
+  CHECK(text_of(dir / "streets/school/risk.md").find("| cover thickness H (m) | 10 | district row school |") !=
+        std::string::npos);
+  // A row rebuilt from the store (the school is the third assessment stored) is its report, byte for byte.
+  const Outcome rebuilt = shell(std::string(SUFFOSION_BINARY) + " report 3 --out " + (dir / "rebuilt").string() +
+                                " --store " + store);
+  INFO(rebuilt.output);
+  REQUIRE(rebuilt.code == 0);
+  CHECK(text_of(dir / "rebuilt/risk.md") == text_of(dir / "streets/school/risk.md"));
+  // Broken districts: the file, the line and the column, and no summary.
+  const std::vector<std::pair<std::string, std::string>> broken = {
+      {"id,thicknes_m\na,5\n", "thicknes_m"},
+      {"name,thickness_m\nA,5\n", "no id column"},
+      {"id,thickness_m\na,5\na,6\n", "given twice"},
+      {"id,thickness_m\na,-5\n", "physical range"},
+      {"id,porosity\na,lots\n", "not a number"},
+      {"id,thickness_m\n", "no site"},
+  };
+  int k = 0;
+  for (const auto& [text, expected] : broken) {
+    const fs::path file = dir / ("bad" + std::to_string(k++) + ".csv");
+    std::ofstream(file) << text;
+    const Outcome bad = assess(file.string(), "bad");
+    INFO(text << bad.output);
+    CHECK(bad.code == 2);
+    CHECK(bad.output.find(expected) != std::string::npos);
+    CHECK(bad.output.find(file.filename().string()) != std::string::npos);
+  }
+  CHECK_FALSE(fs::exists(dir / "bad/district.md"));
+  fs::remove_all(dir);
+}

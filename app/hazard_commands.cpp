@@ -1,9 +1,12 @@
 // `suffosion assess`: a site file through the hazard module into a risk report, stored in the results store.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numeric>
+#include <random>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -273,12 +276,39 @@ int verify_hazard(const std::string& site_path) {
   std::printf("samples   P(collapse)   Monte Carlo error   D50 given collapse (m)   wall (s)   [%s, similarity route]\n",
               site.floods.front().name.c_str());
   hazard::Assessment a;
+  const std::int64_t samples = site.samples;
   for (std::int64_t n = 512; n <= 16384; n *= 2) {
     site.samples = n;
     a = hazard::assess(site, atlas);
     const hazard::RouteResult& r = a.scenarios.front().routes.front();
     std::printf("%7lld   %11.4f   %17.2e   %22.4g   %8.3f\n", static_cast<long long>(n), r.collapse, r.collapse_error,
                 r.collapse_diameter.p50, a.seconds);
+  }
+  site.samples = samples;
+  // Error against the atlas's cost: the same site on random shares of the atlas's runs (seed 1), with the wall
+  // time those runs took.
+  std::printf("\natlas runs used   their wall time (h)   P(collapse) [5-95 %% band]   D50 given collapse (m)   [%s, "
+              "similarity route, %lld samples]\n",
+              site.floods.front().name.c_str(), static_cast<long long>(site.samples));
+  std::vector<std::size_t> order(atlas.runs.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::mt19937_64 shuffle(1);
+  std::shuffle(order.begin(), order.end(), shuffle);
+  for (double share : {0.25, 0.5, 0.75, 1.0}) {
+    hazard::Atlas part = atlas;
+    part.runs.clear();
+    double hours = 0.0;
+    for (std::size_t k = 0; k < std::size_t(std::lround(share * double(order.size()))); ++k) {
+      part.runs.push_back(atlas.runs[order[k]]);
+      hours += atlas.runs[order[k]].wall_s / 3600.0;
+    }
+    try {
+      const hazard::RouteResult r = hazard::assess(site, part).scenarios.front().routes.front();
+      std::printf("%15zu   %19.2f   %6.3f [%.3f-%.3f]        %22.4g\n", part.runs.size(), hours, r.collapse,
+                  r.collapse_low, r.collapse_high, r.collapse_diameter.p50);
+    } catch (const SceneError& e) {
+      std::printf("%15zu   %19.2f   %s\n", part.runs.size(), hours, e.problem().c_str());
+    }
   }
   std::printf("\nheld-out cover thickness (trained without it), Brier score of the model against the class frequencies:\n");
   for (const hazard::ModelFit& f : a.fits)

@@ -44,17 +44,18 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
   Atlas atlas;
   atlas.source = source;
   atlas.hash = fnv1a(csv_text);
-  constexpr int columns = 17;
+  constexpr int columns = 18;
   try {
     io::CSVReader<columns, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
         source, csv_text.data(), csv_text.data() + csv_text.size());
     in.read_header(io::ignore_extra_column, "id", "kind", "status", "regime", "scene.sample.height",
                    "scene.sample.length", "scene.run.duration", "scene.sample.cohesion_number",
                    "scene.fluid.inlet_pressure", "group.kappa", "group.pi_p", "group.pi_delta", "group.pi_c",
-                   "group.coh", "group.p_h_over_c", "result.lambda_m", "result.trough_width_m");
-    std::string id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph, lambda, trough;
+                   "group.coh", "group.p_h_over_c", "result.lambda_m", "result.trough_width_m", "wall_s");
+    std::string id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph, lambda, trough,
+        wall;
     while (in.read_row(id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph,
-                       lambda, trough)) {
+                       lambda, trough, wall)) {
       const std::string at = source + ":" + std::to_string(in.get_file_line());
       if (kind != "sinkhole" || status != "finished" || regime.empty() || pi_p.empty()) {
         ++atlas.skipped;
@@ -74,6 +75,7 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
       r.p_h_over_c = cell(ph, at, "group.p_h_over_c");
       r.collapse_width = cell(lambda, at, "result.lambda_m");
       r.trough_width = cell(trough, at, "result.trough_width_m");
+      r.wall_s = cell(wall, at, "wall_s");
       if (atlas.kappa == 0.0) atlas.kappa = k;
       if (std::abs(k - atlas.kappa) > 1e-12 * atlas.kappa)
         throw SceneError(at + ": group.kappa", "the runs' groups use different kappa values",

@@ -24,6 +24,7 @@ struct AtlasRun {
   bool collapse_width_lower_bound = false;
   double trough_width = 0.0;     // m (NaN when none)
   bool trough_width_lower_bound = false;
+  double wall_s = 0.0;           // the run's wall time, s (this leg's, for a continued run)
 };
 
 struct Atlas {

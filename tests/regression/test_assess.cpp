@@ -276,3 +276,15 @@ TEST_CASE("assess --district: a report per row, the district's summary, a row re
   CHECK_FALSE(fs::exists(dir / "bad/district.md"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("verify hazard: error against samples and against atlas runs, the held-out score and the Checy check", "[hazard]") {
+  const Outcome r = shell("cd " + std::string(SUFFOSION_SOURCE_DIR) + " && " + SUFFOSION_BINARY + " verify hazard");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(r.output.find("samples   P(collapse)   Monte Carlo error") != std::string::npos);
+  CHECK(r.output.find("  16384 ") != std::string::npos);
+  CHECK(r.output.find("atlas runs used") != std::string::npos);
+  CHECK(r.output.find("held-out cover thickness") != std::string::npos);
+  for (const char* check : {"size    ", "regime  ", "flood   "}) CHECK(r.output.find(check) != std::string::npos);
+  CHECK(r.output.find("Terzaghi") != std::string::npos);
+}

@@ -170,6 +170,7 @@ int assess_site(const AssessOptions& o) {
   stored += "site_file = " + std::filesystem::absolute(o.site_path).lexically_normal().string() + "\n";
   if (o.district.empty()) {
     const std::string out_dir = o.out_dir.empty() ? "out/" + site.id : o.out_dir;
+    std::filesystem::create_directories(out_dir);  // before the store beside it
     data::ResultsStore store(o.store_path.empty() ? default_store(out_dir) : o.store_path);
     assess_and_store(site, atlas, stored, "suffosion assess " + o.site_path + " --out " + out_dir, out_dir, store);
     return 0;

@@ -136,6 +136,21 @@ TEST_CASE("assess: the Checy site's risk report, its CSV equal to its Markdown, 
   fs::remove_all(dir);
 }
 
+TEST_CASE("assess in an empty folder: the report in out/<site id>, the store beside it, as the main job runs it",
+          "[hazard]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_assess_default";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const Outcome r = shell("cd " + dir.string() + " && env -u SUFFOSION_STORE " + SUFFOSION_BINARY + " assess " +
+                          SUFFOSION_SOURCE_DIR + "/data/sites/checy_2016.toml");
+  INFO(r.output);
+  REQUIRE(r.code == 0);
+  CHECK(fs::exists(dir / "out/checy_2016/risk.md"));
+  CHECK(fs::exists(dir / "out/suffosion.sqlite"));
+  CHECK(r.output.find("run 1 in out/suffosion.sqlite") != std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST_CASE("assess: a broken site file is refused with its line and no report", "[hazard]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_assess_bad";
   fs::remove_all(dir);

@@ -417,8 +417,9 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
     const char* keys[5] = {"sowers", "paper", "terzaghi", "drumm_undrained", "drumm_drained"};
     const char* names[5] = {"Sowers: 2/3 H", "the paper's dropouts: lambda = H", "Terzaghi's span 2c / (gamma' + i gamma_w)",
                             "Drumm et al., undrained (alpha = 1, gamma_sat)", "Drumm et al., drained (phi', gamma' + i gamma_w)"};
-    const char* sources[5] = {"Sowers 1996, via Luu et al. 2019", "Luu et al. 2019", "Terzaghi's trapdoor; hazard.md R3'",
-                              "Drumm et al. 2009 via USACE RMC (R4)", "Drumm et al. 2009 via USACE RMC (R4)"};
+    const char* sources[5] = {"Sowers 1996, via Luu et al. 2019", "Luu et al. 2019",
+                              "Terzaghi's trapdoor, with the seepage gradient", "Drumm et al. 2009, as USACE RMC implements it",
+                              "Drumm et al. 2009, as USACE RMC implements it"};
     for (int k = 0; k < 5; ++k) {
       RuleResult rule;
       rule.key = keys[k], rule.name = names[k], rule.source = sources[k];

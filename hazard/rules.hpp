@@ -1,6 +1,6 @@
 #pragma once
 // The engineering rules for a cover-collapse sinkhole's size, evaluated on the same samples as the atlas's
-// model (../shared/design/hazard.md §2 has their sources and ranges). SI: m, Pa, N/m^3, degrees.
+// model (docs/model/hazard.md gives their sources and ranges). SI: m, Pa, N/m^3, degrees.
 namespace suffosion::hazard {
 
 // Sowers (1996): the potential collapse diameter of a ravelling dome in cohesive cover, D = 2/3 H.

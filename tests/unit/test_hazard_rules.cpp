@@ -1,4 +1,4 @@
-// The engineering rules against hand values (../shared/design/hazard.md §2 and §7e, check 1), the input
+// The engineering rules against hand values (docs/model/hazard.md), the input
 // distributions' quantiles and the Latin hypercube's strata.
 #include <catch2/catch.hpp>
 
@@ -37,7 +37,7 @@ TEST_CASE("Drumm et al.'s critical number reproduces the worksheet's check value
   CHECK(drumm_drained(45.0).c1 == drumm_drained(30.0).c1);  // clamped to the table
 }
 
-TEST_CASE("Drumm et al.'s critical diameter: the worked examples of hazard.md", "[hazard]") {
+TEST_CASE("Drumm et al.'s critical diameter: the worked examples of docs/model/hazard.md", "[hazard]") {
   const DrummCoefficients k = drumm_undrained(1.0);
   // H = 8 m, gamma = 19 kN/m^3: c_u = 10 kPa -> about 0.86 m, 20 kPa -> about 2.7 m, 5 kPa -> about 0.25 m
   // (the last beyond the charts' h/D <= 10).

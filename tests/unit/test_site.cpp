@@ -1,5 +1,5 @@
 // Site files: the shipped one reads, and malformed ones are refused with the key, the line and a fix
-// (../shared/design/hazard.md §7b; docs/user/sites.md).
+// (docs/user/sites.md).
 #include <catch2/catch.hpp>
 
 #include <filesystem>

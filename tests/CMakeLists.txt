@@ -58,7 +58,8 @@ suffosion_test_tier(tests_unit unit
   unit/test_hazard_rules.cpp
   unit/test_site.cpp
   unit/test_assessment.cpp
-  unit/test_resources.cpp)
+  unit/test_resources.cpp
+  unit/test_input_fuzz.cpp)
 catch_discover_tests(tests_unit TEST_PREFIX "unit: " EXTRA_ARGS --warn NoTests PROPERTIES LABELS unit)
 
 suffosion_test_tier(tests_regression regression

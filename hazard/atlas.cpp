@@ -3,6 +3,7 @@
 #pragma GCC diagnostic ignored "-Wstringop-truncation"  // fast-cpp-csv-parser's strncpy, bounded by design
 #include <libfccp/csv.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -92,14 +93,18 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
                      "without --kappa has no group.* columns");
   }
   // The lower bounds: a size the walls cut short is exported as <name>_lower_bound, the size itself empty.
+  // And the runs continued to a longer duration: their continuation (result.continues_run) is the same
+  // packing run longer, so the shorter run is left out.
+  std::vector<std::int64_t> continued;
   {
-    io::CSVReader<3, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
+    io::CSVReader<4, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
         source, csv_text.data(), csv_text.data() + csv_text.size());
     in.read_header(io::ignore_extra_column | io::ignore_missing_column, "id", "result.lambda_m_lower_bound",
-                   "result.trough_width_m_lower_bound");
-    std::string id, lambda_lb, trough_lb;
-    while (in.read_row(id, lambda_lb, trough_lb)) {
+                   "result.trough_width_m_lower_bound", "result.continues_run");
+    std::string id, lambda_lb, trough_lb, continues;
+    while (in.read_row(id, lambda_lb, trough_lb, continues)) {
       const std::string at = source + ":" + std::to_string(in.get_file_line());
+      if (!continues.empty()) continued.push_back(std::int64_t(cell(continues, at, "result.continues_run")));
       for (AtlasRun& r : atlas.runs)
         if (std::to_string(r.id) == id) {
           if (!lambda_lb.empty() && std::isnan(r.collapse_width))
@@ -109,6 +114,11 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
         }
     }
   }
+  const std::size_t before = atlas.runs.size();
+  std::erase_if(atlas.runs, [&](const AtlasRun& r) {
+    return std::find(continued.begin(), continued.end(), r.id) != continued.end();
+  });
+  atlas.skipped += before - atlas.runs.size();
   if (atlas.runs.empty())
     throw SceneError(source, "the atlas holds no finished sinkhole run with groups",
                      "export a store whose sinkhole runs have finished, with --kappa-run ID");

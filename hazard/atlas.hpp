@@ -32,7 +32,7 @@ struct Atlas {
   std::string hash;    // FNV-1a 64 of the CSV text
   double kappa = 0.0;  // the kappa every run's groups used (group.kappa)
   std::vector<AtlasRun> runs;  // finished runs with a regime call (undecided ones included)
-  std::size_t skipped = 0;     // rows left out: not finished sinkhole runs, or with no groups
+  std::size_t skipped = 0;     // rows left out: not finished sinkhole runs, with no groups, or continued
 };
 
 // Reads an atlas export; throws SceneError naming the file, line and column on a malformed or

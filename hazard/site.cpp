@@ -19,17 +19,10 @@ namespace {
 
 using scene::TableReader;
 
-// Reads a site file's tables, collecting every problem (like scene::KeyReader), so that one pass names all.
-class SiteReader {
+// Reads a site file's tables, collecting every problem, so that one pass names all.
+class SiteReader : public scene::DocumentReader {
  public:
-  SiteReader(TableReader root, std::string path) : root_(std::move(root)), path_(std::move(path)) {}
-
-  TableReader& table(const std::string& name) {
-    for (auto& [n, t] : tables_)
-      if (n == name) return t;
-    tables_.emplace_back(name, root_.table(name));
-    return tables_.back().second;
-  }
+  explicit SiteReader(TableReader root) : DocumentReader(std::move(root)) {}
 
   // A number or a distribution table, in the key's unit, times `to_si` into SI; checked against the
   // physical range [min, max] (open where asked) over its 0.1-99.9 % quantiles.
@@ -62,23 +55,6 @@ class SiteReader {
     in.value = scaled(in.value, to_si);
     return in;
   }
-
-  template <class F>
-  void attempt(F&& read) {
-    try {
-      read();
-    } catch (const SceneError& e) {
-      problems_.push_back(e);
-    }
-  }
-
-  void finish() {
-    for (auto& entry : tables_) attempt([&] { entry.second.finish(); });
-    attempt([&] { root_.finish(); });
-    scene::throw_problems(problems_);
-  }
-
-  TableReader& root() { return root_; }
 
  private:
   // {value} | {min, max} | {min, mode, max} | {mean, sd} | {median, gsd} | {log10_min, log10_max}
@@ -123,10 +99,6 @@ class SiteReader {
     return d;
   }
 
-  TableReader root_;
-  std::string path_;
-  std::vector<std::pair<std::string, TableReader>> tables_;
-  std::vector<SceneError> problems_;
 };
 
 std::string resolve(const std::string& site_path, const std::string& file) {
@@ -191,7 +163,7 @@ HeadHistory read_head_history(const std::string& path) {
 Site read_site(const std::string& text, const std::string& path) {
   scene::Document doc = scene::Document::from_text(text, path);
   doc.set_key_reference("docs/user/sites.md");
-  SiteReader r(doc.root(), path);
+  SiteReader r(doc.root());
   Site s;
   s.file = path;
   r.attempt([&] {

@@ -15,13 +15,6 @@ std::string quoted(const std::string& text) {
 }
 }  // namespace
 
-TableReader& KeyReader::table(const std::string& name) {
-  for (auto& [n, t] : tables_)
-    if (n == name) return t;
-  tables_.emplace_back(name, root_.table(name));
-  return tables_.back().second;
-}
-
 void KeyReader::number(const char* table, const char* key, double& field, double fallback, double min, double max,
                        const char*, const char*) {
   field = fallback;
@@ -52,12 +45,6 @@ void KeyReader::text(const char* table, const char* key, std::string& field, con
 
 void KeyReader::fixed_text(const char* table, const char* key, const std::string& value, const char*) {
   attempt([&] { this->table(table).text(key, value, {value}); });
-}
-
-void KeyReader::finish() {
-  for (auto& entry : tables_) attempt([&] { entry.second.finish(); });
-  attempt([&] { root_.finish(); });
-  throw_problems(problems_);
 }
 
 std::string key_number(double x) {

@@ -18,9 +18,9 @@ namespace suffosion::scene {
 
 // Reads every key into its field, a missing one taking its default; a bad value is collected and the
 // reading goes on, so that finish() reports every problem of the scene at once.
-class KeyReader {
+class KeyReader : DocumentReader {
  public:
-  explicit KeyReader(TableReader root) : root_(std::move(root)) {}
+  explicit KeyReader(TableReader root) : DocumentReader(std::move(root)) {}
   void number(const char* table, const char* key, double& field, double fallback, double min, double max,
               const char* unit, const char* meaning);
   void required_number(const char* table, const char* key, double& field, double min, double max, const char* unit,
@@ -40,23 +40,8 @@ class KeyReader {
             const std::vector<std::string>& allowed, const char* meaning);
   // A key whose only value is `value` ([scene] kind of a scene read as one kind).
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
-  // The unknown keys of every table, then: nothing when all is well; else one SceneError, the first problem's
-  // place, problem and fix, followed by every other problem, one per line.
-  void finish();
-
- private:
-  TableReader& table(const std::string& name);
-  template <class F>
-  void attempt(F&& read) {
-    try {
-      read();
-    } catch (const SceneError& e) {
-      problems_.push_back(e);
-    }
-  }
-  TableReader root_;
-  std::vector<std::pair<std::string, TableReader>> tables_;
-  std::vector<SceneError> problems_;
+  // The unknown keys of every table, then every problem at once (DocumentReader::finish).
+  using DocumentReader::finish;
 };
 
 // Writes every field as its key into a TOML table: the resolved scene.

@@ -368,7 +368,17 @@ std::string read_text_file(const std::string& path, const std::string& what, con
   return text.str();
 }
 
-void throw_problems(const std::vector<SceneError>& problems) {
+TableReader& DocumentReader::table(const std::string& name) {
+  for (auto& [n, t] : tables_)
+    if (n == name) return t;
+  tables_.emplace_back(name, root_.table(name));
+  return tables_.back().second;
+}
+
+void DocumentReader::finish() {
+  for (auto& entry : tables_) attempt([&] { entry.second.finish(); });
+  attempt([&] { root_.finish(); });
+  const std::vector<SceneError>& problems = problems_;
   if (problems.empty()) return;
   const SceneError& first = problems.front();
   std::string problem = first.problem();

@@ -82,9 +82,31 @@ class Document {
 std::string read_text_file(const std::string& path, const std::string& what,
                            const std::string& fix = "check the path and that it is readable");
 
-// Nothing when `problems` is empty; else one SceneError: the first problem's place, problem and fix, followed
-// by every other problem, one per line (readers that collect every problem of a file before they stop).
-void throw_problems(const std::vector<SceneError>& problems);
+// A reader of a whole document that collects every problem before it stops (scene::KeyReader, the site
+// reader): its tables by name, each read once, and attempt() around each read.
+class DocumentReader {
+ public:
+  explicit DocumentReader(TableReader root) : root_(std::move(root)) {}
+  TableReader& root() { return root_; }
+  TableReader& table(const std::string& name);
+  // Runs `read`; a SceneError it throws is kept and the reading goes on.
+  template <class F>
+  void attempt(F&& read) {
+    try {
+      read();
+    } catch (const SceneError& e) {
+      problems_.push_back(e);
+    }
+  }
+  // The unknown keys of every table, then: nothing when all is well; else one SceneError, the first
+  // problem's place, problem and fix, followed by every other problem, one per line.
+  void finish();
+
+ private:
+  TableReader root_;
+  std::vector<std::pair<std::string, TableReader>> tables_;
+  std::vector<SceneError> problems_;
+};
 
 // Levenshtein distance, for "did you mean" hints.
 std::size_t edit_distance(const std::string& a, const std::string& b);

@@ -315,6 +315,14 @@ int verify_hazard(const std::string& site_path) {
   for (const hazard::ModelFit& f : a.fits)
     std::printf("  %-22s H = %.3f m, %zu runs: %.4g against %.4g\n", hazard::route_name(f.route), f.held_out_thickness,
                 f.held_out_runs, f.held_out_brier, f.baseline_brier);
+  std::printf("\nridge weight of the regime model, leave-one-point-out Brier score (lower is better):\n  %-22s", "ridge");
+  for (double ridge : hazard::ridge_candidates) std::printf(" %8.3g", ridge);
+  std::printf("   chosen\n");
+  for (const hazard::ModelFit& f : a.fits) {
+    std::printf("  %-22s", hazard::route_name(f.route));
+    for (double score : f.cross_validated_brier) std::printf(" %8.4f", score);
+    std::printf("   %g (%zu points)\n", f.ridge, f.points);
+  }
   if (a.field_checks.empty()) {
     std::printf("\nno field check: the site names no observed.field survey\n");
     return 0;

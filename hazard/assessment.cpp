@@ -192,6 +192,50 @@ double brier(const RegimeProbabilities& p, int label) {
   return s;
 }
 
+// Runs at one point of the atlas: the same scene but for the packing (cover, sample length, orifice,
+// cohesion number and inlet pressure, to 1e-9 relative).
+bool same_point(const AtlasRun& a, const AtlasRun& b) {
+  const auto same = [](double x, double y) { return std::abs(x - y) <= 1e-9 * std::max(std::abs(x), std::abs(y)); };
+  return same(a.cover_thickness, b.cover_thickness) && same(a.sample_length, b.sample_length) &&
+         same(a.pi_delta * a.cover_thickness, b.pi_delta * b.cover_thickness) &&
+         same(a.cohesion_number, b.cohesion_number) && same(a.inlet_pressure, b.inlet_pressure);
+}
+
+// Leave-one-point-out cross-validation of the ridge weight on the decided runs: fills fit.ridge (the
+// candidate of the lowest mean Brier score; of equal scores, the stronger ridge), its scores and the points.
+void choose_ridge(Route route, const std::vector<const AtlasRun*>& decided, ModelFit& fit) {
+  std::vector<std::size_t> point(decided.size());
+  std::size_t points = 0;
+  for (std::size_t i = 0; i < decided.size(); ++i) {
+    point[i] = points;
+    for (std::size_t k = 0; k < i; ++k)
+      if (same_point(*decided[i], *decided[k])) {
+        point[i] = point[k];
+        break;
+      }
+    if (point[i] == points) ++points;
+  }
+  fit.points = points;
+  fit.cross_validated_brier.clear();
+  double best = INFINITY;
+  for (double ridge : ridge_candidates) {
+    double score = 0.0;
+    for (std::size_t held = 0; held < points; ++held) {
+      std::vector<Features> x;
+      std::vector<int> labels;
+      for (std::size_t i = 0; i < decided.size(); ++i)
+        if (point[i] != held) x.push_back(features_of(route, *decided[i])), labels.push_back(int(decided[i]->regime));
+      if (x.size() < 2) continue;
+      const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), ridge);
+      for (std::size_t i = 0; i < decided.size(); ++i)
+        if (point[i] == held) score += brier(model.probabilities(features_of(route, *decided[i])), int(decided[i]->regime));
+    }
+    score /= double(decided.size());
+    fit.cross_validated_brier.push_back(score);
+    if (score < best - 1e-12) best = score, fit.ridge = ridge;
+  }
+}
+
 ModelFit held_out_fit(Route route, const Atlas& atlas, ModelFit fit) {
   double tallest = 0.0;
   for (const AtlasRun& r : atlas.runs) tallest = std::max(tallest, r.cover_thickness);
@@ -208,7 +252,7 @@ ModelFit held_out_fit(Route route, const Atlas& atlas, ModelFit fit) {
   fit.held_out_thickness = tallest;
   fit.held_out_runs = test.size();
   if (x.size() < 2 || test.empty()) return fit;
-  const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route));
+  const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), fit.ridge);
   RegimeProbabilities frequency{};
   for (int l : labels) frequency[std::size_t(l)] += 1.0 / double(labels.size());
   double model_score = 0.0, base_score = 0.0;
@@ -261,26 +305,28 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
     fit.route = route;
     std::vector<Features> x, all;
     std::vector<int> labels;
+    std::vector<const AtlasRun*> decided;
     for (const AtlasRun& r : atlas.runs) {
       all.push_back(features_of(route, r));
       if (r.regime == analysis::Regime::undecided) {
         ++fit.undecided;
         continue;
       }
-      x.push_back(all.back()), labels.push_back(int(r.regime));
+      x.push_back(all.back()), labels.push_back(int(r.regime)), decided.push_back(&r);
       ++fit.runs[std::size_t(r.regime)];
     }
     if (x.size() < 2)
       throw SceneError(atlas.source, "the atlas has " + std::to_string(x.size()) + " runs with a decided regime",
                        "an assessment needs 2 or more: run the atlas longer (data/atlas/README.md)");
     RouteModels m;
-    m.full = RegimeModel::fit(x, labels, signs_of(route));
+    choose_ridge(route, decided, fit);
+    m.full = RegimeModel::fit(x, labels, signs_of(route), fit.ridge);
     fit.iterations = m.full.iterations();
     for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, std::uint64_t(site.seed) + 1)) {
       std::vector<Features> bx;
       std::vector<int> bl;
       for (std::size_t i : resample) bx.push_back(x[i]), bl.push_back(labels[i]);
-      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route)));
+      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fit.ridge));
     }
     m.domain = Domain(all);
     models.push_back(std::move(m));

@@ -78,11 +78,21 @@ struct ScenarioResult {
   std::vector<double> collapse_sizes, collapse_weights;  // the similarity route's sizes given collapse
 };
 
+// The ridge weights the regime model chooses from (a normal prior of sd 1/sqrt(ridge) on each weight of
+// the standardised groups: from 0.3 to 10).
+inline constexpr std::array<double, 7> ridge_candidates = {10.0, 3.0, 1.0, 0.3, 0.1, 0.03, 0.01};
+
 struct ModelFit {
   Route route = Route::similarity;
   std::array<std::size_t, regime_classes> runs{};  // the atlas runs of each regime the model was fitted on
   std::size_t undecided = 0;                       // left out
   int iterations = 0;
+  // The ridge weight, chosen among ridge_candidates by leave-one-point-out cross-validation: each point
+  // of the atlas (its runs on every packing) predicted by the model fitted without it, scored by the
+  // mean Brier score (lower is better). The scores, one per candidate, and the points.
+  double ridge = 1.0;
+  std::vector<double> cross_validated_brier;
+  std::size_t points = 0;
   // Trained without the runs of the tallest cover, scored on them (Brier score, lower is better) against
   // the class frequencies of the training runs.
   double held_out_thickness = 0.0, held_out_brier = NAN, baseline_brier = NAN;

@@ -433,8 +433,19 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
     md << "| " << hazard::route_name(f.route) << " | " << f.runs[0] << " / " << f.runs[1] << " / " << f.runs[2] << " | "
        << f.undecided << " | " << f.iterations << " | " << md_number(f.held_out_thickness) << " m (" << f.held_out_runs
        << " runs) | " << md_number(f.held_out_brier) << " | " << md_number(f.baseline_brier) << " |\n";
-  md << "\nThe regime model: a multinomial logistic regression on the log groups, ridge-penalised (weight 1 on "
-        "standardised groups). Held out: trained without the tallest cover's runs, scored on them (lower is better).\n\n"
+  md << "\nThe regime model: a multinomial logistic regression on the log groups, ridge-penalised on standardised "
+        "groups, the ridge weight chosen by leave-one-point-out cross-validation (each point of the atlas, its runs "
+        "on every packing, predicted by the model fitted without it; mean Brier score, lower is better):\n\n| route | points |";
+  for (double ridge : hazard::ridge_candidates) md << " " << md_number(ridge) << " |";
+  md << " chosen |\n|---|---|";
+  for (std::size_t k = 0; k < hazard::ridge_candidates.size(); ++k) md << "---|";
+  md << "---|\n";
+  for (const hazard::ModelFit& f : a.fits) {
+    md << "| " << hazard::route_name(f.route) << " | " << f.points << " |";
+    for (double score : f.cross_validated_brier) md << " " << md_number(score) << " |";
+    md << " " << md_number(f.ridge) << " |\n";
+  }
+  md << "\nHeld out: trained (at the chosen ridge) without the tallest cover's runs, scored on them.\n\n"
      << "Monte Carlo error against run time (" << first.flood << ", similarity route):\n\n"
      << "| samples | P(collapse) | standard error | wall time (s) |\n|---|---|---|---|\n";
   for (const hazard::ConvergenceRow& c : a.convergence)

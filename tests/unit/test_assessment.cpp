@@ -186,3 +186,33 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   CHECK(s.regimes[1] == 4);
   CHECK(s.regimes[2] == 3);
 }
+
+TEST_CASE("The ridge weight is chosen by leave-one-point-out cross-validation", "[hazard]") {
+  // Twelve points of two packings each along Pi_P. A sharp frontier (stable below Pi_P = 1, subsidence
+  // above) asks for the weakest ridge; regimes that do not follow the groups (alternating between the
+  // packings of each point) for the strongest.
+  const auto atlas_of = [](bool frontier) {
+    Atlas atlas;
+    atlas.kappa = 0.3;
+    for (int k = 0; k < 12; ++k)
+      for (int packing = 0; packing < 2; ++packing) {
+        AtlasRun r;
+        r.cover_thickness = 0.135, r.sample_length = 0.4, r.cohesion_number = 95.0;
+        r.inlet_pressure = 250.0 * (k + 1);
+        r.pi_p = std::pow(10.0, -1.0 + k / 5.5), r.pi_c = 0.5, r.pi_delta = 0.33;
+        r.coh = 95.0, r.p_h_over_c = r.pi_p;
+        const bool collapses = frontier ? r.pi_p > 1.0 : packing == 1;
+        r.regime = collapses ? analysis::Regime::subsidence : analysis::Regime::stable_cavity;
+        atlas.runs.push_back(r);
+      }
+    return atlas;
+  };
+  const Assessment sharp = assess(fixed_site(), atlas_of(true), 2);
+  const Assessment noise = assess(fixed_site(), atlas_of(false), 2);
+  for (const ModelFit& f : sharp.fits) {
+    CHECK(f.points == 12);
+    REQUIRE(f.cross_validated_brier.size() == ridge_candidates.size());
+    CHECK(f.ridge == ridge_candidates.back());
+  }
+  for (const ModelFit& f : noise.fits) CHECK(f.ridge == ridge_candidates.front());
+}

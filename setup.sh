@@ -20,7 +20,7 @@ esac
 
 build_packages=(g++ cmake ninja-build pkg-config git
   libeigen3-dev libgsl-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libfccp-dev
-  catch2 libtomlplusplus-dev libcli11-dev libpng-dev)
+  catch2 libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev)
 # The tests read the VTK files back with the VTK library (python3-vtk9: `import vtk` in Debian's python3).
 test_packages=(python3-vtk9)
 

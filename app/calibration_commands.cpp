@@ -12,6 +12,7 @@
 #include "calibration/lab_test_scene.hpp"
 #include "data/lab/lab_results.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/stored_reports.hpp"
 #include "reports/calibration_report.hpp"
 #include "reports/lab_test_report.hpp"
 #include "reports/plot.hpp"
@@ -40,9 +41,127 @@ std::string joined(const std::vector<std::string>& v) {
   return s;
 }
 
-// curve.csv-style text: a header and one row per point.
+// The stored result of the calibration's simulated peak of lab row k (0-based), mean over the seeds.
+std::string simulated_row_key(std::size_t k) { return "simulated_row_" + std::to_string(k + 1) + "_pa"; }
+
+// The files a calibration's report is made again from, beside its stored series (the evaluations) and
+// results: the options the report names, the lab file and its curve files as read (under lab/), and the
+// simulated curves at the fit.
+std::map<std::string, std::string> calibration_report_inputs(const reports::CalibrationReport& rep,
+                                                             const std::vector<data::LabResult>& lab) {
+  const auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw IoError(p.string(), "cannot read the lab file again to store it", "check it is readable");
+    return text.str();
+  };
+  std::map<std::string, std::string> files;
+  const std::filesystem::path lab_path(rep.lab_file);
+  files["calibration_report.txt"] = "lab_file = " + rep.lab_file + "\ntests = " + joined(rep.tests) +
+                                    "\nobjective = " + rep.objective + "\nseeds = " + std::to_string(rep.seeds) + "\n";
+  files["lab/" + lab_path.filename().string()] = read(lab_path);
+  for (const data::LabResult& row : lab)
+    if (!row.curve_file.empty()) files["lab/" + row.curve_file] = read(lab_path.parent_path() / row.curve_file);
+  std::string curves = "row,displacement_m,stress_pa\n";
+  char line[96];
+  for (std::size_t i = 0; i < rep.simulated_curves.size(); ++i)
+    for (std::size_t k = 0; k < rep.simulated_curves[i].displacement.size(); ++k) {
+      std::snprintf(line, sizeof line, "%zu,%.17g,%.17g\n", i, rep.simulated_curves[i].displacement[k],
+                    rep.simulated_curves[i].stress[k]);
+      curves += line;
+    }
+  files["curves_at_fit.csv"] = curves;
+  return files;
+}
+
+// "key = value" lines as a map.
+std::map<std::string, std::string> key_lines(const std::string& text) {
+  std::map<std::string, std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (const auto eq = line.find(" = "); eq != std::string::npos) out[line.substr(0, eq)] = line.substr(eq + 3);
+  return out;
+}
 
 }  // namespace
+
+int report_calibration(const data::ResultsStore& store, const data::RunRow& row, const std::string& out_dir) {
+  const std::string where = store.path() + ": run " + std::to_string(row.id);
+  if (row.status != "finished")
+    throw SceneError(where, "the calibration is " + row.status + ": it has no report", "calibrate again");
+  const std::map<std::string, std::string> files = store.files(row.id);
+  if (!files.count("calibration_report.txt") || !files.count("curves_at_fit.csv"))
+    throw IoError(where, "the calibration was stored without the files its report is made from (by a version before "
+                  "the store kept them)", "calibrate again with this version");
+  const std::map<std::string, std::string> options = key_lines(files.at("calibration_report.txt"));
+  const auto option = [&](const std::string& key) {
+    const auto it = options.find(key);
+    if (it == options.end())
+      throw IoError(where + ": calibration_report.txt", "no " + key, "restore the store from a copy, or calibrate again");
+    return it->second;
+  };
+  reports::CalibrationReport rep;
+  rep.lab_file = option("lab_file");
+  rep.objective = option("objective");
+  rep.seeds = std::stoi(option("seeds"));
+  for (std::stringstream list(option("tests")); list.good();) {
+    std::string t;
+    std::getline(list, t, ',');
+    if (!t.empty()) rep.tests.push_back(t);
+  }
+  const data::StoredFolder folder(files, where);
+  const std::string lab_file = folder.path() + "/lab/" + std::filesystem::path(rep.lab_file).filename().string();
+  calibration::CalibrationResult r;
+  for (const data::LabResult& lab_row : data::read_lab_results(lab_file))
+    if (std::find(rep.tests.begin(), rep.tests.end(), lab_row.test) != rep.tests.end()) r.rows.push_back(lab_row);
+  const std::map<std::string, double> results = store.results(row.id);
+  const auto result = [&](const std::string& key) {
+    const auto it = results.find(key);
+    if (it == results.end()) throw IoError(where, "its result " + key + " is missing", "restore the store from a copy, or calibrate again");
+    return it->second;
+  };
+  r.c = result("c_n_m"), r.c_seed_sd = result("c_seed_sd_n_m"), r.c_curvature_sd = result("c_curvature_sd_n_m");
+  r.friction = result("friction"), r.friction_curvature_sd = result("friction_sd");
+  r.stiffness = result("stiffness_n_m"), r.stiffness_curvature_sd = result("stiffness_sd_n_m");
+  r.objective = result("objective"), r.kappa = result("kappa"), r.rms_misfit = result("rms_misfit");
+  r.sensitivity = result("sensitivity");
+  rep.cohesion_number = result("cohesion_number");
+  r.wall_s = row.wall_s;
+  for (std::size_t k = 0; k < r.rows.size(); ++k) r.simulated.push_back(result(simulated_row_key(k)));
+  // The evaluations, from the series the calibration stored as each one ended.
+  const data::ResultsStore::Series series = store.series(row.id);
+  const auto column = [&](const std::string& q) -> const std::vector<double>& {
+    const auto it = series.values.find(q);
+    if (it == series.values.end()) throw IoError(where, "its series has no " + q, "restore the store from a copy, or calibrate again");
+    return it->second;
+  };
+  const auto &c = column("c_n_m"), &mu = column("friction"), &k_n = column("stiffness_n_m"), &j = column("objective"),
+             &feasible = column("feasible"), &wall = column("wall_s");
+  for (std::size_t e = 0; e < series.times.size(); ++e) {
+    calibration::Evaluation ev;
+    ev.c = c[e], ev.friction = mu[e], ev.stiffness = k_n[e], ev.objective = j[e], ev.feasible = feasible[e] != 0.0;
+    ev.wall_s = wall[e];
+    r.evaluations.push_back(ev);
+  }
+  rep.simulated_curves.resize(r.rows.size());
+  std::istringstream curves(files.at("curves_at_fit.csv"));
+  std::string line;
+  std::getline(curves, line);  // the header
+  while (std::getline(curves, line)) {
+    std::size_t i = 0;
+    double d = 0.0, stress = 0.0;
+    if (std::sscanf(line.c_str(), "%zu,%lf,%lf", &i, &d, &stress) != 3 || i >= rep.simulated_curves.size())
+      throw IoError(where + ": curves_at_fit.csv", "a malformed line: " + line, "restore the store from a copy, or calibrate again");
+    rep.simulated_curves[i].displacement.push_back(d), rep.simulated_curves[i].stress.push_back(stress);
+  }
+  rep.result = &r;
+  std::filesystem::create_directories(out_dir);
+  const auto written = reports::write_calibration_report(out_dir, rep);
+  std::printf("C = %.4g N/m, kappa = %.3f; report of run %lld rebuilt from %s: %s/calibration.md (%zu files)\n", r.c,
+              r.kappa, (long long)row.id, store.path().c_str(), out_dir.c_str(), written.size());
+  return 0;
+}
 
 int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, const scene::Settings& settings) {
@@ -129,12 +248,6 @@ int calibrate(const CalibrateOptions& o) {
     throw;
   }
   const double coh = cohesion_number(r.c, spec.traction.sample);
-  store.end_run(id, "finished", "", r.wall_s,
-                {{"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
-                 {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},
-                 {"stiffness_sd_n_m", r.stiffness_curvature_sd}, {"objective", r.objective}, {"kappa", r.kappa},
-                 {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}});
-
   reports::CalibrationReport rep;
   rep.lab_file = o.lab_file;
   rep.tests = o.tests;
@@ -142,7 +255,20 @@ int calibrate(const CalibrateOptions& o) {
   rep.seeds = o.seeds;
   rep.result = &r;
   rep.cohesion_number = coh;
-  rep.simulated_curves = calibration::curves_at_fit(spec, r);
+  try {
+    rep.simulated_curves = calibration::curves_at_fit(spec, r);
+    store.put_files(id, calibration_report_inputs(rep, lab));
+  } catch (const std::exception& e) {
+    store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  std::map<std::string, double> results = {
+      {"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
+      {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},
+      {"stiffness_sd_n_m", r.stiffness_curvature_sd}, {"objective", r.objective}, {"kappa", r.kappa},
+      {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}, {"sensitivity", r.sensitivity}};
+  for (std::size_t k = 0; k < r.simulated.size(); ++k) results[simulated_row_key(k)] = r.simulated[k];
+  store.end_run(id, "finished", "", r.wall_s, results);
   const auto files = reports::write_calibration_report(o.out_dir, rep);
   std::printf("C = %.4g N/m (seed spread %.3g, curvature %.3g), mu = %.4g, k_n = %.4g N/m, Coh = %.4g, kappa = %.3f, "
               "rms misfit %.3f\n",

@@ -18,6 +18,7 @@
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "data/store/results_store.hpp"
 #include "data/study/sinkhole_study.hpp"
+#include "data/study/stored_reports.hpp"
 #include "reports/ensemble_report.hpp"
 #include "reports/sample_report.hpp"
 #include "reports/sinkhole_report.hpp"
@@ -329,6 +330,44 @@ int list_runs(const std::string& store_path) {
                 a.regime.empty() ? "-" : a.regime.c_str(), r.out_dir.c_str(), notes.c_str());
   }
   std::printf("%zu runs in %s\n", runs.size(), store.path().c_str());
+  const std::vector<data::SweepRow> sweeps = store.sweeps();
+  if (sweeps.empty()) return 0;
+  std::printf("\nsweeps (suffosion report --sweep ID rebuilds their reports):\n%5s  %-8s %-20s %5s  %-40s %s\n", "id",
+              "kind", "name", "runs", "varied", "folder");
+  for (const data::SweepRow& s : sweeps)
+    std::printf("%5lld  %-8s %-20s %5zu  %-40s %s\n", (long long)s.id, s.kind.c_str(), s.name.c_str(),
+                store.sweep_runs(s.id).size(), s.vary.empty() ? "-" : s.vary.c_str(), s.out_dir.c_str());
+  return 0;
+}
+
+int report_stored(std::int64_t id, std::int64_t sweep, const std::string& out_dir, const std::string& store_path) {
+  if (id < 0 && sweep < 0)
+    throw SceneError("report", "no run or sweep given", "give a run id (suffosion report 12) or a sweep (--sweep 3)");
+  const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
+  if (sweep >= 0) {
+    const std::string dir = out_dir.empty() ? "out/report_sweep_" + std::to_string(sweep) : out_dir;
+    const std::vector<std::string> left_out = data::report_stored_sweep(store, sweep, dir, reports::study_reports());
+    for (const std::string& line : left_out) std::cout << line << "\n";
+    std::cout << "report of sweep " << sweep << " rebuilt from " << store.path() << ": " << dir << "\n";
+    return 0;
+  }
+  const std::string where = store.path() + ": run " + std::to_string(id);
+  data::RunRow row;
+  for (const data::RunRow& r : store.runs())
+    if (r.id == id) row = r;
+  if (row.id != id) throw SceneError(where, "no such run", "`suffosion runs --store " + store.path() + "` lists them");
+  const std::string dir = out_dir.empty() ? "out/report_" + std::to_string(id) : out_dir;
+  if (row.kind == "assessment") return report_assessment(store, row, dir);
+  if (row.kind == "calibration") return report_calibration(store, row, dir);
+  if (row.kind != "sinkhole")
+    throw SceneError(where, "a " + row.kind + " run: report rebuilds assessments, calibrations, sinkhole runs, ensembles and maps",
+                     "give the id of one of those (suffosion runs lists them, the sweeps after the runs)");
+  if (row.status != "finished" && row.status != "failed")
+    throw SceneError(where, "the run is " + row.status + ": it has no report yet", "finish it (suffosion run --resume)");
+  const data::SinkholeAnalysis a = data::analyse_stored_run(store, row, dir);
+  std::filesystem::create_directories(a.folder);  // dir, or dir/failed_partial for a failed run's partial series
+  reports::write_sinkhole_report(a, std::cout);
+  std::cout << "report of run " << id << " rebuilt from " << store.path() << ": " << a.folder << "/analysis.md\n";
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "data/store/results_store.hpp"
 #include "solver/scene/settings.hpp"
 
 namespace suffosion::app {
@@ -93,12 +94,23 @@ struct AssessOptions {
   std::string site_path, out_dir, store_path, district;
 };
 int assess_site(const AssessOptions& options);
-// The risk report of assessment `id` of the store made again into out_dir (default out/report_<id>): the
-// same files, byte for byte, from the stored site, the same atlas and survey (checked by their hashes) and
-// the stored wall times.
-int report_run(std::int64_t id, const std::string& out_dir, const std::string& store_path);
-// The regime atlas's report (reports/atlas_report.hpp) of an export (default: the shipped atlas) into out_dir.
-int atlas_report(const std::string& atlas_path, const std::string& out_dir);
+// `suffosion report`: the report of stored run `id` (an assessment, a sinkhole run) or of sweep `sweep`
+// (an ensemble, a map) made again into out_dir from the store alone (-1: not given; one of the two is).
+int report_stored(std::int64_t id, std::int64_t sweep, const std::string& out_dir, const std::string& store_path);
+// A calibration's report made again (report_stored's for a run of kind "calibration") from its stored
+// options, lab files, evaluations, results and curves at the fit: no test is run again.
+int report_calibration(const data::ResultsStore& store, const data::RunRow& row, const std::string& out_dir);
+// An assessment's risk report made again (report_stored's for a run of kind "assessment"): the same files,
+// byte for byte, from the stored site, the same atlas and survey (checked by their hashes) and the stored
+// wall times.
+int report_assessment(const data::ResultsStore& store, const data::RunRow& row, const std::string& out_dir);
+// The regime atlas's report (reports/atlas_report.hpp) into out_dir, of an export (default: the shipped
+// atlas) or of a store's runs as `suffosion export --kappa-run` exports them (the same text and hash).
+struct AtlasReportOptions {
+  std::string atlas_path, store_path, out_dir;
+  std::int64_t kappa_run = -1;
+};
+int atlas_report(const AtlasReportOptions& options);
 // The hazard module's error against run time (the samples doubled), its held-out score and the field check
 // of a site with a survey (default data/sites/checy_2016.toml).
 int verify_hazard(const std::string& site_path);

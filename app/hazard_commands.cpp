@@ -197,17 +197,9 @@ int assess_site(const AssessOptions& o) {
   return 0;
 }
 
-int report_run(std::int64_t id, const std::string& out_dir, const std::string& store_path) {
-  const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
+int report_assessment(const data::ResultsStore& store, const data::RunRow& row, const std::string& out_dir) {
+  const std::int64_t id = row.id;
   const std::string where = store.path() + ": run " + std::to_string(id);
-  data::RunRow row;
-  for (const data::RunRow& r : store.runs())
-    if (r.id == id) row = r;
-  if (row.id != id) throw SceneError(where, "no such run", "`suffosion runs --store " + store.path() + "` lists them");
-  if (row.kind != "assessment")
-    throw SceneError(where, "a " + row.kind + " run: report rebuilds assessments",
-                     row.kind == "sinkhole" ? "`suffosion analyse " + std::to_string(id) + "` writes a sinkhole run's analysis again"
-                                            : "give the id of an assessment");
   if (row.status != "finished")
     throw SceneError(where, "the assessment is " + row.status + ": it has no report", "assess the site again");
   const std::string stored = store.scene(id);
@@ -241,18 +233,32 @@ int report_run(std::int64_t id, const std::string& out_dir, const std::string& s
     if (it != results.end()) a.convergence[k].seconds = it->second;
   }
   a.seconds = row.wall_s;
-  const std::string dir = out_dir.empty() ? "out/report_" + std::to_string(id) : out_dir;
-  const std::vector<std::string> files = write_report(dir, a, command, id);
-  std::cout << reports::risk_verdict(a) << "\nreport of run " << id << " rebuilt from " << store.path() << ": " << dir
+  const std::vector<std::string> files = write_report(out_dir, a, command, id);
+  std::cout << reports::risk_verdict(a) << "\nreport of run " << id << " rebuilt from " << store.path() << ": " << out_dir
             << "/risk.md (" << files.size() << " files)\n";
   return 0;
 }
 
-int atlas_report(const std::string& atlas_path, const std::string& out_dir) {
-  const hazard::Atlas atlas = atlas_path.empty() ? hazard::shipped_atlas() : hazard::read_atlas_file(atlas_path);
-  const hazard::AtlasSummary summary = hazard::summarise_atlas(atlas);
+int atlas_report(const AtlasReportOptions& o) {
   std::string command = "suffosion atlas";
-  if (!atlas_path.empty()) command += " --atlas " + atlas_path;
+  hazard::Atlas atlas;
+  if (!o.store_path.empty()) {
+    if (!o.atlas_path.empty())
+      throw SceneError("--store", "an atlas is read from an export or from a store, not both", "drop --atlas or --store");
+    if (o.kappa_run < 0)
+      throw SceneError("--store", "the atlas's groups need kappa", "give --kappa-run ID, the traction run that measured it");
+    // The export `suffosion export --kappa-run` writes, made in memory: the same text, the same hash.
+    const data::ResultsStore store(store_to_read(o.store_path), data::ResultsStore::ReadOnly{});
+    const data::ExportGroups groups = data::kappa_of_run(store, o.kappa_run);
+    atlas = hazard::read_atlas(data::export_runs_csv(store, &groups),
+                               "the export of " + store.path() + " (kappa of run " + std::to_string(o.kappa_run) + ")");
+    command += " --store " + store.path() + " --kappa-run " + std::to_string(o.kappa_run);
+  } else {
+    atlas = o.atlas_path.empty() ? hazard::shipped_atlas() : hazard::read_atlas_file(o.atlas_path);
+    if (!o.atlas_path.empty()) command += " --atlas " + o.atlas_path;
+  }
+  const std::string& out_dir = o.out_dir;
+  const hazard::AtlasSummary summary = hazard::summarise_atlas(atlas);
   command += " --out " + out_dir;
   const auto files = reports::write_atlas_report(out_dir, atlas, summary, command);
   std::printf("%zu runs: %zu stable cavities, %zu dropouts, %zu subsidences, %zu undecided, at %zu points\n",
@@ -261,7 +267,7 @@ int atlas_report(const std::string& atlas_path, const std::string& out_dir) {
   if (summary.collapse_width.fitted)
     std::printf("lambda = %.3g H (+- %.2g, %zu dropouts)\n", summary.collapse_width.slope,
                 summary.collapse_width.slope_error, summary.collapse_width.runs);
-  std::printf("report: %s/atlas.md (%zu files)\n", out_dir.c_str(), files.size());
+  std::printf("report: %s/atlas.md (%zu files; atlas hash %s)\n", out_dir.c_str(), files.size(), atlas.hash.c_str());
   return 0;
 }
 

@@ -163,18 +163,24 @@ int main(int argc, char** argv) {
                      "Results store: where the assessment is stored, and a calibration_run is read (default: "
                      "$SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 
-  std::int64_t report_id = 0;
+  std::int64_t report_id = -1, report_sweep = -1;
   std::string report_out, report_store;
-  auto* report = app.add_subcommand("report", "Make the risk report of an assessment of the store again, byte for byte");
-  report->add_option("run", report_id, "The assessment's run id (`suffosion runs`)")->required();
+  auto* report = app.add_subcommand(
+      "report", "Make a report again from the store alone, byte for byte: an assessment's, a sinkhole run's, an ensemble's or a map's");
+  auto* report_run_id = report->add_option("run", report_id, "The run's id (`suffosion runs`): an assessment or a sinkhole run");
+  report->add_option("--sweep", report_sweep, "An ensemble's or a map's id instead (`suffosion runs` lists them after the runs)")
+      ->excludes(report_run_id);
   report->add_option("--out", report_out, "Output folder (default: out/report_<id>)");
   report->add_option("--store", report_store, read_store_help);
 
-  std::string atlas_path, atlas_out = "out/atlas";
+  suffosion::app::AtlasReportOptions atlas_opt;
+  atlas_opt.out_dir = "out/atlas";
   auto* atlas = app.add_subcommand("atlas", "The regime atlas's report: its points and regimes, phase diagrams, size-law fits");
-  atlas->add_option("--atlas", atlas_path, "An atlas export (`suffosion export --kappa-run ID`; default: the shipped one)")
+  atlas->add_option("--atlas", atlas_opt.atlas_path, "An atlas export (`suffosion export --kappa-run ID`; default: the shipped one)")
       ->check(CLI::ExistingFile);
-  atlas->add_option("--out", atlas_out, "Output folder")->capture_default_str();
+  atlas->add_option("--store", atlas_opt.store_path, "The atlas of a store's runs instead, exported as `suffosion export` does");
+  atlas->add_option("--kappa-run", atlas_opt.kappa_run, "With --store: the traction run whose kappa the groups use");
+  atlas->add_option("--out", atlas_opt.out_dir, "Output folder")->capture_default_str();
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -201,8 +207,8 @@ int main(int argc, char** argv) {
     if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
     if (*assess) return suffosion::app::assess_site(assess_opt);
-    if (*atlas) return suffosion::app::atlas_report(atlas_path, atlas_out);
-    if (*report) return suffosion::app::report_run(report_id, report_out, report_store);
+    if (*atlas) return suffosion::app::atlas_report(atlas_opt);
+    if (*report) return suffosion::app::report_stored(report_id, report_sweep, report_out, report_store);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

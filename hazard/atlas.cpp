@@ -49,10 +49,19 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
   try {
     io::CSVReader<columns, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
         source, csv_text.data(), csv_text.data() + csv_text.size());
-    in.read_header(io::ignore_extra_column, "id", "kind", "status", "regime", "scene.sample.height",
-                   "scene.sample.length", "scene.run.duration", "scene.sample.cohesion_number",
+    // The sizes may be missing: an export has a result's column only when some run has that result.
+    in.read_header(io::ignore_extra_column | io::ignore_missing_column, "id", "kind", "status", "regime",
+                   "scene.sample.height", "scene.sample.length", "scene.run.duration", "scene.sample.cohesion_number",
                    "scene.fluid.inlet_pressure", "group.kappa", "group.pi_p", "group.pi_delta", "group.pi_c",
                    "group.coh", "group.p_h_over_c", "result.lambda_m", "result.trough_width_m", "wall_s");
+    for (const char* required :
+         {"id", "kind", "status", "regime", "scene.sample.height", "scene.sample.length", "scene.run.duration",
+          "scene.sample.cohesion_number", "scene.fluid.inlet_pressure", "group.kappa", "group.pi_p", "group.pi_delta",
+          "group.pi_c", "group.coh", "group.p_h_over_c", "wall_s"})
+      if (!in.has_column(required))
+        throw SceneError(source + ":1", std::string("not an atlas export: the column ") + required + " is missing",
+                         "give the CSV `suffosion export --kappa-run ID` writes (data/atlas/export.sh); an export "
+                         "without --kappa has no group.* columns");
     std::string id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph, lambda, trough,
         wall;
     while (in.read_row(id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph,

@@ -5,6 +5,7 @@
 #pragma GCC diagnostic ignored "-Wstringop-truncation"
 #include <libfccp/csv.h>
 #include <sqlite3.h>
+#include <zlib.h>
 
 #include <chrono>
 #include <cmath>
@@ -13,6 +14,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include <toml++/toml.h>
 
@@ -47,6 +49,14 @@ class Statement {
     sqlite3_bind_int64(s_, i, v);
     return *this;
   }
+  Statement& blob(int i, const std::string& v) {
+    sqlite3_bind_blob(s_, i, v.data(), int(v.size()), SQLITE_TRANSIENT);
+    return *this;
+  }
+  std::string column_blob(int i) const {
+    const void* b = sqlite3_column_blob(s_, i);
+    return b ? std::string(static_cast<const char*>(b), std::size_t(sqlite3_column_bytes(s_, i))) : std::string();
+  }
   Statement& real(int i, double v) {
     sqlite3_bind_double(s_, i, v);
     return *this;
@@ -68,6 +78,7 @@ class Statement {
   }
   std::int64_t column_int(int i) const { return sqlite3_column_int64(s_, i); }
   double column_real(int i) const { return sqlite3_column_double(s_, i); }
+  bool column_is_null(int i) const { return sqlite3_column_type(s_, i) == SQLITE_NULL; }
 
  private:
   static std::string step_fix(int rc) {
@@ -198,6 +209,9 @@ void ResultsStore::create_schema() {
       CREATE TABLE IF NOT EXISTS sweep_runs (
         sweep_id INTEGER NOT NULL REFERENCES sweeps(id), run_id INTEGER NOT NULL REFERENCES runs(id),
         point TEXT NOT NULL, PRIMARY KEY (sweep_id, run_id));
+      CREATE TABLE IF NOT EXISTS run_files (
+        run_id INTEGER NOT NULL REFERENCES runs(id), name TEXT NOT NULL, size INTEGER NOT NULL,
+        hash TEXT NOT NULL, content BLOB NOT NULL, PRIMARY KEY (run_id, name));
     )sql");
     bool has_decided_by = false;
     {  // finalized before the ALTER TABLE
@@ -373,6 +387,24 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
   });
 }
 
+ResultsStore::Series ResultsStore::series(std::int64_t id) const {
+  Statement s(db_, "SELECT time_s, quantity, value FROM timeseries WHERE run_id = ? ORDER BY time_s, rowid", path_);
+  s.integer(1, id);
+  Series out;
+  std::vector<std::tuple<std::size_t, std::string, double>> cells;
+  while (s.step() == SQLITE_ROW) {
+    const double t = s.column_real(0);
+    if (out.times.empty() || out.times.back() != t) out.times.push_back(t);
+    cells.emplace_back(out.times.size() - 1, s.column_text(1), s.column_is_null(2) ? NAN : s.column_real(2));
+  }
+  for (const auto& [row, quantity, value] : cells) {
+    std::vector<double>& v = out.values[quantity];
+    v.resize(out.times.size(), NAN);
+    v[row] = value;
+  }
+  return out;
+}
+
 void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, double confidence,
                                 const std::string& evidence, const std::string& decided_by,
                                 const std::map<std::string, double>& numbers) {
@@ -468,6 +500,53 @@ void ResultsStore::add_sweep_run(std::int64_t sweep, std::int64_t run, const std
   });
 }
 
+void ResultsStore::put_files(std::int64_t id, const std::map<std::string, std::string>& files) {
+  std::vector<std::pair<std::string, std::string>> packed;  // compressed before the transaction opens
+  for (const auto& [name, text] : files) {
+    uLongf size = compressBound(uLong(text.size()));
+    std::string z(size, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(text.data()),
+                  uLong(text.size()), 6) != Z_OK)
+      throw IoError(path_, "cannot compress " + name + " of run " + std::to_string(id) + " (zlib)", "free memory");
+    z.resize(size);
+    packed.emplace_back(name, std::move(z));
+  }
+  transaction([&] {
+    Statement clear(db_, "DELETE FROM run_files WHERE run_id = ?", path_);
+    clear.integer(1, id);
+    clear.step();
+    Statement s(db_, "INSERT INTO run_files (run_id, name, size, hash, content) VALUES (?, ?, ?, ?, ?)", path_);
+    for (const auto& [name, z] : packed) {
+      const std::string& text = files.at(name);
+      s.integer(1, id).text(2, name).integer(3, std::int64_t(text.size())).text(4, hash(text)).blob(5, z);
+      if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+      s.reset();
+    }
+  });
+}
+
+std::map<std::string, std::string> ResultsStore::files(std::int64_t id) const {
+  Statement s(db_, "SELECT name, size, hash, content FROM run_files WHERE run_id = ? ORDER BY name", path_);
+  s.integer(1, id);
+  std::map<std::string, std::string> out;
+  while (s.step() == SQLITE_ROW) {
+    const std::string name = s.column_text(0), hash_wanted = s.column_text(2), z = s.column_blob(3);
+    const std::int64_t size = s.column_int(1);
+    std::string text(std::size_t(std::max<std::int64_t>(size, 0)), '\0');
+    uLongf got = uLongf(text.size());
+    const int rc = size < 0 ? Z_DATA_ERROR
+                            : uncompress(reinterpret_cast<Bytef*>(text.data()), &got,
+                                         reinterpret_cast<const Bytef*>(z.data()), uLong(z.size()));
+    if (rc != Z_OK || got != uLongf(size) || hash(text) != hash_wanted)
+      throw IoError(path_ + ": run_files", "run " + std::to_string(id) + "'s stored " + name + " is damaged (" +
+                        (rc != Z_OK ? "zlib: " + std::string(zError(rc)) : "its size or hash differs") + ")",
+                    "restore the store from a copy, or analyse the run again from its folder (suffosion analyse " +
+                        std::to_string(id) + ")");
+    out[name] = std::move(text);
+  }
+  return out;
+}
+
 std::vector<SweepRow> ResultsStore::sweeps() const {
   Statement s(db_, "SELECT id, kind, name, vary, out_dir FROM sweeps ORDER BY id", path_);
   std::vector<SweepRow> out;
@@ -492,7 +571,8 @@ std::map<std::string, double> ResultsStore::key_values(const char* sql, std::int
   Statement s(db_, sql, path_);
   s.integer(1, id);
   std::map<std::string, double> out;
-  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_real(1);
+  // SQLite keeps a NaN as NULL: read back as NaN ("not measured"), never as 0.
+  while (s.step() == SQLITE_ROW) out[s.column_text(0)] = s.column_is_null(1) ? NAN : s.column_real(1);
   return out;
 }
 

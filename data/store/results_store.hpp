@@ -6,6 +6,7 @@
 //   runs, results, timeseries, analyses   a row per run, its scalar results, its series, its analysis
 //   run_params                            every numeric value of the run's resolved scene, key "table.key"
 //   sweeps, sweep_runs                    ensembles and maps, and which runs are theirs at which point
+//   run_files                             the files a run's report is made from (zlib-compressed, hashed)
 // The schema's version is SQLite's user_version (schema_version); an older store is migrated when opened,
 // a newer one is refused.
 #include <cstdint>
@@ -27,7 +28,7 @@ struct RunRow {
 };
 
 // The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
-constexpr int schema_version = 3;
+constexpr int schema_version = 4;
 
 // The unit of each scene key of a kind ("sample.height" -> "m", "1" for a dimensionless one), from the
 // kind's key list (scene::sinkhole_key_units, calibration::lab_key_units); run_params keeps it per row.
@@ -77,6 +78,14 @@ class ResultsStore {
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 
+  // A run's stored series: its times in order, and per quantity the values at those times (NaN where a
+  // quantity has none).
+  struct Series {
+    std::vector<double> times;
+    std::map<std::string, std::vector<double>> values;
+  };
+  Series series(std::int64_t id) const;
+
   // The erosion analysis of a run: its regime, confidence, evidence and the line of the rule that
   // decided (analysis::RegimeCall::decided_by), and its numbers (t0_s, lambda_m, ...) among the run's
   // results; a second analysis replaces the first.
@@ -98,6 +107,14 @@ class ResultsStore {
   void add_sweep_run(std::int64_t sweep, std::int64_t run, const std::string& point);
   std::vector<SweepRow> sweeps() const;
   std::vector<std::int64_t> sweep_runs(std::int64_t sweep) const;
+
+  // The files a run's report is made from (for a sinkhole run the series, profiles and resolved scene its
+  // analysis reads), by their names in the run's folder ("failed_partial/timeseries.csv"); they replace
+  // any the run had. Kept compressed (zlib) with each file's size and hash.
+  void put_files(std::int64_t id, const std::map<std::string, std::string>& files);
+  // The run's stored files, decompressed; IoError naming the run and the file when one does not match its
+  // size or hash. Empty for a run stored without them.
+  std::map<std::string, std::string> files(std::int64_t id) const;
 
   std::vector<RunRow> runs() const;
   std::map<std::string, double> parameters(std::int64_t id) const;  // run_params of the run

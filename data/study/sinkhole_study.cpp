@@ -5,6 +5,7 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 
@@ -77,7 +78,8 @@ sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeS
     throw;
   }
   if (r.status == "failed") {
-    study.store.end_run(id, "failed", r.message, r.wall_s, {});
+    study.store.put_files(id, report_inputs(dir, true));
+    study.store.end_run(id, "failed", r.message, r.wall_s, {{"simulated_s", r.simulated}});
     return r;
   }
   std::vector<std::string> quantities;
@@ -99,35 +101,18 @@ sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeS
 }
 
 // What the partial series of a failed run in `dir` (its failed_partial/) read, for the ensemble's note on
-// that seed: "its partial series (not a result, not stored): dropout (0.9, progressive climb), t0 2.141 s,
-// lambda 0.192 m (<dir>/failed_partial/analysis.md)", or why they could not be read. `continuation`: the run
-// continued the finished run the folder holds again. Runs of these scenes mostly fail on the jet through an
-// orifice the collapse drained, so the collapse before the failure shows there (docs/model/analysis.md).
+// that seed (partial_call_text). `continuation`: the run continued the finished run the folder holds again.
+// Runs of these scenes mostly fail on the jet through an orifice the collapse drained, so the collapse
+// before the failure shows there (docs/model/analysis.md).
 std::string partial_call(const Study& study, const std::string& dir, bool continuation) {
   std::ostringstream discarded;  // the analysis's own log: the note is what the ensemble reports
-  std::string call = "its partial series (not a result, not stored): ";
   try {
     const SinkholeAnalysis a = analyse_sinkhole_run(dir, continuation);
     if (study.reports.analysis) study.reports.analysis(a, discarded);
-    call += analysis::regime_name(a.regime.regime);
-    call += " (" + report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
-    if (a.regime.onset.found) {
-      call += ", t0 ";
-      call += report_number(a.regime.onset.t0);
-      call += " s";
-    }
-    if (std::isfinite(a.lambda_width())) {
-      call += ", lambda ";
-      call += report_number(a.lambda_width());
-      call += " m";
-    }
-    call += " (" + a.folder + "/analysis.md)";
+    return partial_call_text(a);
   } catch (const std::exception& e) {
-    call += "not read (";
-    call += e.what();
-    call += ")";
+    return partial_call_text(e.what());
   }
-  return call;
 }
 
 // One seed of an ensemble in `dir`, as decide_run says for a sweep. Returns the member with its status:
@@ -213,6 +198,53 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
 
 }  // namespace
 
+std::string partial_call_text(const SinkholeAnalysis& a) {
+  std::string call = "its partial series (not a result, not stored): ";
+  call += analysis::regime_name(a.regime.regime);
+  call += " (" + report_number(a.regime.confidence, 2) + ", " + a.regime.decided_by + ")";
+  if (a.regime.onset.found) {
+    call += ", t0 ";
+    call += report_number(a.regime.onset.t0);
+    call += " s";
+  }
+  if (std::isfinite(a.lambda_width())) {
+    call += ", lambda ";
+    call += report_number(a.lambda_width());
+    call += " m";
+  }
+  call += " (" + a.folder + "/analysis.md)";
+  return call;
+}
+
+std::string partial_call_text(const std::string& why_not_read) {
+  std::string call = "its partial series (not a result, not stored): not read (";
+  call += why_not_read;
+  call += ")";
+  return call;
+}
+
+std::map<std::string, std::string> report_inputs(const std::string& dir, bool failed) {
+  static const char* const series[] = {"scene.resolved.toml", "timeseries.csv", "profiles_column.csv", "profiles_across.csv"};
+  std::vector<std::string> names;
+  if (failed) {
+    names = {"FAILED.txt", "scene.resolved.toml"};
+    for (const char* f : series) names.push_back(std::string("failed_partial/") + f);
+  } else {
+    names.assign(std::begin(series), std::end(series));
+  }
+  std::map<std::string, std::string> out;
+  for (const std::string& name : names) {
+    const fs::path p = fs::path(dir) / name;
+    if (!fs::is_regular_file(p)) continue;
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw IoError(p.string(), "cannot read the run's file to store it", "check the folder is readable");
+    out[name] = text.str();
+  }
+  return out;
+}
+
 const RunRow* last_run_in(const ResultsStore& store, const std::vector<RunRow>& rows, const std::string& dir) {
   std::error_code ec;  // a stored folder that is gone is simply not this one
   const RunRow* last = nullptr;
@@ -241,6 +273,7 @@ SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const st
               << " failed)\n";
     return a;
   }
+  study.store.put_files(id, report_inputs(dir, false));
   study.store.set_analysis(id, analysis::regime_name(a.regime.regime), a.regime.confidence, a.regime.evidence,
                            a.regime.decided_by, a.numbers());
   study.log << "analysis: " << dir << "/analysis.md, " << dir << "/space_time_column.png\n";

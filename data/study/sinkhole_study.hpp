@@ -5,6 +5,7 @@
 // runs for hours, often into a log file); the reports are written by data/analysis.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -40,8 +41,19 @@ struct Study {
   StudyReports reports;
 };
 
-// The erosion analysis of a run folder, reported and stored with the run; a failed run's partial series is
-// read and reported, not stored.
+// The note on a failed run's partial series for an ensemble's report: "its partial series (not a result,
+// not stored): dropout (0.9, progressive climb), t0 2.141 s, lambda 0.192 m (<a.folder>/analysis.md)", or
+// why they could not be read.
+std::string partial_call_text(const SinkholeAnalysis& a);
+std::string partial_call_text(const std::string& why_not_read);
+
+// The files of run folder `dir` that its report is made from, by name, for ResultsStore::put_files: the
+// resolved scene, the series and the profiles; for a failed run FAILED.txt, the scene and those of
+// failed_partial/. Those the folder lacks are left out.
+std::map<std::string, std::string> report_inputs(const std::string& dir, bool failed);
+
+// The erosion analysis of a run folder, reported and stored with the run (with the files it was made from:
+// report_inputs); a failed run's partial series is read and reported, not stored.
 SinkholeAnalysis analyse_and_store(const Study& study, std::int64_t id, const std::string& dir);
 
 // The store's last run in folder `dir` whose files the folder holds; nullptr when there is none. A failed

@@ -38,6 +38,23 @@ std::vector<std::string> lines_of(const fs::path& file) {
   return lines_of_stream(in);
 }
 
+// Every file under `rebuilt` equals the file of the same name under `original`, byte for byte; returns
+// how many were compared.
+std::size_t same_files(const fs::path& rebuilt, const fs::path& original) {
+  std::size_t compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(rebuilt)) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), rebuilt);
+    INFO(relative.string());
+    std::ifstream a(entry.path(), std::ios::binary), b(original / relative, std::ios::binary);
+    REQUIRE(b.good());
+    const std::string x((std::istreambuf_iterator<char>(a)), {}), y((std::istreambuf_iterator<char>(b)), {});
+    CHECK(x == y);
+    ++compared;
+  }
+  return compared;
+}
+
 std::string scene_path() { return std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_fluid.toml"; }
 
 // The demo scene file with one piece of text replaced, written to a temporary file; returns its path.
@@ -305,6 +322,11 @@ TEST_CASE("an ensemble whose continuation of a finished seed fails counts that s
                  Catch::Contains("its partial series (not a result, not stored): ") &&
                  Catch::Contains("failed_partial/analysis.md") &&
                  !Catch::Contains("failed at 0 s"));  // the time it failed at, after the 0.004 s it went on from
+  // Made again from the store: the same note, the same bytes.
+  const Outcome rebuilt = run("report --sweep 1 --store " + (dir / "suffosion.sqlite").string() + " --out " +
+                              (dir / "rebuilt").string());
+  REQUIRE(rebuilt.code == 0);
+  CHECK(same_files(dir / "rebuilt", dir / "e") == 2);
 }
 
 TEST_CASE("an ensemble's failed run is left out and its report quotes what the partial series read",
@@ -326,6 +348,13 @@ TEST_CASE("an ensemble's failed run is left out and its report quotes what the p
                            Catch::Contains("its partial series (not a result, not stored): ") &&
                            Catch::Contains("seed_1/failed_partial/analysis.md"));
   CHECK(fs::exists(dir / "e" / "seed_1" / "failed_partial" / "analysis.md"));
+  // Made again from the store: the ensemble's report, and the failed run's partial analysis.
+  const std::string store = (dir / "suffosion.sqlite").string();
+  REQUIRE(run("report --sweep 1 --store " + store + " --out " + (dir / "rebuilt").string()).code == 0);
+  CHECK(same_files(dir / "rebuilt", dir / "e") == 2);
+  REQUIRE(run("report 1 --store " + store + " --out " + (dir / "run1").string()).code == 0);
+  CHECK(same_files(dir / "run1", dir / "e" / "seed_1") >= 4);
+  CHECK(fs::exists(dir / "run1" / "failed_partial" / "analysis.md"));
 }
 
 TEST_CASE("suffosion verify sinkhole prints the resolution ladder, double and float agreeing at 10 nodes",
@@ -415,6 +444,10 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and 
   for (const char* f : {"calibration.md", "calibration.csv", "objective.png"}) CHECK(fs::exists(dir / "cal" / f));
   const Outcome list = run("runs --store " + (dir / "suffosion.sqlite").string());
   CHECK_THAT(list.output, Catch::Contains("calibration") && Catch::Contains("finished"));
+  // Made again from the store alone, no test run again: the same five files, byte for byte.
+  const Outcome rebuilt = run("report 1 --store " + (dir / "suffosion.sqlite").string() + " --out " + (dir / "rebuilt").string());
+  REQUIRE(rebuilt.code == 0);
+  CHECK(same_files(dir / "rebuilt", dir / "cal") == 5);
   const fs::path bad = dir / "bad_lab.csv";
   std::ofstream(bad) << "test,sample_id,peak_stress_pa\ntraction,T1,twelve hundred\n";
   const Outcome refused = run("calibrate " + bad.string() + " --out " + (dir / "cal2").string());
@@ -548,6 +581,49 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
   REQUIRE(exported.code == 0);
   CHECK_THAT(exported.output, Catch::Contains("scene.fluid.inlet_pressure") &&
                                   Catch::Contains(",fluid.inlet_pressure=300,"));
+
+  // The map's reports and a run's analysis made again from the store alone, the run folders gone: the same
+  // bytes (map.md, .csv, .png, each point's ensemble.md and .csv; analysis.md, .csv and its pictures).
+  CHECK_THAT(list.output, Catch::Contains("suffosion report --sweep ID") && Catch::Contains("map      demo_sinkhole"));
+  fs::rename(dir / "m", dir / "m_ran");
+  const Outcome sweep = run("report --sweep 1 --store " + store + " --out " + (dir / "m").string());
+  REQUIRE(sweep.code == 0);
+  CHECK(same_files(dir / "m", dir / "m_ran") == 7);
+  const Outcome one = run("report 2 --store " + store + " --out " + (dir / "run2").string());
+  REQUIRE(one.code == 0);
+  CHECK(same_files(dir / "run2", dir / "m_ran" / "fluid.inlet_pressure=600" / "seed_1") >= 4);
+  const Outcome no_sweep = run("report --sweep 7 --store " + store);
+  CHECK(no_sweep.code == 2);
+  CHECK_THAT(no_sweep.output, Catch::Contains("no such ensemble or map"));
+  // The atlas of the store's runs: the report of its export, made in memory with the same text and hash; the
+  // figures equal, the Markdown but for the lines that name the source and the command.
+  REQUIRE(run("run " + std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/traction_test.toml --out " +
+              (dir / "traction").string() + " --store " + store).code == 0);  // run 3: kappa
+  REQUIRE(run("export --store " + store + " --kappa-run 3 > " + (dir / "atlas.csv").string()).code == 0);
+  const Outcome from_export = run("atlas --atlas " + (dir / "atlas.csv").string() + " --out " + (dir / "a1").string());
+  const Outcome from_store = run("atlas --store " + store + " --kappa-run 3 --out " + (dir / "a2").string());
+  REQUIRE(from_export.code == 0);
+  REQUIRE(from_store.code == 0);
+  CHECK(from_export.output.substr(from_export.output.find("atlas hash")) ==
+        from_store.output.substr(from_store.output.find("atlas hash")));
+  const std::vector<std::string> md1 = lines_of(dir / "a1" / "atlas.md"), md2 = lines_of(dir / "a2" / "atlas.md");
+  REQUIRE(md1.size() == md2.size());
+  std::size_t differing = 0;
+  for (std::size_t k = 0; k < md1.size(); ++k) differing += md1[k] != md2[k];
+  CHECK(differing == 2);
+  std::size_t figures = 0;
+  for (const auto& entry : fs::directory_iterator(dir / "a1")) {
+    if (entry.path().extension() != ".png") continue;
+    std::ifstream a(entry.path(), std::ios::binary), b(dir / "a2" / entry.path().filename(), std::ios::binary);
+    CHECK(std::string((std::istreambuf_iterator<char>(a)), {}) == std::string((std::istreambuf_iterator<char>(b)), {}));
+    ++figures;
+  }
+  CHECK(figures == 3);
+  // A run stored without its files (as versions before the store kept them did) says how to store them.
+  REQUIRE(run_shell("sqlite3 " + store + " 'DELETE FROM run_files WHERE run_id = 1;'").code == 0);
+  const Outcome bare = run("report 1 --store " + store);
+  CHECK(bare.code != 0);
+  CHECK_THAT(bare.output, Catch::Contains("stored without the files") && Catch::Contains("suffosion analyse 1"));
 }
 
 TEST_CASE("the demo is stored beside its folder, where runs and export look by default, and no store says where they are",

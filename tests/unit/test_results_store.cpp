@@ -5,6 +5,7 @@
 #include <sqlite3.h>
 
 #include <atomic>
+#include <cmath>
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -405,4 +406,54 @@ TEST_CASE("a store opened for reading is not written: another program's SQLite f
   const fs::path db = fresh("suffosion_test_store_read.sqlite");
   { data::ResultsStore(db.string()).begin_run("r", "sinkhole", "[run]\nduration = 1.0\n", 1, "test", "/tmp/r"); }
   CHECK(data::ResultsStore(db.string(), data::ResultsStore::ReadOnly{}).runs().size() == 1);
+}
+
+TEST_CASE("a run's stored files come back byte for byte, and a damaged one is refused with the run and the file",
+          "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_files.sqlite");
+  std::string binary(70000, '\0');
+  for (std::size_t k = 0; k < binary.size(); ++k) binary[k] = char((k * 7919) % 251);
+  const std::map<std::string, std::string> files = {
+      {"timeseries.csv", "time_s,x\n0,1\n0.1,2\n"}, {"failed_partial/profiles_column.csv", binary}, {"empty.txt", ""}};
+  std::int64_t id = 0;
+  {
+    data::ResultsStore store(db.string());
+    id = store.begin_run("r", "sinkhole", "[run]\nduration = 1.0\n", 1, "test", "/tmp/r");
+    CHECK(store.files(id).empty());
+    store.put_files(id, {{"old.csv", "gone"}});
+    store.put_files(id, files);  // replaces
+    store.end_run(id, "finished", "", 1.0, {});
+  }
+  {
+    const data::ResultsStore store(db.string(), data::ResultsStore::ReadOnly{});
+    CHECK(store.files(id) == files);
+  }
+  CHECK(query_int(db, "SELECT SUM(LENGTH(content)) FROM run_files") < 70000);  // kept compressed
+  {
+    sqlite3* raw = nullptr;
+    REQUIRE(sqlite3_open(db.string().c_str(), &raw) == SQLITE_OK);
+    REQUIRE(sqlite3_exec(raw, "UPDATE run_files SET content = X'00112233' WHERE name = 'timeseries.csv';", nullptr,
+                         nullptr, nullptr) == SQLITE_OK);
+    sqlite3_close(raw);
+  }
+  const data::ResultsStore store(db.string(), data::ResultsStore::ReadOnly{});
+  CHECK_THROWS_WITH(store.files(id), Catch::Contains("run " + std::to_string(id) + "'s stored timeseries.csv is damaged") &&
+                                         Catch::Contains("suffosion analyse"));
+}
+
+TEST_CASE("a store of schema version 3 gains the table of the runs' files and keeps its runs; NaN results read as NaN",
+          "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema3.sql", "suffosion_test_store_v3.sqlite");
+  REQUIRE(user_version(db) == 3);
+  data::ResultsStore store(db.string());
+  CHECK(user_version(db) == data::schema_version);
+  REQUIRE(store.runs().size() == 2);
+  CHECK(store.results(2).count("grains_initial") == 1);
+  CHECK(store.files(2).empty());  // stored before the files were: a report says how to store them
+  store.put_files(2, {{"timeseries.csv", "time_s\n0\n"}});
+  CHECK(store.files(2).at("timeseries.csv") == "time_s\n0\n");
+  const std::int64_t id = store.begin_run("r", "calibration", "x", 1, "test", "/tmp/r");
+  store.end_run(id, "finished", "", 1.0, {{"c_curvature_sd_n_m", NAN}, {"c_n_m", 9.5}});
+  CHECK(std::isnan(store.results(id).at("c_curvature_sd_n_m")));  // kept as SQL NULL, never read as 0
+  CHECK(store.results(id).at("c_n_m") == 9.5);
 }

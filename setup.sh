@@ -6,6 +6,8 @@
 #   ./setup.sh test    build, then the tests: unit, regression and the short validation (CTest)
 #   ./setup.sh long    build, then the long validation cases (minutes)
 #   ./setup.sh bench   build, then the benchmarks of bench/ (JSON in build/bench/)
+#   ./setup.sh sanitize  an ASan + UBSan build (build-sanitize), then its unit and regression tests
+#   ./setup.sh fuzz [SECONDS]  a clang libFuzzer build (build-fuzz), then each target for SECONDS (60)
 #   ./setup.sh build   install and build only
 #
 # Environment: SUFFOSION_BUILD_DIR (default build), SUFFOSION_NATIVE=ON|OFF (-march=native, default ON: this machine builds for itself),
@@ -14,8 +16,8 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 action="${1:-run}"
-case "$action" in run|test|long|bench|build) ;; *)
-  echo "usage: $0 run|test|long|bench|build" >&2; exit 2 ;;
+case "$action" in run|test|long|bench|sanitize|fuzz|build) ;; *)
+  echo "usage: $0 run|test|long|bench|sanitize|fuzz [SECONDS]|build" >&2; exit 2 ;;
 esac
 
 build_packages=(g++ cmake ninja-build pkg-config git
@@ -23,9 +25,11 @@ build_packages=(g++ cmake ninja-build pkg-config git
   catch2 libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev)
 # The tests read the VTK files back with the VTK library (python3-vtk9: `import vtk` in Debian's python3).
 test_packages=(python3-vtk9)
+# The fuzz targets need clang with its libFuzzer and sanitizer runtimes, and clang's OpenMP.
+fuzz_packages=(clang libclang-rt-14-dev libomp-14-dev)
 
 wanted=("${build_packages[@]}")
-if [ "$action" = test ] || [ "$action" = long ]; then wanted+=("${test_packages[@]}"); fi
+case "$action" in test|long|sanitize) wanted+=("${test_packages[@]}") ;; fuzz) wanted+=("${fuzz_packages[@]}") ;; esac
 
 missing=()
 for p in "${wanted[@]}"; do
@@ -42,18 +46,33 @@ if [ "${#missing[@]}" -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-build_dir="${SUFFOSION_BUILD_DIR:-build}"
 jobs="${SUFFOSION_JOBS:-$(nproc)}"
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
-targets=()
-[ "$action" = run ] && targets=(--target suffosion)   # the main job needs only the program
+case "$action" in
+  sanitize)  # the program and the tests, every module under ASan and UBSan (undefined behaviour stops them)
+    build_dir="${SUFFOSION_BUILD_DIR:-build-sanitize}"
+    cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSUFFOSION_SANITIZE=ON \
+      -DSUFFOSION_BENCH=OFF -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" >/dev/null
+    targets=(--target suffosion tests_unit tests_regression) ;;
+  fuzz)  # clang: libFuzzer and the sanitizers
+    build_dir="${SUFFOSION_BUILD_DIR:-build-fuzz}"
+    cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+      -DCMAKE_C_COMPILER=clang -DSUFFOSION_FUZZ=ON -DSUFFOSION_TESTS=OFF -DSUFFOSION_BENCH=OFF >/dev/null
+    targets=(--target fuzz_scene fuzz_site fuzz_tables fuzz_checkpoint) ;;
+  *)
+    build_dir="${SUFFOSION_BUILD_DIR:-build}"
+    cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
+    targets=()
+    [ "$action" = run ] && targets=(--target suffosion) ;;  # the main job needs only the program
+esac
 cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 
 case "$action" in
   run)   "$build_dir/app/suffosion" assess data/sites/checy_2016.toml --out out/checy_2016 ;;
   test)  ctest --test-dir "$build_dir" -L 'unit|regression|validation' -LE long --output-on-failure -j "$jobs" ;;
   long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
+  sanitize) ctest --test-dir "$build_dir" -L 'unit|regression' --output-on-failure -j "$jobs" ;;
+  fuzz)  fuzz/run.sh "$build_dir" "${2:-60}" ;;
   bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json &&
            ./bench_coupled --json bench_coupled.json) ;;
   build) ;;

@@ -20,7 +20,7 @@ namespace {
 template <class Scene, class Sample, class Keys>
 void lab_keys(Scene& s, Sample& sample, const SampleSpec& defaults, Keys& k) {
   k.fixed_text("scene", "kind", s.kind, "the scene kind: a simulated traction or direct shear test");
-  k.text("scene", "name", s.name, s.kind + "_test", {}, "the run's name: its default folder out/<name> and its row in the store");
+  k.folder_name("scene", "name", s.name, s.kind + "_test", "the run's name: its default folder out/<name> and its row in the store");
 
   k.number("sample", "length", sample.length, defaults.length, 0.005, 10.0, "m", "the sample's length");
   k.number("sample", "height", sample.height, defaults.height, 0.003, 10.0, "m", "the sample's height");

@@ -76,6 +76,7 @@ class CheckpointReader {
  private:
   void take(void* out, std::size_t n) {
     if (n > bytes_.size() - pos_) corrupt();
+    if (n == 0) return;  // an empty vector's data() may be null, which memcpy must not see
     std::memcpy(out, bytes_.data() + pos_, n);
     pos_ += n;
   }

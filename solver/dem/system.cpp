@@ -530,8 +530,53 @@ void DemSystem::load(CheckpointReader& in) {
   get(rebuilds);
   rebuilds_ = std::size_t(rebuilds);
   get(breaks_);
+  check_loaded(in.path());
   build_wall_lists();  // the lists of the last build, as the uninterrupted run has them
   set_bond_coefficients();
+}
+
+void DemSystem::check_loaded(const std::string& path) const {
+  // The checksum guards against damage; these checks against a file that passes it but was not written by
+  // this program (its records then disagree, and an index would point past its array).
+  const auto refuse = [&](const std::string& what) {
+    throw IoError(path, "the checkpoint's grain records disagree: " + what,
+                  "this checkpoint was not written by this build of suffosion: run the scene again without --resume");
+  };
+  const std::size_t n = g_.size(), nb = bonds_.size(), np = pairs_.size(), nw = walls_.size();
+  for (const std::vector<double>* v : {&g_.x, &g_.y, &g_.vx, &g_.vy, &g_.omega, &g_.r, &g_.mass, &g_.inertia, &g_.fx,
+                                       &g_.fy, &g_.torque, &x_at_build_, &y_at_build_})
+    if (v->size() != n) refuse("a grain field of " + std::to_string(v->size()) + " values for " + std::to_string(n) + " grains");
+  for (const std::vector<double>* v : {&g_.ext_fx, &g_.ext_fy, &g_.ext_torque})
+    if (!v->empty() && v->size() != n) refuse("an external load of " + std::to_string(v->size()) + " grains");
+  if (!g_.driven.empty() && g_.driven.size() != n) refuse("the driven flags of " + std::to_string(g_.driven.size()) + " grains");
+  for (const std::size_t size : {bonds_.j.size(), bonds_.rest_length.size(), bonds_.xi.size(), bonds_.theta.size(),
+                                 bonds_.damage.size(), bonds_.broken.size(), bonds_.fn.size(), bonds_.ft.size(),
+                                 bonds_.moment.size(), bond_keys_.size(), bond_order_.size(), bond_fx_.size(),
+                                 bond_fy_.size(), bond_ti_.size(), bond_tj_.size()})
+    if (size != nb) refuse("a bond field of " + std::to_string(size) + " values for " + std::to_string(nb) + " bonds");
+  for (std::size_t b = 0; b < nb; ++b)
+    if (std::size_t(bonds_.i[b]) >= n || std::size_t(bonds_.j[b]) >= n || std::size_t(bond_order_[b]) >= nb)
+      refuse("bond " + std::to_string(b) + " names a grain or a bond that does not exist");
+  for (const std::size_t size : {pairs_.j.size(), pair_xi_.size(), pair_bond_.size(), pair_fx_.size(), pair_fy_.size(),
+                                 pair_ti_.size(), pair_tj_.size(), pair_fn_.size()})
+    if (size != np) refuse("a contact field of " + std::to_string(size) + " values for " + std::to_string(np) + " contacts");
+  for (std::size_t p = 0; p < np; ++p)
+    if (std::size_t(pairs_.i[p]) >= n || std::size_t(pairs_.j[p]) >= n || pair_bond_[p] < -1 ||
+        (pair_bond_[p] >= 0 && std::size_t(pair_bond_[p]) >= nb))
+      refuse("contact " + std::to_string(p) + " names a grain or a bond that does not exist");
+  if (wall_xi_.size() != n * nw || walls_at_build_.size() != nw) refuse("the wall histories do not match the walls");
+  const auto check_incidence = [&](const std::vector<std::int32_t>& begin, const std::vector<std::int32_t>& inc,
+                                   std::size_t items, const char* what) {
+    if (begin.size() != n + 1 || begin.front() != 0 || std::size_t(begin.back()) != inc.size())
+      refuse(std::string("the ") + what + " incidence lists do not match the grains");
+    for (std::size_t k = 0; k < n; ++k)
+      if (begin[k + 1] < begin[k]) refuse(std::string("the ") + what + " incidence lists are not in order");
+    for (const std::int32_t e : inc)
+      if ((e >= 0 ? std::size_t(e) : std::size_t(-(std::int64_t(e) + 1))) >= items)
+        refuse(std::string("a ") + what + " incidence entry names one that does not exist");
+  };
+  check_incidence(inc_begin_, inc_, np, "contact");
+  check_incidence(bond_inc_begin_, bond_inc_, nb, "bond");
 }
 
 std::size_t DemSystem::remove_grains(const std::vector<std::uint8_t>& keep) {

@@ -13,6 +13,7 @@
 // without bonds keeps no bond arrays, damage off costs one test per bond.
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "solver/core/checkpoint.hpp"
@@ -113,6 +114,8 @@ class DemSystem {
   // incidence lists. Called where the bonds change (made, or renumbered by a removal), not at a rebuild.
   void index_bonds();
   void set_bond_coefficients();  // bond_coef_ of the present bonds
+  // After load(): IoError naming the checkpoint when its records disagree (sizes, or an index past its array).
+  void check_loaded(const std::string& path) const;
   void half_kick(std::size_t k, double half);
   // Forces at the present state; the tangential springs, rotations and damage advance by dt (0: the
   // forces are only re-evaluated, as after a change made from outside).

@@ -58,7 +58,7 @@ FluidScene read_fluid_scene(const std::string& toml_text, const std::string& sou
   s.source = source_name;
 
   TableReader head = root.table("scene");
-  s.name = head.text("name", "fluid", {});
+  s.name = head.folder_name("name", "fluid");
   head.text("kind", "fluid", {"fluid"});
   head.finish();
 

@@ -47,6 +47,12 @@ void KeyReader::fixed_text(const char* table, const char* key, const std::string
   attempt([&] { this->table(table).text(key, value, {value}); });
 }
 
+void KeyReader::folder_name(const char* table, const char* key, std::string& field, const std::string& fallback,
+                            const char*) {
+  field = fallback;
+  attempt([&] { field = this->table(table).folder_name(key, fallback); });
+}
+
 std::string key_number(double x) {
   char buffer[64];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
@@ -103,6 +109,11 @@ void KeyDescriber::text(const char* table, const char* key, const std::string&, 
 
 void KeyDescriber::fixed_text(const char* table, const char* key, const std::string& value, const char* meaning) {
   rows_.push_back({table, key, "", quoted(value), quoted(value), meaning});
+}
+
+void KeyDescriber::folder_name(const char* table, const char* key, const std::string&, const std::string& fallback,
+                               const char* meaning) {
+  rows_.push_back({table, key, "", quoted(fallback), "letters, digits, _ - . (not first), up to 100", meaning});
 }
 
 std::map<std::string, std::string> KeyDescriber::units() const {

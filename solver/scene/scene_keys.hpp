@@ -40,6 +40,8 @@ class KeyReader : DocumentReader {
             const std::vector<std::string>& allowed, const char* meaning);
   // A key whose only value is `value` ([scene] kind of a scene read as one kind).
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
+  // A text that names a folder (TableReader::folder_name).
+  void folder_name(const char* table, const char* key, std::string& field, const std::string& fallback, const char* meaning);
   // The unknown keys of every table, then every problem at once (DocumentReader::finish).
   using DocumentReader::finish;
 };
@@ -70,6 +72,9 @@ class KeyWriter {
     put(table, key, field);
   }
   void fixed_text(const char* table, const char* key, const std::string& value, const char*) { put(table, key, value); }
+  void folder_name(const char* table, const char* key, const std::string& field, const std::string&, const char*) {
+    put(table, key, field);
+  }
   const toml::table& result() const { return out_; }
 
  private:
@@ -104,6 +109,7 @@ class KeyDescriber {
   void text(const char* table, const char* key, const std::string&, const std::string& fallback,
             const std::vector<std::string>& allowed, const char* meaning);
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
+  void folder_name(const char* table, const char* key, const std::string&, const std::string& fallback, const char* meaning);
   const std::vector<KeyDescription>& rows() const { return rows_; }
   // The rows as a Markdown table: table.key, unit, default, range, meaning.
   std::string markdown() const;

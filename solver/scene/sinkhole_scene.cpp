@@ -32,7 +32,7 @@ namespace {
 // Scene is SinkholeScene (read into) or const SinkholeScene (written out, described).
 template <class Scene, class Keys>
 void sinkhole_keys(Scene& s, Keys& k) {
-  k.text("scene", "name", s.name, "sinkhole", {}, "the run's name: its default folder out/<name> and its row in the store");
+  k.folder_name("scene", "name", s.name, "sinkhole", "the run's name: its default folder out/<name> and its row in the store");
   k.fixed_text("scene", "kind", "sinkhole", "the scene kind (fluid, sinkhole, traction, shear)");
 
   k.boolean("physics", "fluid", s.fluid, true, "false: dry, no lattice is made, a step is dem.substeps DEM steps of dem.time_step");

@@ -150,6 +150,18 @@ std::string TableReader::text(const std::string& key, const std::string& fallbac
   return v;
 }
 
+std::string TableReader::folder_name(const std::string& key, const std::string& fallback) {
+  const std::string v = text(key, fallback, {});
+  const bool plain = !v.empty() && v.size() <= 100 && v.front() != '.' &&
+                     v.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") ==
+                         std::string::npos;
+  if (!plain)
+    throw SceneError(where(source_, *get(key), key_path(key)),
+                     "\"" + v + "\" cannot name a folder: it names the run's default folder out/<name>",
+                     "use up to 100 letters, digits, '_', '-' and '.' (not first), e.g. " + key + " = \"" + fallback + "\"");
+  return v;
+}
+
 std::array<double, 2> TableReader::pair(const std::string& key, std::array<double, 2> fallback) {
   const toml::node* node = get(key);
   if (!node) return fallback;

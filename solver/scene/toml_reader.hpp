@@ -37,6 +37,8 @@ class TableReader {
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t min, std::int64_t max);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed);
+  // A text that names a folder (a run's name): letters, digits, '_', '-' and '.' (not first), at most 100.
+  std::string folder_name(const std::string& key, const std::string& fallback);
   std::array<double, 2> pair(const std::string& key, std::array<double, 2> fallback);
   std::vector<std::array<double, 2>> pairs(const std::string& key);
   // A list of numbers, each in [min, max]; `fallback` when the key is absent.

@@ -95,6 +95,19 @@ TEST_CASE("a scene with a typo exits 2 with the file, line, key and fix", "[regr
                            Catch::Contains("did you mean lattice.lattice_speed?"));
 }
 
+TEST_CASE("a scene name that would leave out/ or is no folder name exits 2 before anything is written", "[regression][cli]") {
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  for (const std::string name : {"../../escape", "a/b", ".hidden", ""}) {
+    INFO(name);
+    const Outcome r = run("validate " + scene + " --set 'scene.name=\"" + name + "\"'");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.output, Catch::Contains("scene.name") && Catch::Contains("cannot name a folder"));
+  }
+  const Outcome fluid = run("validate " + edited_scene("name = \"demo_fluid\"", "name = \"../up\"", "suffosion_test_name.toml"));
+  CHECK(fluid.code == 2);
+  CHECK_THAT(fluid.output, Catch::Contains("cannot name a folder"));
+}
+
 TEST_CASE("a scene key given on the command line with --set is checked like the keys of the file", "[regression][cli]") {
   const std::string paper = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/paper_dropout.toml";
   const Outcome plain = run("validate " + paper);

@@ -441,7 +441,7 @@ TEST_CASE("a run's stored files come back byte for byte, and a damaged one is re
                                          Catch::Contains("suffosion analyse"));
 }
 
-TEST_CASE("a store of schema version 3 gains the table of the runs' files and keeps its runs; NaN results read as NaN",
+TEST_CASE("a store of schema version 3 gains the table of the runs' files and keeps its runs, and NaN results read back as NaN",
           "[unit][store]") {
   const fs::path db = store_from_dump("store_schema3.sql", "suffosion_test_store_v3.sqlite");
   REQUIRE(user_version(db) == 3);

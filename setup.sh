@@ -71,7 +71,11 @@ case "$action" in
   run)   "$build_dir/app/suffosion" assess data/sites/checy_2016.toml --out out/checy_2016 ;;
   test)  ctest --test-dir "$build_dir" -L 'unit|regression|validation' -LE long --output-on-failure -j "$jobs" ;;
   long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
-  sanitize) ctest --test-dir "$build_dir" -L 'unit|regression' --output-on-failure -j "$jobs" ;;
+  # Three long coupled runs are left out (10, 15 and 3 minutes under the sanitizers on 2 cores; their
+  # code runs in the shorter sinkhole tests): the resolution ladder, the small scene's regimes, the
+  # calibration table.
+  sanitize) ctest --test-dir "$build_dir" -L 'unit|regression' --output-on-failure -j "$jobs" \
+              -E 'resolution ladder|the small scene.s regimes|verify calibration prints' ;;
   fuzz)  fuzz/run.sh "$build_dir" "${2:-60}" ;;
   bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json &&
            ./bench_coupled --json bench_coupled.json) ;;

@@ -184,7 +184,14 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
   m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
   m.eroded_mass = result("eroded_mass_kg_m");
   if (out.status != "finished") return out;
-  const SinkholeAnalysis a = analyse_and_store(study, id, dir);
+  set_call(m, analyse_and_store(study, id, dir));
+  study.log.flush();
+  return out;
+}
+
+}  // namespace
+
+void set_call(EnsembleMember& m, const SinkholeAnalysis& a) {
   m.regime = a.regime.regime;
   m.confidence = a.regime.confidence;
   m.decided_by = a.regime.decided_by;
@@ -192,11 +199,7 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
   m.lambda = a.lambda_width();
   m.variants_agreeing = a.variants_agreeing();
   m.variants = a.rule_sensitivity.size();
-  study.log.flush();
-  return out;
 }
-
-}  // namespace
 
 std::string partial_call_text(const SinkholeAnalysis& a) {
   std::string call = "its partial series (not a result, not stored): ";

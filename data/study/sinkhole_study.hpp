@@ -41,6 +41,9 @@ struct Study {
   StudyReports reports;
 };
 
+// A member's call (regime, confidence, the rule's line, t0, lambda, the rule variants) from its run's analysis.
+void set_call(EnsembleMember& m, const SinkholeAnalysis& a);
+
 // The note on a failed run's partial series for an ensemble's report: "its partial series (not a result,
 // not stored): dropout (0.9, progressive climb), t0 2.141 s, lambda 0.192 m (<a.folder>/analysis.md)", or
 // why they could not be read.

@@ -66,14 +66,7 @@ SeedRun seed_run(const ResultsStore& store, const std::vector<RunRow>& rows, con
                    " (" + row.out_dir + "): left out";
     return out;
   }
-  const SinkholeAnalysis a = analyse_stored_run(store, row, row.out_dir);
-  m.regime = a.regime.regime;
-  m.confidence = a.regime.confidence;
-  m.decided_by = a.regime.decided_by;
-  m.t0 = a.regime.onset.found ? a.regime.onset.t0 : NAN;
-  m.lambda = a.lambda_width();
-  m.variants_agreeing = a.variants_agreeing();
-  m.variants = a.rule_sensitivity.size();
+  set_call(m, analyse_stored_run(store, row, row.out_dir));
   // A continuation of this run that failed and gave the folder back to it (the folder's latest run).
   const RunRow* continuation = nullptr;
   for (const RunRow& r : rows)

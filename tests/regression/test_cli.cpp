@@ -3,10 +3,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <set>
 #include <string>
 #include <vector>
 #include <sys/wait.h>
@@ -93,6 +95,19 @@ TEST_CASE("a scene with a typo exits 2 with the file, line, key and fix", "[regr
   CHECK(u.code == 2);
   CHECK_THAT(u.output, Catch::Contains("suffosion_test_typo.toml:") && Catch::Contains("lattice.latice_speed") &&
                            Catch::Contains("did you mean lattice.lattice_speed?"));
+}
+
+TEST_CASE("the README's exit codes are the program's: its table lists 0, 2, 3, 4 and 5, and 0 and 2 come out so",
+          "[regression][cli]") {
+  // 4 and 5 are held by the tests of a failed ensemble and an interrupted run; 3 is what no test can provoke.
+  std::set<std::string> listed;
+  for (const std::string& line : lines_of(fs::path(SUFFOSION_SOURCE_DIR) / "README.md"))
+    if (line.size() > 4 && line.rfind("| ", 0) == 0 && std::isdigit(static_cast<unsigned char>(line[2])) &&
+        line.find(" | ", 2) == 3)
+      listed.insert(line.substr(2, 1));
+  CHECK(listed == std::set<std::string>{"0", "2", "3", "4", "5"});
+  CHECK(run("validate " + scene_path()).code == 0);
+  CHECK(run("validate " + scene_path() + " --set lattice.nodes_per_diameter=-3").code == 2);
 }
 
 TEST_CASE("a scene name that would leave out/ or is no folder name exits 2 before anything is written", "[regression][cli]") {

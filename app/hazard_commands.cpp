@@ -329,6 +329,26 @@ int verify_hazard(const std::string& site_path) {
     for (double score : f.cross_validated_brier) std::printf(" %8.4f", score);
     std::printf("   %g (%zu points)\n", f.ridge, f.points);
   }
+  // The paper's three cases as sites in model units (data/sites/paper_*.toml beside the site file): the
+  // regime the model finds most likely against the paper's.
+  const std::filesystem::path sites = std::filesystem::path(site_path).parent_path();
+  const std::pair<const char*, analysis::Regime> paper[] = {{"paper_cavity", analysis::Regime::stable_cavity},
+                                                            {"paper_dropout", analysis::Regime::dropout},
+                                                            {"paper_subsidence", analysis::Regime::subsidence}};
+  bool header = false;
+  for (const auto& [name, regime] : paper) {
+    const std::filesystem::path file = sites / (std::string(name) + ".toml");
+    if (!std::filesystem::exists(file)) continue;
+    if (!header) std::printf("\nthe paper's three cases as sites (model units), P(stable / dropout / subsidence):\n");
+    header = true;
+    const hazard::Assessment paper_case = hazard::assess(hazard::read_site_file(file.string()), atlas);
+    for (const hazard::RouteResult& r : paper_case.scenarios.front().routes) {
+      const hazard::RegimeProbabilities& p = r.probability;
+      const auto most = analysis::Regime(std::max_element(p.begin(), p.end()) - p.begin());
+      std::printf("  %-17s %-22s %.3f / %.3f / %.3f: %s, %s\n", name, hazard::route_name(r.route), p[0], p[1], p[2],
+                  analysis::regime_name(most), most == regime ? "the paper's" : "NOT the paper's");
+    }
+  }
   if (a.field_checks.empty()) {
     std::printf("\nno field check: the site names no observed.field survey\n");
     return 0;

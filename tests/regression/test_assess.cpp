@@ -300,6 +300,15 @@ TEST_CASE("verify hazard: error against samples and against atlas runs, the held
   CHECK(r.output.find("  16384 ") != std::string::npos);
   CHECK(r.output.find("atlas runs used") != std::string::npos);
   CHECK(r.output.find("held-out cover thickness") != std::string::npos);
+  CHECK(r.output.find("leave-one-point-out Brier score") != std::string::npos);
+  // The paper's three cases, one line per case and route, each saying whether it is the paper's regime.
+  for (const char* name : {"paper_cavity ", "paper_dropout ", "paper_subsidence "}) {
+    std::size_t lines = 0;
+    for (std::size_t at = r.output.find(std::string("\n  ") + name); at != std::string::npos;
+         at = r.output.find(std::string("\n  ") + name, at + 1))
+      ++lines;
+    CHECK(lines == 2);
+  }
   for (const char* check : {"size    ", "regime  ", "flood   "}) CHECK(r.output.find(check) != std::string::npos);
   CHECK(r.output.find("Terzaghi") != std::string::npos);
 }

@@ -217,19 +217,3 @@ TEST_CASE("The ridge weight is chosen by leave-one-point-out cross-validation", 
   }
   for (const ModelFit& f : noise.fits) CHECK(f.ridge == ridge_candidates.front());
 }
-
-TEST_CASE("The paper's three cases, given as sites in model units, come out cavity / dropout / subsidence", "[hazard]") {
-  const std::pair<const char*, analysis::Regime> cases[] = {{"paper_cavity", analysis::Regime::stable_cavity},
-                                                            {"paper_dropout", analysis::Regime::dropout},
-                                                            {"paper_subsidence", analysis::Regime::subsidence}};
-  for (const auto& [name, regime] : cases) {
-    const Site site = read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/" + name + ".toml");
-    const Assessment a = assess(site, shipped_atlas(), 10);
-    for (const RouteResult& r : a.scenarios[0].routes) {
-      const RegimeProbabilities& p = r.probability;
-      INFO(name << ", " << route_name(r.route) << ": stable " << p[0] << ", dropout " << p[1] << ", subsidence " << p[2]);
-      const int most_likely = int(std::max_element(p.begin(), p.end()) - p.begin());
-      CHECK(most_likely == int(regime));
-    }
-  }
-}

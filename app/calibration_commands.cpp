@@ -1,11 +1,14 @@
 // The calibration subcommands: `suffosion calibrate LAB.csv` and `suffosion verify calibration`.
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <cmath>
 #include <map>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include "app/commands.hpp"
 #include "calibration/calibrate.hpp"
@@ -39,6 +42,15 @@ std::string joined(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ",") + x;
   return s;
+}
+
+// Set by SIGINT / SIGTERM during a calibration: it stops after the evaluation that is running, and is stored
+// as interrupted with the evaluations it had done.
+std::atomic<bool> calibration_stop{false};
+extern "C" void request_calibration_stop(int) {
+  calibration_stop.store(true);
+  static const char said[] = "\nstopping after the evaluation that is running\n";
+  [[maybe_unused]] const auto written = write(2, said, sizeof said - 1);  // write(2) is async-signal-safe
 }
 
 // The stored result of the calibration's simulated peak of lab row k (0-based), mean over the seeds.
@@ -230,6 +242,10 @@ int calibrate(const CalibrateOptions& o) {
   std::vector<std::string> columns = {"evaluation", "c_n_m", "friction", "stiffness_n_m", "objective", "feasible", "wall_s"};
   std::vector<std::vector<double>> rows;
   calibration::CalibrationResult r;
+  bool interrupted = false;
+  calibration_stop.store(false);
+  std::signal(SIGINT, request_calibration_stop);
+  std::signal(SIGTERM, request_calibration_stop);
   try {
     r = calibration::calibrate(lab, spec, [&](const calibration::Evaluation& e) {
       std::vector<double> row = {double(rows.size() + 1), e.c, e.friction, e.stiffness, e.objective, e.feasible ? 1.0 : 0.0, e.wall_s};
@@ -242,11 +258,21 @@ int calibrate(const CalibrateOptions& o) {
                   e.friction, e.stiffness, e.objective, e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(),
                   e.wall_s);
       std::fflush(stdout);  // a log file sees each evaluation as it ends
+      // Not a suffosion::Error, which the loop would take for an infeasible test: it leaves the optimiser.
+      if (calibration_stop.load()) interrupted = true, throw std::runtime_error("interrupted");
     });
   } catch (const std::exception& e) {
+    std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
+    if (interrupted) {
+      store.end_run(id, "interrupted", "stopped by a signal after " + std::to_string(rows.size()) + " evaluations", 0.0, {});
+      std::printf("interrupted after %zu evaluations: run %lld is stored as interrupted, with its evaluations; "
+                  "calibrate again to fit\n", rows.size(), (long long)id);
+      return 5;
+    }
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
+  std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
   const double coh = cohesion_number(r.c, spec.traction.sample);
   reports::CalibrationReport rep;
   rep.lab_file = o.lab_file;

@@ -483,6 +483,22 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and 
   CHECK_THAT(refused.output, Catch::Contains("bad_lab.csv:2") && Catch::Contains("peak_stress_pa"));
 }
 
+TEST_CASE("a calibration stopped by SIGINT exits 5 and is stored as interrupted with its evaluations",
+          "[regression][cli][calibration]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_calibrate_interrupted";
+  fs::remove_all(dir);
+  const std::string store = (dir / "suffosion.sqlite").string();
+  const Outcome r = run_shell("timeout --preserve-status -s INT 3 " + std::string(SUFFOSION_BINARY) + " calibrate " +
+                              std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_shear.csv --tests shear --seeds 1 --out " +
+                              (dir / "cal").string() + " --store " + store);
+  CHECK(r.code == 5);
+  CHECK_THAT(r.output, Catch::Contains("stopping after the evaluation that is running") &&
+                           Catch::Contains("stored as interrupted"));
+  const Outcome list = run("runs --store " + store);
+  CHECK_THAT(list.output, Catch::Contains("interrupted") && !Catch::Contains("running"));
+  CHECK_FALSE(fs::exists(dir / "cal" / "calibration.md"));  // no report of a fit that was not made
+}
+
 TEST_CASE("suffosion run runs a traction test scene, and a typo in a lab test scene exits 2 with the key",
           "[regression][cli][calibration]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_lab_scene";

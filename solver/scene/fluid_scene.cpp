@@ -88,6 +88,15 @@ FluidScene read_fluid_scene(const std::string& toml_text, const std::string& sou
 
   TableReader bnd = root.table("boundary");
   for (int k = 0; k < 4; ++k) s.sides[std::size_t(k)] = read_side(bnd.table(side_names[k]));
+  for (std::size_t a = 0; a < 2; ++a) {  // west-east, south-north: a periodic side wraps onto its opposite
+    const bool first = s.sides[2 * a].type == lbm::SideType::periodic, second = s.sides[2 * a + 1].type == lbm::SideType::periodic;
+    if (first != second)
+      throw SceneError(source_name + ": boundary." + side_names[first ? 2 * a : 2 * a + 1] + ".type",
+                       std::string("a periodic side wraps onto the opposite one, which is not periodic (boundary.") +
+                           side_names[first ? 2 * a + 1 : 2 * a] + ")",
+                       std::string("make both boundary.") + side_names[2 * a] + " and boundary." + side_names[2 * a + 1] +
+                           " periodic, or neither");
+  }
   bnd.finish();
   s.units.pressure_scale_si = s.pressure_scale_si();
 

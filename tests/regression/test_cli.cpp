@@ -110,6 +110,16 @@ TEST_CASE("the README's exit codes are the program's: its table lists 0, 2, 3, 4
   CHECK(run("validate " + scene_path() + " --set lattice.nodes_per_diameter=-3").code == 2);
 }
 
+TEST_CASE("a fluid scene with one periodic side of a pair is refused by validate, with the side and the fix",
+          "[regression][cli]") {
+  const std::string scene = edited_scene("[boundary.west]\ntype = \"wall\"", "[boundary.west]\ntype = \"periodic\"",
+                                         "suffosion_test_one_periodic.toml");
+  const Outcome r = run("validate " + scene);
+  CHECK(r.code == 2);
+  CHECK_THAT(r.output, Catch::Contains("boundary.west.type") && Catch::Contains("boundary.east") &&
+                           Catch::Contains("or neither"));
+}
+
 TEST_CASE("a scene name that would leave out/ or is no folder name exits 2 before anything is written", "[regression][cli]") {
   const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
   for (const std::string name : {"../../escape", "a/b", ".hidden", ""}) {

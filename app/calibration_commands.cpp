@@ -240,7 +240,7 @@ int calibrate(const CalibrateOptions& o) {
               o.seeds, o.c_min, o.c_max, (long long)id, store.path().c_str());
   // Every evaluation goes to the store as it ends: a killed calibration keeps what it had done.
   std::vector<std::string> columns = {"evaluation", "c_n_m", "friction", "stiffness_n_m", "objective", "feasible", "wall_s"};
-  std::vector<std::vector<double>> rows;
+  std::size_t evaluations = 0;
   calibration::CalibrationResult r;
   bool interrupted = false;
   calibration_stop.store(false);
@@ -248,13 +248,13 @@ int calibrate(const CalibrateOptions& o) {
   std::signal(SIGTERM, request_calibration_stop);
   try {
     r = calibration::calibrate(lab, spec, [&](const calibration::Evaluation& e) {
-      std::vector<double> row = {double(rows.size() + 1), e.c, e.friction, e.stiffness, e.objective, e.feasible ? 1.0 : 0.0, e.wall_s};
-      if (rows.empty())
+      std::vector<double> row = {double(evaluations + 1), e.c, e.friction, e.stiffness, e.objective, e.feasible ? 1.0 : 0.0, e.wall_s};
+      if (evaluations == 0)
         for (std::size_t k = 0; k < e.peaks.size(); ++k) columns.push_back("peak_" + std::to_string(k + 1) + "_pa");
       for (std::size_t k = 0; k + 7 < columns.size(); ++k) row.push_back(k < e.peaks.size() ? e.peaks[k] : NAN);
-      rows.push_back(row);
-      store.add_series(id, columns, rows);
-      std::printf("  %3zu  C = %10.5g N/m  mu = %6.4f  k_n = %9.4g   J = %10.4e   %s %.2f s\n", rows.size(), e.c,
+      ++evaluations;
+      store.append_series_row(id, columns, row);
+      std::printf("  %3zu  C = %10.5g N/m  mu = %6.4f  k_n = %9.4g   J = %10.4e   %s %.2f s\n", evaluations, e.c,
                   e.friction, e.stiffness, e.objective, e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(),
                   e.wall_s);
       std::fflush(stdout);  // a log file sees each evaluation as it ends
@@ -264,9 +264,9 @@ int calibrate(const CalibrateOptions& o) {
   } catch (const std::exception& e) {
     std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
     if (interrupted) {
-      store.end_run(id, "interrupted", "stopped by a signal after " + std::to_string(rows.size()) + " evaluations", 0.0, {});
+      store.end_run(id, "interrupted", "stopped by a signal after " + std::to_string(evaluations) + " evaluations", 0.0, {});
       std::printf("interrupted after %zu evaluations: run %lld is stored as interrupted, with its evaluations; "
-                  "calibrate again to fit\n", rows.size(), (long long)id);
+                  "calibrate again to fit\n", evaluations, (long long)id);
       return 5;
     }
     store.end_run(id, "failed", e.what(), 0.0, {});

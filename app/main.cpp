@@ -182,7 +182,11 @@ int main(int argc, char** argv) {
   atlas->add_option("--kappa-run", atlas_opt.kappa_run, "With --store: the traction run whose kappa the groups use");
   atlas->add_option("--out", atlas_opt.out_dir, "Output folder")->capture_default_str();
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {  // --help prints and exits 0; a command-line error exits 2, as bad input
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (*demo) return suffosion::app::run_demo(out_dir, store_path);
     if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, force, settings);

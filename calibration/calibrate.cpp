@@ -185,8 +185,8 @@ Curvature curvature(Problem& p, const Evaluation& best, int which, double h, std
 
 CalibrationResult calibrate(const std::vector<data::LabResult>& lab, const CalibrationSpec& spec,
                             const std::function<void(const Evaluation&)>& on_evaluation) {
-  if (!(spec.c_min > 0.0 && spec.c_max > spec.c_min))
-    throw SceneError("calibration.bounds", "the bounds of C must satisfy 0 < c_min < c_max",
+  if (!(spec.c_min > 0.0 && spec.c_max > spec.c_min && std::isfinite(spec.c_max)))
+    throw SceneError("calibration.bounds", "the bounds of C must be finite, with 0 < c_min < c_max",
                      "give positive bounds, the lower below the upper (N/m)");
   if (spec.fit_friction && !(spec.friction_min >= 0.0 && spec.friction_max > spec.friction_min))
     throw SceneError("calibration.friction", "the bounds of the friction must satisfy 0 <= min < max",

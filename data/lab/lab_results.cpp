@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "solver/core/error.hpp"
 
@@ -31,10 +32,18 @@ std::string unit_hint(const std::string& name) {
 }  // namespace
 
 std::vector<LabResult> read_lab_results(const std::string& path) {
-  if (!std::ifstream(path)) throw IoError(path, "cannot read the lab file", "check the path");
+  std::string text;
+  {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw IoError(path, "cannot read the lab file", "check the path");
+    std::ostringstream all;
+    all << file.rdbuf();
+    text = all.str();
+  }
+  if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // the UTF-8 mark a spreadsheet's export may start with
   // The header first, by hand, for messages that name what is wrong with it.
   {
-    std::ifstream in(path);
+    std::istringstream in(text);
     std::string line;
     int number = 0;
     while (std::getline(in, line)) {
@@ -59,7 +68,7 @@ std::vector<LabResult> read_lab_results(const std::string& path) {
   try {
     ::io::CSVReader<8, ::io::trim_chars<' ', '\t', '\r'>, ::io::double_quote_escape<',', '"'>, ::io::throw_on_overflow,
                     ::io::single_and_empty_line_comment<'#'>>
-        in(path);
+        in(path, text.data(), text.data() + text.size());
     in.read_header(::io::ignore_missing_column, columns[0], columns[1], columns[2], columns[3], columns[4], columns[5],
                    columns[6], columns[7]);
     for (const char* required : {"test", "sample_id", "peak_stress_pa"})
@@ -97,8 +106,10 @@ std::vector<LabResult> read_lab_results(const std::string& path) {
       if (r.test == "shear" && r.normal_stress < 0.0)
         throw IoError(where, "column normal_stress_pa: a shear test's normal stress is compressive, >= 0",
                       "give its magnitude");
-      if (r.sample_length < 0.0 || r.sample_height < 0.0 || r.grain_diameter < 0.0)
-        throw IoError(where, "a sample size or grain size is negative", "give positive sizes, or leave them empty");
+      for (int k : {4, 5, 6})  // given, a size is positive: 0 would stand for the default 4 cm x 2 cm sample
+        if (!f[k].empty() && !((k == 4 ? r.sample_length : k == 5 ? r.sample_height : r.grain_diameter) > 0.0))
+          throw IoError(where, std::string("column ") + columns[k] + ": a size must be positive",
+                        "give the size in metres, or leave the cell empty for the default");
       out.push_back(r);
     }
   } catch (const ::io::error::base& e) {

@@ -387,6 +387,18 @@ void ResultsStore::add_series(std::int64_t id, const std::vector<std::string>& q
   });
 }
 
+void ResultsStore::append_series_row(std::int64_t id, const std::vector<std::string>& quantities,
+                                     const std::vector<double>& row) {
+  transaction([&] {
+    Statement s(db_, "INSERT INTO timeseries (run_id, time_s, quantity, value) VALUES (?, ?, ?, ?)", path_);
+    for (std::size_t q = 1; q < row.size() && q < quantities.size(); ++q) {
+      s.integer(1, id).real(2, row[0]).text(3, quantities[q]).real(4, row[q]);
+      if (s.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+      s.reset();
+    }
+  });
+}
+
 ResultsStore::Series ResultsStore::series(std::int64_t id) const {
   Statement s(db_, "SELECT time_s, quantity, value FROM timeseries WHERE run_id = ? ORDER BY time_s, rowid", path_);
   s.integer(1, id);

@@ -78,6 +78,9 @@ class ResultsStore {
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,
                   const std::vector<std::vector<double>>& rows);  // rows[k][0] is the time
 
+  // One more row of a run's series (row[0] the time), kept beside the rows before it: a series that grows
+  // row by row (a calibration's evaluations) costs one insert per row, not the whole series again.
+  void append_series_row(std::int64_t id, const std::vector<std::string>& quantities, const std::vector<double>& row);
   // A run's stored series: its times in order, and per quantity the values at those times (NaN where a
   // quantity has none).
   struct Series {

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <map>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -373,6 +374,14 @@ Document Document::from_text(const std::string& text, const std::string& source_
 }
 
 std::string read_text_file(const std::string& path, const std::string& what, const std::string& fix) {
+  // A scene or a site is a few kB: a device (/dev/zero) or a huge file would be read until memory ran out.
+  constexpr std::uintmax_t largest = 64u << 20;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw SceneError(path, "the " + what + " is not a regular file", "give the path of a text file");
+  if (const std::uintmax_t size = std::filesystem::file_size(path, ec); !ec && size > largest)
+    throw SceneError(path, "the " + what + " is " + std::to_string(size >> 20) + " MB, over the 64 MB a text input may have",
+                     "give the " + what + " file itself");
   std::ifstream in(path, std::ios::binary);
   std::ostringstream text;
   if (in) text << in.rdbuf();

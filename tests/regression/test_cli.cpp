@@ -108,6 +108,11 @@ TEST_CASE("the README's exit codes are the program's: its table lists 0, 2, 3, 4
   CHECK(listed == std::set<std::string>{"0", "2", "3", "4", "5"});
   CHECK(run("validate " + scene_path()).code == 0);
   CHECK(run("validate " + scene_path() + " --set lattice.nodes_per_diameter=-3").code == 2);
+  CHECK(run("run --no-such-option").code == 2);  // a command-line error is bad input too (CLI11's own code was 106)
+  CHECK(run("--help").code == 0);
+  const Outcome device = run("validate /dev/zero");  // read until memory ran out, before
+  CHECK(device.code == 2);
+  CHECK_THAT(device.output, Catch::Contains("not a regular file"));
 }
 
 TEST_CASE("a fluid scene with one periodic side of a pair is refused by validate, with the side and the fix",

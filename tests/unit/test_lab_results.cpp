@@ -58,6 +58,16 @@ TEST_CASE("bad lab files name the file, line and column, and what to change", "[
                     Contains("lab_cols.csv"));  // too few columns: fast-cpp-csv-parser's own message
   CHECK_THROWS_WITH(data::read_lab_results((fs::temp_directory_path() / "no_such_lab.csv").string()),
                     Contains("cannot read"));
+  // A size given as 0 is not the default 4 cm x 2 cm sample: it is refused, the cell may be left empty.
+  CHECK_THROWS_WITH(data::read_lab_results(lab_file("lab_zero.csv", header + "traction,T1,,1200,0,0.02,0.003,\n")),
+                    Contains("lab_zero.csv:2") && Contains("sample_length_m") && Contains("must be positive"));
+}
+
+TEST_CASE("a lab file saved with a UTF-8 byte-order mark reads as without it", "[unit][lab]") {
+  const auto rows = data::read_lab_results(lab_file("lab_bom.csv", "\xEF\xBB\xBF" + header + "traction,T1,,1200,0.04,0.02,0.003,\n"));
+  REQUIRE(rows.size() == 1);
+  CHECK(rows[0].peak_stress == 1200.0);
+  CHECK(rows[0].line == 2);
 }
 
 TEST_CASE("a lab curve is read, and a bad one names the file, line and column", "[unit][lab]") {

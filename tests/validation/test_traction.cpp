@@ -2,6 +2,8 @@
 // strength, and it is quasi-static (the peak barely moves when the loading rate halves).
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "calibration/calibrate.hpp"
 #include "calibration/traction_test.hpp"
 #include "data/lab/lab_results.hpp"
@@ -80,6 +82,8 @@ TEST_CASE("impossible calibration bounds and seedless specs are refused", "[vali
   calibration::CalibrationSpec spec;
   spec.c_min = 10.0, spec.c_max = 5.0;
   CHECK_THROWS_WITH(calibration::calibrate(lab, spec), Catch::Contains("c_min < c_max"));
+  spec.c_min = 1.0, spec.c_max = INFINITY;  // the global search needs a finite box: refused before NLopt sees it
+  CHECK_THROWS_WITH(calibration::calibrate(lab, spec), Catch::Contains("finite"));
   spec = {};
   spec.seeds.clear();
   CHECK_THROWS_WITH(calibration::calibrate(lab, spec), Catch::Contains("seed"));

@@ -258,13 +258,17 @@ int calibrate(const CalibrateOptions& o) {
                   e.friction, e.stiffness, e.objective, e.feasible ? "" : ("infeasible: " + e.note.substr(0, 60)).c_str(),
                   e.wall_s);
       std::fflush(stdout);  // a log file sees each evaluation as it ends
-      // Not a suffosion::Error, which the loop would take for an infeasible test: it leaves the optimiser.
-      if (calibration_stop.load()) interrupted = true, throw std::runtime_error("interrupted");
+      // Stored as interrupted at once, then out of the optimiser by an exception that is not a suffosion::Error
+      // (the loop takes those for an infeasible test).
+      if (calibration_stop.load() && !interrupted) {
+        interrupted = true;
+        store.end_run(id, "interrupted", "stopped by a signal after " + std::to_string(evaluations) + " evaluations", 0.0, {});
+      }
+      if (interrupted) throw std::runtime_error("interrupted");
     });
   } catch (const std::exception& e) {
     std::signal(SIGINT, SIG_DFL), std::signal(SIGTERM, SIG_DFL);
     if (interrupted) {
-      store.end_run(id, "interrupted", "stopped by a signal after " + std::to_string(evaluations) + " evaluations", 0.0, {});
       std::printf("interrupted after %zu evaluations: run %lld is stored as interrupted, with its evaluations; "
                   "calibrate again to fit\n", evaluations, (long long)id);
       return 5;

@@ -1,6 +1,7 @@
 // suffosion: hydro-mechanical simulation of cover-collapse sinkholes (coupled LBM-DEM).
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <iostream>
 
 #include "app/commands.hpp"
@@ -215,6 +216,13 @@ int main(int argc, char** argv) {
     if (*report) return suffosion::app::report_stored(report_id, report_sweep, report_out, report_store);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {  // an output folder that cannot be made or written
+    std::string what = e.what();  // "filesystem error: cannot create directories: Not a directory [path]"
+    if (what.rfind("filesystem error: ", 0) == 0) what.erase(0, 18);
+    if (const auto bracket = what.find(" ["); bracket != std::string::npos) what.erase(bracket);
+    std::cerr << "error: " << e.path1().string() << ": " << what
+              << "\n  fix: give an output folder (--out) that can be made and written, on a disk with room\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

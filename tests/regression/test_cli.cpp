@@ -110,6 +110,15 @@ TEST_CASE("the README's exit codes are the program's: its table lists 0, 2, 3, 4
   CHECK(run("validate " + scene_path() + " --set lattice.nodes_per_diameter=-3").code == 2);
   CHECK(run("run --no-such-option").code == 2);  // a command-line error is bad input too (CLI11's own code was 106)
   CHECK(run("--help").code == 0);
+  // An output folder that cannot be made: its path, the reason and the fix, not the library's raw text.
+  const fs::path file = fs::temp_directory_path() / "suffosion_test_a_file";
+  std::ofstream(file) << "a file, not a folder\n";
+  const Outcome unwritable = run("assess " + std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml --out " +
+                                 (file / "report").string());
+  CHECK(unwritable.code == 2);
+  CHECK_THAT(unwritable.output, Catch::Contains((file / "report").string() + ": cannot create directories") &&
+                                    Catch::Contains("fix: give an output folder") &&
+                                    !Catch::Contains("filesystem error"));
   const Outcome device = run("validate /dev/zero");  // read until memory ran out, before
   CHECK(device.code == 2);
   CHECK_THAT(device.output, Catch::Contains("not a regular file"));
@@ -506,11 +515,13 @@ TEST_CASE("a calibration stopped by SIGINT exits 5 and is stored as interrupted 
   const Outcome r = run_shell("timeout --preserve-status -s INT 3 " + std::string(SUFFOSION_BINARY) + " calibrate " +
                               std::string(SUFFOSION_SOURCE_DIR) + "/data/lab/virtual_lab_shear.csv --tests shear --seeds 1 --out " +
                               (dir / "cal").string() + " --store " + store);
+  INFO(r.output);
   CHECK(r.code == 5);
   CHECK_THAT(r.output, Catch::Contains("stopping after the evaluation that is running") &&
                            Catch::Contains("stored as interrupted"));
   const Outcome list = run("runs --store " + store);
-  CHECK_THAT(list.output, Catch::Contains("interrupted") && !Catch::Contains("running"));
+  CHECK_THAT(list.output, Catch::Contains("interrupted") && Catch::Contains("stopped by a signal after") &&
+                              !Catch::Contains("running"));
   CHECK_FALSE(fs::exists(dir / "cal" / "calibration.md"));  // no report of a fit that was not made
 }
 

@@ -57,11 +57,16 @@ TEST_CASE("out-of-range, mistyped and malformed values are errors with the line"
 }
 
 TEST_CASE("a periodic side needs a periodic opposite side", "[unit][scene]") {
-  FluidScene s = read_fluid_scene(with("[boundary.west]\ntype = \"wall\"", "[boundary.west]\ntype = \"periodic\""), "s");
+  // The scene reader refuses it with the side and the fix (validate says so before a run) ...
+  CHECK_THROWS_WITH(read_fluid_scene(with("[boundary.west]\ntype = \"wall\"", "[boundary.west]\ntype = \"periodic\""), "s"),
+                    Catch::Contains("boundary.west.type") && Catch::Contains("or neither"));
+  // ... and the lattice itself, given such a configuration by other code.
+  FluidScene s = read_fluid_scene(demo_fluid_scene_text(), "demo");
   std::string note;
   const auto u = resolve_units(s, note);
-  CHECK_THROWS_WITH(suffosion::lbm::Lattice<double>(lattice_config(s, u, 10, 10)),
-                    Catch::Contains("opposite side periodic"));
+  suffosion::lbm::LatticeConfig c = lattice_config(s, u, 10, 10);
+  c.sides[0].type = suffosion::lbm::SideType::periodic;
+  CHECK_THROWS_WITH(suffosion::lbm::Lattice<double>(c), Catch::Contains("opposite side periodic"));
 }
 
 TEST_CASE("the disk layer is reproducible from its seed and reaches its area fraction", "[unit][scene]") {

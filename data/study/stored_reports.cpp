@@ -96,7 +96,7 @@ struct PointRuns {
   scene::SinkholeScene scene;
 };
 
-// The latest run of each seed folder among `ids`, in seed order.
+// The latest run of each seed folder among `runs`, in seed order.
 PointRuns point_runs(const ResultsStore& store, const std::vector<RunRow>& rows, const std::vector<const RunRow*>& runs,
                      std::vector<std::string>& left_out) {
   std::map<std::string, const RunRow*> latest;

@@ -49,8 +49,9 @@ fi
 jobs="${SUFFOSION_JOBS:-$(nproc)}"
 case "$action" in
   sanitize)  # the program and the tests, every module under ASan and UBSan (undefined behaviour stops them)
-    # Portable code (no -march=native): with -O2 and this machine's FMA, the dry scene's cohesionless cover
-    # sank 0.1 mm where the release build's sinks more than the 3 mm its test asks (docs/validation.md).
+    # Portable code (no -march=native): with -O2 and this machine's FMA, the dry scene's cohesionless grains
+    # arched over its 3.3-diameter orifice and sank 0.1 mm, where the release build's drain more than the
+    # 3 mm its test asks (docs/validation.md).
     build_dir="${SUFFOSION_BUILD_DIR:-build-sanitize}"
     cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSUFFOSION_SANITIZE=ON \
       -DSUFFOSION_BENCH=OFF -DSUFFOSION_NATIVE=OFF >/dev/null

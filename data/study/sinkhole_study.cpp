@@ -156,16 +156,8 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
     out.member.wall_s = r.wall_s;
     if (continues && r.status == "failed") {
       // The folder is the finished run's again (the run layer gave it back): that result counts, said so.
-      std::string& note = out.member.shorter_run;  // appended piece by piece (GCC 12's -Wrestrict on + chains)
-      note = "to ";
-      note += report_number(last.duration);
-      note += " s (run " + std::to_string(last.id) + "); its continuation to ";
-      note += report_number(s.duration);
-      note += " s (run " + std::to_string(id) + ") failed at ";
-      note += report_number(r.simulated);
-      note += " s: ";
-      note += r.message.substr(0, r.message.find('\n'));
-      note += "; " + partial_call(study, dir, true);
+      out.member.shorter_run = shorter_run_note(last.duration, last.id, s.duration, id, r.simulated, r.message,
+                                                partial_call(study, dir, true));
       study.log << "seed " << s.seed << ": the continuation failed; run " << last.id << " to "
                 << report_number(last.duration) << " s counts" << std::endl;
       id = last.id;
@@ -199,6 +191,20 @@ void set_call(EnsembleMember& m, const SinkholeAnalysis& a) {
   m.lambda = a.lambda_width();
   m.variants_agreeing = a.variants_agreeing();
   m.variants = a.rule_sensitivity.size();
+}
+
+std::string shorter_run_note(double duration, std::int64_t run, double asked, std::int64_t continuation,
+                             double failed_at, const std::string& reason, const std::string& partial) {
+  std::string note = "to ";  // appended piece by piece (GCC 12's -Wrestrict on + chains)
+  note += report_number(duration);
+  note += " s (run " + std::to_string(run) + "); its continuation to ";
+  note += report_number(asked);
+  note += " s (run " + std::to_string(continuation) + ") failed at ";
+  note += report_number(failed_at);
+  note += " s: ";
+  note += reason.substr(0, reason.find('\n'));
+  note += "; " + partial;
+  return note;
 }
 
 std::string partial_call_text(const SinkholeAnalysis& a) {

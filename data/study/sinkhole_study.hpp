@@ -44,6 +44,12 @@ struct Study {
 // A member's call (regime, confidence, the rule's line, t0, lambda, the rule variants) from its run's analysis.
 void set_call(EnsembleMember& m, const SinkholeAnalysis& a);
 
+// The note of a member counted from a shorter run: run `run` to `duration` s counts because its continuation
+// to `asked` s (run `continuation`) failed at `failed_at` s for `reason` (its first line); `partial` is what
+// the continuation's partial series read (partial_call_text).
+std::string shorter_run_note(double duration, std::int64_t run, double asked, std::int64_t continuation,
+                             double failed_at, const std::string& reason, const std::string& partial);
+
 // The note on a failed run's partial series for an ensemble's report: "its partial series (not a result,
 // not stored): dropout (0.9, progressive climb), t0 2.141 s, lambda 0.192 m (<a.folder>/analysis.md)", or
 // why they could not be read.

@@ -74,18 +74,11 @@ SeedRun seed_run(const ResultsStore& store, const std::vector<RunRow>& rows, con
       continuation = r.status == "failed" && std::llround(result_or_nan(store.results(r.id), "continues_run")) == row.id
                          ? &r
                          : nullptr;
-  if (continuation) {
-    std::string& note = m.shorter_run;  // piece by piece, as run_seed writes it
-    note = "to ";
-    note += report_number(stored_scene_of(store, row).duration);
-    note += " s (run " + std::to_string(row.id) + "); its continuation to ";
-    note += report_number(stored_scene_of(store, *continuation).duration);
-    note += " s (run " + std::to_string(continuation->id) + ") failed at ";
-    note += report_number(result_or_nan(store.results(continuation->id), "simulated_s"));
-    note += " s: ";
-    note += continuation->reason.substr(0, continuation->reason.find('\n'));
-    note += "; " + stored_partial_call(store, *continuation);
-  }
+  if (continuation)
+    m.shorter_run = shorter_run_note(stored_scene_of(store, row).duration, row.id,
+                                     stored_scene_of(store, *continuation).duration, continuation->id,
+                                     result_or_nan(store.results(continuation->id), "simulated_s"),
+                                     continuation->reason, stored_partial_call(store, *continuation));
   out.counts = true;
   return out;
 }

@@ -292,11 +292,15 @@ int calibrate(const CalibrateOptions& o) {
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
+  const dem::DemConfig laws = calibration::test_laws(spec.traction.sample);
   std::map<std::string, double> results = {
       {"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
       {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},
       {"stiffness_sd_n_m", r.stiffness_curvature_sd}, {"objective", r.objective}, {"kappa", r.kappa},
-      {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}, {"sensitivity", r.sensitivity}};
+      {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}, {"sensitivity", r.sensitivity},
+      // what a sinkhole scene that takes this C (sample.calibration_run) compares with its own grains and bonds
+      {"mean_radius_m", spec.traction.sample.mean_radius}, {"moment_arm_m", laws.bond.moment_arm},
+      {"damage_rate_per_s", laws.bond.damage_rate}};
   for (std::size_t k = 0; k < r.simulated.size(); ++k) results[simulated_row_key(k)] = r.simulated[k];
   store.end_run(id, "finished", "", r.wall_s, results);
   const auto files = reports::write_calibration_report(o.out_dir, rep);

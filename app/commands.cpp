@@ -17,6 +17,7 @@
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/calibration_fit.hpp"
 #include "data/study/sinkhole_study.hpp"
 #include "data/study/stored_reports.hpp"
 #include "reports/ensemble_report.hpp"
@@ -103,10 +104,11 @@ namespace {
 
 int run_sinkhole(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, data::RunRequest request, const scene::Settings& settings) {
-  const scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
+  scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
+  data::resolve_bond_strength(s, store);
   const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
   const data::SinkholeRun run = data::run_sinkhole(study, s, dir, request);
   const sim::SinkholeRunResult& r = run.result;
@@ -149,10 +151,11 @@ void require_sinkhole(const std::string& text, const std::string& path, const sc
 int run_ensemble(const EnsembleOptions& o) {
   const std::string text = read_scene_text(o.scene_path);
   require_sinkhole(text, o.scene_path, o.settings, "an ensemble");
-  const scene::SinkholeScene base = scene::read_sinkhole_scene(text, o.scene_path, o.settings);
+  scene::SinkholeScene base = scene::read_sinkhole_scene(text, o.scene_path, o.settings);
   const std::string root = o.out_dir.empty() ? "out/" + base.name + "_ensemble" : o.out_dir;
   std::filesystem::create_directories(root);
   data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
+  data::resolve_bond_strength(base, store);
   std::printf("ensemble of %s (%s) over seeds %llu to %llu -> %s, store %s\n", base.name.c_str(), o.scene_path.c_str(),
               (unsigned long long)o.first_seed, (unsigned long long)(o.first_seed + std::uint64_t(o.seeds) - 1),
               root.c_str(), store.path().c_str());
@@ -190,11 +193,12 @@ int run_map(const MapOptions& o) {
   const std::vector<data::VariedKey> varied = data::parse_varied_keys(o.vary, o.settings);
   std::vector<std::string> keys;
   for (const data::VariedKey& v : varied) keys.push_back(v.key);
-  const std::vector<data::MapGridPoint> points = data::map_grid(text, o.scene_path, varied, o.settings);
+  std::vector<data::MapGridPoint> points = data::map_grid(text, o.scene_path, varied, o.settings);
   const std::string name = points.front().scene.name;
   const std::string root = o.out_dir.empty() ? "out/" + name + "_map" : o.out_dir;
   std::filesystem::create_directories(root);
   data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
+  for (data::MapGridPoint& p : points) data::resolve_bond_strength(p.scene, store);
   std::printf("regime map of %s (%s): %zu points x %d seeds from %llu -> %s, store %s\n", name.c_str(),
               o.scene_path.c_str(), points.size(), o.seeds, (unsigned long long)o.first_seed, root.c_str(),
               store.path().c_str());
@@ -386,7 +390,7 @@ int export_runs(const std::string& store_path, const std::string& out_file, doub
   return 0;
 }
 
-int validate_scene(const std::string& scene_path, const scene::Settings& settings) {
+int validate_scene(const std::string& scene_path, const scene::Settings& settings, const std::string& store_path) {
   const std::string text = read_scene_text(scene_path);
   const std::string kind = scene::scene_kind(text, scene_path, settings);
   if (kind == "traction" || kind == "shear") {  // a lab test: DEM only, no lattice
@@ -410,6 +414,8 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
     return 0;
   }
   scene::SinkholeScene s = scene::read_sinkhole_scene(text, scene_path, settings);
+  if (s.calibration_run >= 0)
+    data::resolve_bond_strength(s, data::ResultsStore(store_to_read(store_path), data::ResultsStore::ReadOnly{}));
   const auto u = sim::check_sinkhole_scene(s, std::cout);
   std::printf("sinkhole scene %s: %s, %s, %s\n", s.name.c_str(), s.fluid ? "wet" : "dry (no lattice)",
               s.bonded() ? "bonded" : "cohesionless (no bonds)",
@@ -430,7 +436,7 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
               sim::bytes_text(r.memory_bytes).c_str(), sim::bytes_text(sim::machine_memory_bytes()).c_str(),
               sim::bytes_text(r.disk_bytes).c_str(), r.frames, sim::bytes_text(r.frame_bytes).c_str(), r.wall_low_s,
               r.wall_high_s, r.threads, r.threads > 1 ? "s" : "");
-  std::printf("bond strength C = %.4g N/m (Coh = %.4g); scene ok\n", s.bond_strength(), s.cohesion_number);
+  std::printf("bond strength C = %.4g N/m (Coh = %.4g); scene ok\n", s.bond_strength(), s.cohesion());
   return 0;
 }
 

@@ -28,7 +28,9 @@ int export_runs(const std::string& store_path, const std::string& out_file, doub
 // RUN: a run id of the store, or a run folder.
 int analyse_run(const std::string& run, const std::string& store_path);
 // Reads and checks a scene (units, limits, DEM step) and prints what a run would allocate, without running.
-int validate_scene(const std::string& scene_path, const scene::Settings& settings = {});
+// A scene's units and sizes; a sinkhole scene's sample.calibration_run is read from store_path (default as
+// for `runs`).
+int validate_scene(const std::string& scene_path, const scene::Settings& settings = {}, const std::string& store_path = "");
 int print_units(const std::string& scene_path, bool raise_speed);
 int verify_lbm(bool long_form);
 int verify_dem(bool long_form);

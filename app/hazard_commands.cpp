@@ -11,6 +11,7 @@
 
 #include "app/commands.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/calibration_fit.hpp"
 #include "hazard/assessment.hpp"
 #include "hazard/atlas_summary.hpp"
 #include "hazard/district.hpp"
@@ -29,32 +30,11 @@ namespace {
 hazard::SiteInput calibrated_cohesion(const hazard::Site& site, const std::string& store_path) {
   const data::ResultsStore store(store_to_read(store_path), data::ResultsStore::ReadOnly{});
   const std::string where = site.file + ": cover.calibration_run";
-  bool found = false;
-  for (const data::RunRow& r : store.runs())
-    if (r.id == site.calibration_run) {
-      found = true;
-      if (r.kind != "calibration" || r.status != "finished")
-        throw SceneError(where, "run " + std::to_string(r.id) + " of " + store.path() + " is a " + r.status + " " + r.kind +
-                                    " run, not a finished calibration",
-                         "name a finished calibration (`suffosion runs` lists them)");
-    }
-  if (!found)
-    throw SceneError(where, "no run " + std::to_string(site.calibration_run) + " in " + store.path(),
-                     "name a calibration run of that store, or give --store");
-  const auto results = store.results(site.calibration_run);
-  const auto parameters = store.parameters(site.calibration_run);
-  double radius = NAN;
-  for (const auto& [key, value] : parameters)
-    if (key.size() >= 11 && key.compare(key.size() - 11, 11, "mean_radius") == 0) radius = value;
-  const auto value = [&](const char* key) {
-    const auto it = results.find(key);
-    return it == results.end() ? double(NAN) : it->second;
-  };
-  const double c = value("c_n_m"), sd = value("c_seed_sd_n_m"), kappa = value("kappa");
-  if (!(c > 0.0) || !(kappa > 0.0) || !(radius > 0.0))
-    throw SceneError(where, "the calibration stored no fitted C, kappa or grain radius",
-                     "run the calibration again with this version (`suffosion calibrate`)");
-  const double d = 2.0 * radius, mean = kappa * c / d, spread = kappa * (std::isfinite(sd) ? sd : 0.0) / d;
+  const data::CalibrationFit fit = data::calibration_fit(store, site.calibration_run, where);
+  const double c = fit.bond_strength, sd = fit.seed_sd, kappa = fit.kappa;
+  if (!(kappa > 0.0))
+    throw SceneError(where, "the calibration stored no kappa", "run the calibration again with this version (`suffosion calibrate`)");
+  const double d = 2.0 * fit.mean_radius, mean = kappa * c / d, spread = kappa * (std::isfinite(sd) ? sd : 0.0) / d;
   hazard::SiteInput in;
   in.value = spread > 0.0 ? hazard::Distribution{hazard::DistributionKind::normal, mean, spread, 0.0}
                           : hazard::Distribution::fixed(mean);

@@ -72,6 +72,10 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "Check a scene and print its units and sizes, without running it");
   validate->add_option("scene", scene_path, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   validate->add_option("--set", settings, "table.key=value over the scene file (as for run)");
+  std::string validate_store;
+  validate->add_option("--store", validate_store,
+                       "Results store a sample.calibration_run is read from (default: $SUFFOSION_STORE, else "
+                       "out/suffosion.sqlite)");
 
   bool raise = false;
   auto* units = app.add_subcommand("units", "Print the lattice units of a scene and check their limits");
@@ -194,7 +198,7 @@ int main(int argc, char** argv) {
     if (*runs) return suffosion::app::list_runs(runs_store);
     if (*export_cmd) return suffosion::app::export_runs(export_store, export_file, export_kappa, export_kappa_run);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
-    if (*validate) return suffosion::app::validate_scene(scene_path, settings);
+    if (*validate) return suffosion::app::validate_scene(scene_path, settings, validate_store);
     if (*keys) {
       std::cout << (keys_kind == "sinkhole" ? suffosion::scene::sinkhole_key_reference()
                                             : suffosion::calibration::lab_key_reference(keys_kind));

@@ -77,11 +77,12 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
       r.cover_thickness = cell(h, at, "scene.sample.height");
       r.sample_length = cell(l, at, "scene.sample.length");
       r.duration = cell(duration, at, "scene.run.duration");
-      r.cohesion_number = cell(coh, at, "scene.sample.cohesion_number");
+      r.pi_c = cell(pi_c, at, "group.pi_c"), r.coh = cell(g_coh, at, "group.coh");
+      // a scene that gave C (sample.bond_strength or a calibration) has no Coh of its own: its group's
+      r.cohesion_number = coh.empty() ? r.coh : cell(coh, at, "scene.sample.cohesion_number");
       r.inlet_pressure = cell(p, at, "scene.fluid.inlet_pressure");
       const double k = cell(kappa, at, "group.kappa");
       r.pi_p = cell(pi_p, at, "group.pi_p"), r.pi_delta = cell(pi_delta, at, "group.pi_delta");
-      r.pi_c = cell(pi_c, at, "group.pi_c"), r.coh = cell(g_coh, at, "group.coh");
       r.p_h_over_c = cell(ph, at, "group.p_h_over_c");
       r.collapse_width = cell(lambda, at, "result.lambda_m");
       r.trough_width = cell(trough, at, "result.trough_width_m");

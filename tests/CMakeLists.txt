@@ -50,6 +50,7 @@ suffosion_test_tier(tests_unit unit
   unit/test_erosion_analysis.cpp
   unit/test_groups.cpp
   unit/test_run_lifecycle.cpp
+  unit/test_calibration_fit.cpp
   unit/test_plot.cpp
   unit/test_coupler.cpp
   unit/test_lab_results.cpp

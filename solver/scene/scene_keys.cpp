@@ -53,6 +53,24 @@ void KeyReader::folder_name(const char* table, const char* key, std::string& fie
   attempt([&] { field = this->table(table).folder_name(key, fallback); });
 }
 
+void KeyReader::optional_number(const char* table, const char* key, double& field, double min, double max, const char*,
+                                const char*, const char*) {
+  field = std::nan("");
+  attempt([&] {
+    TableReader& t = this->table(table);
+    if (t.has(key)) field = t.number(key, min, max);
+  });
+}
+
+void KeyReader::optional_integer(const char* table, const char* key, std::int64_t& field, std::int64_t min,
+                                 std::int64_t max, const char*) {
+  field = -1;
+  attempt([&] {
+    TableReader& t = this->table(table);
+    if (t.has(key)) field = t.integer(key, -1, min, max);
+  });
+}
+
 std::string key_number(double x) {
   char buffer[64];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
@@ -67,6 +85,16 @@ void KeyDescriber::number(const char* table, const char* key, double, double fal
 void KeyDescriber::required_number(const char* table, const char* key, double, double min, double max,
                                    const char* unit, const char* meaning) {
   rows_.push_back({table, key, unit, "required", range(key_number(min), key_number(max)), meaning});
+}
+
+void KeyDescriber::optional_number(const char* table, const char* key, double, double min, double max,
+                                   const char* unit, const char* absent, const char* meaning) {
+  rows_.push_back({table, key, unit, absent, range(key_number(min), key_number(max)), meaning});
+}
+
+void KeyDescriber::optional_integer(const char* table, const char* key, std::int64_t, std::int64_t min,
+                                    std::int64_t max, const char* meaning) {
+  rows_.push_back({table, key, "", "none", range(std::to_string(min), std::to_string(max)), meaning});
 }
 
 std::string KeyDescriber::range(const std::string& min, const std::string& max) {

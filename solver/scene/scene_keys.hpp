@@ -3,6 +3,7 @@
 // sinkhole_scene.cpp): table, key, field, default, range, unit and meaning. The visitors below read a scene
 // document into the fields (every problem collected, not only the first), write the resolved scene, and
 // describe the keys for the generated reference (docs/user/scenes.md, `suffosion keys`).
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -42,6 +43,19 @@ class KeyReader : DocumentReader {
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
   // A text that names a folder (TableReader::folder_name).
   void folder_name(const char* table, const char* key, std::string& field, const std::string& fallback, const char* meaning);
+  // A key with no default, one of several ways to give a quantity: absent, the field is NaN (a number) or
+  // -1 (an integer, whose range starts at 0 or above), and the writer leaves it out; `absent` says, for the
+  // reference, what holds then.
+  void optional_number(const char* table, const char* key, double& field, double min, double max, const char* unit,
+                       const char* absent, const char* meaning);
+  void optional_integer(const char* table, const char* key, std::int64_t& field, std::int64_t min, std::int64_t max,
+                        const char* meaning);
+  // "file:line: table.key" where a key is written, for a problem found across keys (add_problem).
+  std::string place(const char* table, const char* key) { return this->table(table).place(key); }
+  // A problem found across keys, reported with the others by finish().
+  void add_problem(SceneError problem) {
+    attempt([&] { throw problem; });
+  }
   // The unknown keys of every table, then every problem at once (DocumentReader::finish).
   using DocumentReader::finish;
 };
@@ -74,6 +88,14 @@ class KeyWriter {
   void fixed_text(const char* table, const char* key, const std::string& value, const char*) { put(table, key, value); }
   void folder_name(const char* table, const char* key, const std::string& field, const std::string&, const char*) {
     put(table, key, field);
+  }
+  void optional_number(const char* table, const char* key, double field, double, double, const char*, const char*,
+                       const char*) {
+    if (!std::isnan(field)) put(table, key, field);
+  }
+  void optional_integer(const char* table, const char* key, std::int64_t field, std::int64_t min, std::int64_t,
+                        const char*) {
+    if (field >= min) put(table, key, field);
   }
   const toml::table& result() const { return out_; }
 
@@ -110,6 +132,10 @@ class KeyDescriber {
             const std::vector<std::string>& allowed, const char* meaning);
   void fixed_text(const char* table, const char* key, const std::string& value, const char* meaning);
   void folder_name(const char* table, const char* key, const std::string&, const std::string& fallback, const char* meaning);
+  void optional_number(const char* table, const char* key, double, double min, double max, const char* unit,
+                       const char* absent, const char* meaning);
+  void optional_integer(const char* table, const char* key, std::int64_t, std::int64_t min, std::int64_t max,
+                        const char* meaning);
   const std::vector<KeyDescription>& rows() const { return rows_; }
   // The rows as a Markdown table: table.key, unit, default, range, meaning.
   std::string markdown() const;

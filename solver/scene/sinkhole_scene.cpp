@@ -13,10 +13,25 @@
 
 namespace suffosion::scene {
 
-double SinkholeScene::bond_strength() const {
+namespace {
+double grain_gravity() {
   const dem::DemConfig dem;  // the grains' gravity, which the scene does not set
-  return units::bond_strength_for(cohesion_number, solid_density, units.fluid_density_si,
-                                  std::hypot(dem.gravity[0], dem.gravity[1]), mean_radius);
+  return std::hypot(dem.gravity[0], dem.gravity[1]);
+}
+}  // namespace
+
+double SinkholeScene::bond_strength() const {
+  if (!std::isnan(given_bond_strength)) return given_bond_strength;
+  if (calibration_run >= 0)  // a guard: the study layer reads the calibration before anything asks for C
+    throw SceneError(source + ": sample.calibration_run",
+                     "the bond strength of calibration run " + std::to_string(calibration_run) + " was not read from the store",
+                     "run the scene with `suffosion run`, `ensemble` or `map`, which read it");
+  return units::bond_strength_for(cohesion_number, solid_density, units.fluid_density_si, grain_gravity(), mean_radius);
+}
+
+double SinkholeScene::cohesion() const {
+  if (!std::isnan(cohesion_number)) return cohesion_number;
+  return units::cohesion_number(given_bond_strength, solid_density, units.fluid_density_si, grain_gravity(), mean_radius);
 }
 
 std::string scene_kind(const std::string& toml_text, const std::string& source_name, const Settings& settings) {
@@ -45,8 +60,13 @@ void sinkhole_keys(Scene& s, Keys& k) {
            "radii uniform in r (1 ± spread); 0.2 gives the paper's r_max / r_min = 1.5");
   k.number("sample", "solid_density", s.solid_density, 2500.0, 1.0, 1e5, "kg/m³", "ρs, the grains' density");
   k.integer("sample", "seed", s.seed, 1, 0, INT64_MAX, "the packing: each seed deposits another one");
-  k.number("sample", "cohesion_number", s.cohesion_number, 95.0, 0.0, 1e9, "–",
-           "Coh = C / ((ρs − ρf) g π r²), which sets the bond strength C (N/m)");
+  k.optional_number("sample", "cohesion_number", s.cohesion_number, 0.0, 1e9, "–", "95 (without C)",
+                    "Coh = C / ((ρs − ρf) g π r²), which sets the bond strength C");
+  k.optional_number("sample", "bond_strength", s.given_bond_strength, 0.0, 1e9, "N/m", "none",
+                    "C, the bonds' strength per metre of thickness, instead of Coh");
+  k.optional_integer("sample", "calibration_run", s.calibration_run, 1, INT64_MAX,
+                     "C from this finished calibration of the run's store (its fitted C, for grains of its radius), "
+                     "instead of Coh");
   k.number("sample", "deposition_step", s.deposition_step, 1.5e-5, 1e-9, 1.0, "s",
            "the DEM step of the dry deposition, its own so that every lattice speed and resolution runs on one packing");
 
@@ -109,6 +129,29 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.source = source_name;
   KeyReader reader(doc.root());
   sinkhole_keys(s, reader);
+  // A --set of one way to give C replaces the file's other way (`--set sample.bond_strength=2` on a scene
+  // with a cohesion number); two ways in the file, or in the settings, are refused below.
+  bool set_coh = false, set_c = false, set_run = false;
+  for (const std::string& setting : settings) {
+    std::string key = setting.substr(0, setting.find('='));
+    key.erase(0, key.find_first_not_of(" \t"));
+    key.erase(key.find_last_not_of(" \t") + 1);
+    set_coh = set_coh || key == "sample.cohesion_number";
+    set_c = set_c || key == "sample.bond_strength";
+    set_run = set_run || key == "sample.calibration_run";
+  }
+  if (int(set_coh) + int(set_c) + int(set_run) == 1) {
+    if (!set_coh) s.cohesion_number = std::nan("");
+    if (!set_c) s.given_bond_strength = std::nan("");
+    if (!set_run) s.calibration_run = -1;
+  }
+  const bool coh = !std::isnan(s.cohesion_number), c = !std::isnan(s.given_bond_strength), run = s.calibration_run >= 0;
+  if (int(coh) + int(c) + int(run) > 1)
+    reader.add_problem(SceneError(reader.place("sample", c ? "bond_strength" : "calibration_run"),
+                                  "the bond strength is given twice (of sample.cohesion_number, sample.bond_strength "
+                                  "and sample.calibration_run, give one)",
+                                  "remove the others from the scene, or --set the key the scene already has"));
+  if (!coh && !c && !run) s.cohesion_number = 95.0;
   reader.finish();
   if (s.orifice >= s.length)
     throw SceneError(source_name + ": geometry.orifice", "the orifice is as wide as the sample or wider",
@@ -126,8 +169,16 @@ std::string SinkholeScene::resolved_toml() const {
   sinkhole_keys(*this, writer);
   std::ostringstream o;
   o << "# Resolved scene: every value used by the run, defaults filled in (suffosion)\n"
-    << "# bond strength C = " << bond_strength() << " N/m (from the cohesion number)\n"
-    << writer.result() << "\n";
+    << "# bond strength C = ";
+  if (calibration_run >= 0 && std::isnan(given_bond_strength))
+    o << "that of calibration run " << calibration_run << ", not yet read from the store\n";
+  else
+    o << bond_strength() << " N/m ("
+      << (!bond_strength_source.empty()     ? bond_strength_source
+          : !std::isnan(cohesion_number) ? std::string("from the cohesion number")
+                                         : std::string("given"))
+      << ")\n";
+  o << writer.result() << "\n";
   return o.str();
 }
 

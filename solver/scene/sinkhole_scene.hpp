@@ -3,6 +3,7 @@
 // on a bottom wall with an orifice of width `orifice` above a conduit, water above it held at
 // inlet_pressure, the conduit's bottom at outlet_pressure. SI units. Grains that reach the conduit's
 // bottom are removed and counted as eroded.
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -22,7 +23,13 @@ struct SinkholeScene {
   double length = 0.40, height = 0.135, mean_radius = 1.5e-3, radius_spread = 0.2;
   double solid_density = 2500.0;
   std::uint64_t seed = 1;
-  double cohesion_number = 95.0;  // Coh = C / ((rho_s - rho_f) g pi r^2); sets the bond strength C
+  // The bonds' strength C, given one of three ways (at most one; none: Coh = 95): the cohesion number
+  // Coh = C / ((rho_s - rho_f) g pi r^2), C itself (N/m), or a calibration of the store, whose fitted C the
+  // study layer puts into given_bond_strength before the run (data::resolve_bond_strength).
+  double cohesion_number = 95.0;      // NaN when C is given
+  double given_bond_strength = NAN;   // N/m; NaN when Coh is given
+  std::int64_t calibration_run = -1;  // -1: none
+  std::string bond_strength_source;   // where a given C came from (a calibration), for the resolved scene
   // s, DEM step of the dry deposition that makes the sample. Its own step, not the run's: the packing
   // depends on the step it was deposited with, and a resolution ladder or a raised lattice speed must
   // compare runs on one packing. 1.5e-5 s is the run's DEM step at the paper's c = 10 m/s, 10 nodes per
@@ -61,8 +68,9 @@ struct SinkholeScene {
   bool keep_final_state = true;
   bool write_vtk = true, write_png = true;
 
-  double bond_strength() const;  // C = Coh (rho_s - rho_f) g pi r^2
-  bool bonded() const { return bonds && cohesion_number > 0.0; }
+  double bond_strength() const;  // C, given or from Coh: C = Coh (rho_s - rho_f) g pi r^2 (N/m)
+  double cohesion() const;       // Coh, given or from C
+  bool bonded() const { return bonds && bond_strength() > 0.0; }
   double total_height() const { return conduit_height + wall_thickness + height + water_height; }
   std::string resolved_toml() const;
 };

@@ -114,7 +114,7 @@ SinkholeModel<T>::SinkholeModel(scene::SinkholeScene sc, std::ostream& log, Chec
     grains_initial_ = dem_->grains().size();
   }
   log << (resume ? "resumed sample: " : "sample: ") << packing_.grains << " grains (solid fraction " << packing_.solid_fraction << "), "
-      << bonds_initial_ << " bonds, C = " << s.bond_strength() << " N/m (Coh = " << s.cohesion_number << ")\n";
+      << bonds_initial_ << " bonds, C = " << s.bond_strength() << " N/m (Coh = " << s.cohesion() << ")\n";
   if (!s.fluid) {
     log << "dry scene: no fluid, " << s.dem_substeps << " DEM steps of " << dc.time_step << " s per step\n";
     return;

@@ -552,7 +552,7 @@ SinkholeRunResult run_model(const scene::SinkholeScene& scene, const SinkholeRun
      << "| status | " << result.status << (result.message.empty() ? "" : " (" + result.message + ")") << " |\n"
      << "| sample | " << sc.length << " m x " << sc.height << " m, " << result.grains_initial << " grains, "
      << result.bonds_initial << " bonds |\n"
-     << "| bond strength | C = " << result.bond_strength << " N/m (Coh = " << sc.cohesion_number << ") |\n"
+     << "| bond strength | C = " << result.bond_strength << " N/m (Coh = " << sc.cohesion() << ") |\n"
      << "| orifice, inlet pressure | " << sc.orifice << " m, " << (sc.fluid ? std::to_string(sc.inlet_pressure) + " Pa" : "dry")
      << " |\n";
   if (const lbm::Lattice<T>* lat = model.lattice())

@@ -164,7 +164,7 @@ TEST_CASE("assess: a broken site file is refused with its line and no report", "
   fs::remove_all(dir);
 }
 
-TEST_CASE("assess: a site takes its cohesion from a calibration of the store, and says how", "[hazard]") {
+TEST_CASE("assess: a site, and a sinkhole scene, take their cohesion from a calibration of the store, and say how", "[hazard]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_assess_calibrated";
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -207,6 +207,13 @@ TEST_CASE("assess: a site takes its cohesion from a calibration of the store, an
   const testing::Outcome not_calibration = assess(site_with(std::to_string(fluid)));
   CHECK(not_calibration.code == 2);
   CHECK(not_calibration.output.find("not a finished calibration") != std::string::npos);
+  // The same calibration carried into a sinkhole scene: validate reads its C from the store.
+  const testing::Outcome scene = testing::run_shell(
+      std::string(SUFFOSION_BINARY) + " validate " + SUFFOSION_SOURCE_DIR + "/data/scenes/paper_dropout.toml --set " +
+      "sample.calibration_run=" + std::to_string(calibration) + " --store " + store_path);
+  INFO(scene.output);
+  CHECK(scene.code == 0);
+  CHECK(scene.output.find("bond strength C = 10 N/m") != std::string::npos);
   fs::remove_all(dir);
 }
 

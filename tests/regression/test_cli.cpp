@@ -57,6 +57,13 @@ std::size_t same_files(const fs::path& rebuilt, const fs::path& original) {
   return compared;
 }
 
+std::string text_of(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::string scene_path() { return std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_fluid.toml"; }
 
 // The demo scene file with one piece of text replaced, written to a temporary file; returns its path.
@@ -500,6 +507,24 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and 
   const Outcome rebuilt = run("report 1 --store " + (dir / "suffosion.sqlite").string() + " --out " + (dir / "rebuilt").string());
   REQUIRE(rebuilt.code == 0);
   CHECK(same_files(dir / "rebuilt", dir / "cal") == 5);
+  // Its C carried into the paper's dropout scene, whose bonds bend and age otherwise: validate says both.
+  const Outcome scene = run("validate " + std::string(SUFFOSION_SOURCE_DIR) +
+                            "/data/scenes/paper_dropout.toml --set sample.calibration_run=1 --store " +
+                            (dir / "suffosion.sqlite").string());
+  INFO(scene.output);
+  CHECK(scene.code == 0);
+  CHECK_THAT(scene.output, Catch::Contains("bond strength C = "));
+  const fs::path resolved = dir / "paper_calibrated";
+  const Outcome begun = run("run " + std::string(SUFFOSION_SOURCE_DIR) +
+                            "/data/scenes/paper_dropout.toml --set sample.calibration_run=1 --set run.duration=1e-6 "
+                            "--set sample.height=0.02 --set sample.length=0.06 --set geometry.orifice=0.01 "
+                            "--set output.png=false --set output.vtk=false --out " + resolved.string() +
+                            " --store " + (dir / "suffosion.sqlite").string());
+  INFO(begun.output);
+  CHECK(begun.code == 0);
+  const std::string text = text_of(resolved / "scene.resolved.toml");
+  CHECK_THAT(text, Catch::Contains("calibration run 1: C = ") && Catch::Contains("fitted with a bending arm of 0.0015 m") &&
+                       Catch::Contains("bond_strength = ") && !Catch::Contains("cohesion_number ="));
   const fs::path bad = dir / "bad_lab.csv";
   std::ofstream(bad) << "test,sample_id,peak_stress_pa\ntraction,T1,twelve hundred\n";
   const Outcome refused = run("calibrate " + bad.string() + " --out " + (dir / "cal2").string());

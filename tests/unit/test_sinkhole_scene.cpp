@@ -83,10 +83,40 @@ TEST_CASE("the key list's defaults are the scene type's own, and the reference i
   CHECK(read.resolved_toml() == defaults.resolved_toml());
   // The reference is generated from the list (suffosion keys sinkhole) and pasted into the user's page.
   const std::string reference = sinkhole_key_reference();
-  CHECK_THAT(reference, Catch::Contains("| `sample.cohesion_number` | – | 95 | [0, 1e+09] |"));
+  CHECK_THAT(reference, Catch::Contains("| `sample.cohesion_number` | – | 95 (without C) | [0, 1e+09] |"));
   CHECK_THAT(reference, Catch::Contains("| `run.duration` | s | required |"));
   std::ifstream in(std::string(SUFFOSION_SOURCE_DIR) + "/docs/user/scenes.md");
   std::stringstream page;
   page << in.rdbuf();
   CHECK_THAT(page.str(), Catch::Contains(reference));
+}
+
+TEST_CASE("a sinkhole scene takes its bond strength as Coh, as C, or from a calibration, one way at a time",
+          "[unit][scene]") {
+  const std::string paper = file("paper_dropout.toml");  // gives cohesion_number = 95
+  const SinkholeScene coh = read_sinkhole_scene(paper, "paper_dropout.toml");
+  // C given: Coh follows from it with the scene's densities and gravity, and the resolved scene keeps C.
+  const SinkholeScene c = read_sinkhole_scene(paper, "paper_dropout.toml", {"sample.bond_strength = 0.5"});
+  CHECK(c.bond_strength() == 0.5);
+  CHECK(c.cohesion() == Approx(95.0 * 0.5 / coh.bond_strength()).epsilon(1e-12));
+  CHECK(c.bonded());
+  const std::string resolved = c.resolved_toml();
+  CHECK_THAT(resolved, Catch::Contains("bond_strength = 0.5") && !Catch::Contains("cohesion_number"));
+  CHECK(read_sinkhole_scene(resolved, "resolved").resolved_toml() == resolved);
+  // A scene giving Coh resolves as before: no bond_strength key is written.
+  CHECK_THAT(coh.resolved_toml(), Catch::Contains("cohesion_number = 95") && !Catch::Contains("bond_strength ="));
+  // Two ways in the file, or two settings, are refused with the key.
+  std::string twice = paper;
+  twice.replace(twice.find("cohesion_number"), 0, "bond_strength = 0.5\n");
+  CHECK_THROWS_WITH(read_sinkhole_scene(twice, "twice.toml"),
+                    Catch::Contains("sample.bond_strength") && Catch::Contains("given twice"));
+  CHECK_THROWS_WITH(read_sinkhole_scene(paper, "p.toml", {"sample.bond_strength=0.5", "sample.calibration_run=3"}),
+                    Catch::Contains("given twice"));
+  // A calibration named but not yet read from the store: no C, and the guard says what to do.
+  const SinkholeScene cal = read_sinkhole_scene(paper, "p.toml", {"sample.calibration_run=3"});
+  CHECK(cal.calibration_run == 3);
+  CHECK_THROWS_WITH(cal.bond_strength(), Catch::Contains("calibration run 3") && Catch::Contains("suffosion run"));
+  CHECK_THAT(cal.resolved_toml(), Catch::Contains("calibration_run = 3") && Catch::Contains("not yet read"));
+  // Coh = 0 without bonds, as before; C = 0 the same.
+  CHECK_FALSE(read_sinkhole_scene(paper, "p.toml", {"sample.bond_strength=0"}).bonded());
 }

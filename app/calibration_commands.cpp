@@ -17,6 +17,7 @@
 #include "data/store/results_store.hpp"
 #include "data/study/stored_reports.hpp"
 #include "reports/calibration_report.hpp"
+#include "reports/case_table.hpp"
 #include "reports/lab_test_report.hpp"
 #include "reports/plot.hpp"
 #include "solver/core/error.hpp"
@@ -313,15 +314,17 @@ int calibrate(const CalibrateOptions& o) {
   return 0;
 }
 
-int verify_calibration(bool long_form) {
+int verify_calibration(bool long_form, reports::TableStyle style) {
   // Error against run time of the calibration: virtual labs made by the simulator at C = 10 N/m on three
   // samples (seeds 101-103) are fitted back on other samples (seeds 1..n): traction tests, and shear tests
   // at 1, 2 and 4 kPa, for sample sizes, seed counts and loading rates; and C with the friction from shear
   // at 1-16 kPa made at mu = 0.2 (the bonded friction angle of these disks follows mu only below about
   // 0.35: docs/model/calibration.md).
-  std::printf("Calibration against virtual labs at C = 10 N/m (lab samples: seeds 101-103)\n");
-  std::printf("%9s %10s %7s %6s %9s %11s %5s %9s %8s %8s %6s %8s %8s %6s %8s\n", "test", "sample", "grains", "seeds",
-              "rate", "sigma_n kPa", "fit", "C N/m", "error %", "seed sd", "lab mu", "mu", "error %", "evals", "wall s");
+  using reports::cell;
+  reports::CaseTable table(stdout, style, "Calibration against virtual labs at C = 10 N/m (lab samples: seeds 101-103)",
+                       {{"test", 9}, {"sample", 10}, {"grains", 7}, {"seeds", 6}, {"rate", 9}, {"sigma_n kPa", 11},
+                        {"fit", 5}, {"C N/m", 9}, {"error %", 8}, {"seed sd", 8}, {"lab mu", 6}, {"mu", 8},
+                        {"error %", 8}, {"evals", 6}, {"wall s", 8}});
   struct Case {
     const char* test;
     double length;
@@ -369,12 +372,11 @@ int verify_calibration(bool long_form) {
     std::snprintf(size, sizeof size, "%.0fx%.0f cm", 100 * c.length, 50 * c.length);
     std::snprintf(rate, sizeof rate, shear ? "I=%.2g" : "%.0f pass", c.rate);
     if (shear) std::snprintf(stresses, sizeof stresses, "%.0f-%.0f", c.stresses.front() / 1e3, c.stresses.back() / 1e3);
-    std::printf("%9s %10s %7zu %6d %9s %11s %5s %9.5g %8.2f %8.3g %6.2f %8.4g %8.2f %6zu %8.1f\n", c.test, size, grains,
-                c.seeds, rate, stresses, c.fit_friction ? "C,mu" : "C", fit.c, 100 * (fit.c - 10.0) / 10.0, fit.c_seed_sd,
-                c.lab_friction, fit.friction,
-                c.fit_friction ? 100 * (fit.friction - c.lab_friction) / c.lab_friction : 0.0, fit.evaluations.size(),
-                fit.wall_s);
-    std::fflush(stdout);
+    table.row({c.test, size, cell("%zu", grains), cell("%d", c.seeds), rate, stresses, c.fit_friction ? "C,mu" : "C",
+           cell("%.5g", fit.c), cell("%.2f", 100 * (fit.c - 10.0) / 10.0), cell("%.3g", fit.c_seed_sd),
+           cell("%.2f", c.lab_friction), cell("%.4g", fit.friction),
+           cell("%.2f", c.fit_friction ? 100 * (fit.friction - c.lab_friction) / c.lab_friction : 0.0),
+           cell("%zu", fit.evaluations.size()), cell("%.1f", fit.wall_s)});
   }
   return 0;
 }

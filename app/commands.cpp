@@ -20,6 +20,7 @@
 #include "data/study/calibration_fit.hpp"
 #include "data/study/sinkhole_study.hpp"
 #include "data/study/stored_reports.hpp"
+#include "reports/case_table.hpp"
 #include "reports/ensemble_report.hpp"
 #include "reports/sample_report.hpp"
 #include "reports/sinkhole_report.hpp"
@@ -452,81 +453,98 @@ int print_units(const std::string& scene_path, bool raise_speed) {
   return 0;
 }
 
-int verify_lbm(bool long_form) {
+int verify_lbm(bool long_form, reports::TableStyle style) {
+  using reports::cell;
   using verify::Precision;
-  std::printf("Taylor-Green vortex (periodic, diffusive scaling, tau = 0.8, Lambda = 3/16), to half amplitude\n");
-  std::printf("%8s %8s %12s %10s %10s %10s\n", "n", "storage", "L2 error", "steps", "wall s", "MFLUPS");
   for (Precision p : {Precision::dual, Precision::single}) {
+    const char* storage = p == Precision::dual ? "double" : "float";
+    reports::CaseTable t(stdout, style,
+                         std::string("Taylor-Green vortex (periodic, diffusive scaling, tau = 0.8, Lambda = 3/16), to half "
+                                     "amplitude, ") + storage,
+                         {{"n", 8}, {"storage", 8}, {"L2 error", 12}, {"steps", 10}, {"wall s", 10}, {"MFLUPS", 10}});
     std::vector<double> ns, errs;
     std::vector<int> sizes = {16, 32, 64, 128};
     if (long_form) sizes.push_back(256);
     for (int n : sizes) {
       const auto r = verify::taylor_green(n, p);
-      std::printf("%8d %8s %12.4e %10lld %10.3f %10.1f\n", n, p == Precision::dual ? "double" : "float", r.l2_error,
-                  r.cost.steps, r.cost.wall_s, r.cost.mflups);
+      t.row({cell("%d", n), storage, cell("%.4e", r.l2_error), cell("%lld", r.cost.steps), cell("%.3f", r.cost.wall_s),
+             cell("%.1f", r.cost.mflups)});
       ns.push_back(n);
       errs.push_back(r.l2_error);
     }
-    std::printf("   observed order: %.3f\n", verify::observed_order(ns, errs));
+    t.note(cell("   observed order: %.3f", verify::observed_order(ns, errs)));
   }
-  std::printf("\nPlane Poiseuille flow between half-way bounce-back walls (Lambda = 3/16)\n");
-  std::printf("%10s %6s %8s %12s %12s %10s\n", "driving", "h", "storage", "max error", "L2 error", "wall s");
-  for (int h : {8, 16, 32}) {
-    for (Precision p : {Precision::dual, Precision::single}) {
-      const auto f = verify::poiseuille_force(h, p);
-      std::printf("%10s %6d %8s %12.3e %12.3e %10.3f\n", "force", h, p == Precision::dual ? "double" : "float",
-                  f.max_error, f.l2_error, f.cost.wall_s);
+  {
+    reports::CaseTable t(stdout, style, "Plane Poiseuille flow between half-way bounce-back walls (Lambda = 3/16)",
+                         {{"driving", 10}, {"h", 6}, {"storage", 8}, {"max error", 12}, {"L2 error", 12}, {"wall s", 10}});
+    for (int h : {8, 16, 32}) {
+      for (Precision p : {Precision::dual, Precision::single}) {
+        const auto f = verify::poiseuille_force(h, p);
+        t.row({"force", cell("%d", h), p == Precision::dual ? "double" : "float", cell("%.3e", f.max_error),
+               cell("%.3e", f.l2_error), cell("%.3f", f.cost.wall_s)});
+      }
+      const auto pr = verify::poiseuille_pressure(h, Precision::dual);
+      t.row({"pressure", cell("%d", h), "double", cell("%.3e", pr.max_error), cell("%.3e", pr.l2_error),
+             cell("%.3f", pr.cost.wall_s)});
     }
-    const auto pr = verify::poiseuille_pressure(h, Precision::dual);
-    std::printf("%10s %6d %8s %12.3e %12.3e %10.3f\n", "pressure", h, "double", pr.max_error, pr.l2_error,
-                pr.cost.wall_s);
   }
-  std::printf("\nSquare array of cylinders, permeability against Sangani & Acrivos (1982): exact drag table\n"
-              "and low-concentration formula (the formula is itself 1.5 %% high at c = 0.2, 14 %% at c = 0.3)\n");
-  std::printf("%6s %8s %10s %10s %9s %10s %9s %10s %10s\n", "c", "d nodes", "K/a^2", "exact", "err %", "formula",
-              "err %", "wall s", "MFLUPS");
+  reports::CaseTable t(stdout, style,
+                       "Square array of cylinders, permeability against Sangani & Acrivos (1982): exact drag table and "
+                       "low-concentration formula (the formula is itself 1.5 % high at c = 0.2, 14 % at c = 0.3)",
+                       {{"c", 6}, {"d nodes", 8}, {"K/a^2", 10}, {"exact", 10}, {"err %", 9}, {"formula", 10},
+                        {"err %", 9}, {"wall s", 10}, {"MFLUPS", 10}});
   std::vector<double> diameters = {10, 20, 40};
   if (long_form) diameters.push_back(80);
   for (double c : {0.1, 0.2, 0.3})
     for (double d : diameters) {
       const auto r = verify::cylinder_array(d, c, Precision::dual);
-      std::printf("%6.3f %8.2f %10.5f %10.5f %9.3f %10.5f %9.3f %10.3f %10.1f\n", r.solid_fraction, r.diameter_nodes,
-                  r.k_over_a2, r.exact, 100 * r.error_exact, r.formula, 100 * r.error_formula, r.cost.wall_s,
-                  r.cost.mflups);
+      t.row({cell("%.3f", r.solid_fraction), cell("%.2f", r.diameter_nodes), cell("%.5f", r.k_over_a2),
+             cell("%.5f", r.exact), cell("%.3f", 100 * r.error_exact), cell("%.5f", r.formula),
+             cell("%.3f", 100 * r.error_formula), cell("%.3f", r.cost.wall_s), cell("%.1f", r.cost.mflups)});
     }
   return 0;
 }
 
-int verify_dem(bool long_form) {
+int verify_dem(bool long_form, reports::TableStyle style) {
+  using reports::cell;
   std::vector<double> fractions = {0.2, 0.1, 0.05, 0.02, 0.01};
   if (long_form) fractions.push_back(0.005);
-  std::printf("Two-disk impact (k_n = 4e6 N/m, e = 0.5): errors against e and t_c, dt as a fraction of t_c\n");
-  std::printf("%10s %16s %16s %10s\n", "dt / t_c", "restitution err", "duration err", "wall s");
-  for (double f : fractions) {
-    const auto r = verify::impact(0.5, f);
-    std::printf("%10.3f %16.3e %16.3e %10.4f\n", f, r.restitution_error, r.duration_error, r.cost.wall_s);
-  }
-  std::printf("\nUndamped disk between two walls, 100 impacts: relative kinetic-energy change\n");
-  for (double f : {0.1, 0.05, 0.02}) std::printf("  dt / t_c = %5.3f: %10.3e\n", f, verify::bouncing_energy_error(100, f));
-  std::printf("\nBonded 8 x 8 hexagonal patch, free vibration to 1 ms, against a 16x finer step\n");
-  std::printf("%14s %16s %12s %10s\n", "dt / dt_crit", "position err", "steps", "wall s");
-  std::vector<double> dts, errors;
-  for (double f : {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125}) {
-    try {
-      const auto r = verify::lattice_vibration(f);
-      std::printf("%14.3f %16.3e %12lld %10.4f\n", f, r.position_error, r.cost.steps, r.cost.wall_s);
-      if (f <= 0.1) dts.push_back(f), errors.push_back(r.position_error);
-    } catch (const InstabilityError& e) {
-      std::printf("%14.3f %16s   (%s)\n", f, "unstable", e.problem().c_str());
+  {
+    reports::CaseTable t(stdout, style,
+                         "Two-disk impact (k_n = 4e6 N/m, e = 0.5): errors against e and t_c, dt as a fraction of t_c",
+                         {{"dt / t_c", 10}, {"restitution err", 16}, {"duration err", 16}, {"wall s", 10}});
+    for (double f : fractions) {
+      const auto r = verify::impact(0.5, f);
+      t.row({cell("%.3f", f), cell("%.3e", r.restitution_error), cell("%.3e", r.duration_error), cell("%.4f", r.cost.wall_s)});
     }
   }
-  std::printf("   observed order (dt / dt_crit <= 0.1): %.3f\n", -verify::observed_order(dts, errors));
-  std::printf("\nIdeal bonded hexagonal lattice, C = 10 N/m, r = 1.5 mm: peak tensile stress\n");
-  std::printf("%14s %14s %14s %10s %10s\n", "direction", "sigma_t Pa", "formula Pa", "error %", "wall s");
+  {
+    reports::CaseTable t(stdout, style, "Undamped disk between two walls, 100 impacts: relative kinetic-energy change",
+                         {{"dt / t_c", 10}, {"energy change", 14}});
+    for (double f : {0.1, 0.05, 0.02}) t.row({cell("%.3f", f), cell("%.3e", verify::bouncing_energy_error(100, f))});
+  }
+  {
+    reports::CaseTable t(stdout, style, "Bonded 8 x 8 hexagonal patch, free vibration to 1 ms, against a 16x finer step",
+                         {{"dt / dt_crit", 14}, {"position err", 16}, {"steps", 12}, {"wall s", 10}});
+    std::vector<double> dts, errors;
+    for (double f : {0.4, 0.2, 0.1, 0.05, 0.025, 0.0125}) {
+      try {
+        const auto r = verify::lattice_vibration(f);
+        t.row({cell("%.3f", f), cell("%.3e", r.position_error), cell("%lld", r.cost.steps), cell("%.4f", r.cost.wall_s)});
+        if (f <= 0.1) dts.push_back(f), errors.push_back(r.position_error);
+      } catch (const InstabilityError& e) {
+        t.row({cell("%.3f", f), "unstable", "-", "-"});
+        t.note(cell("   unstable at dt / dt_crit = %.3f: %s", f, e.problem().c_str()));
+      }
+    }
+    t.note(cell("   observed order (dt / dt_crit <= 0.1): %.3f", -verify::observed_order(dts, errors)));
+  }
+  reports::CaseTable t(stdout, style, "Ideal bonded hexagonal lattice, C = 10 N/m, r = 1.5 mm: peak tensile stress",
+                       {{"direction", 14}, {"sigma_t Pa", 14}, {"formula Pa", 14}, {"error %", 10}, {"wall s", 10}});
   for (bool along : {true, false}) {
     const auto r = verify::hexagonal_strength(along);
-    std::printf("%14s %14.2f %14.2f %10.3f %10.3f\n", along ? "along a row" : "across rows", r.peak_stress, r.reference,
-                100 * r.relative_error, r.cost.wall_s);
+    t.row({along ? "along a row" : "across rows", cell("%.2f", r.peak_stress), cell("%.2f", r.reference),
+           cell("%.3f", 100 * r.relative_error), cell("%.3f", r.cost.wall_s)});
   }
   return 0;
 }
@@ -550,19 +568,21 @@ int make_sample(const SampleOptions& o) {
   return 0;
 }
 
-int verify_sinkhole(const std::string& scene_path, bool long_form) {
+int verify_sinkhole(const std::string& scene_path, bool long_form, reports::TableStyle style) {
+  using reports::cell;
   // The resolution ladder: one scene at 5, 7 and 10 nodes per grain diameter in double, and at
   // 10 in float; regime, t0 and lambda from the program's own analysis, with the wall time of each run.
   const std::string path =
       !scene_path.empty() ? scene_path : long_form ? "data/scenes/paper_dropout.toml" : "data/scenes/small_sinkhole.toml";
   const std::string text = read_scene_text(path, "run from the project's folder, or give a sinkhole scene (--scene)");
   const scene::SinkholeScene base = scene::read_sinkhole_scene(text, path);
-  std::printf("Resolution ladder of %s (H = %.3g m, %.4g s simulated per run)\n", base.name.c_str(), base.height,
-              base.duration);
-  std::printf("%10s %9s %15s %10s %10s %10s %8s %10s %10s\n", "nodes/d", "storage", "regime", "confidence", "t0 s",
-              "lambda m", "lambda/H", "steps", "wall s");
-  std::fflush(stdout);  // a rung of the long form takes minutes: each line shows when it is done
   const std::filesystem::path root = std::filesystem::temp_directory_path() / "suffosion_verify_sinkhole";
+  // a rung of the long form takes minutes: each row shows when it is done
+  reports::CaseTable t(stdout, style,
+                       cell("Resolution ladder of %s (H = %.3g m, %.4g s simulated per run)", base.name.c_str(),
+                            base.height, base.duration),
+                       {{"nodes/d", 10}, {"storage", 9}, {"regime", 15}, {"confidence", 10}, {"t0 s", 10},
+                        {"lambda m", 10}, {"lambda/H", 8}, {"steps", 10}, {"wall s", 10}});
   struct Rung {
     double nodes;
     const char* precision;
@@ -583,39 +603,37 @@ int verify_sinkhole(const std::string& scene_path, bool long_form) {
     std::ostringstream log;
     const sim::SinkholeRunResult r = sim::run_sinkhole_scene(s, opt, log);
     if (r.status != "finished") {
-      std::printf("%10.0f %9s %15s   (%s)\n", rung.nodes, rung.precision, r.status.c_str(), r.message.substr(0, 80).c_str());
-      std::fflush(stdout);
+      t.row({cell("%.0f", rung.nodes), rung.precision, r.status, "(" + r.message.substr(0, 80) + ")"});
       continue;
     }
     const data::SinkholeAnalysis a = data::analyse_sinkhole_run(dir);
     reports::write_sinkhole_report(a, log);
     // lambda, or ">=" its bound when the zone reaches a side wall of the sample (not a measure)
-    char lambda[32], lambda_h[32];
     const bool bounded = a.lambda_at_wall();
     const double width = bounded ? a.lambda().width : a.lambda_width();
-    std::snprintf(lambda, sizeof lambda, "%s%.4g", bounded ? ">=" : "", width);
-    std::snprintf(lambda_h, sizeof lambda_h, "%s%.3f", bounded ? ">=" : "", width / base.height);
-    std::printf("%10.0f %9s %15s %10.2f %10.4g %10s %8s %10lld %10.1f\n", rung.nodes, rung.precision,
-                analysis::regime_name(a.regime.regime), a.regime.confidence,
-                a.regime.onset.found ? a.regime.onset.t0 : NAN, lambda, lambda_h, (long long)r.steps, r.wall_s);
-    std::fflush(stdout);
+    t.row({cell("%.0f", rung.nodes), rung.precision, analysis::regime_name(a.regime.regime),
+           cell("%.2f", a.regime.confidence), cell("%.4g", a.regime.onset.found ? a.regime.onset.t0 : NAN),
+           cell("%s%.4g", bounded ? ">=" : "", width), cell("%s%.3f", bounded ? ">=" : "", width / base.height),
+           cell("%lld", (long long)r.steps), cell("%.1f", r.wall_s)});
   }
-  std::printf("runs in %s\n", root.string().c_str());
+  t.note("runs in " + root.string());
   return 0;
 }
 
-int verify_coupling(bool long_form) {
-  std::printf("Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s\n");
-  std::printf("%14s %12s %14s %10s %8s %10s %10s %10s\n", "bounce-back", "nodes/diam", "velocity m/s", "Re", "C_D",
-              "DEM sub", "steps", "wall s");
+int verify_coupling(bool long_form, reports::TableStyle style) {
+  using reports::cell;
+  reports::CaseTable t(stdout, style,
+                       "Grain (r = 1.5 mm, rho_s = 2500) settling in a 3 x 6 cm box, nu = 4e-5 m^2/s, c = 10 m/s",
+                       {{"bounce-back", 14}, {"nodes/diam", 12}, {"velocity m/s", 14}, {"Re", 10}, {"C_D", 8},
+                        {"DEM sub", 10}, {"steps", 10}, {"wall s", 10}});
   std::vector<double> sizes = {8, 10, 16, 20};
   if (long_form) sizes.push_back(32);
   for (bool interpolated : {false, true})
     for (double n : sizes) {
       const auto r = verify::settling_grain(n, interpolated);
-      std::printf("%14s %12.0f %14.5f %10.2f %8.3f %10d %10lld %10.2f\n", interpolated ? "interpolated" : "half-way", n,
-                  r.velocity, r.reynolds, r.drag_coefficient, r.dem_substeps, r.cost.steps, r.cost.wall_s);
-      std::fflush(stdout);
+      t.row({interpolated ? "interpolated" : "half-way", cell("%.0f", n), cell("%.5f", r.velocity),
+             cell("%.2f", r.reynolds), cell("%.3f", r.drag_coefficient), cell("%d", r.dem_substeps),
+             cell("%lld", r.cost.steps), cell("%.2f", r.cost.wall_s)});
     }
   return 0;
 }

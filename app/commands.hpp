@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "data/store/results_store.hpp"
+#include "reports/case_table.hpp"
 #include "solver/scene/settings.hpp"
 
 namespace suffosion::app {
@@ -32,15 +33,15 @@ int analyse_run(const std::string& run, const std::string& store_path);
 // for `runs`).
 int validate_scene(const std::string& scene_path, const scene::Settings& settings = {}, const std::string& store_path = "");
 int print_units(const std::string& scene_path, bool raise_speed);
-int verify_lbm(bool long_form);
-int verify_dem(bool long_form);
-int verify_coupling(bool long_form);
+int verify_lbm(bool long_form, reports::TableStyle style);
+int verify_dem(bool long_form, reports::TableStyle style);
+int verify_coupling(bool long_form, reports::TableStyle style);
 // The calibration's error against run time: sample size, seeds and loading rate against the error of the
 // fitted C (and mu) on virtual labs of traction and shear tests, and the wall time.
-int verify_calibration(bool long_form);
+int verify_calibration(bool long_form, reports::TableStyle style);
 // The resolution ladder (5, 7, 10 nodes per diameter, double; 10 in float) of a sinkhole scene: regime,
 // t0, lambda and wall time. Default scene: data/scenes/small_sinkhole.toml, or paper_dropout.toml (--long).
-int verify_sinkhole(const std::string& scene_path, bool long_form);
+int verify_sinkhole(const std::string& scene_path, bool long_form, reports::TableStyle style);
 
 // An ensemble (data/analysis/ensemble.hpp): a sinkhole scene run on the packings of `seeds` seeds from
 // `first_seed`, into <out_dir>/seed_N, each run stored and analysed; ensemble.md and ensemble.csv in out_dir
@@ -115,7 +116,7 @@ struct AtlasReportOptions {
 int atlas_report(const AtlasReportOptions& options);
 // The hazard module's error against run time (the samples doubled), its held-out score and the field check
 // of a site with a survey (default data/sites/checy_2016.toml).
-int verify_hazard(const std::string& site_path);
+int verify_hazard(const std::string& site_path, reports::TableStyle style);
 
 // The results store of a writing subcommand: $SUFFOSION_STORE when set, else <parent of out_dir>/suffosion.sqlite.
 std::string default_store(const std::string& out_dir);

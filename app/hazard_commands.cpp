@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "hazard/atlas_summary.hpp"
 #include "hazard/district.hpp"
 #include "reports/atlas_report.hpp"
+#include "reports/case_table.hpp"
 #include "reports/risk_report.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/toml_reader.hpp"
@@ -251,7 +253,8 @@ int atlas_report(const AtlasReportOptions& o) {
   return 0;
 }
 
-int verify_hazard(const std::string& site_path) {
+int verify_hazard(const std::string& site_path, reports::TableStyle style) {
+  using reports::cell;
   hazard::Site site = hazard::read_site_file(site_path);
   if (site.calibration_run >= 0)
     throw SceneError(site_path + ": cover.calibration_run", "verify hazard reads no store",
@@ -259,55 +262,79 @@ int verify_hazard(const std::string& site_path) {
   const hazard::Atlas atlas = atlas_of(site);
   std::printf("%s on %s (%zu runs, hash %s)\n\n", site.name.c_str(), atlas.source.c_str(), atlas.runs.size(),
               atlas.hash.c_str());
-  // Error against run time: the first flood's P(collapse) and median diameter as the samples double.
-  std::printf("samples   P(collapse)   Monte Carlo error   D50 given collapse (m)   wall (s)   [%s, similarity route]\n",
-              site.floods.front().name.c_str());
+  const std::string flood = site.floods.front().name;
   hazard::Assessment a;
-  const std::int64_t samples = site.samples;
-  for (std::int64_t n = 512; n <= 16384; n *= 2) {
-    site.samples = n;
-    a = hazard::assess(site, atlas);
-    const hazard::RouteResult& r = a.scenarios.front().routes.front();
-    std::printf("%7lld   %11.4f   %17.2e   %22.4g   %8.3f\n", static_cast<long long>(n), r.collapse, r.collapse_error,
-                r.collapse_diameter.p50, a.seconds);
-  }
-  site.samples = samples;
-  // Error against the atlas's cost: the same site on random shares of the atlas's runs (seed 1), with the wall
-  // time those runs took.
-  std::printf("\natlas runs used   their wall time (h)   P(collapse) [5-95 %% band]   D50 given collapse (m)   [%s, "
-              "similarity route, %lld samples]\n",
-              site.floods.front().name.c_str(), static_cast<long long>(site.samples));
-  std::vector<std::size_t> order(atlas.runs.size());
-  std::iota(order.begin(), order.end(), std::size_t(0));
-  std::mt19937_64 shuffle(1);
-  std::shuffle(order.begin(), order.end(), shuffle);
-  for (double share : {0.25, 0.5, 0.75, 1.0}) {
-    hazard::Atlas part = atlas;
-    part.runs.clear();
-    double hours = 0.0;
-    for (std::size_t k = 0; k < std::size_t(std::lround(share * double(order.size()))); ++k) {
-      part.runs.push_back(atlas.runs[order[k]]);
-      hours += atlas.runs[order[k]].wall_s / 3600.0;
+  {
+    // Error against run time: the first flood's P(collapse) and median diameter as the samples double.
+    reports::CaseTable t(stdout, style, "Monte Carlo error against samples [" + flood + ", similarity route]",
+                         {{"samples", 7}, {"P(collapse)", 11}, {"Monte Carlo error", 17}, {"D50 given collapse (m)", 22},
+                          {"wall (s)", 8}},
+                         "   ");
+    const std::int64_t samples = site.samples;
+    for (std::int64_t n = 512; n <= 16384; n *= 2) {
+      site.samples = n;
+      a = hazard::assess(site, atlas);
+      const hazard::RouteResult& r = a.scenarios.front().routes.front();
+      t.row({cell("%lld", static_cast<long long>(n)), cell("%.4f", r.collapse), cell("%.2e", r.collapse_error),
+             cell("%.4g", r.collapse_diameter.p50), cell("%.3f", a.seconds)});
     }
-    try {
-      const hazard::RouteResult r = hazard::assess(site, part).scenarios.front().routes.front();
-      std::printf("%15zu   %19.2f   %6.3f [%.3f-%.3f]        %22.4g\n", part.runs.size(), hours, r.collapse,
-                  r.collapse_low, r.collapse_high, r.collapse_diameter.p50);
-    } catch (const SceneError& e) {
-      std::printf("%15zu   %19.2f   %s\n", part.runs.size(), hours, e.problem().c_str());
+    site.samples = samples;
+  }
+  {
+    // Error against the atlas's cost: the same site on random shares of the atlas's runs (seed 1), with the
+    // wall time those runs took.
+    reports::CaseTable t(stdout, style,
+                         cell("Error against the atlas's cost [%s, similarity route, %lld samples]", flood.c_str(),
+                              static_cast<long long>(site.samples)),
+                         {{"atlas runs used", 15}, {"their wall time (h)", 19}, {"P(collapse) [5-95 % band]", 26, true},
+                          {"D50 given collapse (m)", 22}},
+                         "   ");
+    std::vector<std::size_t> order(atlas.runs.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::mt19937_64 shuffle(1);
+    std::shuffle(order.begin(), order.end(), shuffle);
+    for (double share : {0.25, 0.5, 0.75, 1.0}) {
+      hazard::Atlas part = atlas;
+      part.runs.clear();
+      double hours = 0.0;
+      for (std::size_t k = 0; k < std::size_t(std::lround(share * double(order.size()))); ++k) {
+        part.runs.push_back(atlas.runs[order[k]]);
+        hours += atlas.runs[order[k]].wall_s / 3600.0;
+      }
+      try {
+        const hazard::RouteResult r = hazard::assess(site, part).scenarios.front().routes.front();
+        t.row({cell("%zu", part.runs.size()), cell("%.2f", hours),
+               cell("%.3f [%.3f-%.3f]", r.collapse, r.collapse_low, r.collapse_high), cell("%.4g", r.collapse_diameter.p50)});
+      } catch (const SceneError& e) {
+        t.row({cell("%zu", part.runs.size()), cell("%.2f", hours), e.problem(), ""});
+      }
     }
   }
-  std::printf("\nheld-out cover thickness (trained without it), Brier score of the model against the class frequencies:\n");
-  for (const hazard::ModelFit& f : a.fits)
-    std::printf("  %-22s H = %.3f m, %zu runs: %.4g against %.4g\n", hazard::route_name(f.route), f.held_out_thickness,
-                f.held_out_runs, f.held_out_brier, f.baseline_brier);
-  std::printf("\nridge weight of the regime model, leave-one-point-out Brier score (lower is better):\n  %-22s", "ridge");
-  for (double ridge : hazard::ridge_candidates) std::printf(" %8.3g", ridge);
-  std::printf("   chosen\n");
-  for (const hazard::ModelFit& f : a.fits) {
-    std::printf("  %-22s", hazard::route_name(f.route));
-    for (double score : f.cross_validated_brier) std::printf(" %8.4f", score);
-    std::printf("   %g (%zu points)\n", f.ridge, f.points);
+  {
+    reports::CaseTable t(stdout, style,
+                         "held-out cover thickness (trained without it), Brier score of the model against the class "
+                         "frequencies:",
+                         {{"route", 22, true}, {"held-out H (m)", 14}, {"runs", 5}, {"Brier", 8}, {"baseline", 8}}, " ",
+                         "  ");
+    for (const hazard::ModelFit& f : a.fits)
+      t.row({hazard::route_name(f.route), cell("%.3f", f.held_out_thickness), cell("%zu", f.held_out_runs),
+             cell("%.4g", f.held_out_brier), cell("%.4g", f.baseline_brier)});
+  }
+  {
+    std::vector<reports::TableColumn> columns = {{"ridge", 22, true}};
+    for (double ridge : hazard::ridge_candidates) columns.push_back({cell("%g", ridge), 8});
+    columns.push_back({"chosen", 8});
+    columns.push_back({"points", 6});
+    reports::CaseTable t(stdout, style,
+                         "ridge weight of the regime model, leave-one-point-out Brier score (lower is better):",
+                         columns, " ", "  ");
+    for (const hazard::ModelFit& f : a.fits) {
+      std::vector<std::string> cells = {hazard::route_name(f.route)};
+      for (double score : f.cross_validated_brier) cells.push_back(cell("%.4f", score));
+      cells.push_back(cell("%g", f.ridge));
+      cells.push_back(cell("%zu", f.points));
+      t.row(cells);
+    }
   }
   // The paper's three cases as sites in model units (data/sites/paper_*.toml beside the site file): the
   // regime the model finds most likely against the paper's.
@@ -315,27 +342,32 @@ int verify_hazard(const std::string& site_path) {
   const std::pair<const char*, analysis::Regime> paper[] = {{"paper_cavity", analysis::Regime::stable_cavity},
                                                             {"paper_dropout", analysis::Regime::dropout},
                                                             {"paper_subsidence", analysis::Regime::subsidence}};
-  bool header = false;
+  std::unique_ptr<reports::CaseTable> cases;
   for (const auto& [name, regime] : paper) {
     const std::filesystem::path file = sites / (std::string(name) + ".toml");
     if (!std::filesystem::exists(file)) continue;
-    if (!header) std::printf("\nthe paper's three cases as sites (model units), P(stable / dropout / subsidence):\n");
-    header = true;
+    if (!cases)
+      cases = std::make_unique<reports::CaseTable>(
+          stdout, style, "the paper's three cases as sites (model units), P(stable / dropout / subsidence):",
+          std::vector<reports::TableColumn>{{"case", 17, true}, {"route", 22, true}, {"P", 21, true},
+                                            {"most likely", 14, true}, {"against the paper", 0, true}},
+          " ", "  ");
     const hazard::Assessment paper_case = hazard::assess(hazard::read_site_file(file.string()), atlas);
     for (const hazard::RouteResult& r : paper_case.scenarios.front().routes) {
       const hazard::RegimeProbabilities& p = r.probability;
       const auto most = analysis::Regime(std::max_element(p.begin(), p.end()) - p.begin());
-      std::printf("  %-17s %-22s %.3f / %.3f / %.3f: %s, %s\n", name, hazard::route_name(r.route), p[0], p[1], p[2],
-                  analysis::regime_name(most), most == regime ? "the paper's" : "NOT the paper's");
+      cases->row({name, hazard::route_name(r.route), cell("%.3f / %.3f / %.3f", p[0], p[1], p[2]),
+                  analysis::regime_name(most), most == regime ? "the paper's" : "NOT the paper's"});
     }
   }
+  cases.reset();
   if (a.field_checks.empty()) {
-    std::printf("\nno field check: the site names no observed.field survey\n");
+    std::printf("no field check: the site names no observed.field survey\n");
     return 0;
   }
-  std::printf("\nfield check against %s:\n", site.observed.c_str());
-  for (const hazard::FieldCheck& c : a.field_checks)
-    std::printf("  %-7s %-13s %-50s %s\n", c.check.c_str(), c.outcome.c_str(), c.route.c_str(), c.explanation.c_str());
+  reports::CaseTable t(stdout, style, "field check against " + site.observed + ":",
+                       {{"check", 7, true}, {"outcome", 13, true}, {"route", 50, true}, {"why", 0, true}}, " ", "  ");
+  for (const hazard::FieldCheck& c : a.field_checks) t.row({c.check, c.outcome, c.route, c.explanation});
   return 0;
 }
 

@@ -84,7 +84,10 @@ int main(int argc, char** argv) {
 
   auto* verify = app.add_subcommand("verify", "Error against run time of the solver's validation cases");
   verify->require_subcommand(1);
-  bool long_form = false;
+  verify->fallthrough();  // `verify lbm --markdown`: the subcommand passes the flag on
+  bool long_form = false, markdown = false;
+  verify->add_flag("--markdown", markdown,
+                   "Print the tables as Markdown, as docs/validation.md holds them (docs/tables.sh pastes them in)");
   auto* verify_lbm = verify->add_subcommand("lbm", "Taylor-Green convergence, Poiseuille, cylinder-array permeability");
   verify_lbm->add_flag("--long", long_form, "Add the finer resolutions (minutes)");
   auto* verify_dem = verify->add_subcommand("dem", "Impact, energy, integrator order and hexagonal-lattice strength");
@@ -205,12 +208,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*units) return suffosion::app::print_units(scene_path, raise);
-    if (*verify_lbm) return suffosion::app::verify_lbm(long_form);
-    if (*verify_dem) return suffosion::app::verify_dem(long_form);
-    if (*verify_coupling) return suffosion::app::verify_coupling(long_form);
-    if (*verify_calibration) return suffosion::app::verify_calibration(long_form);
-    if (*verify_hazard) return suffosion::app::verify_hazard(hazard_site);
-    if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form);
+    const auto table_style = markdown ? suffosion::reports::TableStyle::markdown : suffosion::reports::TableStyle::text;
+    if (*verify_lbm) return suffosion::app::verify_lbm(long_form, table_style);
+    if (*verify_dem) return suffosion::app::verify_dem(long_form, table_style);
+    if (*verify_coupling) return suffosion::app::verify_coupling(long_form, table_style);
+    if (*verify_calibration) return suffosion::app::verify_calibration(long_form, table_style);
+    if (*verify_hazard) return suffosion::app::verify_hazard(hazard_site, table_style);
+    if (*verify_sinkhole) return suffosion::app::verify_sinkhole(ladder_scene, long_form, table_style);
     if (*sample) return suffosion::app::make_sample(sample_opt);
     if (*ensemble) return suffosion::app::run_ensemble(ens);
     if (*map) return suffosion::app::run_map(map_opt);

@@ -52,6 +52,7 @@ suffosion_test_tier(tests_unit unit
   unit/test_run_lifecycle.cpp
   unit/test_calibration_fit.cpp
   unit/test_plot.cpp
+  unit/test_case_table.cpp
   unit/test_coupler.cpp
   unit/test_lab_results.cpp
   unit/test_lab_test_scene.cpp

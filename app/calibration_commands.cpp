@@ -24,6 +24,8 @@
 #include "solver/dem/system.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
+#include "solver/scene/sinkhole_scene.hpp"
+#include "solver/scene/toml_reader.hpp"
 #include "solver/units/cohesion_number.hpp"
 #include "suffosion_version.hpp"  // build/generated: SUFFOSION_VERSION
 
@@ -221,6 +223,16 @@ int calibrate(const CalibrateOptions& o) {
   spec.c_max = o.c_max;
   spec.global_evaluations = o.global_evaluations;
   spec.fit_curves = o.objective == "curves";
+  if (!o.bond_law_scene.empty()) {
+    const scene::SinkholeScene law = scene::read_sinkhole_scene(scene::read_text_file(o.bond_law_scene, "scene"), o.bond_law_scene);
+    for (calibration::SampleSpec* sample : {&spec.traction.sample, &spec.shear.sample}) {
+      // the arm in metres: a scene's 0 (its own mean radius) stays its grains' arm, whatever the lab's grains
+      sample->moment_arm = law.moment_arm > 0.0 ? law.moment_arm : law.mean_radius;
+      sample->damage_rate = law.damage_rate;
+      sample->damage_threshold = law.damage_threshold;
+      sample->damage_exponent = law.damage_exponent;
+    }
+  }
   for (const auto& p : o.fit) {
     if (p == "friction") spec.fit_friction = true;
     else if (p == "stiffness") spec.fit_stiffness = true;
@@ -231,7 +243,8 @@ int calibrate(const CalibrateOptions& o) {
   std::stringstream record;  // what the run was: the options, then the lab file as read
   record << "# suffosion calibrate: tests " << joined(o.tests) << "; fit C" << (o.fit.empty() ? "" : "," + joined(o.fit))
          << "; objective " << o.objective
-         << "; seeds 1.." << o.seeds << "; C in [" << o.c_min << ", " << o.c_max << "] N/m\n"
+         << "; seeds 1.." << o.seeds << "; C in [" << o.c_min << ", " << o.c_max << "] N/m"
+         << (o.bond_law_scene.empty() ? std::string() : "; bond law of " + o.bond_law_scene) << "\n"
          << lab_in.rdbuf();
   data::ResultsStore store(o.store_path.empty() ? default_store(o.out_dir) : o.store_path);
   const std::int64_t id = store.begin_run("calibration", "calibration", record.str(), std::int64_t(o.seeds),
@@ -293,14 +306,18 @@ int calibrate(const CalibrateOptions& o) {
     store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
-  const dem::DemConfig laws = calibration::test_laws(spec.traction.sample);
+  // the tests' grains: the lab rows' diameter where they give one (calibration::test_for), else the spec's
+  calibration::SampleSpec tested = spec.traction.sample;
+  for (const data::LabResult& row : lab)
+    if (row.grain_diameter > 0) tested.mean_radius = 0.5 * row.grain_diameter;
+  const dem::DemConfig laws = calibration::test_laws(tested);
   std::map<std::string, double> results = {
       {"c_n_m", r.c}, {"c_seed_sd_n_m", r.c_seed_sd}, {"c_curvature_sd_n_m", r.c_curvature_sd},
       {"friction", r.friction}, {"friction_sd", r.friction_curvature_sd}, {"stiffness_n_m", r.stiffness},
       {"stiffness_sd_n_m", r.stiffness_curvature_sd}, {"objective", r.objective}, {"kappa", r.kappa},
       {"cohesion_number", coh}, {"rms_misfit", r.rms_misfit}, {"sensitivity", r.sensitivity},
       // what a sinkhole scene that takes this C (sample.calibration_run) compares with its own grains and bonds
-      {"mean_radius_m", spec.traction.sample.mean_radius}, {"moment_arm_m", laws.bond.moment_arm},
+      {"mean_radius_m", tested.mean_radius}, {"moment_arm_m", laws.bond.moment_arm},
       {"damage_rate_per_s", laws.bond.damage_rate}};
   for (std::size_t k = 0; k < r.simulated.size(); ++k) results[simulated_row_key(k)] = r.simulated[k];
   store.end_run(id, "finished", "", r.wall_s, results);

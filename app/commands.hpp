@@ -80,6 +80,7 @@ struct CalibrateOptions {
   int seeds = 3;
   double c_min = 0.5, c_max = 200.0;
   int global_evaluations = 12;  // per fitted parameter (calibration::CalibrationSpec)
+  std::string bond_law_scene;   // a sinkhole scene whose bond law ([dem] moment_arm, damage) the tests take
 };
 // Fits C (and mu, k_n on request) to the lab file's results; writes the calibration report
 // (reports/calibration_report.hpp) and stores every evaluation as it ends.

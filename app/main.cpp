@@ -155,6 +155,11 @@ int main(int argc, char** argv) {
                             " to fit the friction)")
       ->capture_default_str()
       ->check(CLI::Range(2, 1000));
+  calibrate->add_option("--bond-law-of", cal.bond_law_scene,
+                        "A sinkhole scene whose bond law (dem.moment_arm, the damage) the simulated tests take, so "
+                        "that its runs use C under the law it was fitted with (default: bending at the mean radius, "
+                        "no damage)")
+      ->check(CLI::ExistingFile);
   calibrate->add_option("--out", cal.out_dir, "Output folder")->capture_default_str();
   calibrate->add_option("--store", cal.store_path, "Results store (default: $SUFFOSION_STORE, else suffosion.sqlite beside the output folder)");
 

@@ -15,6 +15,10 @@ dem::DemConfig test_laws(const SampleSpec& s) {
   laws.contact.kn = laws.bond.kn = s.normal_stiffness;
   laws.contact.kt = laws.bond.kt = 0.25 * s.normal_stiffness;
   laws.contact.mu = s.friction;
+  laws.bond.moment_arm = s.moment_arm > 0.0 ? s.moment_arm : s.mean_radius;
+  laws.bond.damage_rate = s.damage_rate;
+  laws.bond.damage_threshold = s.damage_threshold;
+  laws.bond.damage_exponent = s.damage_exponent;
   laws.solid_density = s.grain_density;
   laws.gravity = {0.0, 0.0};
   return laws;

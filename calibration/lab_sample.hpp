@@ -18,10 +18,15 @@ struct SampleSpec {
   double friction = 0.5;                    // contact friction coefficient mu during the test
   double normal_stiffness = 4e6;            // k_n, N/m per m, contacts and bonds (k_t = k_n / 4)
   double grain_density = 2500.0;            // kg/m^3
+  // The bonds' law beyond C, as a sinkhole scene's [dem] gives it (dem::BondLaw): the bending threshold's
+  // arm C_m = arm C (0: the mean radius) and the subcritical damage (rate 0: none). The defaults are a
+  // sinkhole scene's defaults; the paper scenes bend at 0.4 mm and age (calibrate --bond-law-of).
+  double moment_arm = 0.0;                  // m
+  double damage_rate = 0.0, damage_threshold = 0.5, damage_exponent = 2.0;  // 1/s, -, -
 };
 
-// The laws of a test: the cover soil's (scene::cover_soil_laws) with the spec's stiffness and friction, a
-// time step of 0.15 of the smallest grain's critical step 2 sqrt(m/k_n), and no gravity.
+// The laws of a test: the cover soil's (scene::cover_soil_laws) with the spec's stiffness, friction and bond
+// law, a time step of 0.15 of the smallest grain's critical step 2 sqrt(m/k_n), and no gravity.
 dem::DemConfig test_laws(const SampleSpec& spec);
 
 // Speed of a compression wave along a chain of grains, d sqrt(k_n / m) (m/s): the time a load needs to

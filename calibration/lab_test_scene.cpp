@@ -34,6 +34,8 @@ void lab_keys(Scene& s, Sample& sample, const SampleSpec& defaults, Keys& k) {
   k.number("sample", "normal_stiffness", sample.normal_stiffness, defaults.normal_stiffness, 1.0, 1e12, "N/m",
            "k_n of contacts and bonds (k_t = k_n / 4)");
   k.number("sample", "grain_density", sample.grain_density, defaults.grain_density, 1.0, 1e5, "kg/m³", "ρs");
+  // the bond law as a sinkhole scene's [dem] gives it: the same keys, ranges and meanings
+  scene::bond_law_keys(k, sample.moment_arm, sample.damage_rate, sample.damage_threshold, sample.damage_exponent);
 
   if (s.kind == "traction") {
     const TractionSpec d;

@@ -4,6 +4,8 @@
 //   [sample]   length, height, mean_radius, radius_spread, seed, bond_strength (C, N/m), friction,
 //              normal_stiffness (N/m), grain_density (kg/m^3)
 //   [traction] grip_width (m), wave_passes
+//   [dem]      moment_arm (m), damage_rate (1/s), damage_threshold, damage_exponent: the bond law, as a
+//              sinkhole scene's (default: bending at the mean radius, no damage)
 //   [shear]    normal_stresses (Pa, a list: one test each; a Mohr-Coulomb line from two or more),
 //              inertial_number, max_travel (fraction of the length)
 // SI units; unknown keys and out-of-range values are errors naming the key. The defaults are those of

@@ -149,6 +149,16 @@ class KeyDescriber {
   std::vector<KeyDescription> rows_;
 };
 
+// The bonds' law beyond C, in [dem] of a sinkhole scene and of a lab test, declared once for both kinds (the
+// defaults: bending at the mean radius, no damage). Number is double (read) or const double (written).
+template <class Keys, class Number>
+void bond_law_keys(Keys& k, Number& moment_arm, Number& damage_rate, Number& damage_threshold, Number& damage_exponent) {
+  k.number("dem", "moment_arm", moment_arm, 0.0, 0.0, 1.0, "m", "ℓ of the bonds' bending threshold C_m = ℓ C; 0: the mean radius");
+  k.number("dem", "damage_rate", damage_rate, 0.0, 0.0, 1e6, "1/s", "of the bonds' subcritical damage; 0: no damage");
+  k.number("dem", "damage_threshold", damage_threshold, 0.5, 0.0, 0.999, "–", "the load ratio below which a bond does not age");
+  k.number("dem", "damage_exponent", damage_exponent, 2.0, 0.0, 100.0, "–", "the power of the load ratio in the damage rate");
+}
+
 // A number as the references show it: the shortest text that reads back to the same double.
 std::string key_number(double x);
 

@@ -99,10 +99,7 @@ void sinkhole_keys(Scene& s, Keys& k) {
   k.number("dem", "stiffness_ratio", s.stiffness_ratio, 0.25, 0.0, 10.0, "–", "k_t / k_n");
   k.number("dem", "restitution", s.restitution, 0.3, 0.01, 1.0, "–", "the normal coefficient of restitution");
   k.number("dem", "friction", s.friction, 0.5, 0.0, 10.0, "–", "μ, the contacts' Coulomb friction");
-  k.number("dem", "moment_arm", s.moment_arm, 0.0, 0.0, 1.0, "m", "ℓ of the bonds' bending threshold C_m = ℓ C; 0: the mean radius");
-  k.number("dem", "damage_rate", s.damage_rate, 0.0, 0.0, 1e6, "1/s", "of the bonds' subcritical damage; 0: no damage");
-  k.number("dem", "damage_threshold", s.damage_threshold, 0.5, 0.0, 0.999, "–", "the load ratio below which a bond does not age");
-  k.number("dem", "damage_exponent", s.damage_exponent, 2.0, 0.0, 100.0, "–", "the power of the load ratio in the damage rate");
+  bond_law_keys(k, s.moment_arm, s.damage_rate, s.damage_threshold, s.damage_exponent);
   k.number("dem", "hydraulic_ratio", s.hydraulic_ratio, 0.8, 0.1, 1.0, "–", "the grains' radius as the fluid sees it, over their radius");
   k.integer("dem", "substeps", s.dem_substeps, 2, 1, 1000, "DEM steps per fluid step");
   k.number("dem", "time_step", s.dem_time_step, 1.5e-5, 1e-9, 1.0, "s", "the DEM step of a dry scene (a wet one: the fluid step / substeps)");

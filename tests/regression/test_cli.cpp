@@ -525,6 +525,20 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and 
   const std::string text = text_of(resolved / "scene.resolved.toml");
   CHECK_THAT(text, Catch::Contains("calibration run 1: C = ") && Catch::Contains("fitted with a bending arm of 0.0015 m") &&
                        Catch::Contains("bond_strength = ") && !Catch::Contains("cohesion_number ="));
+  // Calibrated again with the paper scene's bond law (bending at 0.4 mm, damage): the scene's runs use C
+  // under the law it was fitted with, and nothing differs to say.
+  const std::string paper = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/paper_dropout.toml";
+  const Outcome lawful = run("calibrate " + lab + " --seeds 2 --bond-law-of " + paper + " --out " + (dir / "cal_paper_law").string());
+  INFO(lawful.output);
+  REQUIRE(lawful.code == 0);
+  const Outcome same_law = run("run " + paper + " --set sample.calibration_run=3 --set run.duration=1e-6 --set sample.height=0.02 "
+                               "--set sample.length=0.06 --set geometry.orifice=0.01 --set output.png=false "
+                               "--set output.vtk=false --out " + (dir / "paper_same_law").string() + " --store " +
+                               (dir / "suffosion.sqlite").string());
+  INFO(same_law.output);
+  CHECK(same_law.code == 0);
+  const std::string same_text = text_of(dir / "paper_same_law" / "scene.resolved.toml");
+  CHECK_THAT(same_text, Catch::Contains("calibration run 3: C = ") && !Catch::Contains("fitted with"));
   const fs::path bad = dir / "bad_lab.csv";
   std::ofstream(bad) << "test,sample_id,peak_stress_pa\ntraction,T1,twelve hundred\n";
   const Outcome refused = run("calibrate " + bad.string() + " --out " + (dir / "cal2").string());

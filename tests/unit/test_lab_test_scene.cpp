@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "calibration/lab_sample.hpp"
 #include "calibration/lab_test_scene.hpp"
 #include "solver/core/error.hpp"
 
@@ -46,4 +47,22 @@ TEST_CASE("the lab scenes' key references in docs/user/scenes.md are the lists'"
   const std::string page = text_of("docs/user/scenes.md");
   CHECK_THAT(page, Catch::Contains(calibration::lab_key_reference("traction")));
   CHECK_THAT(page, Catch::Contains(calibration::lab_key_reference("shear")));
+}
+
+TEST_CASE("a lab test takes the sinkhole scenes' bond law from [dem]: bending arm and damage", "[unit][calibration]") {
+  const std::string path = "data/scenes/traction_test.toml";
+  const calibration::LabTestScene plain = calibration::read_lab_test_scene(text_of(path), path);
+  const dem::DemConfig default_laws = calibration::test_laws(plain.sample());
+  CHECK(default_laws.bond.moment_arm == plain.sample().mean_radius);  // bending at the mean radius
+  CHECK(default_laws.bond.damage_rate == 0.0);
+  const calibration::LabTestScene paper_law = calibration::read_lab_test_scene(
+      text_of(path), path, {"dem.moment_arm=0.4e-3", "dem.damage_rate=10", "dem.damage_threshold=0", "dem.damage_exponent=20"});
+  const dem::DemConfig laws = calibration::test_laws(paper_law.sample());
+  CHECK(laws.bond.moment_arm == 0.4e-3);
+  CHECK(laws.bond.damage_rate == 10.0);
+  CHECK(laws.bond.damage_threshold == 0.0);
+  CHECK(laws.bond.damage_exponent == 20.0);
+  CHECK_THAT(paper_law.resolved_toml(), Catch::Contains("moment_arm = 0.0004"));
+  CHECK_THROWS_WITH(calibration::read_lab_test_scene(text_of(path), path, {"dem.damage_rate=-1"}),
+                    Catch::Contains("dem.damage_rate"));
 }

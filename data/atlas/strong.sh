@@ -3,16 +3,17 @@
 # (Coh 377 at 9.6 kPa), with the screening settings of coarse.sh, 13.5 cm: without these points the regime
 # model reads the paper's subsidence case as a stable cavity, extrapolating from Coh 150.
 #   data/atlas/strong.sh BINARY RUNS_DIR [COH@PRESSURE ...]
-# Points in the order given (default: all, the most informative first: the high pressures); 2 s each, 1 s
-# at 9.6 kPa, where a cover fails within 0.5 s or holds (the paper's subsidence run is 0.5 s). One map per
-# point, so that two processes can share the store on different points. Resumable (suffosion map keeps
-# finished runs, resumes interrupted ones).
+# Points in the order given (default: the high pressures first); 2 s each, 1 s at 9.6 kPa, where a cover
+# fails within 0.5 s or holds (the paper's subsidence run is 0.5 s). One map per point, so that two
+# processes can share the store on different points. Resumable (suffosion map keeps finished runs, resumes
+# interrupted ones). Coh 250 and 377 at 2 kPa, and Coh 377 at 4 kPa, ran first as one map per cohesion
+# number (strong_coh250_H0.135, strong_coh377_H0.135: `suffosion runs` lists their sweeps).
 set -euo pipefail
 bin=${1:?the suffosion binary}
 runs=${2:?the folder of the atlas runs and its store}
 shift 2
 points=("$@")
-[ ${#points[@]} -gt 0 ] || points=(250@9600 150@9600 377@4000 250@4000 150@4000 250@2000 377@2000)
+[ ${#points[@]} -gt 0 ] || points=(250@9600 150@9600 250@4000 150@4000)
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 screening=(--set lattice.nodes_per_diameter=7 --set dem.substeps=3 --set lattice.raise_speed=true
   --set lattice.smagorinsky=0.2 --set output.vtk=false --set output.interval=0.25 --seeds 2

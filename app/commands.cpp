@@ -17,6 +17,7 @@
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/atlas_study.hpp"
 #include "data/study/calibration_fit.hpp"
 #include "data/study/sinkhole_study.hpp"
 #include "data/study/stored_reports.hpp"
@@ -224,6 +225,48 @@ int run_map(const MapOptions& o) {
                 m.summary.count[2], m.summary.count[3], data::majority_label(m.summary),
                 m.failed ? " (runs failed: see the point's ensemble.md)" : "");
   }
+  std::printf("report: %s/map.md, %s/map.csv, %s/map.png\n", root.c_str(), root.c_str(), root.c_str());
+  return runs.failed ? 4 : 0;
+}
+
+int run_atlas_spec(const AtlasReportOptions& o) {
+  if (!o.atlas_path.empty() || o.kappa_run >= 0)
+    throw SceneError("--atlas", "a spec runs an atlas; --atlas and --kappa-run are for its report",
+                     "run the spec with --out and --store only, then `suffosion export` and `suffosion atlas --store`");
+  const data::AtlasSpec spec = data::read_atlas_spec(scene::read_text_file(o.spec_path, "atlas spec"), o.spec_path);
+  const std::filesystem::path scene_file = std::filesystem::path(spec.scene).is_absolute()
+                                               ? std::filesystem::path(spec.scene)
+                                               : std::filesystem::path(o.spec_path).parent_path() / spec.scene;
+  const std::string text =
+      read_scene_text(scene_file.string(), "the spec's atlas.scene is relative to the spec's folder: check it");
+  require_sinkhole(text, scene_file.string(), spec.settings, "an atlas");
+  const std::string root = o.out_dir.empty() ? "out/" + spec.name : o.out_dir;
+  std::filesystem::create_directories(root);
+  data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
+  std::printf("atlas %s (%s on %s): budget %lld runs, %d seeds per point, up to %d rounds -> %s, store %s\n",
+              spec.name.c_str(), o.spec_path.c_str(), scene_file.string().c_str(), (long long)spec.budget, spec.seeds,
+              spec.rounds, root.c_str(), store.path().c_str());
+  const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
+  data::AtlasSpec located = spec;
+  located.scene = scene_file.string();
+  const data::AtlasRuns runs = data::run_atlas(study, located, text, root);
+  if (runs.interrupted) {
+    std::printf("interrupted: `suffosion atlas %s` with the same options goes on from there\n", o.spec_path.c_str());
+    return 5;
+  }
+  std::printf("\n%s", spec.axes[0].key.c_str());
+  if (spec.axes.size() > 1) std::printf("  %s", spec.axes[1].key.c_str());
+  std::printf("  round  runs: cavity / dropout / subsidence / undecided, majority\n");
+  for (std::size_t k = 0; k < runs.done.size(); ++k) {
+    const data::MapPoint& m = runs.done[k];
+    for (double v : m.values) std::printf("%-12.6g ", v);
+    std::printf(" %5d  %zu: %zu / %zu / %zu / %zu, %s%s\n", runs.point_round[k], m.summary.runs, m.summary.count[0],
+                m.summary.count[1], m.summary.count[2], m.summary.count[3], data::majority_label(m.summary),
+                m.failed ? " (runs failed: see the point's ensemble.md)" : "");
+  }
+  std::printf("%zu points in %d refinement rounds, %lld of %lld runs of the budget; %zu midpoints left out%s\n",
+              runs.done.size(), runs.rounds, (long long)runs.runs, (long long)spec.budget, runs.left_out,
+              runs.left_out ? " (raise budget or rounds to run them)" : "");
   std::printf("report: %s/map.md, %s/map.csv, %s/map.png\n", root.c_str(), root.c_str(), root.c_str());
   return runs.failed ? 4 : 0;
 }

@@ -111,10 +111,14 @@ int report_assessment(const data::ResultsStore& store, const data::RunRow& row, 
 // The regime atlas's report (reports/atlas_report.hpp) into out_dir, of an export (default: the shipped
 // atlas) or of a store's runs as `suffosion export --kappa-run` exports them (the same text and hash).
 struct AtlasReportOptions {
-  std::string atlas_path, store_path, out_dir;
+  std::string spec_path, atlas_path, store_path, out_dir;
   std::int64_t kappa_run = -1;
 };
 int atlas_report(const AtlasReportOptions& options);
+// A regime atlas from a spec (data/study/atlas_study.hpp) into out_dir (default out/<spec name>), its runs
+// in the store (default beside out_dir); the map report of its points there. Resumable: the same command
+// keeps the finished runs.
+int run_atlas_spec(const AtlasReportOptions& options);
 // The hazard module's error against run time (the samples doubled), its held-out score and the field check
 // of a site with a survey (default data/sites/checy_2016.toml).
 int verify_hazard(const std::string& site_path, reports::TableStyle style);

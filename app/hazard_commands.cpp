@@ -239,7 +239,7 @@ int atlas_report(const AtlasReportOptions& o) {
     atlas = o.atlas_path.empty() ? hazard::shipped_atlas() : hazard::read_atlas_file(o.atlas_path);
     if (!o.atlas_path.empty()) command += " --atlas " + o.atlas_path;
   }
-  const std::string& out_dir = o.out_dir;
+  const std::string out_dir = o.out_dir.empty() ? "out/atlas" : o.out_dir;
   const hazard::AtlasSummary summary = hazard::summarise_atlas(atlas);
   command += " --out " + out_dir;
   const auto files = reports::write_atlas_report(out_dir, atlas, summary, command);

@@ -187,13 +187,16 @@ int main(int argc, char** argv) {
   report->add_option("--store", report_store, read_store_help);
 
   suffosion::app::AtlasReportOptions atlas_opt;
-  atlas_opt.out_dir = "out/atlas";
-  auto* atlas = app.add_subcommand("atlas", "The regime atlas's report: its points and regimes, phase diagrams, size-law fits");
+  auto* atlas = app.add_subcommand(
+      "atlas", "Run a regime atlas from a spec (coarse grid, then refinement where regimes disagree), or without "
+               "one the atlas's report: its points and regimes, phase diagrams, size-law fits");
+  atlas->add_option("spec", atlas_opt.spec_path, "An atlas spec to run (TOML, docs/user/atlas.md)")->check(CLI::ExistingFile);
   atlas->add_option("--atlas", atlas_opt.atlas_path, "An atlas export (`suffosion export --kappa-run ID`; default: the shipped one)")
       ->check(CLI::ExistingFile);
   atlas->add_option("--store", atlas_opt.store_path, "The atlas of a store's runs instead, exported as `suffosion export` does");
   atlas->add_option("--kappa-run", atlas_opt.kappa_run, "With --store: the traction run whose kappa the groups use");
-  atlas->add_option("--out", atlas_opt.out_dir, "Output folder")->capture_default_str();
+  atlas->add_option("--out", atlas_opt.out_dir,
+                    "Output folder (default: for a spec out/<its name>, for the report out/atlas)");
 
   try {
     app.parse(argc, argv);
@@ -225,7 +228,8 @@ int main(int argc, char** argv) {
     if (*map) return suffosion::app::run_map(map_opt);
     if (*calibrate) return suffosion::app::calibrate(cal);
     if (*assess) return suffosion::app::assess_site(assess_opt);
-    if (*atlas) return suffosion::app::atlas_report(atlas_opt);
+    if (*atlas) return atlas_opt.spec_path.empty() ? suffosion::app::atlas_report(atlas_opt)
+                                                   : suffosion::app::run_atlas_spec(atlas_opt);
     if (*report) return suffosion::app::report_stored(report_id, report_sweep, report_out, report_store);
   } catch (const suffosion::Error& e) {
     std::cerr << "error: " << e.what() << "\n";

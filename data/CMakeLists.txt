@@ -8,7 +8,7 @@ suffosion_module(suffosion_data_analysis FOLDER data/analysis
   USES suffosion_store suffosion_io suffosion_scene)
 target_link_libraries(suffosion_data_analysis PRIVATE GSL::gsl)
 suffosion_module(suffosion_study FOLDER data/study SOURCES study/run_lifecycle.cpp study/sinkhole_study.cpp study/stored_reports.cpp study/folder_lock.cpp
-  study/calibration_fit.cpp
+  study/calibration_fit.cpp study/atlas_study.cpp
   USES suffosion_data_analysis suffosion_sim)
 
 add_library(suffosion_data INTERFACE)

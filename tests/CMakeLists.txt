@@ -51,6 +51,7 @@ suffosion_test_tier(tests_unit unit
   unit/test_groups.cpp
   unit/test_run_lifecycle.cpp
   unit/test_calibration_fit.cpp
+  unit/test_atlas_study.cpp
   unit/test_plot.cpp
   unit/test_case_table.cpp
   unit/test_coupler.cpp

@@ -204,7 +204,7 @@ void ResultsStore::create_schema() {
         run_id INTEGER NOT NULL REFERENCES runs(id), key TEXT NOT NULL, value REAL NOT NULL, unit TEXT,
         PRIMARY KEY (run_id, key));
       CREATE TABLE IF NOT EXISTS sweeps (
-        id INTEGER PRIMARY KEY, kind TEXT NOT NULL CHECK (kind IN ('ensemble', 'map')), name TEXT NOT NULL,
+        id INTEGER PRIMARY KEY, kind TEXT NOT NULL CHECK (kind IN ('ensemble', 'map', 'atlas')), name TEXT NOT NULL,
         vary TEXT NOT NULL, out_dir TEXT NOT NULL, created TEXT NOT NULL, UNIQUE (kind, out_dir));
       CREATE TABLE IF NOT EXISTS sweep_runs (
         sweep_id INTEGER NOT NULL REFERENCES sweeps(id), run_id INTEGER NOT NULL REFERENCES runs(id),
@@ -262,6 +262,21 @@ void ResultsStore::create_schema() {
            "SELECT MAX(run_id) FROM analyses UNION ALL SELECT MAX(run_id) FROM run_params UNION ALL SELECT "
            "MAX(run_id) FROM sweep_runs);");
     }
+    // Versions 3 and 4 knew two kinds of sweep: the table rebuilt with the atlas's rounds among them.
+    bool atlas_sweeps = false;
+    {
+      Statement sql(db_, "SELECT sql FROM sqlite_master WHERE type = 'table' AND name = 'sweeps'", path_);
+      atlas_sweeps = sql.step() == SQLITE_ROW && sql.column_text(0).find("'atlas'") != std::string::npos;
+    }
+    if (!atlas_sweeps)
+      exec(R"sql(
+        CREATE TABLE sweeps_with_atlas (
+          id INTEGER PRIMARY KEY, kind TEXT NOT NULL CHECK (kind IN ('ensemble', 'map', 'atlas')), name TEXT NOT NULL,
+          vary TEXT NOT NULL, out_dir TEXT NOT NULL, created TEXT NOT NULL, UNIQUE (kind, out_dir));
+        INSERT INTO sweeps_with_atlas SELECT id, kind, name, vary, out_dir, created FROM sweeps;
+        DROP TABLE sweeps;
+        ALTER TABLE sweeps_with_atlas RENAME TO sweeps;
+      )sql");
     exec("PRAGMA user_version = " + std::to_string(schema_version) + ";");
   });
   exec("PRAGMA foreign_keys=ON;");

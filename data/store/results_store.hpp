@@ -28,7 +28,7 @@ struct RunRow {
 };
 
 // The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
-constexpr int schema_version = 4;
+constexpr int schema_version = 5;
 
 // The unit of each scene key of a kind ("sample.height" -> "m", "1" for a dimensionless one), from the
 // kind's key list (scene::sinkhole_key_units, calibration::lab_key_units); run_params keeps it per row.
@@ -48,7 +48,7 @@ struct AnalysisRow {
 // An ensemble or a map as the store records it.
 struct SweepRow {
   std::int64_t id = 0;
-  std::string kind, name, vary, out_dir;  // kind: "ensemble" or "map"; vary: the --vary arguments, "; "-joined
+  std::string kind, name, vary, out_dir;  // kind: "ensemble", "map" or "atlas"; vary: the --vary arguments, "; "-joined (an atlas round: its points)
 };
 
 class ResultsStore {

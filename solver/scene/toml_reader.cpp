@@ -220,6 +220,21 @@ std::vector<double> TableReader::numbers(const std::string& key, const std::vect
   return out;
 }
 
+std::vector<std::string> TableReader::texts(const std::string& key, const std::vector<std::string>& fallback) {
+  const toml::node* node = get(key);
+  if (!node) return fallback;
+  const toml::array* arr = node->as_array();
+  if (!arr)
+    throw SceneError(where(source_, *node, key_path(key)), "expected a list of texts", "write " + key + " = [\"a\", \"b\"]");
+  std::vector<std::string> out;
+  for (const auto& item : *arr) {
+    if (!item.is_string())
+      throw SceneError(where(source_, item, key_path(key)), "expected a text", "write each entry in double quotes");
+    out.push_back(*item.value<std::string>());
+  }
+  return out;
+}
+
 TableReader TableReader::table(const std::string& key) {
   const toml::node* node = get(key);
   if (node && !node->is_table())

@@ -43,6 +43,8 @@ class TableReader {
   std::vector<std::array<double, 2>> pairs(const std::string& key);
   // A list of numbers, each in [min, max]; `fallback` when the key is absent.
   std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback, double min, double max);
+  // A list of texts; `fallback` when the key is absent.
+  std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback);
   TableReader table(const std::string& key);  // a missing table reads as empty
   std::vector<TableReader> array_of_tables(const std::string& key);
 

@@ -13,6 +13,7 @@
 #include <vector>
 #include <sys/wait.h>
 
+#include "data/store/results_store.hpp"
 #include "tests/support/png.hpp"
 #include "tests/support/shell.hpp"
 
@@ -785,4 +786,50 @@ TEST_CASE("suffosion run --force replaces a finished run, and no frame of the ol
   CHECK_FALSE(fs::exists(dir / "demo" / "grains_000004.vtp"));
   CHECK_FALSE(fs::exists(dir / "demo" / "speed_000004.png"));
   CHECK_THAT(run("runs --store " + (dir / "suffosion.sqlite").string()).output, Catch::Contains("2 runs"));
+}
+
+TEST_CASE("suffosion atlas runs a spec's coarse grid, refines where the regime changes, and resumes with nothing run twice",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_atlas";
+  fs::remove_all(dir);
+  const std::string spec = std::string(SUFFOSION_SOURCE_DIR) + "/data/atlas/dry_demo.toml";
+  const std::string store = (dir / "atlas.sqlite").string();
+  const std::string args = "atlas " + spec + " --out " + (dir / "dry").string() + " --store " + store;
+  const Outcome first = run(args);
+  INFO(first.output);
+  REQUIRE(first.code == 0);
+  // Coh 0 runs out, Coh 40 holds: the midpoints 20 and then 10 hold too, and the budget of 4 runs stops it
+  // with the next midpoint (5) left out.
+  CHECK_THAT(first.output, Catch::Contains("4 points in 2 refinement rounds, 4 of 4 runs of the budget; 1 midpoints left out"));
+  const std::vector<std::string> rows = lines_of(dir / "dry" / "map.csv");
+  REQUIRE(rows.size() == 5);
+  CHECK(rows[1].rfind("0,1,0,", 0) == 0);
+  CHECK(rows[3].rfind("20,1,0,", 0) == 0);
+  CHECK(rows[4].rfind("10,1,0,", 0) == 0);
+  const Outcome listed = run("runs --store " + store);
+  CHECK_THAT(listed.output, Catch::Contains("atlas"));
+  const auto atlas_sweeps = [&] {
+    std::size_t n = 0;
+    for (const auto& sw : suffosion::data::ResultsStore(store, suffosion::data::ResultsStore::ReadOnly{}).sweeps()) n += sw.kind == "atlas";
+    return n;
+  };
+  const auto stored_runs = [&] { return suffosion::data::ResultsStore(store, suffosion::data::ResultsStore::ReadOnly{}).runs().size(); };
+  CHECK(atlas_sweeps() == 3);  // one per round
+  CHECK(stored_runs() == 4);
+  // Run again: the same points, every run kept.
+  const Outcome again = run(args);
+  REQUIRE(again.code == 0);
+  CHECK(stored_runs() == 4);
+  CHECK(atlas_sweeps() == 3);
+  CHECK(lines_of(dir / "dry" / "map.csv") == rows);
+  // A spec whose budget cannot hold its coarse grid runs nothing.
+  const fs::path tight = dir / "tight.toml";
+  std::string text = text_of(spec);
+  text.replace(text.find("budget = 4"), 10, "budget = 1");
+  text.replace(text.find("../scenes/demo_sinkhole.toml"), 28, std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml");
+  std::ofstream(tight) << text;
+  const Outcome refused = run("atlas " + tight.string() + " --out " + (dir / "tight").string() + " --store " + store);
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.output, Catch::Contains("atlas.budget") && Catch::Contains("raise budget to 2"));
+  CHECK_FALSE(fs::exists(dir / "tight"));
 }

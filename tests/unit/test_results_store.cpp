@@ -457,3 +457,18 @@ TEST_CASE("a store of schema version 3 gains the table of the runs' files and ke
   CHECK(std::isnan(store.results(id).at("c_curvature_sd_n_m")));  // kept as SQL NULL, never read as 0
   CHECK(store.results(id).at("c_n_m") == 9.5);
 }
+
+TEST_CASE("a store of schema version 4 takes the atlas's sweeps and keeps its ensemble", "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema4.sql", "suffosion_test_store_v4.sqlite");
+  REQUIRE(user_version(db) == 4);
+  data::ResultsStore store(db.string());
+  CHECK(user_version(db) == data::schema_version);
+  REQUIRE(store.sweeps().size() == 1);
+  const data::SweepRow kept = store.sweeps().front();
+  CHECK(kept.kind == "ensemble");
+  CHECK(store.sweep_runs(kept.id).size() == 1);
+  const std::int64_t round = store.sweep("atlas", "a", "round 0: (sample.cohesion_number=0)", "/tmp/a#round0");
+  CHECK(round != kept.id);
+  CHECK(store.sweeps().size() == 2);
+  CHECK(store.sweep("atlas", "a", "", "/tmp/a#round0") == round);  // found again, not added twice
+}

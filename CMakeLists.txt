@@ -15,6 +15,7 @@ option(SUFFOSION_SANITIZE "Build with address and undefined-behaviour sanitizers
 option(SUFFOSION_FUZZ "Build the libFuzzer targets in fuzz/ (clang; every module sanitized)" OFF)
 option(SUFFOSION_TESTS "Build the Catch2 tests" ON)
 option(SUFFOSION_BENCH "Build the benchmarks in bench/" ON)
+option(SUFFOSION_MPI "Farm `suffosion atlas` over the ranks of an MPI job when CMake finds MPI (libopenmpi-dev)" ON)
 
 include(cmake/dependencies.cmake)
 include(cmake/warnings.cmake)

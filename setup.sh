@@ -24,7 +24,8 @@ build_packages=(g++ cmake ninja-build pkg-config git
   libeigen3-dev libgsl-dev libnlopt-cxx-dev libsqlite3-dev sqlite3 libfccp-dev
   catch2 libtomlplusplus-dev libcli11-dev libpng-dev zlib1g-dev)
 # The tests read the VTK files back with the VTK library (python3-vtk9: `import vtk` in Debian's python3).
-test_packages=(python3-vtk9)
+# The farm's test runs `suffosion atlas` under mpirun (libopenmpi-dev builds it in, openmpi-bin runs it).
+test_packages=(python3-vtk9 libopenmpi-dev openmpi-bin)
 # The fuzz targets need clang with its libFuzzer and sanitizer runtimes, and clang's OpenMP.
 fuzz_packages=(clang libclang-rt-14-dev libomp-14-dev)
 
@@ -53,8 +54,9 @@ case "$action" in
     # arched over its 3.3-diameter orifice and sank 0.1 mm, where the release build's drain more than the
     # 3 mm its test asks (docs/validation.md).
     build_dir="${SUFFOSION_BUILD_DIR:-build-sanitize}"
+    # Without MPI: Open MPI's own allocations left at its exit read as leaks; the farm's test is left out.
     cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSUFFOSION_SANITIZE=ON \
-      -DSUFFOSION_BENCH=OFF -DSUFFOSION_NATIVE=OFF >/dev/null
+      -DSUFFOSION_BENCH=OFF -DSUFFOSION_NATIVE=OFF -DSUFFOSION_MPI=OFF >/dev/null
     targets=(--target suffosion tests_unit tests_regression) ;;
   fuzz)  # clang: libFuzzer and the sanitizers
     build_dir="${SUFFOSION_BUILD_DIR:-build-fuzz}"
@@ -76,9 +78,10 @@ case "$action" in
   long)  ctest --test-dir "$build_dir" -L long --output-on-failure ;;
   # Three long coupled runs are left out (10, 15 and 3 minutes under the sanitizers on 2 cores; their
   # code runs in the shorter sinkhole tests): the resolution ladder, the small scene's regimes, the
-  # calibration table.
+  # calibration table; and the MPI farm's test (this build has no MPI; its study code runs serially in the
+  # atlas's test).
   sanitize) ctest --test-dir "$build_dir" -L 'unit|regression' --output-on-failure -j "$jobs" \
-              -E 'resolution ladder|the small scene.s regimes|verify calibration prints' ;;
+              -E 'resolution ladder|the small scene.s regimes|verify calibration prints|mpirun -np 3' ;;
   fuzz)  fuzz/run.sh "$build_dir" "${2:-60}" ;;
   bench) (cd "$build_dir/bench" && ./bench_lbm --json bench_lbm.json && ./bench_dem --json bench_dem.json &&
            ./bench_coupled --json bench_coupled.json) ;;

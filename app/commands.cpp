@@ -17,6 +17,7 @@
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "data/store/results_store.hpp"
+#include "app/mpi_farm.hpp"
 #include "data/study/atlas_study.hpp"
 #include "data/study/calibration_fit.hpp"
 #include "data/study/sinkhole_study.hpp"
@@ -233,6 +234,9 @@ int run_atlas_spec(const AtlasReportOptions& o) {
   if (!o.atlas_path.empty() || o.kappa_run >= 0)
     throw SceneError("--atlas", "a spec runs an atlas; --atlas and --kappa-run are for its report",
                      "run the spec with --out and --store only, then `suffosion export` and `suffosion atlas --store`");
+  // Under mpirun every rank reads the spec; rank 0 runs the atlas and the others simulate its seeds.
+  std::unique_ptr<MpiJob> job;
+  if (launched_by_mpirun()) job = std::make_unique<MpiJob>();
   const data::AtlasSpec spec = data::read_atlas_spec(scene::read_text_file(o.spec_path, "atlas spec"), o.spec_path);
   const std::filesystem::path scene_file = std::filesystem::path(spec.scene).is_absolute()
                                                ? std::filesystem::path(spec.scene)
@@ -241,15 +245,30 @@ int run_atlas_spec(const AtlasReportOptions& o) {
       read_scene_text(scene_file.string(), "the spec's atlas.scene is relative to the spec's folder: check it");
   require_sinkhole(text, scene_file.string(), spec.settings, "an atlas");
   const std::string root = o.out_dir.empty() ? "out/" + spec.name : o.out_dir;
+  if (job && job->rank() > 0) return serve_as_worker(*job, root);
   std::filesystem::create_directories(root);
   data::ResultsStore store(o.store_path.empty() ? default_store(root) : o.store_path);
-  std::printf("atlas %s (%s on %s): budget %lld runs, %d seeds per point, up to %d rounds -> %s, store %s\n",
+  std::printf("atlas %s (%s on %s): budget %lld runs, %d seeds per point, up to %d rounds -> %s, store %s%s\n",
               spec.name.c_str(), o.spec_path.c_str(), scene_file.string().c_str(), (long long)spec.budget, spec.seeds,
-              spec.rounds, root.c_str(), store.path().c_str());
+              spec.rounds, root.c_str(), store.path().c_str(),
+              job ? (", " + std::to_string(job->size() - 1) + " MPI ranks simulating").c_str() : "");
   const data::Study study{store, SUFFOSION_VERSION, std::cout, reports::study_reports()};
   data::AtlasSpec located = spec;
   located.scene = scene_file.string();
-  const data::AtlasRuns runs = data::run_atlas(study, located, text, root);
+  data::AtlasRuns runs;
+  if (job) {
+    data::stop_on_signals();  // rank 0 stops sending seeds; the running ones stop at their next step
+    const std::unique_ptr<data::SimulationFarm> farm = rank_farm(*job);
+    try {
+      runs = data::run_atlas(study, located, text, root, farm.get());
+    } catch (...) {
+      job->release_workers();  // or they would wait for seeds that never come
+      throw;
+    }
+    job->release_workers();
+  } else {
+    runs = data::run_atlas(study, located, text, root);
+  }
   if (runs.interrupted) {
     std::printf("interrupted: `suffosion atlas %s` with the same options goes on from there\n", o.spec_path.c_str());
     return 5;

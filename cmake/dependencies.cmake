@@ -9,6 +9,9 @@ find_package(ZLIB REQUIRED)           # zlib1g-dev: the store's copies of the fi
 find_package(GSL REQUIRED)            # libgsl-dev: the ensembles' statistics, the Mohr-Coulomb fit
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # libeigen3-dev: the hazard module's regressions
 find_package(NLopt CONFIG REQUIRED)   # libnlopt-cxx-dev: the calibration (its C library; nlopt.hpp wraps it)
+if(SUFFOSION_MPI)
+  find_package(MPI COMPONENTS CXX)    # libopenmpi-dev, optional: `mpirun suffosion atlas` (app/mpi_farm.hpp)
+endif()
 if(SUFFOSION_TESTS)
   find_package(Catch2 2 REQUIRED)     # catch2 (v2): tests
   include(Catch)

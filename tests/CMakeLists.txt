@@ -36,6 +36,9 @@ function(suffosion_test_tier name label)
                                              SUFFOSION_BINARY="$<TARGET_FILE:suffosion>"
                                              SUFFOSION_VTK_PYTHON="${SUFFOSION_VTK_PYTHON}")
   add_dependencies(${name} suffosion)
+  if(MPI_CXX_FOUND)  # the farm's test runs the program under mpirun
+    target_compile_definitions(${name} PRIVATE SUFFOSION_WITH_MPI)
+  endif()
 endfunction()
 
 suffosion_test_tier(tests_unit unit

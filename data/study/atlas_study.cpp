@@ -183,7 +183,67 @@ MapGridPoint atlas_point(const AtlasSpec& spec, const std::string& scene_text, c
 
 }  // namespace
 
-AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string& scene_text, const std::string& root) {
+namespace {
+
+// A round's points on the farm: each seed begun when a worker is free (so that a stopped atlas leaves no run
+// begun and never sent), its result stored as it comes, then the points' ensembles in seed order.
+std::vector<EnsembleRuns> farm_round(const Study& study, const AtlasSpec& spec, const std::vector<MapGridPoint>& points,
+                                     const std::string& root, std::int64_t sweep, SimulationFarm& farm) {
+  struct Slot {
+    std::size_t point;
+    scene::SinkholeScene scene;
+    std::string dir;
+    SeedTask task;
+    Seeded seeded;
+    bool done = false;
+  };
+  std::vector<Slot> slots;
+  for (std::size_t k = 0; k < points.size(); ++k)
+    for (int n = 0; n < spec.seeds; ++n) {
+      Slot slot{k, points[k].scene, "", {}, {}, false};
+      slot.scene.seed = spec.first_seed + std::uint64_t(n);
+      slot.dir = (fs::path(root) / points[k].folder / ("seed_" + std::to_string(slot.scene.seed))).string();
+      slots.push_back(std::move(slot));
+    }
+  std::size_t taken = 0;
+  const auto next = [&]() -> SeedTask* {
+    while (taken < slots.size()) {
+      Slot& slot = slots[taken++];
+      slot.task = begin_seed(study, slot.scene, slot.dir);
+      if (!slot.task.keep) return &slot.task;
+      slot.seeded = end_seed(study, slot.task, nullptr);
+      slot.done = true;
+    }
+    return nullptr;
+  };
+  const auto done = [&](SeedTask& task, const sim::SinkholeRunResult& r) {
+    for (Slot& slot : slots)
+      if (&slot.task == &task) {
+        slot.seeded = end_seed(study, task, &r);
+        slot.done = true;
+      }
+  };
+  farm.run(next, done);
+  std::vector<EnsembleRuns> out(points.size());
+  for (Slot& slot : slots) {
+    EnsembleRuns& e = out[slot.point];
+    if (!slot.done) {  // never begun: the atlas was stopped first
+      e.interrupted = true;
+      continue;
+    }
+    if (slot.seeded.run_id >= 0) study.store.add_sweep_run(sweep, slot.seeded.run_id, points[slot.point].label);
+    if (slot.seeded.status == "interrupted") e.interrupted = true;
+    else if (slot.seeded.status == "failed")
+      e.failed.push_back(seed_failure_note(study, slot.seeded, slot.scene.seed, slot.dir));
+    else e.members.push_back(slot.seeded.member);
+  }
+  return out;
+}
+
+}  // namespace
+
+AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string& scene_text, const std::string& root,
+                    SimulationFarm* farm) {
   AtlasRuns out;
   std::vector<std::string> keys;
   for (const AtlasAxis& a : spec.axes) keys.push_back(a.key);
@@ -208,11 +268,14 @@ AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string
     const std::int64_t sweep = study.store.sweep("atlas", spec.name, vary, root + "#round" + std::to_string(round));
     study.log << "atlas " << spec.name << ", round " << round << ": " << points.size() << " points x " << spec.seeds
               << " seeds" << std::endl;
+    std::vector<EnsembleRuns> farmed;
+    if (farm) farmed = farm_round(study, spec, points, root, sweep, *farm);
     for (std::size_t k = 0; k < points.size(); ++k) {
       const MapGridPoint& p = points[k];
       const std::string dir = (fs::path(root) / p.folder).string();
       study.log << "point " << k + 1 << " of " << points.size() << ": " << p.folder << std::endl;
-      const EnsembleRuns runs = run_ensemble_seeds(study, p.scene, spec.seeds, spec.first_seed, dir, sweep, p.label);
+      const EnsembleRuns runs =
+          farm ? farmed[k] : run_ensemble_seeds(study, p.scene, spec.seeds, spec.first_seed, dir, sweep, p.label);
       out.runs += spec.seeds;
       if (runs.interrupted) {
         out.interrupted = true;

@@ -5,6 +5,7 @@
 // are as fine as the spec allows, or the run budget is spent. Resumable as a map is (every run keeps its
 // folder); every round is a sweep of the store, every run one of its runs at its point.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -59,9 +60,22 @@ struct AtlasRuns {
   bool interrupted = false;
 };
 
+// Where an atlas's simulations run when not here one after another: the ranks of an MPI job
+// (app/mpi_farm.hpp). run() takes tasks from `next` (null: none left) while it has an idle worker and no
+// stop was asked for, simulates each elsewhere and hands its result to `done` on this process, the store's
+// only writer; it returns when every task it took is done.
+class SimulationFarm {
+ public:
+  virtual ~SimulationFarm() = default;
+  virtual void run(const std::function<SeedTask*()>& next,
+                   const std::function<void(SeedTask&, const sim::SinkholeRunResult&)>& done) = 0;
+};
+
 // Runs the atlas into `root` (root/<point folder>/seed_N), recording each round as a sweep of kind "atlas";
-// every point's scene is read and checked (units, limits) before its round's first run. The map report
-// (map.md, map.csv, map.png) in `root` after every point.
-AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string& scene_text, const std::string& root);
+// every point's scene is read and checked (units, limits) before its round's first run. Without a farm the
+// runs go one after another and the map report (map.md, map.csv, map.png) is written in `root` after every
+// point; with one, a round's runs go to the farm and the reports follow each round.
+AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string& scene_text, const std::string& root,
+                    SimulationFarm* farm = nullptr);
 
 }  // namespace suffosion::data

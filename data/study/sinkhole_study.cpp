@@ -61,26 +61,12 @@ std::string scene_difference(scene::SinkholeScene before, scene::SinkholeScene s
 
 // Runs (or, with `resume`, continues) sinkhole scene `s` in `dir` as run `id`, and stores how it ended: its
 // status, scalar results and time series. A run that throws is stored as failed before the error goes on.
-sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
-                                      std::int64_t id, bool resume) {
-  sim::SinkholeRunResult r;
-  sim::SinkholeRunOptions opt;
-  opt.out_dir = dir;
-  opt.resume = resume;
-  opt.progress = true;
-  opt.stop = &stop_requested;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  try {
-    r = sim::run_sinkhole_scene(s, opt, study.log);
-  } catch (const std::exception& e) {
-    study.store.end_run(id, "failed", e.what(), 0.0, {});
-    throw;
-  }
+// The run's result into its row: its series and scalars, or a failed run's partial files and reason.
+void record_run(const Study& study, std::int64_t id, const std::string& dir, const sim::SinkholeRunResult& r) {
   if (r.status == "failed") {
     study.store.put_files(id, report_inputs(dir, true));
     study.store.end_run(id, "failed", r.message, r.wall_s, {{"simulated_s", r.simulated}});
-    return r;
+    return;
   }
   std::vector<std::string> quantities;
   std::vector<std::vector<double>> rows;
@@ -97,6 +83,18 @@ sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeS
                        {"damage_front_m", r.front_height},
                        {"bond_strength_n_m", r.bond_strength},
                        {"simulated_s", r.simulated}});
+}
+
+sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
+                                      std::int64_t id, bool resume) {
+  sim::SinkholeRunResult r;
+  try {
+    r = simulate_seed(s, dir, resume, study.log);
+  } catch (const std::exception& e) {
+    study.store.end_run(id, "failed", e.what(), 0.0, {});
+    throw;
+  }
+  record_run(study, id, dir, r);
   return r;
 }
 
@@ -115,54 +113,79 @@ std::string partial_call(const Study& study, const std::string& dir, bool contin
   }
 }
 
-// One seed of an ensemble in `dir`, as decide_run says for a sweep. Returns the member with its status:
-// "finished", "failed" or "interrupted".
-struct Seeded {
-  EnsembleMember member;
-  std::string status, message;
-  std::int64_t run_id = -1;  // the run that counts for the seed
-};
-Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
+}  // namespace
+
+void stop_on_signals() {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+}
+
+bool stop_was_requested() { return stop_requested.load(); }
+
+sim::SinkholeRunResult simulate_seed(const scene::SinkholeScene& s, const std::string& dir, bool resume, std::ostream& log) {
+  sim::SinkholeRunOptions opt;
+  opt.out_dir = dir;
+  opt.resume = resume;
+  opt.progress = true;
+  opt.stop = &stop_requested;
+  stop_on_signals();
+  return sim::run_sinkhole_scene(s, opt, log);
+}
+
+SeedTask begin_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
   ResultsStore& store = study.store;
   fs::create_directories(dir);
-  const FolderLock lock(dir);  // before the decision: two studies in one folder would both begin
-  const FolderRun last = folder_run(store, s, dir);
-  const RunDecision decision = decide_run(last, RunRequest::sweep, s.duration, dir);
+  SeedTask t;
+  t.scene = s;
+  t.dir = dir;
+  t.lock = std::make_unique<FolderLock>(dir);  // before the decision: two studies in one folder would both begin
+  t.last = folder_run(store, s, dir);
+  const RunDecision decision = decide_run(t.last, RunRequest::sweep, s.duration, dir);
   if (decision.action == RunAction::refuse) throw SceneError(dir, decision.problem, decision.fix);
-  Seeded out;
-  std::int64_t id = -1;
   if (decision.action == RunAction::keep) {
-    id = last.id;
-    out.status = "finished";
-    out.member.wall_s = last.wall_s;
-    study.log << "seed " << s.seed << ": run " << id << " in " << dir << " finished before; kept" << std::endl;
+    t.keep = true;
+    t.id = t.last.id;
+    study.log << "seed " << s.seed << ": run " << t.id << " in " << dir << " finished before; kept" << std::endl;
+    return t;
+  }
+  t.continues = decision.action == RunAction::continue_finished;
+  t.resume = t.continues || decision.action == RunAction::resume;
+  if (decision.action == RunAction::resume) {
+    t.id = t.last.id;
+    store.reopen_run(t.id);
   } else {
-    const bool continues = decision.action == RunAction::continue_finished;
-    const bool resumes = decision.action == RunAction::resume;
-    if (resumes) {
-      id = last.id;
-      store.reopen_run(id);
-    } else {
-      id = begin_sinkhole_run(study, s, dir);
-      if (continues) store.note_continuation(id, last.id);
-    }
-    study.log << "seed " << s.seed << ": run " << id << " -> " << dir
-              << (continues ? " (continues run " + std::to_string(last.id) + ")"
-                  : resumes ? " (resumed)"
-                            : "")
-              << std::endl;
-    const sim::SinkholeRunResult r = run_into_store(study, s, dir, id, continues || resumes);
-    out.status = r.status, out.message = r.message;
-    out.member.wall_s = r.wall_s;
-    if (continues && r.status == "failed") {
+    t.id = begin_sinkhole_run(study, s, dir);
+    if (t.continues) store.note_continuation(t.id, t.last.id);
+  }
+  study.log << "seed " << s.seed << ": run " << t.id << " -> " << dir
+            << (t.continues                                       ? " (continues run " + std::to_string(t.last.id) + ")"
+                : decision.action == RunAction::resume ? " (resumed)"
+                                                                  : "")
+            << std::endl;
+  return t;
+}
+
+Seeded end_seed(const Study& study, SeedTask& t, const sim::SinkholeRunResult* r) {
+  ResultsStore& store = study.store;
+  const scene::SinkholeScene& s = t.scene;
+  Seeded out;
+  std::int64_t id = t.id;
+  if (t.keep) {
+    out.status = "finished";
+    out.member.wall_s = t.last.wall_s;
+  } else {
+    record_run(study, t.id, t.dir, *r);
+    out.status = r->status, out.message = r->message;
+    out.member.wall_s = r->wall_s;
+    if (t.continues && r->status == "failed") {
       // The folder is the finished run's again (the run layer gave it back): that result counts, said so.
-      out.member.shorter_run = shorter_run_note(last.duration, last.id, s.duration, id, r.simulated, r.message,
-                                                partial_call(study, dir, true));
-      study.log << "seed " << s.seed << ": the continuation failed; run " << last.id << " to "
-                << report_number(last.duration) << " s counts" << std::endl;
-      id = last.id;
+      out.member.shorter_run = shorter_run_note(t.last.duration, t.last.id, s.duration, t.id, r->simulated, r->message,
+                                                partial_call(study, t.dir, true));
+      study.log << "seed " << s.seed << ": the continuation failed; run " << t.last.id << " to "
+                << report_number(t.last.duration) << " s counts" << std::endl;
+      id = t.last.id;
       out.status = "finished";
-      out.member.wall_s = last.wall_s;
+      out.member.wall_s = t.last.wall_s;
     }
   }
   out.run_id = id;
@@ -175,13 +198,15 @@ Seeded run_seed(const Study& study, const scene::SinkholeScene& s, const std::st
   m.seed = s.seed;
   m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
   m.eroded_mass = result("eroded_mass_kg_m");
-  if (out.status != "finished") return out;
-  set_call(m, analyse_and_store(study, id, dir));
+  if (out.status == "finished") set_call(m, analyse_and_store(study, id, t.dir));
   study.log.flush();
+  t.lock.reset();  // the folder is free again
   return out;
 }
 
-}  // namespace
+std::string seed_failure_note(const Study& study, const Seeded& r, std::uint64_t seed, const std::string& dir) {
+  return "seed " + std::to_string(seed) + ": " + r.message + "\n  " + partial_call(study, dir, false);
+}
 
 void set_call(EnsembleMember& m, const SinkholeAnalysis& a) {
   m.regime = a.regime.regime;
@@ -349,14 +374,27 @@ EnsembleRuns run_ensemble_seeds(const Study& study, const scene::SinkholeScene& 
     scene::SinkholeScene s = base;
     s.seed = first_seed + std::uint64_t(k);
     const std::string dir = (fs::path(root) / ("seed_" + std::to_string(s.seed))).string();
-    const Seeded r = run_seed(study, s, dir);
+    SeedTask task = begin_seed(study, s, dir);
+    Seeded r;
+    if (task.keep) {
+      r = end_seed(study, task, nullptr);
+    } else {
+      sim::SinkholeRunResult run;
+      try {
+        run = simulate_seed(task.scene, task.dir, task.resume, study.log);
+      } catch (const std::exception& e) {
+        study.store.end_run(task.id, "failed", e.what(), 0.0, {});
+        throw;
+      }
+      r = end_seed(study, task, &run);
+    }
     if (r.run_id >= 0) study.store.add_sweep_run(sweep, r.run_id, point);
     if (r.status == "interrupted") {
       out.interrupted = true;
       return out;
     }
     if (r.status == "failed") {
-      out.failed.push_back("seed " + std::to_string(s.seed) + ": " + r.message + "\n  " + partial_call(study, dir, false));
+      out.failed.push_back(seed_failure_note(study, r, s.seed, dir));
       continue;
     }
     out.members.push_back(r.member);

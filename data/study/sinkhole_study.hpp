@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "data/analysis/regime_map.hpp"
 #include "data/analysis/sinkhole_analysis.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/folder_lock.hpp"
 #include "data/study/run_lifecycle.hpp"
 #include "solver/scene/settings.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
@@ -85,6 +87,37 @@ struct SinkholeRun {
   bool resumed = false;
 };
 SinkholeRun run_sinkhole(const Study& study, const scene::SinkholeScene& s, const std::string& dir, RunRequest request);
+
+// One seed of a sweep in three steps, so that its simulation may run in another process (an MPI rank of
+// `suffosion atlas`) while one process writes the store: begin_seed decides (data::decide_run) and records
+// the run, simulate_seed runs it without the store, end_seed stores its result and its analysis.
+struct SeedTask {
+  scene::SinkholeScene scene;
+  std::string dir;
+  std::int64_t id = -1;     // the run recorded for the seed
+  bool keep = false;        // finished before: nothing to simulate
+  bool resume = false;      // from the folder's checkpoint: a resumed or a continued run
+  bool continues = false;   // continues the finished run the folder holds (last)
+  FolderRun last;           // what the folder held
+  std::unique_ptr<FolderLock> lock;  // the folder's, held from begin_seed to end_seed
+};
+// The outcome of a seed: its member, "finished", "failed" or "interrupted", and the run that counts.
+struct Seeded {
+  EnsembleMember member;
+  std::string status, message;
+  std::int64_t run_id = -1;
+};
+SeedTask begin_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir);
+// SIGINT and SIGTERM from now on stop the running simulation at its next step (with a checkpoint), and
+// stop_was_requested says so to a process that dispatches runs.
+void stop_on_signals();
+bool stop_was_requested();
+// The run itself (SIGINT and SIGTERM stop it at its next step, with a checkpoint); writes only its folder.
+sim::SinkholeRunResult simulate_seed(const scene::SinkholeScene& s, const std::string& dir, bool resume, std::ostream& log);
+// `r`: the simulation's result; null for a kept run.
+Seeded end_seed(const Study& study, SeedTask& task, const sim::SinkholeRunResult* r);
+// An ensemble's line on a failed seed: its reason and what its partial series read.
+std::string seed_failure_note(const Study& study, const Seeded& r, std::uint64_t seed, const std::string& dir);
 
 // The runs of one ensemble: `seeds` packings of `base` from `first_seed`, into root/seed_N, each recorded as
 // the sweep's run at `point`, each analysed and stored. A seed goes on where the study stopped (RunRequest::sweep).

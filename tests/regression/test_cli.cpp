@@ -833,3 +833,62 @@ TEST_CASE("suffosion atlas runs a spec's coarse grid, refines where the regime c
   CHECK_THAT(refused.output, Catch::Contains("atlas.budget") && Catch::Contains("raise budget to 2"));
   CHECK_FALSE(fs::exists(dir / "tight"));
 }
+
+TEST_CASE("mpirun -np 3 suffosion atlas farms the seeds over two ranks: the points, regimes and trajectories of one process",
+          "[regression][cli][mpi]") {
+#ifndef SUFFOSION_WITH_MPI
+  FAIL("this build has no MPI: install libopenmpi-dev and openmpi-bin (./setup.sh test does) and build again");
+#else
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_atlas_mpi";
+  fs::remove_all(dir);
+  const std::string spec = std::string(SUFFOSION_SOURCE_DIR) + "/data/atlas/dry_demo.toml";
+  const auto atlas = [&](const std::string& launcher, const std::string& name) {
+    return run_shell(launcher + std::string(SUFFOSION_BINARY) + " atlas " + spec + " --out " + (dir / name).string() +
+                     " --store " + (dir / (name + ".sqlite")).string());
+  };
+  const Outcome serial = atlas("", "serial");
+  REQUIRE(serial.code == 0);
+  const Outcome farmed = atlas("mpirun --allow-run-as-root --oversubscribe -np 3 ", "mpi");
+  INFO(farmed.output);
+  REQUIRE(farmed.code == 0);
+  CHECK_THAT(farmed.output, Catch::Contains("2 MPI ranks simulating"));
+  CHECK(lines_of(dir / "mpi" / "map.csv") == lines_of(dir / "serial" / "map.csv"));
+  // Every run's series to the bit but for its wall-clock column.
+  const auto without_wall = [](const fs::path& file) {
+    std::vector<std::string> rows = lines_of(file);
+    const std::string header = rows.empty() ? "" : rows[0];
+    std::size_t column = 0;
+    for (std::size_t at = 0, k = 0; at != std::string::npos; at = header.find(',', at + 1), ++k)
+      if (header.compare(at == 0 ? 0 : at + 1, 7, "wall_s,") == 0) column = k;
+    REQUIRE(column > 0);  // the series has its wall-clock column, and only it is left out
+    for (std::string& row : rows) {
+      std::stringstream cells(row);
+      std::string cell, kept;
+      for (std::size_t k = 0; std::getline(cells, cell, ','); ++k)
+        if (k != column) kept += cell + ",";
+      row = kept;
+    }
+    return rows;
+  };
+  std::size_t compared = 0;
+  for (const char* point : {"sample.cohesion_number=0", "sample.cohesion_number=40", "sample.cohesion_number=20",
+                            "sample.cohesion_number=10"}) {
+    INFO(point);
+    const fs::path series = fs::path(point) / "seed_1" / "timeseries.csv";
+    REQUIRE(fs::exists(dir / "mpi" / series));
+    CHECK(without_wall(dir / "mpi" / series) == without_wall(dir / "serial" / series));
+    ++compared;
+  }
+  CHECK(compared == 4);
+  // Rank 0 alone wrote the store: the four runs, finished, and the three rounds; the workers' notes beside.
+  const suffosion::data::ResultsStore store((dir / "mpi.sqlite").string(), suffosion::data::ResultsStore::ReadOnly{});
+  CHECK(store.runs().size() == 4);
+  for (const auto& r : store.runs()) CHECK(r.status == "finished");
+  CHECK(fs::exists(dir / "mpi" / "rank_1.log"));
+  CHECK(fs::exists(dir / "mpi" / "rank_2.log"));
+  // Run again under mpirun: everything kept, nothing simulated.
+  const Outcome again = atlas("mpirun --allow-run-as-root --oversubscribe -np 3 ", "mpi");
+  REQUIRE(again.code == 0);
+  CHECK(suffosion::data::ResultsStore((dir / "mpi.sqlite").string(), suffosion::data::ResultsStore::ReadOnly{}).runs().size() == 4);
+#endif
+}

@@ -15,6 +15,7 @@
 #include "calibration/lab_test_scene.hpp"
 #include "data/lab/lab_results.hpp"
 #include "data/store/results_store.hpp"
+#include "data/study/calibration_fit.hpp"
 #include "data/study/stored_reports.hpp"
 #include "reports/calibration_report.hpp"
 #include "reports/case_table.hpp"
@@ -24,6 +25,7 @@
 #include "solver/dem/system.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
+#include "solver/scene/scene_keys.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
 #include "solver/scene/toml_reader.hpp"
 #include "solver/units/cohesion_number.hpp"
@@ -178,13 +180,27 @@ int report_calibration(const data::ResultsStore& store, const data::RunRow& row,
   return 0;
 }
 
+void take_calibrated_bond_strength(calibration::LabTestScene& s, const data::ResultsStore& store) {
+  if (s.calibration_run < 0) return;
+  const std::string where = s.source + ": sample.calibration_run";
+  const data::CalibrationFit fit = data::calibration_fit(store, s.calibration_run, where);
+  const double radius = s.sample().mean_radius;
+  if (std::abs(fit.mean_radius - radius) > 1e-6 * radius)
+    throw SceneError(where,
+                     "calibration run " + std::to_string(fit.run) + " was fitted on grains of r = " +
+                         scene::key_number(fit.mean_radius) + " m, the scene's are " + scene::key_number(radius) + " m",
+                     "set sample.mean_radius to the calibration's, or calibrate on the scene's grains");
+  s.take_bond_strength(fit.bond_strength, "calibration run " + std::to_string(fit.run));
+}
+
 int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, const scene::Settings& settings) {
-  const calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
+  calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
   const std::string dir = out_dir.empty() ? "out/" + s.name : out_dir;
   std::filesystem::create_directories(dir);
-  io::write_file_atomic(dir + "/scene.resolved.toml", s.resolved_toml());
   data::ResultsStore store(store_path.empty() ? default_store(dir) : store_path);
+  take_calibrated_bond_strength(s, store);
+  io::write_file_atomic(dir + "/scene.resolved.toml", s.resolved_toml());
   const std::int64_t id = store.begin_run(s.name, s.kind, s.resolved_toml(), std::int64_t(s.sample().seed),
                                           SUFFOSION_VERSION, dir, calibration::lab_key_units(s.kind));
   std::printf("%s test %s (%s) -> %s (run %lld in %s)\n", s.kind.c_str(), s.name.c_str(), scene_path.c_str(), dir.c_str(),

@@ -457,7 +457,9 @@ int validate_scene(const std::string& scene_path, const scene::Settings& setting
   const std::string text = read_scene_text(scene_path);
   const std::string kind = scene::scene_kind(text, scene_path, settings);
   if (kind == "traction" || kind == "shear") {  // a lab test: DEM only, no lattice
-    const calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
+    calibration::LabTestScene s = calibration::read_lab_test_scene(text, scene_path, settings);
+    if (s.calibration_run >= 0)
+      take_calibrated_bond_strength(s, data::ResultsStore(store_to_read(store_path), data::ResultsStore::ReadOnly{}));
     const calibration::SampleSpec& p = s.sample();
     const double grains = sim::expected_grains(p.length, p.height, p.mean_radius, p.radius_spread);
     std::printf("%s test %s: a %.4g m x %.4g m sample, about %.0f grains of r = %.4g m, C = %.4g N/m%s; scene ok\n",

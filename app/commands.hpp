@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/lab_test_scene.hpp"
 #include "data/store/results_store.hpp"
 #include "reports/case_table.hpp"
 #include "solver/scene/settings.hpp"
@@ -86,6 +87,9 @@ struct CalibrateOptions {
 // (reports/calibration_report.hpp) and stores every evaluation as it ends.
 int calibrate(const CalibrateOptions& options);
 
+// A lab scene's sample.calibration_run: its C from the store's calibration (refused for grains of another
+// radius). Nothing for a scene without one.
+void take_calibrated_bond_strength(calibration::LabTestScene& s, const data::ResultsStore& store);
 // A simulated lab test scene (kind traction or shear): its curves, peaks, Mohr-Coulomb line, in the store.
 int run_lab_test(const std::string& scene_path, const std::string& text, const std::string& out_dir,
                  const std::string& store_path, const scene::Settings& settings = {});

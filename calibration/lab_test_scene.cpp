@@ -9,10 +9,13 @@
 #include "solver/scene/scene_keys.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
 #include "solver/scene/toml_reader.hpp"
+#include "solver/units/cohesion_number.hpp"
 
 namespace suffosion::calibration {
 
 namespace {
+
+constexpr double water_density = 1000.0;  // kg/m^3: the fluid of a lab scene's cohesion number, as the sinkhole scenes'
 
 // Every key of a lab test scene, once (scene/scene_keys.hpp): the reader, the resolved scene and the key
 // reference visit this list. The sample's keys go to the test's own sample, whose defaults are its kind's;
@@ -28,8 +31,13 @@ void lab_keys(Scene& s, Sample& sample, const SampleSpec& defaults, Keys& k) {
   k.number("sample", "radius_spread", sample.radius_spread, defaults.radius_spread, 0.0, 0.5, "–",
            "radii uniform in r (1 ± spread)");
   k.integer("sample", "seed", sample.seed, std::int64_t(defaults.seed), 0, INT64_MAX, "the packing");
-  k.number("sample", "bond_strength", sample.bond_strength, defaults.bond_strength, s.kind == "traction" ? 1e-9 : 0.0, 1e9,
-           "N/m", "C, the bonds' strength per metre of thickness (a traction test needs bonds)");
+  k.optional_number("sample", "bond_strength", s.given_bond_strength, s.kind == "traction" ? 1e-9 : 0.0, 1e9, "N/m",
+                    "10 (without Coh or a calibration)",
+                    "C, the bonds' strength per metre of thickness (a traction test needs bonds)");
+  k.optional_number("sample", "cohesion_number", s.cohesion_number, 0.0, 1e9, "–", "none",
+                    "Coh = C / ((ρs − ρw) g π r²) with water's ρw, instead of C");
+  k.optional_integer("sample", "calibration_run", s.calibration_run, 1, INT64_MAX,
+                     "C from this finished calibration of the run's store, instead of C");
   k.number("sample", "friction", sample.friction, defaults.friction, 0.0, 10.0, "–", "μ, the contacts' friction");
   k.number("sample", "normal_stiffness", sample.normal_stiffness, defaults.normal_stiffness, 1.0, 1e12, "N/m",
            "k_n of contacts and bonds (k_t = k_n / 4)");
@@ -69,9 +77,39 @@ LabTestScene read_lab_test_scene(const std::string& text, const std::string& sou
   const SampleSpec defaults = default_sample(s.kind);
   SampleSpec sample = defaults;
   lab_keys(s, sample, defaults, reader);
+  // a --set of one way to give C replaces the file's other (the shipped scenes give C)
+  const std::string set_way =
+      scene::only_way_set(settings, {"sample.bond_strength", "sample.cohesion_number", "sample.calibration_run"});
+  if (!set_way.empty()) {
+    if (set_way != "sample.bond_strength") s.given_bond_strength = NAN;
+    if (set_way != "sample.cohesion_number") s.cohesion_number = NAN;
+    if (set_way != "sample.calibration_run") s.calibration_run = -1;
+  }
+  const bool c = !std::isnan(s.given_bond_strength), coh = !std::isnan(s.cohesion_number), run = s.calibration_run >= 0;
+  if (int(c) + int(coh) + int(run) > 1)
+    reader.add_problem(SceneError(reader.place("sample", coh ? "cohesion_number" : "calibration_run"),
+                                  "the bond strength is given twice (of sample.bond_strength, sample.cohesion_number "
+                                  "and sample.calibration_run, give one)",
+                                  "remove the others from the scene"));
   reader.finish();
+  if (coh) {
+    const dem::DemConfig dem;  // the grains' gravity, which the scene does not set
+    s.given_bond_strength = units::bond_strength_for(s.cohesion_number, sample.grain_density, water_density,
+                                                     std::hypot(dem.gravity[0], dem.gravity[1]), sample.mean_radius);
+    s.bond_strength_source = "from Coh = " + scene::key_number(s.cohesion_number) + ", with water";
+    s.cohesion_number = NAN;
+  } else if (!c && !run) {
+    s.given_bond_strength = defaults.bond_strength;
+  }
+  sample.bond_strength = s.given_bond_strength;  // NaN until a calibration's C is taken
   s.traction.sample = s.shear.sample = sample;
   return s;
+}
+
+void LabTestScene::take_bond_strength(double c, const std::string& where_from) {
+  given_bond_strength = traction.sample.bond_strength = shear.sample.bond_strength = c;
+  bond_strength_source = where_from;
+  calibration_run = -1;
 }
 
 std::string LabTestScene::resolved_toml() const {
@@ -79,11 +117,16 @@ std::string LabTestScene::resolved_toml() const {
   const SampleSpec defaults = default_sample(kind);
   lab_keys(*this, sample(), defaults, writer);
   std::ostringstream o;
+  if (!bond_strength_source.empty()) o << "# bond strength C = " << given_bond_strength << " N/m (" << bond_strength_source << ")\n";
   o << writer.result() << "\n";
   return o.str();
 }
 
 LabSceneResult run_lab_scene(const LabTestScene& s) {
+  if (s.calibration_run >= 0)  // a guard: `suffosion run` reads the calibration before the test
+    throw SceneError(s.source + ": sample.calibration_run",
+                     "the bond strength of calibration run " + std::to_string(s.calibration_run) + " was not read from the store",
+                     "run the scene with `suffosion run`, which reads it");
   LabSceneResult out;
   const dem::Grains sample = make_test_sample(s.sample());
   out.grains = sample.size();

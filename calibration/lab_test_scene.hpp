@@ -10,6 +10,8 @@
 //              inertial_number, max_travel (fraction of the length)
 // SI units; unknown keys and out-of-range values are errors naming the key. The defaults are those of
 // TractionSpec and ShearSpec.
+#include <cmath>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -26,6 +28,16 @@ struct LabTestScene {
   TractionSpec traction;
   ShearSpec shear;
   std::vector<double> normal_stresses;  // shear
+  // The bonds' strength, given as a sinkhole scene gives it (at most one way; none: the kind's default C):
+  // sample.bond_strength (C), sample.cohesion_number (Coh, with water as the fluid of the grains' buoyant
+  // weight, as in the sinkhole scenes) or sample.calibration_run (a calibration of the store, read by
+  // `suffosion run`: app/calibration_commands.cpp). Read, C is in the samples and given_bond_strength, and
+  // the resolved scene gives C, with bond_strength_source in its head.
+  double given_bond_strength = NAN, cohesion_number = NAN;
+  std::int64_t calibration_run = -1;
+  std::string bond_strength_source;
+  // The samples' C from a calibration's fit (app/calibration_commands.cpp), its source for the resolved scene.
+  void take_bond_strength(double c, const std::string& where_from);
   const SampleSpec& sample() const { return kind == "traction" ? traction.sample : shear.sample; }
   std::string resolved_toml() const;   // every key, defaults filled in
 };

@@ -71,6 +71,22 @@ void KeyReader::optional_integer(const char* table, const char* key, std::int64_
   });
 }
 
+std::string only_way_set(const Settings& settings, const std::vector<std::string>& keys) {
+  std::string found;
+  int ways = 0;
+  for (const std::string& key : keys) {
+    bool set = false;
+    for (const std::string& setting : settings) {
+      std::string name = setting.substr(0, setting.find('='));
+      name.erase(0, name.find_first_not_of(" \t"));
+      name.erase(name.find_last_not_of(" \t") + 1);
+      set = set || name == key;
+    }
+    if (set) ++ways, found = key;
+  }
+  return ways == 1 ? found : "";
+}
+
 std::string key_number(double x) {
   char buffer[64];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);

@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "solver/core/error.hpp"
+#include "solver/scene/settings.hpp"
 #include "solver/scene/toml_reader.hpp"
 
 namespace suffosion::scene {
@@ -158,6 +159,11 @@ void bond_law_keys(Keys& k, Number& moment_arm, Number& damage_rate, Number& dam
   k.number("dem", "damage_threshold", damage_threshold, 0.5, 0.0, 0.999, "–", "the load ratio below which a bond does not age");
   k.number("dem", "damage_exponent", damage_exponent, 2.0, 0.0, 100.0, "–", "the power of the load ratio in the damage rate");
 }
+
+// Of several keys that give one quantity in different ways (a bond strength as C, as Coh, from a
+// calibration), the one that `settings` sets when it sets exactly one of them, else "": that setting
+// replaces the scene file's other way (`--set sample.bond_strength=2` on a scene that gives Coh).
+std::string only_way_set(const Settings& settings, const std::vector<std::string>& keys);
 
 // A number as the references show it: the shortest text that reads back to the same double.
 std::string key_number(double x);

@@ -128,19 +128,12 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   sinkhole_keys(s, reader);
   // A --set of one way to give C replaces the file's other way (`--set sample.bond_strength=2` on a scene
   // with a cohesion number); two ways in the file, or in the settings, are refused below.
-  bool set_coh = false, set_c = false, set_run = false;
-  for (const std::string& setting : settings) {
-    std::string key = setting.substr(0, setting.find('='));
-    key.erase(0, key.find_first_not_of(" \t"));
-    key.erase(key.find_last_not_of(" \t") + 1);
-    set_coh = set_coh || key == "sample.cohesion_number";
-    set_c = set_c || key == "sample.bond_strength";
-    set_run = set_run || key == "sample.calibration_run";
-  }
-  if (int(set_coh) + int(set_c) + int(set_run) == 1) {
-    if (!set_coh) s.cohesion_number = std::nan("");
-    if (!set_c) s.given_bond_strength = std::nan("");
-    if (!set_run) s.calibration_run = -1;
+  const std::string set_way =
+      only_way_set(settings, {"sample.cohesion_number", "sample.bond_strength", "sample.calibration_run"});
+  if (!set_way.empty()) {
+    if (set_way != "sample.cohesion_number") s.cohesion_number = std::nan("");
+    if (set_way != "sample.bond_strength") s.given_bond_strength = std::nan("");
+    if (set_way != "sample.calibration_run") s.calibration_run = -1;
   }
   const bool coh = !std::isnan(s.cohesion_number), c = !std::isnan(s.given_bond_strength), run = s.calibration_run >= 0;
   if (int(coh) + int(c) + int(run) > 1)

@@ -540,6 +540,13 @@ TEST_CASE("suffosion calibrate fits the virtual lab, reports and stores it, and 
   CHECK(same_law.code == 0);
   const std::string same_text = text_of(dir / "paper_same_law" / "scene.resolved.toml");
   CHECK_THAT(same_text, Catch::Contains("calibration run 3: C = ") && !Catch::Contains("fitted with"));
+  // A lab test at the fitted C: the traction scene takes it from the store, as a sinkhole scene does.
+  const Outcome lab_at_fit = run("run " + std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/traction_test.toml " +
+                                 "--set sample.calibration_run=1 --out " + (dir / "traction_at_fit").string() +
+                                 " --store " + (dir / "suffosion.sqlite").string());
+  INFO(lab_at_fit.output);
+  CHECK(lab_at_fit.code == 0);
+  CHECK_THAT(text_of(dir / "traction_at_fit" / "scene.resolved.toml"), Catch::Contains("(calibration run 1)"));
   const fs::path bad = dir / "bad_lab.csv";
   std::ofstream(bad) << "test,sample_id,peak_stress_pa\ntraction,T1,twelve hundred\n";
   const Outcome refused = run("calibrate " + bad.string() + " --out " + (dir / "cal2").string());

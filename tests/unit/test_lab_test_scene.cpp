@@ -1,6 +1,7 @@
 // Lab test scenes: the shipped ones read and resolve to themselves, to the bit; every key declared once.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -65,4 +66,28 @@ TEST_CASE("a lab test takes the sinkhole scenes' bond law from [dem]: bending ar
   CHECK_THAT(paper_law.resolved_toml(), Catch::Contains("moment_arm = 0.0004"));
   CHECK_THROWS_WITH(calibration::read_lab_test_scene(text_of(path), path, {"dem.damage_rate=-1"}),
                     Catch::Contains("dem.damage_rate"));
+}
+
+TEST_CASE("a lab test takes its bond strength as C, as Coh (with water's density), or from a calibration",
+          "[unit][calibration]") {
+  const std::string path = "data/scenes/traction_test.toml";
+  const calibration::LabTestScene plain = calibration::read_lab_test_scene(text_of(path), path);
+  CHECK(plain.sample().bond_strength == 10.0);
+  CHECK(plain.resolved_toml().find("# bond strength") == std::string::npos);  // as before: no head line
+  // Coh: C = Coh (rho_s - rho_w) g pi r^2, and the resolved scene gives C, which reads back alone.
+  const calibration::LabTestScene coh = calibration::read_lab_test_scene(text_of(path), path, {"sample.cohesion_number=95"});
+  const double r = coh.sample().mean_radius;
+  CHECK(coh.sample().bond_strength == Approx(95.0 * 1500.0 * 9.81 * M_PI * r * r).epsilon(1e-9));
+  const std::string resolved = coh.resolved_toml();
+  CHECK_THAT(resolved, Catch::Contains("from Coh = 95, with water") && !Catch::Contains("cohesion_number ="));
+  CHECK(calibration::read_lab_test_scene(resolved, "resolved").sample().bond_strength == coh.sample().bond_strength);
+  CHECK_THROWS_WITH(calibration::read_lab_test_scene(text_of(path), path, {"sample.cohesion_number=95", "sample.calibration_run=2"}),
+                    Catch::Contains("given twice"));
+  // A calibration named: nothing runs until its C is taken.
+  calibration::LabTestScene cal = calibration::read_lab_test_scene(text_of(path), path, {"sample.calibration_run=2"});
+  CHECK_THROWS_WITH(calibration::run_lab_scene(cal), Catch::Contains("calibration run 2"));
+  cal.take_bond_strength(7.5, "calibration run 2");
+  CHECK(cal.sample().bond_strength == 7.5);
+  CHECK_THAT(cal.resolved_toml(), Catch::Contains("bond_strength = 7.5") && Catch::Contains("(calibration run 2)") &&
+                                      !Catch::Contains("calibration_run ="));
 }

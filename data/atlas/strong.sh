@@ -3,10 +3,11 @@
 # (Coh 377 at 9.6 kPa), with the screening settings of coarse.sh, 13.5 cm: without these points the regime
 # model reads the paper's subsidence case as a stable cavity, extrapolating from Coh 150.
 #   data/atlas/strong.sh BINARY RUNS_DIR [COH@PRESSURE ...]
-# Points in the order given (default: the high pressures first); 2 s each, 1 s at 9.6 kPa, where a cover
-# fails within 0.5 s or holds (the paper's subsidence run is 0.5 s). One map per point, so that two
-# processes can share the store on different points. Resumable (suffosion map keeps finished runs, resumes
-# interrupted ones). Coh 250 and 377 at 2 kPa, and Coh 377 at 4 kPa, ran first as one map per cohesion
+# Points in the order given (default: the high pressures first); 2 s each, 0.5 s at 9.6 kPa as the paper's
+# subsidence runs (at 1 s, Coh 250's jet through the drained orifice passed the lattice's velocity limit on
+# both packings after the collapse). A point whose runs fail is recorded so, and the next one runs. One map
+# per point, so that two processes can share the store on different points. Resumable (suffosion map keeps
+# finished runs, resumes interrupted ones). Coh 250 and 377 at 2 kPa, and Coh 377 at 4 kPa, ran first as one map per cohesion
 # number (strong_coh250_H0.135, strong_coh377_H0.135: `suffosion runs` lists their sweeps).
 set -euo pipefail
 bin=${1:?the suffosion binary}
@@ -21,8 +22,10 @@ screening=(--set lattice.nodes_per_diameter=7 --set dem.substeps=3 --set lattice
 for point in "${points[@]}"; do
   coh=${point%@*} pressure=${point#*@}
   duration=2.0
-  [ "$pressure" != 9600 ] || duration=1.0
+  [ "$pressure" != 9600 ] || duration=0.5
+  status=0
   "$bin" map "$here/../scenes/paper_dropout.toml" --vary sample.cohesion_number="$coh" \
     --vary fluid.inlet_pressure="$pressure" --set sample.height=0.135 --set run.duration="$duration" \
-    "${screening[@]}" --out "$runs/strong_H0.135/coh${coh}_p${pressure}"
+    "${screening[@]}" --out "$runs/strong_H0.135/coh${coh}_p${pressure}" || status=$?
+  [ "$status" -eq 0 ] || [ "$status" -eq 4 ] || exit "$status"  # 4: runs failed, recorded; 5: interrupted
 done

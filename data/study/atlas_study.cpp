@@ -281,15 +281,8 @@ AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string
         out.interrupted = true;
         return out;
       }
-      MapPoint m;
-      m.values = p.values;
-      m.cover_height = p.scene.height;
-      m.members = runs.members;
-      m.summary = summarise_ensemble(runs.members);
-      m.failed = runs.failed.size();
+      MapPoint m = reported_point(study, p, runs, dir);
       out.failed += m.failed;
-      if (study.reports.ensemble)
-        study.reports.ensemble(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
       all.push_back(m.values);
       outcomes.push_back(atlas_outcome(m.summary));
       out.done.push_back(std::move(m));

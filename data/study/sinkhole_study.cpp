@@ -465,6 +465,17 @@ std::vector<MapGridPoint> map_grid(const std::string& text, const std::string& s
   return points;
 }
 
+MapPoint reported_point(const Study& study, const MapGridPoint& p, const EnsembleRuns& runs, const std::string& dir) {
+  MapPoint m;
+  m.values = p.values;
+  m.cover_height = p.scene.height;
+  m.members = runs.members;
+  m.summary = summarise_ensemble(runs.members);
+  m.failed = runs.failed.size();
+  if (study.reports.ensemble) study.reports.ensemble(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
+  return m;
+}
+
 MapRuns run_map_points(const Study& study, const std::vector<MapGridPoint>& points, const std::vector<std::string>& keys,
                        int seeds, std::uint64_t first_seed, const std::string& root, std::int64_t sweep) {
   MapRuns out;
@@ -477,15 +488,8 @@ MapRuns run_map_points(const Study& study, const std::vector<MapGridPoint>& poin
       out.interrupted = true;
       return out;
     }
-    MapPoint m;
-    m.values = p.values;
-    m.cover_height = p.scene.height;
-    m.members = runs.members;
-    m.summary = summarise_ensemble(runs.members);
-    m.failed = runs.failed.size();
+    MapPoint m = reported_point(study, p, runs, dir);
     out.failed += m.failed;
-    if (study.reports.ensemble)
-      study.reports.ensemble(dir, p.scene.name, p.scene.height, m.members, m.summary, runs.failed);
     out.done.push_back(std::move(m));
     // after every point: a stopped map keeps the finished ones
     if (study.reports.map) study.reports.map(root, p.scene.name, keys, out.done);

@@ -152,6 +152,9 @@ struct MapGridPoint {
 std::vector<MapGridPoint> map_grid(const std::string& text, const std::string& scene_path,
                                    const std::vector<VariedKey>& keys, const scene::Settings& settings);
 
+// A point's ensemble summarised, with its report written into its folder `dir`.
+MapPoint reported_point(const Study& study, const MapGridPoint& p, const EnsembleRuns& runs, const std::string& dir);
+
 // Runs the map's points in turn into root/<point folder>, each an ensemble (its ensemble.md there), and
 // writes map.md, map.csv and map.png in `root` after every point, so that a stopped map keeps the finished
 // ones. `interrupted`: a run was stopped; the points after it were not run.

@@ -6,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "data/study/calibration_fit.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/scene_keys.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
@@ -155,8 +156,10 @@ std::vector<std::string> value_texts(const std::vector<double>& values) {
   return texts;
 }
 
-// A point's scene, read and checked (units, limits, the machine's memory) before any run of its round.
-MapGridPoint atlas_point(const AtlasSpec& spec, const std::string& scene_text, const std::vector<double>& values) {
+// A point's scene, read and checked (units, limits, the machine's memory) before any run of its round, its
+// C taken from the store's calibration when it names one.
+MapGridPoint atlas_point(const AtlasSpec& spec, const std::string& scene_text, const std::vector<double>& values,
+                         const ResultsStore& store) {
   MapGridPoint p;
   p.values = values;
   p.texts = value_texts(values);
@@ -168,6 +171,7 @@ MapGridPoint atlas_point(const AtlasSpec& spec, const std::string& scene_text, c
     p.label += (k ? ", " : "") + spec.axes[k].key + "=" + p.texts[k];
   }
   p.scene = scene::read_sinkhole_scene(scene_text, spec.scene, settings);
+  resolve_bond_strength(p.scene, store);  // a sample.calibration_run's C
   std::ostringstream quiet;
   scene::SinkholeScene checked = p.scene;
   const auto units = sim::check_sinkhole_scene(checked, quiet);
@@ -180,10 +184,6 @@ MapGridPoint atlas_point(const AtlasSpec& spec, const std::string& scene_text, c
   p.folder = map_point_folder(keys, p.texts);
   return p;
 }
-
-}  // namespace
-
-namespace {
 
 // A round's points on the farm: each seed begun when a worker is free (so that a stopped atlas leaves no run
 // begun and never sent), its result stored as it comes, then the points' ensembles in seed order.
@@ -262,7 +262,7 @@ AtlasRuns run_atlas(const Study& study, const AtlasSpec& spec, const std::string
     if (affordable <= 0) break;
     std::vector<MapGridPoint> points;
     for (std::size_t k = 0; k < round_points.size() && std::int64_t(k) < affordable; ++k)
-      points.push_back(atlas_point(spec, scene_text, round_points[k]));
+      points.push_back(atlas_point(spec, scene_text, round_points[k], study.store));
     std::string vary = "round " + std::to_string(round) + ":";
     for (const MapGridPoint& p : points) vary += " (" + p.label + ")";
     const std::int64_t sweep = study.store.sweep("atlas", spec.name, vary, root + "#round" + std::to_string(round));

@@ -35,12 +35,12 @@ namespace suffosion::app {
 
 namespace {
 
-// The cohesion number of C for the lab sample's grains under water (the sinkhole scenes' fluid, 1000 kg/m^3)
-// and the grains' gravity: the Coh a sinkhole scene of these grains takes for this C.
+// The cohesion number of C for the lab sample's grains in a sinkhole scene's default fluid (water) under the
+// grains' gravity: the Coh a sinkhole scene of these grains takes for this C.
 double cohesion_number(double c, const calibration::SampleSpec& sample) {
   const dem::DemConfig dem;
-  return units::cohesion_number(c, sample.grain_density, 1000.0, std::hypot(dem.gravity[0], dem.gravity[1]),
-                                sample.mean_radius);
+  return units::cohesion_number(c, sample.grain_density, scene::SinkholeScene{}.units.fluid_density_si,
+                                std::hypot(dem.gravity[0], dem.gravity[1]), sample.mean_radius);
 }
 
 std::string joined(const std::vector<std::string>& v) {

@@ -15,7 +15,6 @@ namespace suffosion::calibration {
 
 namespace {
 
-constexpr double water_density = 1000.0;  // kg/m^3: the fluid of a lab scene's cohesion number, as the sinkhole scenes'
 
 // Every key of a lab test scene, once (scene/scene_keys.hpp): the reader, the resolved scene and the key
 // reference visit this list. The sample's keys go to the test's own sample, whose defaults are its kind's;
@@ -94,7 +93,9 @@ LabTestScene read_lab_test_scene(const std::string& text, const std::string& sou
   reader.finish();
   if (coh) {
     const dem::DemConfig dem;  // the grains' gravity, which the scene does not set
-    s.given_bond_strength = units::bond_strength_for(s.cohesion_number, sample.grain_density, water_density,
+    // the fluid of the buoyant weight: a sinkhole scene's default, water
+    s.given_bond_strength = units::bond_strength_for(s.cohesion_number, sample.grain_density,
+                                                     scene::SinkholeScene{}.units.fluid_density_si,
                                                      std::hypot(dem.gravity[0], dem.gravity[1]), sample.mean_radius);
     s.bond_strength_source = "from Coh = " + scene::key_number(s.cohesion_number) + ", with water";
     s.cohesion_number = NAN;

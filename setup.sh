@@ -65,7 +65,8 @@ case "$action" in
     targets=(--target fuzz_scene fuzz_site fuzz_tables fuzz_checkpoint) ;;
   *)
     build_dir="${SUFFOSION_BUILD_DIR:-build}"
-    cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    # -U 'MPI_*': MPI is looked for again, so that a build made before `test` installed Open MPI gains it.
+    cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -U 'MPI_*' \
       -DSUFFOSION_NATIVE="${SUFFOSION_NATIVE:-ON}" -DSUFFOSION_WERROR="${SUFFOSION_WERROR:-OFF}" >/dev/null
     targets=()
     [ "$action" = run ] && targets=(--target suffosion) ;;  # the main job needs only the program

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "reports/plot.hpp"
@@ -15,27 +16,39 @@ namespace suffosion::reports {
 namespace {
 
 const char* regime_names[4] = {"STABLE CAVITY", "DROPOUT", "SUBSIDENCE", "UNDECIDED"};
+// Room above a phase diagram's runs, a fraction of their span, for its four-line legend.
+constexpr double legend_room = 0.35;
 
 io::Rgb regime_colour(int k) { return k == 3 ? io::Rgb{150, 150, 150} : series_colour(k); }
 
-// One marker per run at (x, y), coloured by its regime.
+// One marker per run at (x, y), coloured by its regime; the runs of one point (its packings) side by side,
+// `step` apart along x, so that one regime does not hide another.
 template <class X, class Y>
-void regime_points(Plot& plot, const hazard::Atlas& atlas, X x, Y y) {
+void regime_points(Plot& plot, const hazard::Atlas& atlas, X x, Y y, double step) {
+  std::map<std::pair<double, double>, std::vector<std::size_t>> at_point;
+  for (std::size_t k = 0; k < atlas.runs.size(); ++k) at_point[{x(atlas.runs[k]), y(atlas.runs[k])}].push_back(k);
+  std::vector<double> shift(atlas.runs.size(), 0.0);
+  for (const auto& [point, runs] : at_point)
+    for (std::size_t j = 0; j < runs.size(); ++j) shift[runs[j]] = step * (double(j) - 0.5 * double(runs.size() - 1));
   for (int k = 0; k < 4; ++k) {
     std::vector<double> px, py;
-    for (const hazard::AtlasRun& r : atlas.runs)
-      if (int(r.regime) == k) px.push_back(x(r)), py.push_back(y(r));
+    for (std::size_t j = 0; j < atlas.runs.size(); ++j)
+      if (int(atlas.runs[j].regime) == k) px.push_back(x(atlas.runs[j]) + shift[j]), py.push_back(y(atlas.runs[j]));
     if (!px.empty()) plot.points(px, py, regime_colour(k), regime_names[k], 5);
   }
 }
 
+// The markers' step apart: about 1.2 markers of this plot's x span.
+double marker_step(const Range& xr) { return 0.012 * (xr.hi > xr.lo ? xr.hi - xr.lo : 1.0); }
+
 void phase_similarity(const std::string& path, const hazard::Atlas& atlas) {
   Range xr, yr;
   for (const hazard::AtlasRun& r : atlas.runs) xr.add(std::log10(r.pi_p)), yr.add(std::log10(r.pi_c));
-  Plot plot(960, 700, xr.axis("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", false),
-            yr.axis("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", false), "THE ATLAS IN THE SIMILARITY GROUPS");
+  Plot plot(960, 700, xr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, 0.05),
+            yr.padded("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", 0.05, legend_room),
+            "THE ATLAS IN THE SIMILARITY GROUPS");
   regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
-                [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); });
+                [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); }, marker_step(xr));
   io::write_png(path, plot.finish());
 }
 
@@ -59,9 +72,9 @@ void phase_paper(const std::string& path, const hazard::Atlas& atlas) {
     label += risk_number(h);
   }
   label += " M";
-  Plot plot(960, 700, xr.axis(label, false), yr.axis("LOG10 P H (PA M)", false),
+  Plot plot(960, 700, xr.padded(label, 0.05, 0.05), yr.padded("LOG10 P H (PA M)", 0.05, legend_room),
             "THE PAPER'S GROUPING: P H AGAINST COH");
-  regime_points(plot, atlas, x, y);
+  regime_points(plot, atlas, x, y, marker_step(xr));
   io::write_png(path, plot.finish());
 }
 

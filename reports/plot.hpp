@@ -28,6 +28,12 @@ struct Range {
     const double a = from_zero ? std::min(0.0, lo) : lo, b = hi > a ? hi : a + 1.0;
     return {a, b + 0.05 * (b - a), label};
   }
+  // An axis with `below` and `above` of the span as margins: markers on the extreme values stay whole, and
+  // room above the data keeps the legend (the frame's top right corner) off the markers.
+  Axis padded(const std::string& label, double below, double above) const {
+    const double b = hi > lo ? hi : lo + 1.0, span = b - lo;
+    return {lo - below * span, b + above * span, label};
+  }
 };
 
 // Tick positions of [min, max]: multiples of 1, 2 or 5 x 10^k, about `target` of them.

@@ -188,7 +188,9 @@ void figure_phase_diagram(const std::string& path, const Assessment& a) {
   Range xr, yr;
   for (const auto& f : a.atlas_features) xr.add(f[0]), yr.add(f[1]);
   for (const auto& f : a.scenarios.front().cloud) xr.add(f[0]), yr.add(f[1]);
-  Plot plot(960, 700, xr.axis("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", false), yr.axis("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", false),
+  // margins, and room above for the five-line legend
+  Plot plot(960, 700, xr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, 0.05),
+            yr.padded("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", 0.05, 0.4),
             "THE SITE SAMPLES (GREY) ON THE ATLAS RUNS");
   std::vector<double> cx, cy;
   for (const auto& f : a.scenarios.front().cloud) cx.push_back(f[0]), cy.push_back(f[1]);

@@ -76,20 +76,8 @@ LabTestScene read_lab_test_scene(const std::string& text, const std::string& sou
   const SampleSpec defaults = default_sample(s.kind);
   SampleSpec sample = defaults;
   lab_keys(s, sample, defaults, reader);
-  // a --set of one way to give C replaces the file's other (the shipped scenes give C)
-  const std::string set_way =
-      scene::only_way_set(settings, {"sample.bond_strength", "sample.cohesion_number", "sample.calibration_run"});
-  if (!set_way.empty()) {
-    if (set_way != "sample.bond_strength") s.given_bond_strength = NAN;
-    if (set_way != "sample.cohesion_number") s.cohesion_number = NAN;
-    if (set_way != "sample.calibration_run") s.calibration_run = -1;
-  }
+  scene::settle_bond_strength_ways(reader, settings, s.cohesion_number, s.given_bond_strength, s.calibration_run);
   const bool c = !std::isnan(s.given_bond_strength), coh = !std::isnan(s.cohesion_number), run = s.calibration_run >= 0;
-  if (int(c) + int(coh) + int(run) > 1)
-    reader.add_problem(SceneError(reader.place("sample", coh ? "cohesion_number" : "calibration_run"),
-                                  "the bond strength is given twice (of sample.bond_strength, sample.cohesion_number "
-                                  "and sample.calibration_run, give one)",
-                                  "remove the others from the scene"));
   reader.finish();
   if (coh) {
     const dem::DemConfig dem;  // the grains' gravity, which the scene does not set

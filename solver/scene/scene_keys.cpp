@@ -71,6 +71,9 @@ void KeyReader::optional_integer(const char* table, const char* key, std::int64_
   });
 }
 
+namespace {
+
+// Of `keys`, the one that `settings` sets when it sets exactly one of them, else "".
 std::string only_way_set(const Settings& settings, const std::vector<std::string>& keys) {
   std::string found;
   int ways = 0;
@@ -85,6 +88,28 @@ std::string only_way_set(const Settings& settings, const std::vector<std::string
     if (set) ++ways, found = key;
   }
   return ways == 1 ? found : "";
+}
+
+}  // namespace
+
+void settle_bond_strength_ways(KeyReader& reader, const Settings& settings, double& cohesion_number,
+                               double& bond_strength, std::int64_t& calibration_run) {
+  const std::string set =
+      only_way_set(settings, {"sample.cohesion_number", "sample.bond_strength", "sample.calibration_run"});
+  if (!set.empty()) {
+    if (set != "sample.cohesion_number") cohesion_number = std::nan("");
+    if (set != "sample.bond_strength") bond_strength = std::nan("");
+    if (set != "sample.calibration_run") calibration_run = -1;
+  }
+  const bool given[3] = {!std::isnan(cohesion_number), !std::isnan(bond_strength), calibration_run >= 0};
+  const char* keys[3] = {"cohesion_number", "bond_strength", "calibration_run"};
+  int count = 0;
+  for (int k = 0; k < 3; ++k)
+    if (given[k] && ++count == 2)
+      reader.add_problem(SceneError(reader.place("sample", keys[k]),
+                                    "the bond strength is given twice (of sample.cohesion_number, "
+                                    "sample.bond_strength and sample.calibration_run, give one)",
+                                    "remove the others from the scene, or --set the one to use alone"));
 }
 
 std::string key_number(double x) {

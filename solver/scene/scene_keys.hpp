@@ -160,10 +160,12 @@ void bond_law_keys(Keys& k, Number& moment_arm, Number& damage_rate, Number& dam
   k.number("dem", "damage_exponent", damage_exponent, 2.0, 0.0, 100.0, "–", "the power of the load ratio in the damage rate");
 }
 
-// Of several keys that give one quantity in different ways (a bond strength as C, as Coh, from a
-// calibration), the one that `settings` sets when it sets exactly one of them, else "": that setting
-// replaces the scene file's other way (`--set sample.bond_strength=2` on a scene that gives Coh).
-std::string only_way_set(const Settings& settings, const std::vector<std::string>& keys);
+// A bond strength given in [sample] as Coh (cohesion_number), as C (bond_strength) or from a calibration
+// (calibration_run), in a sinkhole or a lab scene, read by the KeyReader (NaN or -1: not given). A --set of
+// exactly one of them replaces the file's others (`--set sample.bond_strength=2` on a scene that gives Coh);
+// two left are a problem for the reader, at the second.
+void settle_bond_strength_ways(KeyReader& reader, const Settings& settings, double& cohesion_number,
+                               double& bond_strength, std::int64_t& calibration_run);
 
 // A number as the references show it: the shortest text that reads back to the same double.
 std::string key_number(double x);

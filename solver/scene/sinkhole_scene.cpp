@@ -126,22 +126,8 @@ SinkholeScene read_sinkhole_scene(const std::string& text, const std::string& so
   s.source = source_name;
   KeyReader reader(doc.root());
   sinkhole_keys(s, reader);
-  // A --set of one way to give C replaces the file's other way (`--set sample.bond_strength=2` on a scene
-  // with a cohesion number); two ways in the file, or in the settings, are refused below.
-  const std::string set_way =
-      only_way_set(settings, {"sample.cohesion_number", "sample.bond_strength", "sample.calibration_run"});
-  if (!set_way.empty()) {
-    if (set_way != "sample.cohesion_number") s.cohesion_number = std::nan("");
-    if (set_way != "sample.bond_strength") s.given_bond_strength = std::nan("");
-    if (set_way != "sample.calibration_run") s.calibration_run = -1;
-  }
-  const bool coh = !std::isnan(s.cohesion_number), c = !std::isnan(s.given_bond_strength), run = s.calibration_run >= 0;
-  if (int(coh) + int(c) + int(run) > 1)
-    reader.add_problem(SceneError(reader.place("sample", c ? "bond_strength" : "calibration_run"),
-                                  "the bond strength is given twice (of sample.cohesion_number, sample.bond_strength "
-                                  "and sample.calibration_run, give one)",
-                                  "remove the others from the scene, or --set the key the scene already has"));
-  if (!coh && !c && !run) s.cohesion_number = 95.0;
+  settle_bond_strength_ways(reader, settings, s.cohesion_number, s.given_bond_strength, s.calibration_run);
+  if (std::isnan(s.cohesion_number) && std::isnan(s.given_bond_strength) && s.calibration_run < 0) s.cohesion_number = 95.0;
   reader.finish();
   if (s.orifice >= s.length)
     throw SceneError(source_name + ": geometry.orifice", "the orifice is as wide as the sample or wider",

@@ -85,15 +85,20 @@ void record_run(const Study& study, std::int64_t id, const std::string& dir, con
                        {"simulated_s", r.simulated}});
 }
 
-sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
-                                      std::int64_t id, bool resume) {
-  sim::SinkholeRunResult r;
+// The simulation of run `id`; an exception (a check before its first step) ends the run as failed and goes on.
+sim::SinkholeRunResult simulate_run(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
+                                    std::int64_t id, bool resume) {
   try {
-    r = simulate_seed(s, dir, resume, study.log);
+    return simulate_seed(s, dir, resume, study.log);
   } catch (const std::exception& e) {
     study.store.end_run(id, "failed", e.what(), 0.0, {});
     throw;
   }
+}
+
+sim::SinkholeRunResult run_into_store(const Study& study, const scene::SinkholeScene& s, const std::string& dir,
+                                      std::int64_t id, bool resume) {
+  const sim::SinkholeRunResult r = simulate_run(study, s, dir, id, resume);
   record_run(study, id, dir, r);
   return r;
 }
@@ -379,13 +384,7 @@ EnsembleRuns run_ensemble_seeds(const Study& study, const scene::SinkholeScene& 
     if (task.keep) {
       r = end_seed(study, task, nullptr);
     } else {
-      sim::SinkholeRunResult run;
-      try {
-        run = simulate_seed(task.scene, task.dir, task.resume, study.log);
-      } catch (const std::exception& e) {
-        study.store.end_run(task.id, "failed", e.what(), 0.0, {});
-        throw;
-      }
+      const sim::SinkholeRunResult run = simulate_run(study, task.scene, task.dir, task.id, task.resume);
       r = end_seed(study, task, &run);
     }
     if (r.run_id >= 0) study.store.add_sweep_run(sweep, r.run_id, point);

@@ -321,20 +321,23 @@ int verify_hazard(const std::string& site_path, reports::TableStyle style) {
              cell("%.4g", f.held_out_brier), cell("%.4g", f.baseline_brier)});
   }
   {
-    std::vector<reports::TableColumn> columns = {{"ridge", 22, true}};
+    std::vector<reports::TableColumn> columns = {{"route", 22, true}, {"knots", 5}};
     for (double ridge : hazard::ridge_candidates) columns.push_back({cell("%g", ridge), 8});
-    columns.push_back({"chosen", 8});
+    columns.push_back({"chosen", 12});
     columns.push_back({"points", 6});
     reports::CaseTable t(stdout, style,
-                         "ridge weight of the regime model, leave-one-point-out Brier score (lower is better):",
+                         "form (knots per group) and ridge weight of the regime model, leave-one-point-out Brier score "
+                         "(lower is better):",
                          columns, " ", "  ");
-    for (const hazard::ModelFit& f : a.fits) {
-      std::vector<std::string> cells = {hazard::route_name(f.route)};
-      for (double score : f.cross_validated_brier) cells.push_back(cell("%.4f", score));
-      cells.push_back(cell("%g", f.ridge));
-      cells.push_back(cell("%zu", f.points));
-      t.row(cells);
-    }
+    for (const hazard::ModelFit& f : a.fits)
+      for (std::size_t form = 0; form < f.cross_validated_brier.size(); ++form) {
+        const int knots = hazard::knot_candidates[form];
+        std::vector<std::string> cells = {hazard::route_name(f.route), cell("%d", knots)};
+        for (double score : f.cross_validated_brier[form]) cells.push_back(cell("%.4f", score));
+        cells.push_back(knots == f.knots ? cell("ridge %g", f.ridge) : "");
+        cells.push_back(cell("%zu", f.points));
+        t.row(cells);
+      }
   }
   // The paper's three cases as sites in model units (data/sites/paper_*.toml beside the site file): the
   // regime the model finds most likely against the paper's.

@@ -201,8 +201,9 @@ bool same_point(const AtlasRun& a, const AtlasRun& b) {
          same(a.cohesion_number, b.cohesion_number) && same(a.inlet_pressure, b.inlet_pressure);
 }
 
-// Leave-one-point-out cross-validation of the ridge weight on the decided runs: fills fit.ridge (the
-// candidate of the lowest mean Brier score; of equal scores, the stronger ridge), its scores and the points.
+// Leave-one-point-out cross-validation of the form and the ridge weight on the decided runs: fills fit.knots
+// and fit.ridge (the candidate of the lowest mean Brier score; of equal scores, the fewer knots and the
+// stronger ridge), the scores and the points.
 void choose_ridge(Route route, const std::vector<const AtlasRun*>& decided, ModelFit& fit) {
   std::vector<std::size_t> point(decided.size());
   std::size_t points = 0;
@@ -218,21 +219,25 @@ void choose_ridge(Route route, const std::vector<const AtlasRun*>& decided, Mode
   fit.points = points;
   fit.cross_validated_brier.clear();
   double best = INFINITY;
-  for (double ridge : ridge_candidates) {
-    double score = 0.0;
-    for (std::size_t held = 0; held < points; ++held) {
-      std::vector<Features> x;
-      std::vector<int> labels;
-      for (std::size_t i = 0; i < decided.size(); ++i)
-        if (point[i] != held) x.push_back(features_of(route, *decided[i])), labels.push_back(int(decided[i]->regime));
-      if (x.size() < 2) continue;
-      const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), ridge);
-      for (std::size_t i = 0; i < decided.size(); ++i)
-        if (point[i] == held) score += brier(model.probabilities(features_of(route, *decided[i])), int(decided[i]->regime));
+  for (int knots : knot_candidates) {
+    fit.cross_validated_brier.emplace_back();
+    for (double ridge : ridge_candidates) {
+      double score = 0.0;
+      for (std::size_t held = 0; held < points; ++held) {
+        std::vector<Features> x;
+        std::vector<int> labels;
+        for (std::size_t i = 0; i < decided.size(); ++i)
+          if (point[i] != held) x.push_back(features_of(route, *decided[i])), labels.push_back(int(decided[i]->regime));
+        if (x.size() < 2) continue;
+        const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), ridge, knots);
+        for (std::size_t i = 0; i < decided.size(); ++i)
+          if (point[i] == held)
+            score += brier(model.probabilities(features_of(route, *decided[i])), int(decided[i]->regime));
+      }
+      score /= double(decided.size());
+      fit.cross_validated_brier.back().push_back(score);
+      if (score < best - 1e-12) best = score, fit.knots = knots, fit.ridge = ridge;
     }
-    score /= double(decided.size());
-    fit.cross_validated_brier.push_back(score);
-    if (score < best - 1e-12) best = score, fit.ridge = ridge;
   }
 }
 
@@ -252,7 +257,7 @@ ModelFit held_out_fit(Route route, const Atlas& atlas, ModelFit fit) {
   fit.held_out_thickness = tallest;
   fit.held_out_runs = test.size();
   if (x.size() < 2 || test.empty()) return fit;
-  const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), fit.ridge);
+  const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), fit.ridge, fit.knots);
   RegimeProbabilities frequency{};
   for (int l : labels) frequency[std::size_t(l)] += 1.0 / double(labels.size());
   double model_score = 0.0, base_score = 0.0;
@@ -320,13 +325,13 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
                        "an assessment needs 2 or more: run the atlas longer (data/atlas/README.md)");
     RouteModels m;
     choose_ridge(route, decided, fit);
-    m.full = RegimeModel::fit(x, labels, signs_of(route), fit.ridge);
+    m.full = RegimeModel::fit(x, labels, signs_of(route), fit.ridge, fit.knots);
     fit.iterations = m.full.iterations();
     for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, std::uint64_t(site.seed) + 1)) {
       std::vector<Features> bx;
       std::vector<int> bl;
       for (std::size_t i : resample) bx.push_back(x[i]), bl.push_back(labels[i]);
-      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fit.ridge));
+      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fit.ridge, fit.knots));
     }
     m.domain = Domain(all);
     models.push_back(std::move(m));

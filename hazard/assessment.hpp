@@ -79,19 +79,22 @@ struct ScenarioResult {
 };
 
 // The ridge weights the regime model chooses from (a normal prior of sd 1/sqrt(ridge) on each weight of
-// the standardised groups: from 0.3 to 10).
-inline constexpr std::array<double, 7> ridge_candidates = {10.0, 3.0, 1.0, 0.3, 0.1, 0.03, 0.01};
+// the standardised groups: from 0.3 to 32).
+inline constexpr std::array<double, 9> ridge_candidates = {10.0, 3.0, 1.0, 0.3, 0.1, 0.03, 0.01, 0.003, 0.001};
+// The forms it chooses from: knots per group (0: linear in the log groups; more: a monotone linear spline).
+inline constexpr std::array<int, 4> knot_candidates = {0, 1, 2, 3};
 
 struct ModelFit {
   Route route = Route::similarity;
   std::array<std::size_t, regime_classes> runs{};  // the atlas runs of each regime the model was fitted on
   std::size_t undecided = 0;                       // left out
   int iterations = 0;
-  // The ridge weight, chosen among ridge_candidates by leave-one-point-out cross-validation: each point
-  // of the atlas (its runs on every packing) predicted by the model fitted without it, scored by the
-  // mean Brier score (lower is better). The scores, one per candidate, and the points.
+  // The form and the ridge weight, chosen among knot_candidates x ridge_candidates by leave-one-point-out
+  // cross-validation: each point of the atlas (its runs on every packing) predicted by the model fitted
+  // without it, scored by the mean Brier score (lower is better). The scores, [form][ridge], and the points.
+  int knots = 0;
   double ridge = 1.0;
-  std::vector<double> cross_validated_brier;
+  std::vector<std::vector<double>> cross_validated_brier;
   std::size_t points = 0;
   // Trained without the runs of the tallest cover, scored on them (Brier score, lower is better) against
   // the class frequencies of the training runs.

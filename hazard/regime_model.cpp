@@ -14,13 +14,18 @@
 namespace suffosion::hazard {
 
 namespace {
-constexpr int row = model_features + 1;  // the intercept, then the features
-
-Eigen::VectorXd design(const Features& x, const Features& mean, const Features& scale) {
-  Eigen::VectorXd z(row);
-  z(0) = 1.0;
-  for (int j = 0; j < model_features; ++j) z(j + 1) = (x[std::size_t(j)] - mean[std::size_t(j)]) / scale[std::size_t(j)];
-  return z;
+// The design row of a run: 1, then per feature its standardised value z and its hinges max(0, z - t).
+Eigen::VectorXd design(const Features& x, const Features& mean, const Features& scale, int knots,
+                       const std::array<std::array<double, max_knots>, model_features>& knot) {
+  Eigen::VectorXd out(1 + model_features * (1 + knots));
+  out(0) = 1.0;
+  Eigen::Index i = 1;
+  for (std::size_t j = 0; j < std::size_t(model_features); ++j) {
+    const double z = (x[j] - mean[j]) / scale[j];
+    out(i++) = z;
+    for (int k = 0; k < knots; ++k) out(i++) = std::max(0.0, z - knot[j][std::size_t(k)]);
+  }
+  return out;
 }
 
 // Softmax over the reference class (logit 0) and the others' logits theta_k . z.
@@ -36,9 +41,11 @@ Eigen::VectorXd softmax(const Eigen::MatrixXd& theta, const Eigen::VectorXd& z) 
 }  // namespace
 
 RegimeModel RegimeModel::fit(const std::vector<Features>& x, const std::vector<int>& labels, const FeatureSigns& signs,
-                             double ridge) {
+                             double ridge, int knots) {
   if (x.size() != labels.size() || x.size() < 2) throw std::invalid_argument("a regime model needs 2 runs or more");
+  if (knots < 0 || knots > max_knots) throw std::invalid_argument("a regime model has 0 to 3 knots per feature");
   RegimeModel m;
+  m.knots_ = knots;
   for (int k = 0; k < regime_classes; ++k)
     if (std::find(labels.begin(), labels.end(), k) != labels.end()) m.classes_.push_back(k);
   const std::size_t n = x.size();
@@ -50,13 +57,24 @@ RegimeModel RegimeModel::fit(const std::vector<Features>& x, const std::vector<i
     const double sd = std::sqrt(ss / double(n));
     m.mean_[std::size_t(j)] = mean;
     m.scale_[std::size_t(j)] = sd > 1e-12 ? sd : 1.0;  // a feature the runs do not vary carries no weight
+    // The knots at the quantiles k / (knots + 1) of the standardised values (linear between order statistics).
+    std::vector<double> sorted;
+    for (const Features& f : x) sorted.push_back((f[std::size_t(j)] - mean) / m.scale_[std::size_t(j)]);
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 0; k < knots; ++k) {
+      const double at = double(k + 1) / double(knots + 1) * double(n - 1);
+      const std::size_t below = std::size_t(at);
+      const double next = below + 1 < n ? sorted[below + 1] : sorted[below];
+      m.knot_[std::size_t(j)][std::size_t(k)] = sorted[below] + (at - double(below)) * (next - sorted[below]);
+    }
   }
+  const int row = m.terms();
   const int others = int(m.classes_.size()) - 1;
   if (others <= 0) return m;  // one class: probability 1 everywhere
   std::vector<Eigen::VectorXd> z(n);
   std::vector<int> y(n);
   for (std::size_t i = 0; i < n; ++i) {
-    z[i] = design(x[i], m.mean_, m.scale_);
+    z[i] = design(x[i], m.mean_, m.scale_, knots, m.knot_);
     y[i] = int(std::find(m.classes_.begin(), m.classes_.end(), labels[i]) - m.classes_.begin());
   }
   // Penalty: `ridge` on the weights; 1e-3 ridge on the intercepts, so that a class a resample lacks stays finite.
@@ -71,7 +89,8 @@ RegimeModel RegimeModel::fit(const std::vector<Features>& x, const std::vector<i
   Eigen::VectorXi bound = Eigen::VectorXi::Zero(size);
   if (m.classes_.front() == 0)
     for (int k = 0; k < others; ++k)
-      for (int j = 0; j < model_features; ++j) bound(k * row + j + 1) = signs[std::size_t(j)];
+      for (int j = 0; j < model_features; ++j)
+        for (int t = 0; t <= knots; ++t) bound(k * row + 1 + j * (1 + knots) + t) = signs[std::size_t(j)];
   const auto project = [&](Eigen::VectorXd t) {
     for (int i = 0; i < size; ++i)
       if (bound(i) * t(i) < 0.0) t(i) = 0.0;
@@ -147,14 +166,21 @@ RegimeProbabilities RegimeModel::probabilities(const Features& x) const {
   // Plain loops, not Eigen: an assessment calls this for every sample and bootstrap model (millions).
   RegimeProbabilities out{};
   if (classes_.empty()) return out;
-  std::array<double, model_features> z{};
-  for (std::size_t j = 0; j < z.size(); ++j) z[j] = (x[j] - mean_[j]) / scale_[j];
+  constexpr std::size_t most_terms = 1 + model_features * (1 + max_knots);
+  std::array<double, most_terms> z{};
+  std::size_t terms = 1;
+  z[0] = 1.0;
+  for (std::size_t j = 0; j < std::size_t(model_features); ++j) {
+    const double v = (x[j] - mean_[j]) / scale_[j];
+    z[terms++] = v;
+    for (int k = 0; k < knots_; ++k) z[terms++] = std::max(0.0, v - knot_[j][std::size_t(k)]);
+  }
   std::array<double, regime_classes> logit{};
   double top = 0.0;  // the reference class's logit
   for (std::size_t k = 1; k < classes_.size(); ++k) {
-    const double* w = &weights_[(k - 1) * std::size_t(row)];
-    double v = w[0];
-    for (std::size_t j = 0; j < z.size(); ++j) v += w[j + 1] * z[j];
+    const double* w = &weights_[(k - 1) * terms];
+    double v = 0.0;
+    for (std::size_t t = 0; t < terms; ++t) v += w[t] * z[t];
     logit[k] = v, top = std::max(top, v);
   }
   double sum = 0.0;

@@ -435,19 +435,22 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
     md << "| " << hazard::route_name(f.route) << " | " << f.runs[0] << " / " << f.runs[1] << " / " << f.runs[2] << " | "
        << f.undecided << " | " << f.iterations << " | " << md_number(f.held_out_thickness) << " m (" << f.held_out_runs
        << " runs) | " << md_number(f.held_out_brier) << " | " << md_number(f.baseline_brier) << " |\n";
-  md << "\nThe regime model: a multinomial logistic regression on the log groups, ridge-penalised on standardised "
-        "groups, the ridge weight chosen by leave-one-point-out cross-validation (each point of the atlas, its runs "
-        "on every packing, predicted by the model fitted without it; mean Brier score, lower is better):\n\n| route | points |";
+  md << "\nThe regime model: a multinomial logistic regression on the log groups, each group linear or a monotone "
+        "linear spline (knots at its runs' quantiles), ridge-penalised on standardised groups, the form and the ridge "
+        "weight chosen by leave-one-point-out cross-validation (each point of the atlas, its runs on every packing, "
+        "predicted by the model fitted without it; mean Brier score, lower is better):\n\n| route | knots | points |";
   for (double ridge : hazard::ridge_candidates) md << " " << md_number(ridge) << " |";
-  md << " chosen |\n|---|---|";
+  md << " chosen |\n|---|---|---|";
   for (std::size_t k = 0; k < hazard::ridge_candidates.size(); ++k) md << "---|";
   md << "---|\n";
-  for (const hazard::ModelFit& f : a.fits) {
-    md << "| " << hazard::route_name(f.route) << " | " << f.points << " |";
-    for (double score : f.cross_validated_brier) md << " " << md_number(score) << " |";
-    md << " " << md_number(f.ridge) << " |\n";
-  }
-  md << "\nHeld out: trained (at the chosen ridge) without the tallest cover's runs, scored on them.\n\n"
+  for (const hazard::ModelFit& f : a.fits)
+    for (std::size_t form = 0; form < f.cross_validated_brier.size(); ++form) {
+      const int knots = hazard::knot_candidates[form];
+      md << "| " << hazard::route_name(f.route) << " | " << knots << " | " << f.points << " |";
+      for (double score : f.cross_validated_brier[form]) md << " " << md_number(score) << " |";
+      md << " " << (knots == f.knots ? "ridge " + md_number(f.ridge) : std::string()) << " |\n";
+    }
+  md << "\nHeld out: trained (in the chosen form, at the chosen ridge) without the tallest cover's runs, scored on them.\n\n"
      << "Monte Carlo error against run time (" << first.flood << ", similarity route):\n\n"
      << "| samples | P(collapse) | standard error | wall time (s) |\n|---|---|---|---|\n";
   for (const hazard::ConvergenceRow& c : a.convergence)

@@ -160,6 +160,93 @@ TEST_CASE("The regime model: separable runs are fitted, absent classes get no pr
   CHECK(std::isfinite(m.probabilities({100.0, 0.0, 0.0})[2]));
 }
 
+namespace {
+// Runs on a grid of u = log10 Pi_c in [-1, 1] and v = log10 Pi_P in [-1.5, 1.5], stable below a frontier that
+// bends at u = 0: v* = 0.2 u for the weak covers, 1.5 u for the strong ones. A plane cannot follow it.
+struct BentRun {
+  Features x;
+  int label;
+};
+std::vector<BentRun> bent_frontier_runs() {
+  std::vector<BentRun> runs;
+  for (int i = 0; i <= 8; ++i)
+    for (int k = 0; k <= 12; ++k) {
+      const double u = -1.0 + 0.25 * i, v = -1.5 + 0.25 * k;
+      const double frontier = u < 0.0 ? 0.2 * u : 1.5 * u;
+      if (std::abs(v - frontier) < 1e-9) continue;  // no run on the frontier itself
+      runs.push_back({{v, u, std::log10(0.33)}, v > frontier ? 2 : 0});
+    }
+  return runs;
+}
+}  // namespace
+
+TEST_CASE("The regime model's spline form follows a bent frontier, and stays monotone in the signed groups", "[hazard]") {
+  const std::vector<BentRun> runs = bent_frontier_runs();
+  std::vector<Features> x;
+  std::vector<int> labels;
+  for (const BentRun& r : runs) x.push_back(r.x), labels.push_back(r.label);
+  const FeatureSigns signs{+1, -1, +1};
+  const auto misclassified = [&](const RegimeModel& m) {
+    int wrong = 0;
+    for (const BentRun& r : runs) {
+      const RegimeProbabilities p = m.probabilities(r.x);
+      wrong += (p[2] > p[0] ? 2 : 0) != r.label;
+    }
+    return wrong;
+  };
+  const RegimeModel linear = RegimeModel::fit(x, labels, signs, 0.01, 0);
+  const RegimeModel spline = RegimeModel::fit(x, labels, signs, 0.01, 2);
+  INFO("misclassified of " << runs.size() << ": linear " << misclassified(linear) << ", spline " << misclassified(spline));
+  CHECK(misclassified(linear) >= 4);
+  CHECK(misclassified(spline) <= misclassified(linear) / 4);
+  // P(stable) never rises with Pi_P nor falls with Pi_c, inside the runs' box and three times beyond it.
+  for (double u = -3.0; u <= 3.0; u += 0.125) {
+    double previous = 1.0;
+    for (double v = -4.5; v <= 4.5; v += 0.125) {
+      const double stable = spline.probabilities({v, u, std::log10(0.33)})[0];
+      CHECK(stable <= previous + 1e-12);
+      previous = stable;
+    }
+  }
+  for (double v = -4.5; v <= 4.5; v += 0.125) {
+    double previous = 0.0;
+    for (double u = -3.0; u <= 3.0; u += 0.125) {
+      const double stable = spline.probabilities({v, u, std::log10(0.33)})[0];
+      CHECK(stable >= previous - 1e-12);
+      previous = stable;
+    }
+  }
+}
+
+TEST_CASE("Cross-validation chooses the spline form for a bent frontier and the linear form for a plane", "[hazard]") {
+  const auto atlas_of = [](bool bent) {
+    Atlas atlas;
+    atlas.kappa = 0.3;
+    for (const BentRun& b : bent_frontier_runs()) {
+      const double v = b.x[0], u = b.x[1];
+      for (int packing = 0; packing < 2; ++packing) {
+        AtlasRun r;
+        r.cover_thickness = 0.135, r.sample_length = 0.4;
+        r.cohesion_number = 95.0 * std::pow(10.0, u), r.inlet_pressure = 1000.0 * std::pow(10.0, v);
+        r.pi_p = std::pow(10.0, v), r.pi_c = std::pow(10.0, u), r.pi_delta = 0.33;
+        r.coh = r.cohesion_number, r.p_h_over_c = r.pi_p / r.pi_c;
+        const bool collapses = bent ? b.label == 2 : v > 0.7 * u;
+        r.regime = collapses ? analysis::Regime::subsidence : analysis::Regime::stable_cavity;
+        atlas.runs.push_back(r);
+      }
+    }
+    return atlas;
+  };
+  const auto best_of = [](const std::vector<double>& scores) { return *std::min_element(scores.begin(), scores.end()); };
+  const ModelFit bent = assess(fixed_site(), atlas_of(true), 2).fits.front();
+  const ModelFit plane = assess(fixed_site(), atlas_of(false), 2).fits.front();
+  REQUIRE(bent.cross_validated_brier.size() == knot_candidates.size());
+  INFO("bent: linear " << best_of(bent.cross_validated_brier.front()) << ", chosen " << bent.knots << " knots");
+  CHECK(bent.knots > 0);
+  CHECK(best_of(bent.cross_validated_brier[std::size_t(bent.knots)]) < 0.5 * best_of(bent.cross_validated_brier.front()));
+  CHECK(plane.knots == 0);
+}
+
 TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made from", "[hazard]") {
   Atlas atlas;
   for (double h : {0.085, 0.135, 0.185}) {
@@ -190,7 +277,8 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
 
 TEST_CASE("The ridge weight is chosen by leave-one-point-out cross-validation", "[hazard]") {
   // Twelve points of two packings each along Pi_P. A sharp frontier (stable below Pi_P = 1, subsidence
-  // above) asks for the weakest ridge; regimes that do not follow the groups (alternating between the
+  // above) asks for a weak ridge (a spline's hinge near the step needs less of it than a plane: the form
+  // is the cross-validation's choice too); regimes that do not follow the groups (alternating between the
   // packings of each point) for the strongest.
   const auto atlas_of = [](bool frontier) {
     Atlas atlas;
@@ -212,8 +300,30 @@ TEST_CASE("The ridge weight is chosen by leave-one-point-out cross-validation", 
   const Assessment noise = assess(fixed_site(), atlas_of(false), 2);
   for (const ModelFit& f : sharp.fits) {
     CHECK(f.points == 12);
-    REQUIRE(f.cross_validated_brier.size() == ridge_candidates.size());
-    CHECK(f.ridge == ridge_candidates.back());
+    REQUIRE(f.cross_validated_brier.size() == knot_candidates.size());
+    for (const auto& form : f.cross_validated_brier) CHECK(form.size() == ridge_candidates.size());
+    CHECK(f.ridge <= 0.03);
   }
   for (const ModelFit& f : noise.fits) CHECK(f.ridge == ridge_candidates.front());
+}
+
+TEST_CASE("The paper's three cases, as sites in model units, come out as the paper's regimes on both routes", "[hazard]") {
+  // data/sites/paper_*.toml: the paper's cavity, dropout and subsidence scenes given as sites; the regime
+  // the shipped atlas's model finds most likely must be the paper's, on the similarity groups and on P.H.
+  const Atlas atlas = shipped_atlas();
+  const std::pair<const char*, suffosion::analysis::Regime> cases[] = {
+      {"paper_cavity", suffosion::analysis::Regime::stable_cavity},
+      {"paper_dropout", suffosion::analysis::Regime::dropout},
+      {"paper_subsidence", suffosion::analysis::Regime::subsidence}};
+  for (const auto& [name, regime] : cases) {
+    const Assessment a =
+        assess(read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/" + name + ".toml"), atlas);
+    for (const RouteResult& r : a.scenarios.front().routes) {
+      INFO(name << ", " << route_name(r.route) << ": P = " << r.probability[0] << " / " << r.probability[1] << " / "
+                << r.probability[2]);
+      const auto most = suffosion::analysis::Regime(
+          std::max_element(r.probability.begin(), r.probability.end()) - r.probability.begin());
+      CHECK(most == regime);
+    }
+  }
 }

@@ -282,12 +282,13 @@ int verify_hazard(const std::string& site_path, reports::TableStyle style) {
   }
   {
     // Error against the atlas's cost: the same site on random shares of the atlas's runs (seed 1), with the
-    // wall time those runs took.
+    // wall time those runs took and the regime model's leave-one-point-out Brier score on them (similarity
+    // route).
     reports::CaseTable t(stdout, style,
                          cell("Error against the atlas's cost [%s, similarity route, %lld samples]", flood.c_str(),
                               static_cast<long long>(site.samples)),
                          {{"atlas runs used", 15}, {"their wall time (h)", 19}, {"P(collapse) [5-95 % band]", 26, true},
-                          {"D50 given collapse (m)", 22}},
+                          {"D50 given collapse (m)", 22}, {"its points: CV Brier", 20}, {"knots, ridge", 12}},
                          "   ");
     std::vector<std::size_t> order(atlas.runs.size());
     std::iota(order.begin(), order.end(), std::size_t(0));
@@ -302,11 +303,17 @@ int verify_hazard(const std::string& site_path, reports::TableStyle style) {
         hours += atlas.runs[order[k]].wall_s / 3600.0;
       }
       try {
-        const hazard::RouteResult r = hazard::assess(site, part).scenarios.front().routes.front();
+        const hazard::Assessment share_assessment = hazard::assess(site, part);
+        const hazard::RouteResult& r = share_assessment.scenarios.front().routes.front();
+        const hazard::ModelFit& fit = share_assessment.fits.front();
+        double chosen = INFINITY;  // the chosen form and ridge's leave-one-point-out score: the lowest
+        for (const auto& form : fit.cross_validated_brier)
+          for (double score : form) chosen = std::min(chosen, score);
         t.row({cell("%zu", part.runs.size()), cell("%.2f", hours),
-               cell("%.3f [%.3f-%.3f]", r.collapse, r.collapse_low, r.collapse_high), cell("%.4g", r.collapse_diameter.p50)});
+               cell("%.3f [%.3f-%.3f]", r.collapse, r.collapse_low, r.collapse_high), cell("%.4g", r.collapse_diameter.p50),
+               cell("%.4f", chosen), cell("%d, %g", fit.knots, fit.ridge)});
       } catch (const SceneError& e) {
-        t.row({cell("%zu", part.runs.size()), cell("%.2f", hours), e.problem(), ""});
+        t.row({cell("%zu", part.runs.size()), cell("%.2f", hours), e.problem(), "", "", ""});
       }
     }
   }

@@ -4,3 +4,9 @@ foreach(bench bench_lbm bench_dem bench_coupled)
   suffosion_program_includes(${bench} FOLDERS bench USES suffosion_solver)
   target_link_libraries(${bench} PRIVATE suffosion_warnings)
 endforeach()
+
+# The atlas farm: the store's write rate and the speed-up over MPI ranks (it runs the program under mpirun).
+add_executable(bench_farm bench_farm.cpp)
+suffosion_program_includes(bench_farm FOLDERS bench USES suffosion_store)
+target_link_libraries(bench_farm PRIVATE suffosion_warnings)
+target_compile_definitions(bench_farm PRIVATE SUFFOSION_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -33,7 +33,7 @@ enum Dim { thickness, unit_weight, porosity, grain, cohesion, friction, conduit,
 
 double log10_positive(double x) { return std::log10(std::max(x, 1e-12)); }
 
-Features features_of(Route r, const analysis::Groups& g) {
+Features sample_features(Route r, const analysis::Groups& g) {
   if (r == Route::similarity) return {log10_positive(g.pressure), log10_positive(g.cohesion), log10_positive(g.conduit)};
   return {log10_positive(g.pressure_thickness_per_bond), log10_positive(g.conduit), log10_positive(g.cohesion_number)};
 }
@@ -42,11 +42,6 @@ Features features_of(Route r, const analysis::Groups& g) {
 // only favour it; the P H grouping grows with the head, Coh with the strength.
 FeatureSigns signs_of(Route r) {
   return r == Route::similarity ? FeatureSigns{+1, -1, +1} : FeatureSigns{+1, +1, -1};
-}
-
-Features features_of(Route r, const AtlasRun& run) {
-  if (r == Route::similarity) return {std::log10(run.pi_p), std::log10(run.pi_c), std::log10(run.pi_delta)};
-  return {std::log10(run.p_h_over_c), std::log10(run.pi_delta), std::log10(run.coh)};
 }
 
 // The q-quantile of values weighted by weights (NaN values and zero weights skipped).
@@ -271,6 +266,34 @@ std::string percent(double x) { return std::to_string(int(std::lround(100.0 * x)
 
 }  // namespace
 
+Features features_of(Route r, const AtlasRun& run) {
+  if (r == Route::similarity) return {std::log10(run.pi_p), std::log10(run.pi_c), std::log10(run.pi_delta)};
+  return {std::log10(run.p_h_over_c), std::log10(run.pi_delta), std::log10(run.coh)};
+}
+
+RouteModel fit_route_model(Route route, const Atlas& atlas) {
+  RouteModel out;
+  out.fit.route = route;
+  std::vector<Features> x;
+  std::vector<int> labels;
+  std::vector<const AtlasRun*> decided;
+  for (const AtlasRun& r : atlas.runs) {
+    if (r.regime == analysis::Regime::undecided) {
+      ++out.fit.undecided;
+      continue;
+    }
+    x.push_back(features_of(route, r)), labels.push_back(int(r.regime)), decided.push_back(&r);
+    ++out.fit.runs[std::size_t(r.regime)];
+  }
+  if (x.size() < 2)
+    throw SceneError(atlas.source, "the atlas has " + std::to_string(x.size()) + " runs with a decided regime",
+                     "an assessment needs 2 or more: run the atlas longer (data/atlas/README.md)");
+  choose_ridge(route, decided, out.fit);
+  out.model = RegimeModel::fit(x, labels, signs_of(route), out.fit.ridge, out.fit.knots);
+  out.fit.iterations = out.model.iterations();
+  return out;
+}
+
 const char* route_name(Route r) { return r == Route::similarity ? "similarity groups" : "paper's P H grouping"; }
 const char* route_key(Route r) { return r == Route::similarity ? "similarity" : "paper_ph"; }
 std::array<const char*, model_features> route_feature_names(Route r) {
@@ -306,36 +329,24 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
   };
   std::vector<RouteModels> models;
   for (Route route : routes) {
-    ModelFit fit;
-    fit.route = route;
+    RouteModel fitted = fit_route_model(route, atlas);
     std::vector<Features> x, all;
     std::vector<int> labels;
-    std::vector<const AtlasRun*> decided;
     for (const AtlasRun& r : atlas.runs) {
       all.push_back(features_of(route, r));
-      if (r.regime == analysis::Regime::undecided) {
-        ++fit.undecided;
-        continue;
-      }
-      x.push_back(all.back()), labels.push_back(int(r.regime)), decided.push_back(&r);
-      ++fit.runs[std::size_t(r.regime)];
+      if (r.regime != analysis::Regime::undecided) x.push_back(all.back()), labels.push_back(int(r.regime));
     }
-    if (x.size() < 2)
-      throw SceneError(atlas.source, "the atlas has " + std::to_string(x.size()) + " runs with a decided regime",
-                       "an assessment needs 2 or more: run the atlas longer (data/atlas/README.md)");
     RouteModels m;
-    choose_ridge(route, decided, fit);
-    m.full = RegimeModel::fit(x, labels, signs_of(route), fit.ridge, fit.knots);
-    fit.iterations = m.full.iterations();
+    m.full = std::move(fitted.model);
     for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, std::uint64_t(site.seed) + 1)) {
       std::vector<Features> bx;
       std::vector<int> bl;
       for (std::size_t i : resample) bx.push_back(x[i]), bl.push_back(labels[i]);
-      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fit.ridge, fit.knots));
+      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fitted.fit.ridge, fitted.fit.knots));
     }
     m.domain = Domain(all);
     models.push_back(std::move(m));
-    out.fits.push_back(held_out_fit(route, atlas, fit));
+    out.fits.push_back(held_out_fit(route, atlas, fitted.fit));
   }
   out.dropout_law = dropout_law(atlas);
   out.subsidence_law = subsidence_law(atlas);
@@ -380,10 +391,10 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
       const analysis::Groups g = analysis::groups(cq);
       heads[s] = flood_head, drops[s] = drop, covers[s] = h, conduits[s] = delta, cohesions[s] = c, grains[s] = d50;
       pi_p[s] = g.pressure, pi_c[s] = g.cohesion, pi_d[s] = g.conduit;
-      const Features xa = features_of(Route::similarity, g);
+      const Features xa = sample_features(Route::similarity, g);
       if (sr.cloud.size() < 600 && s % std::max<std::size_t>(1, n / 600) == 0) sr.cloud.push_back(xa);
       for (std::size_t r = 0; r < routes_count; ++r) {
-        const Features x = features_of(routes[r], g);
+        const Features x = sample_features(routes[r], g);
         p[r][s] = models[r].full.probabilities(x);
         collapse[r][s] = p[r][s][1] + p[r][s][2];
         in_domain[r] += models[r].domain.inside(x) ? 1.0 : 0.0;

@@ -130,6 +130,18 @@ struct Assessment {
   bool out_of_domain = false;                    // under half the samples inside the atlas (first scenario)
 };
 
+// The route's log groups of an atlas run (route_feature_names).
+Features features_of(Route route, const AtlasRun& run);
+
+// The regime model of an atlas on one route: its form and ridge weight chosen by leave-one-point-out
+// cross-validation, then fitted on every decided run (what assess() uses; the atlas's report draws its
+// frontier). Throws SceneError when the atlas has fewer than 2 decided runs.
+struct RouteModel {
+  ModelFit fit;  // without the held-out scores (assess() adds them)
+  RegimeModel model;
+};
+RouteModel fit_route_model(Route route, const Atlas& atlas);
+
 // Throws SceneError when the site is out of the atlas's domain and asks to refuse it.
 Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap = 200);
 

@@ -4,6 +4,7 @@
 // (group.*: analysis::groups() of the run's scene and packing) and its sizes: the collapse width lambda of
 // a dropout and the surface trough's width of a subsidence, with whether each is only a lower bound (the
 // zone reached the sample's side walls).
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ struct AtlasRun {
   double trough_width = 0.0;     // m (NaN when none)
   bool trough_width_lower_bound = false;
   double wall_s = 0.0;           // the run's wall time, s (this leg's, for a continued run)
+  double t0 = NAN;               // s, the collapse's onset (result.t0_s; NaN when none)
+  double nodes_per_diameter = 0.0;  // the lattice's resolution (scene.lattice.nodes_per_diameter; 0: not exported)
 };
 
 struct Atlas {

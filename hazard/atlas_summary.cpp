@@ -4,50 +4,85 @@
 #include <cmath>
 #include <tuple>
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_fit.h>
 
 namespace suffosion::hazard {
 
+namespace {
+
+// Least squares of y on x: through the origin (y = s x, 2 runs or more) or a line (3 runs or more at two x or
+// more); not fitted otherwise.
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y, bool through_origin) {
+  LineFit f;
+  f.runs = x.size();
+  f.through_origin = through_origin;
+  if (!x.empty()) f.x_min = *std::min_element(x.begin(), x.end()), f.x_max = *std::max_element(x.begin(), x.end());
+  double sumsq = 0.0;
+  if (through_origin) {
+    if (x.size() < 2) return f;
+    gsl_fit_mul(x.data(), 1, y.data(), 1, x.size(), &f.slope, &f.cov11, &sumsq);
+    f.residual_sd = std::sqrt(sumsq / double(x.size() - 1));
+  } else {
+    const bool spread = x.size() >= 3 && *std::max_element(x.begin(), x.end()) > *std::min_element(x.begin(), x.end());
+    if (!spread) return f;
+    gsl_fit_linear(x.data(), 1, y.data(), 1, x.size(), &f.intercept, &f.slope, &f.cov00, &f.cov01, &f.cov11, &sumsq);
+    f.residual_sd = std::sqrt(sumsq / double(x.size() - 2));
+  }
+  f.slope_error = std::sqrt(f.cov11);
+  f.fitted = true;
+  return f;
+}
+
+}  // namespace
+
+double LineFit::band95(double x) const {
+  if (!fitted) return NAN;
+  const double dof = double(runs) - (through_origin ? 1.0 : 2.0);
+  if (!(dof >= 1.0)) return NAN;
+  double y = 0.0, error = 0.0;
+  if (through_origin)
+    error = std::sqrt(cov11) * std::abs(x);
+  else
+    gsl_fit_linear_est(x, intercept, slope, cov00, cov01, cov11, &y, &error);
+  return gsl_cdf_tdist_Pinv(0.975, dof) * error;
+}
+
 AtlasSummary summarise_atlas(const Atlas& atlas) {
   AtlasSummary s;
   const auto key = [](const AtlasRun& r) {
-    return std::make_tuple(r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure, r.duration);
+    return std::make_tuple(r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
+                           r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter);
   };
   std::vector<AtlasRun> runs = atlas.runs;
   std::sort(runs.begin(), runs.end(), [&](const AtlasRun& a, const AtlasRun& b) { return key(a) < key(b); });
-  std::vector<double> lh, lw, th, tw;
+  std::vector<double> lh, lw, lr, th, tw;
   for (const AtlasRun& r : runs) {
     const auto last = [&] {
       const AtlasPoint& p = s.points.back();
-      return std::make_tuple(p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.duration);
+      return std::make_tuple(p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.orifice,
+                             p.duration, p.nodes_per_diameter);
     };
+    // The orifice from Pi_Delta: the same product for the runs of one point, bit for bit.
     if (s.points.empty() || last() != key(r))
-      s.points.push_back({r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure, r.duration, {}});
+      s.points.push_back({r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
+                          r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, {}, 0.0});
     ++s.points.back().regimes[std::size_t(r.regime)];
+    s.points.back().wall_s += r.wall_s;
     ++s.regimes[std::size_t(r.regime)];
     if (r.regime == analysis::Regime::dropout && std::isfinite(r.collapse_width)) {
       if (r.collapse_width_lower_bound) ++s.collapse_width_lower_bounds;
-      else lh.push_back(r.cover_thickness), lw.push_back(r.collapse_width);
+      else
+        lh.push_back(r.cover_thickness), lw.push_back(r.collapse_width), lr.push_back(r.collapse_width / r.cover_thickness);
     }
     if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width)) {
       th.push_back(r.cover_thickness), tw.push_back(r.trough_width);
       if (r.trough_width_lower_bound) ++s.trough_width_lower_bounds;
     }
   }
-  s.collapse_width.runs = lh.size();
-  if (lh.size() >= 2) {
-    double c1 = 0.0, cov11 = 0.0, sumsq = 0.0;
-    gsl_fit_mul(lh.data(), 1, lw.data(), 1, lh.size(), &c1, &cov11, &sumsq);
-    s.collapse_width = {lh.size(), 0.0, c1, std::sqrt(cov11), std::sqrt(sumsq / double(lh.size() - 1)), true};
-  }
-  s.trough_width.runs = th.size();
-  // A line needs two distinct thicknesses.
-  const bool spread = th.size() >= 3 && *std::max_element(th.begin(), th.end()) > *std::min_element(th.begin(), th.end());
-  if (spread) {
-    double c0 = 0.0, c1 = 0.0, cov00 = 0.0, cov01 = 0.0, cov11 = 0.0, sumsq = 0.0;
-    gsl_fit_linear(th.data(), 1, tw.data(), 1, th.size(), &c0, &c1, &cov00, &cov01, &cov11, &sumsq);
-    s.trough_width = {th.size(), c0, c1, std::sqrt(cov11), std::sqrt(sumsq / double(th.size() - 2)), true};
-  }
+  s.collapse_width = fit_line(lh, lw, true);
+  s.lambda_over_h = fit_line(lh, lr, false);
+  s.trough_width = fit_line(th, tw, false);
   return s;
 }
 

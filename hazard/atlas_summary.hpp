@@ -1,9 +1,10 @@
 #pragma once
 // What the regime atlas holds, as its own report needs it (reports/atlas_report.hpp): its runs grouped by
-// point (H, L, Coh, P_inlet, run.duration) with the regimes of their packings, and the size laws fitted
-// with GSL: a dropout's collapse width through the origin, lambda = s H (gsl_fit_mul), against the
-// paper's s = 1 and Sowers' 2/3; a subsidence's trough width, W = a + b H (gsl_fit_linear), which tells
-// whether the trough follows the cover or the sample.
+// point (H, L, Coh, P_inlet, orifice, run.duration, resolution) with the regimes of their packings, and the
+// size laws fitted with GSL: a dropout's collapse width through the origin, lambda = s H (gsl_fit_mul),
+// against the paper's s = 1 and Sowers' 2/3, and lambda / H = a + b H (gsl_fit_linear: does the ratio
+// move with the cover?, the paper's Fig. 15); a subsidence's trough width, W = a + b H, which tells whether
+// the trough follows the cover or the sample.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -13,21 +14,31 @@
 namespace suffosion::hazard {
 
 struct AtlasPoint {
-  double cover_thickness = 0.0, sample_length = 0.0, cohesion_number = 0.0, inlet_pressure = 0.0, duration = 0.0;
+  double cover_thickness = 0.0, sample_length = 0.0, cohesion_number = 0.0, inlet_pressure = 0.0, orifice = 0.0;
+  double duration = 0.0, nodes_per_diameter = 0.0;  // resolution 0: not exported
   std::array<std::size_t, 4> regimes{};  // stable cavity, dropout, subsidence, undecided (analysis::Regime)
+  double wall_s = 0.0;                   // the runs' wall time, summed
 };
 
 struct LineFit {
   std::size_t runs = 0;
   double intercept = 0.0, slope = 0.0;      // slope alone for a fit through the origin
   double slope_error = 0.0, residual_sd = 0.0;
+  double cov00 = 0.0, cov01 = 0.0, cov11 = 0.0;  // the coefficients' covariance (GSL's)
+  double x_min = NAN, x_max = NAN;          // the span of the fitted x
   bool fitted = false;                      // enough runs (2 through the origin, 3 for a line)
+  bool through_origin = false;
+  double at(double x) const { return intercept + slope * x; }
+  // Half-width of the 95 % confidence band of the fitted line at x: Student's t (n - 1 or n - 2 degrees
+  // of freedom, gsl_cdf_tdist_Pinv) times the standard error of the fit there (gsl_fit_linear_est).
+  double band95(double x) const;
 };
 
 struct AtlasSummary {
   std::vector<AtlasPoint> points;            // sorted by H, L, Coh, P, duration
   std::array<std::size_t, 4> regimes{};      // over every run
   LineFit collapse_width;                    // lambda = s H, dropouts with a measured lambda
+  LineFit lambda_over_h;                     // lambda / H = a + b H, the same dropouts (two H or more)
   std::size_t collapse_width_lower_bounds = 0;
   LineFit trough_width;                      // W = a + b H, subsidences with a trough
   std::size_t trough_width_lower_bounds = 0;

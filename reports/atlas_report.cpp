@@ -4,10 +4,14 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <sstream>
+#include <tuple>
 
+#include "hazard/assessment.hpp"
 #include "reports/plot.hpp"
 #include "reports/risk_report.hpp"
+#include "solver/core/error.hpp"
 #include "solver/io/png_writer.hpp"
 #include "solver/io/vtk_writer.hpp"
 
@@ -41,14 +45,120 @@ void regime_points(Plot& plot, const hazard::Atlas& atlas, X x, Y y, double step
 // The markers' step apart: about 1.2 markers of this plot's x span.
 double marker_step(const Range& xr) { return 0.012 * (xr.hi > xr.lo ? xr.hi - xr.lo : 1.0); }
 
-void phase_similarity(const std::string& path, const hazard::Atlas& atlas) {
+// The regime model's frontiers in the plane of two features, the third held at `third`: the cells of a
+// 400 x 300 grid over the axes whose most likely regime differs from their right or upper neighbour's.
+void model_frontier(Plot& plot, const Axis& x, const Axis& y, const hazard::RegimeModel& model, double third) {
+  constexpr int nx = 400, ny = 300;
+  std::vector<int> most(nx * ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const hazard::Features f{x.min + (i + 0.5) * (x.max - x.min) / nx, y.min + (j + 0.5) * (y.max - y.min) / ny, third};
+      const hazard::RegimeProbabilities p = model.probabilities(f);
+      most[std::size_t(j * nx + i)] = int(std::max_element(p.begin(), p.end()) - p.begin());
+    }
+  std::vector<double> fx, fy;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const int here = most[std::size_t(j * nx + i)];
+      if ((i + 1 < nx && most[std::size_t(j * nx + i + 1)] != here) || (j + 1 < ny && most[std::size_t((j + 1) * nx + i)] != here))
+        fx.push_back(x.min + (i + 1.0) * (x.max - x.min) / nx), fy.push_back(y.min + (j + 1.0) * (y.max - y.min) / ny);
+    }
+  if (!fx.empty()) plot.points(fx, fy, io::Rgb{40, 40, 40}, "MODEL FRONTIER", 1);
+}
+
+void phase_similarity(const std::string& path, const hazard::Atlas& atlas, const hazard::RouteModel* model,
+                      double median_pi_delta) {
   Range xr, yr;
   for (const hazard::AtlasRun& r : atlas.runs) xr.add(std::log10(r.pi_p)), yr.add(std::log10(r.pi_c));
-  Plot plot(960, 700, xr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, 0.05),
-            yr.padded("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", 0.05, legend_room),
-            "THE ATLAS IN THE SIMILARITY GROUPS");
+  const Axis x = xr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, 0.05);
+  const Axis y = yr.padded("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", 0.05, legend_room);
+  Plot plot(960, 700, x, y,
+            model ? "THE ATLAS IN THE SIMILARITY GROUPS, THE MODEL AT PI_DELTA = " + risk_number(median_pi_delta)
+                  : std::string("THE ATLAS IN THE SIMILARITY GROUPS"));
+  if (model) model_frontier(plot, x, y, model->model, std::log10(median_pi_delta));
   regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
                 [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); }, marker_step(xr));
+  io::write_png(path, plot.finish());
+}
+
+// The paper's Fig. 11: P_inlet against the orifice at one cover and one Coh, those of the atlas's point
+// with the most distinct (orifice, P_inlet) pairs. Returns the cover and Coh drawn (0, 0: none with two
+// orifices).
+std::pair<double, double> phase_orifice(const std::string& path, const hazard::Atlas& atlas) {
+  std::map<std::pair<double, double>, std::vector<std::pair<double, double>>> pairs;  // (H, Coh) -> (Delta, P)
+  for (const hazard::AtlasRun& r : atlas.runs)
+    pairs[{r.cover_thickness, r.cohesion_number}].push_back({r.pi_delta * r.cover_thickness, r.inlet_pressure});
+  std::pair<double, double> best{0.0, 0.0};
+  std::size_t most = 0;
+  for (auto& [cover, at] : pairs) {
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
+    std::vector<double> orifices;
+    for (const auto& [delta, p] : at) orifices.push_back(delta);
+    orifices.erase(std::unique(orifices.begin(), orifices.end()), orifices.end());
+    if (orifices.size() >= 2 && at.size() > most) most = at.size(), best = cover;
+  }
+  if (most == 0) return best;
+  hazard::Atlas slice = atlas;
+  std::erase_if(slice.runs, [&](const hazard::AtlasRun& r) {
+    return r.cover_thickness != best.first || r.cohesion_number != best.second;
+  });
+  const auto x = [](const hazard::AtlasRun& r) { return r.pi_delta * r.cover_thickness; };
+  const auto y = [](const hazard::AtlasRun& r) { return std::log10(r.inlet_pressure); };
+  Range xr, yr;
+  for (const hazard::AtlasRun& r : slice.runs) xr.add(x(r)), yr.add(y(r));
+  xr.add(0.0);
+  Plot plot(960, 700, xr.padded("ORIFICE DELTA (M)", 0.05, 0.05), yr.padded("LOG10 P_INLET (PA)", 0.1, legend_room),
+            "P_INLET AGAINST THE ORIFICE AT H = " + risk_number(best.first) + " M, COH = " + risk_number(best.second));
+  regime_points(plot, slice, x, y, marker_step(xr));
+  io::write_png(path, plot.finish());
+  return best;
+}
+
+// The collapse's onset against the inlet pressure, every run with a t0, coloured by regime.
+void onset_against_pressure(const std::string& path, const hazard::Atlas& atlas) {
+  hazard::Atlas timed = atlas;
+  std::erase_if(timed.runs, [](const hazard::AtlasRun& r) { return !std::isfinite(r.t0); });
+  const auto x = [](const hazard::AtlasRun& r) { return std::log10(r.inlet_pressure); };
+  const auto y = [](const hazard::AtlasRun& r) { return r.t0; };
+  Range xr, yr;
+  for (const hazard::AtlasRun& r : timed.runs) xr.add(x(r)), yr.add(y(r));
+  yr.add(0.0);
+  Plot plot(960, 600, xr.padded("LOG10 P_INLET (PA)", 0.05, 0.05), yr.padded("T0: ONSET OF THE COLLAPSE (S)", 0.02, legend_room),
+            "ONSET OF THE COLLAPSE AGAINST THE INLET PRESSURE");
+  regime_points(plot, timed, x, y, marker_step(xr));
+  io::write_png(path, plot.finish());
+}
+
+// The paper's Fig. 15 as a ratio: lambda / H of the dropouts against H, the line fit with its 95 % band,
+// the paper's 1 and Sowers' 2/3.
+void lambda_over_thickness(const std::string& path, const hazard::Atlas& atlas, const hazard::AtlasSummary& s) {
+  std::vector<double> hx, ratio;
+  Range xr, yr;
+  for (const hazard::AtlasRun& r : atlas.runs)
+    if (r.regime == analysis::Regime::dropout && std::isfinite(r.collapse_width) && !r.collapse_width_lower_bound)
+      hx.push_back(r.cover_thickness), ratio.push_back(r.collapse_width / r.cover_thickness);
+  for (double v : hx) xr.add(v);
+  for (double v : ratio) yr.add(v);
+  const Range covers = xr;  // the fit is drawn over the runs' covers only
+  xr.add(0.0), yr.add(0.0), yr.add(1.0);
+  const Axis x = xr.padded("COVER THICKNESS H (M)", 0.0, 0.08);
+  Plot plot(960, 600, x, yr.padded("LAMBDA / H", 0.0, legend_room), "DROPOUTS: LAMBDA / H AGAINST H");
+  if (!hx.empty()) plot.points(hx, ratio, series_colour(1), "DROPOUT LAMBDA / H", 4);
+  const std::vector<double> ends = {0.0, x.max};
+  plot.line(ends, {1.0, 1.0}, series_colour(5), "PAPER LAMBDA = H");
+  plot.line(ends, {2.0 / 3.0, 2.0 / 3.0}, series_colour(4), "SOWERS 2/3 H");
+  const hazard::LineFit& f = s.lambda_over_h;
+  if (f.fitted) {
+    std::vector<double> gx, mid, lo, hi;
+    for (int k = 0; k <= 60; ++k) {
+      const double h = covers.lo + (covers.hi - covers.lo) * k / 60.0;
+      gx.push_back(h), mid.push_back(f.at(h)), lo.push_back(f.at(h) - f.band95(h)), hi.push_back(f.at(h) + f.band95(h));
+    }
+    plot.line(gx, mid, series_colour(1), "FIT LAMBDA / H = A + B H");
+    plot.line(gx, lo, series_colour(3), "ITS 95 % BAND");
+    plot.line(gx, hi, series_colour(3));
+  }
   io::write_png(path, plot.finish());
 }
 
@@ -73,7 +183,7 @@ void phase_paper(const std::string& path, const hazard::Atlas& atlas) {
   }
   label += " M";
   Plot plot(960, 700, xr.padded(label, 0.05, 0.05), yr.padded("LOG10 P H (PA M)", 0.05, legend_room),
-            "THE PAPER'S GROUPING: P H AGAINST COH");
+            "THE GROUPING OF THE PAPER: P H AGAINST COH");
   regime_points(plot, atlas, x, y, marker_step(xr));
   io::write_png(path, plot.finish());
 }
@@ -92,8 +202,8 @@ void sizes_against_thickness(const std::string& path, const hazard::Atlas& atlas
   for (double v : ly) yr.add(v);
   for (double v : ty) yr.add(v);
   xr.add(0.0), yr.add(0.0);
-  const Axis x = xr.axis("COVER THICKNESS H (M)", true);
-  Plot plot(960, 600, x, yr.axis("WIDTH (M)", true), "COLLAPSE WIDTH AND TROUGH WIDTH AGAINST H");
+  const Axis x = xr.padded("COVER THICKNESS H (M)", 0.0, 0.08);
+  Plot plot(960, 600, x, yr.padded("WIDTH (M)", 0.0, legend_room + 0.15), "COLLAPSE WIDTH AND TROUGH WIDTH AGAINST H");
   if (!tx.empty()) plot.points(tx, ty, series_colour(2), "SUBSIDENCE TROUGH W", 4);
   if (!lx.empty()) plot.points(lx, ly, series_colour(1), "DROPOUT LAMBDA", 4);
   const std::vector<double> ends = {0.0, x.max};
@@ -120,15 +230,69 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
      << atlas.hash << "; " << atlas.skipped << " rows left out: failed, running or without groups), kappa = "
      << n(atlas.kappa) << ": " << s.regimes[0] << " stable cavities, " << s.regimes[1] << " dropouts, " << s.regimes[2]
      << " subsidences, " << s.regimes[3] << " undecided.\n\n"
-     << "## Points\n\n| H (m) | L (m) | Coh | P_inlet (Pa) | run (s) | stable | dropout | subsidence | undecided |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+     << "## Points\n\n| H (m) | L (m) | Coh | P_inlet (Pa) | orifice (m) | run (s) | nodes / d | stable | dropout | "
+        "subsidence | undecided |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const hazard::AtlasPoint& p : s.points)
     md << "| " << n(p.cover_thickness) << " | " << n(p.sample_length) << " | " << n(p.cohesion_number) << " | "
-       << n(p.inlet_pressure) << " | " << n(p.duration) << " | " << p.regimes[0] << " | " << p.regimes[1] << " | "
-       << p.regimes[2] << " | " << p.regimes[3] << " |\n";
-  md << "\nFigures: `phase_similarity.png` (the groups the hazard module maps a site by), `phase_paper.png` (P H "
-        "against Coh: the paper's grouping, which gathers its frontiers over H at one Coh; its Fig. 12a plots P H "
-        "against the orifice, which this atlas does not vary).\n\n## Size laws (GSL least squares)\n\n";
+       << n(p.inlet_pressure) << " | " << n(p.orifice) << " | " << n(p.duration) << " | "
+       << (p.nodes_per_diameter > 0.0 ? n(p.nodes_per_diameter) : std::string("-")) << " | " << p.regimes[0] << " | "
+       << p.regimes[1] << " | " << p.regimes[2] << " | " << p.regimes[3] << " |\n";
+
+  // Error against run time over the resolution: the points run at more than one lattice resolution.
+  std::map<std::tuple<double, double, double, double, double>, std::vector<const hazard::AtlasPoint*>> scenes;
+  for (const hazard::AtlasPoint& p : s.points)
+    scenes[{p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.orifice}].push_back(&p);
+  md << "\n## Resolution\n\nThe points run at more than one lattice resolution (nodes per grain diameter), "
+        "their regimes and the mean wall time of a run at each:\n\n";
+  bool any = false;
+  for (const auto& [scene, points] : scenes) {
+    std::vector<double> resolutions;
+    for (const hazard::AtlasPoint* p : points) resolutions.push_back(p->nodes_per_diameter);
+    std::sort(resolutions.begin(), resolutions.end());
+    if (std::unique(resolutions.begin(), resolutions.end()) - resolutions.begin() < 2) continue;
+    if (!any) md << "| H (m) | Coh | P_inlet (Pa) | orifice (m) | nodes / d | run (s) | stable / dropout / subsidence / "
+                    "undecided | wall per run (min) |\n|---|---|---|---|---|---|---|---|\n";
+    any = true;
+    for (const hazard::AtlasPoint* p : points) {
+      std::size_t count = 0;
+      for (std::size_t k : p->regimes) count += k;
+      md << "| " << n(p->cover_thickness) << " | " << n(p->cohesion_number) << " | " << n(p->inlet_pressure) << " | "
+         << n(p->orifice) << " | " << n(p->nodes_per_diameter) << " | " << n(p->duration) << " | " << p->regimes[0]
+         << " / " << p->regimes[1] << " / " << p->regimes[2] << " / " << p->regimes[3] << " | "
+         << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
+    }
+  }
+  if (!any) md << "None yet.\n";
+
+  // The similarity route's regime model, for the frontier of its phase diagram (its third group, Pi_Delta,
+  // at the runs' median).
+  std::unique_ptr<hazard::RouteModel> model;
+  std::vector<double> deltas;
+  for (const hazard::AtlasRun& r : atlas.runs) deltas.push_back(r.pi_delta);
+  std::sort(deltas.begin(), deltas.end());
+  const double median_pi_delta = deltas[deltas.size() / 2];
+  try {
+    model = std::make_unique<hazard::RouteModel>(hazard::fit_route_model(hazard::Route::similarity, atlas));
+  } catch (const SceneError&) {
+    // fewer than 2 decided runs: the diagram without a frontier
+  }
+  const std::string d = dir + "/";
+  phase_similarity(d + "phase_similarity.png", atlas, model.get(), median_pi_delta);
+  phase_paper(d + "phase_paper.png", atlas);
+  const auto orifice_slice = phase_orifice(d + "phase_orifice.png", atlas);
+  onset_against_pressure(d + "onset_against_pressure.png", atlas);
+  lambda_over_thickness(d + "lambda_over_thickness.png", atlas, s);
+  sizes_against_thickness(d + "sizes_against_thickness.png", atlas, s);
+
+  md << "\nFigures: `phase_similarity.png` (the groups the hazard module maps a site by";
+  if (model)
+    md << ", with the frontier of its regime model, " << model->fit.knots << " knots per group at ridge "
+       << n(model->fit.ridge) << ", at Pi_Delta = " << n(median_pi_delta) << ", the runs' median";
+  md << "), `phase_paper.png` (P H against Coh: the paper's grouping, which gathers its frontiers over H at one Coh), ";
+  if (orifice_slice.first > 0.0)
+    md << "`phase_orifice.png` (P_inlet against the orifice at H = " << n(orifice_slice.first)
+       << " m and Coh = " << n(orifice_slice.second) << ", the paper's Fig. 11), ";
+  md << "`onset_against_pressure.png` (t0 against P_inlet).\n\n## Size laws (GSL least squares)\n\n";
   const hazard::LineFit& l = s.collapse_width;
   if (l.fitted)
     md << "- Dropouts: lambda = s H with s = " << n(l.slope) << " +- " << n(l.slope_error) << " (standard error; "
@@ -136,6 +300,15 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   else
     md << "- Dropouts: " << l.runs << " with a measured lambda, too few for a fit";
   md << "; " << s.collapse_width_lower_bounds << " more reach the side walls (lower bounds, left out).\n";
+  const hazard::LineFit& r = s.lambda_over_h;
+  if (r.fitted)
+    md << "- Dropouts: lambda / H = " << n(r.intercept) << (r.slope < 0.0 ? " - " : " + ") << n(std::abs(r.slope))
+       << " H (H in m; slope +- " << n(r.slope_error) << ", " << r.runs << " runs, residual sd " << n(r.residual_sd)
+       << "): at H = " << n(r.x_min) << " m " << n(r.at(r.x_min)) << " +- " << n(r.band95(r.x_min)) << ", at H = "
+       << n(r.x_max) << " m " << n(r.at(r.x_max)) << " +- " << n(r.band95(r.x_max))
+       << " (95 % band). A slope whose band holds 0 would say lambda scales with H, as the paper's Fig. 15 has it.\n";
+  else
+    md << "- Dropouts: lambda / H needs 3 dropouts at two thicknesses or more for a line.\n";
   const hazard::LineFit& t = s.trough_width;
   if (t.fitted)
     md << "- Subsidence troughs: W = " << n(t.intercept) << " m + " << n(t.slope) << " H (slope +- " << n(t.slope_error)
@@ -144,13 +317,14 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
           "follows the sample, not the cover.\n";
   else
     md << "- Subsidence troughs: " << t.runs << " runs, too few thicknesses for a line.\n";
-  md << "\nFigure: `sizes_against_thickness.png`.\n\n## Made by\n\n```sh\n" << command << "\n```\n";
-  const std::string d = dir + "/";
+  md << "\nFigures: `lambda_over_thickness.png`, `sizes_against_thickness.png`.\n\n## Made by\n\n```sh\n" << command
+     << "\n```\n";
   io::write_file_atomic(d + "atlas.md", md.str());
-  phase_similarity(d + "phase_similarity.png", atlas);
-  phase_paper(d + "phase_paper.png", atlas);
-  sizes_against_thickness(d + "sizes_against_thickness.png", atlas, s);
-  return {d + "atlas.md", d + "phase_similarity.png", d + "phase_paper.png", d + "sizes_against_thickness.png"};
+  std::vector<std::string> files = {d + "atlas.md", d + "phase_similarity.png", d + "phase_paper.png"};
+  if (orifice_slice.first > 0.0) files.push_back(d + "phase_orifice.png");
+  for (const char* f : {"onset_against_pressure.png", "lambda_over_thickness.png", "sizes_against_thickness.png"})
+    files.push_back(d + f);
+  return files;
 }
 
 }  // namespace suffosion::reports

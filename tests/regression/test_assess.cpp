@@ -230,7 +230,11 @@ TEST_CASE("atlas: the shipped atlas's report, its points, fits and figures", "[h
     INFO(png);
     CHECK(width >= 800);
   }
-  CHECK(testing::png_widths(dir).size() == 3);
+  // The phase diagrams (the groups, P H, the orifice's), the onsets, lambda / H and the widths.
+  CHECK(testing::png_widths(dir).size() == 6);
+  CHECK(md.find("## Resolution") != std::string::npos);
+  CHECK(md.find("- Dropouts: lambda / H = ") != std::string::npos);
+  CHECK(md.find("with the frontier of its regime model") != std::string::npos);
   // docs/results/atlas is this report as the program writes it (but for the folder it was written to).
   std::string shipped = text_of(std::string(SUFFOSION_SOURCE_DIR) + "/docs/results/atlas/atlas.md");
   const std::string written = "--out docs/results/atlas";

@@ -273,6 +273,31 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   CHECK(s.points.size() == 4);  // three thicknesses, and the lower bound's own
   CHECK(s.regimes[1] == 4);
   CHECK(s.regimes[2] == 3);
+  // lambda / H = 1.2 at every H: a flat line, known exactly.
+  REQUIRE(s.lambda_over_h.fitted);
+  CHECK(s.lambda_over_h.intercept == Approx(1.2).epsilon(1e-9));
+  CHECK(s.lambda_over_h.slope == Approx(0.0).margin(1e-9));
+  CHECK(s.lambda_over_h.band95(0.135) == Approx(0.0).margin(1e-9));
+}
+
+TEST_CASE("The lambda / H line's 95 % band, against a hand computation", "[hazard]") {
+  // lambda / H = 1, 3, 2 at H = 1, 2, 3: a = 1, b = 0.5, residuals -0.5, 1, -0.5, s^2 = 1.5 / (3 - 2); at the
+  // mean H = 2 the line's standard error is sqrt(s^2 / 3) = 0.7071 and Student's t(0.975, 1 dof) = 12.706;
+  // at H = 3, sqrt(s^2 (1/3 + 1/2)) = 1.1180.
+  Atlas atlas;
+  for (const auto& [h, ratio] : {std::pair{1.0, 1.0}, std::pair{2.0, 3.0}, std::pair{3.0, 2.0}}) {
+    AtlasRun drop;
+    drop.regime = analysis::Regime::dropout, drop.cover_thickness = h, drop.collapse_width = ratio * h;
+    atlas.runs.push_back(drop);
+  }
+  const LineFit f = summarise_atlas(atlas).lambda_over_h;
+  REQUIRE(f.fitted);
+  CHECK(f.intercept == Approx(1.0).epsilon(1e-12));
+  CHECK(f.slope == Approx(0.5).epsilon(1e-12));
+  CHECK(f.x_min == 1.0);
+  CHECK(f.x_max == 3.0);
+  CHECK(f.band95(2.0) == Approx(12.7062 * 0.707107).epsilon(1e-4));
+  CHECK(f.band95(3.0) == Approx(12.7062 * 1.118034).epsilon(1e-4));
 }
 
 TEST_CASE("The ridge weight is chosen by leave-one-point-out cross-validation", "[hazard]") {

@@ -90,9 +90,11 @@ std::vector<std::string> write_report(const std::string& out_dir, const hazard::
 
 namespace {
 
-// One site assessed, reported into out_dir and stored; `stored` is the text the store keeps for it.
+// One site assessed, reported into out_dir and stored; `stored` is the text the store keeps for it. `models`:
+// the regime models fitted for the site's atlas and seed (fitted here when null).
 hazard::Assessment assess_and_store(const hazard::Site& site, const hazard::Atlas& atlas, std::string stored,
-                                    const std::string& command, const std::string& out_dir, data::ResultsStore& store) {
+                                    const std::string& command, const std::string& out_dir, data::ResultsStore& store,
+                                    const hazard::RegimeModels* models = nullptr) {
   const auto note = [&](const std::string& key, const std::string& value) {
     stored += provenance_prefix;
     stored += key + " = " + value + "\n";
@@ -109,7 +111,7 @@ hazard::Assessment assess_and_store(const hazard::Site& site, const hazard::Atla
   hazard::Assessment a;
   std::vector<std::string> files;
   try {
-    a = hazard::assess(site, atlas);
+    a = models ? hazard::assess(site, atlas, *models) : hazard::assess(site, atlas);
     files = write_report(out_dir, a, command, id);
   } catch (const std::exception& e) {
     store.end_run(id, "failed", e.what(), 0.0, {});
@@ -126,6 +128,7 @@ hazard::Assessment assess_and_store(const hazard::Site& site, const hazard::Atla
     }
   for (std::size_t k = 0; k < a.convergence.size(); ++k)  // the report's wall times, for its rebuild
     results["convergence_" + std::to_string(k + 1) + "_seconds"] = a.convergence[k].seconds;
+  results["model_seconds"] = a.model_seconds;
   for (auto it = results.begin(); it != results.end();) it = std::isfinite(it->second) ? std::next(it) : results.erase(it);
   store.end_run(id, "finished", "", a.seconds, results);
   std::cout << reports::risk_verdict(a) << "\n";
@@ -168,11 +171,14 @@ int assess_site(const AssessOptions& o) {
   stored += provenance_prefix;
   stored += "district_hash = " + file_hash(o.district) + "\n";
   std::vector<hazard::Assessment> assessments;
+  std::unique_ptr<hazard::RegimeModels> models;  // fitted once for the rows' seed (a row's own seed: refitted)
   for (const hazard::Site& s : sites) {
     std::string row = stored;
     row += provenance_prefix;
     row += "district_row = " + s.id + "\n";
-    assessments.push_back(assess_and_store(s, atlas, row, command, out_dir + "/" + s.id, store));
+    if (!models || models->seed != std::uint64_t(s.seed))
+      models = std::make_unique<hazard::RegimeModels>(hazard::fit_regime_models(atlas, hazard::default_bootstrap, std::uint64_t(s.seed)));
+    assessments.push_back(assess_and_store(s, atlas, row, command, out_dir + "/" + s.id, store, models.get()));
   }
   const auto files = reports::write_district_summary(out_dir, assessments, SUFFOSION_VERSION, command);
   std::cout << "district: " << assessments.size() << " sites -> " << files.front() << "\n";
@@ -215,6 +221,7 @@ int report_assessment(const data::ResultsStore& store, const data::RunRow& row, 
     if (it != results.end()) a.convergence[k].seconds = it->second;
   }
   a.seconds = row.wall_s;
+  if (const auto it = results.find("model_seconds"); it != results.end()) a.model_seconds = it->second;
   const std::vector<std::string> files = write_report(out_dir, a, command, id);
   std::cout << reports::risk_verdict(a) << "\nreport of run " << id << " rebuilt from " << store.path() << ": " << out_dir
             << "/risk.md (" << files.size() << " files)\n";

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 // GCC 12 warns falsely in its own AVX-512 intrinsics as Eigen inlines them (-march=native): -Wmaybe-uninitialized.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
@@ -307,27 +308,10 @@ double SizeLaw::median_ratio(const Features& x) const {
   return std::exp(v);
 }
 
-Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
+RegimeModels fit_regime_models(const Atlas& atlas, std::size_t bootstrap, std::uint64_t seed) {
   const auto started = std::chrono::steady_clock::now();
-  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
-  Assessment out;
-  out.site = site;
-  out.atlas_source = atlas.source, out.atlas_hash = atlas.hash, out.kappa = atlas.kappa;
-  out.atlas_runs = atlas.runs.size();
-  out.bootstrap = bootstrap;
-  for (const AtlasRun& r : atlas.runs) {
-    out.atlas_features.push_back(features_of(Route::similarity, r));
-    out.atlas_regimes.push_back(r.regime);
-    if (std::isfinite(r.collapse_width) || std::isfinite(r.trough_width)) out.atlas_sizes.push_back(r);
-  }
-
-  // The regime models, each with its bootstrap and its domain.
-  struct RouteModels {
-    RegimeModel full;
-    std::vector<RegimeModel> resampled;
-    Domain domain{{}};
-  };
-  std::vector<RouteModels> models;
+  RegimeModels out;
+  out.atlas_hash = atlas.hash, out.bootstrap = bootstrap, out.seed = seed;
   for (Route route : routes) {
     RouteModel fitted = fit_route_model(route, atlas);
     std::vector<Features> x, all;
@@ -336,18 +320,48 @@ Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
       all.push_back(features_of(route, r));
       if (r.regime != analysis::Regime::undecided) x.push_back(all.back()), labels.push_back(int(r.regime));
     }
-    RouteModels m;
+    RegimeModels::OfRoute m;
     m.full = std::move(fitted.model);
-    for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, std::uint64_t(site.seed) + 1)) {
+    for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, seed + 1)) {
       std::vector<Features> bx;
       std::vector<int> bl;
       for (std::size_t i : resample) bx.push_back(x[i]), bl.push_back(labels[i]);
       m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fitted.fit.ridge, fitted.fit.knots));
     }
     m.domain = Domain(all);
-    models.push_back(std::move(m));
-    out.fits.push_back(held_out_fit(route, atlas, fitted.fit));
+    m.fit = held_out_fit(route, atlas, fitted.fit);
+    out.routes.push_back(std::move(m));
   }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap) {
+  return assess(site, atlas, fit_regime_models(atlas, bootstrap, std::uint64_t(site.seed)));
+}
+
+Assessment assess(const Site& site, const Atlas& atlas, const RegimeModels& fitted) {
+  if (fitted.atlas_hash != atlas.hash || fitted.seed != std::uint64_t(site.seed))
+    throw std::invalid_argument("assess: regime models fitted on another atlas or seed");
+  const auto started = std::chrono::steady_clock::now();
+  // Wall times count the models' fits as if made here, so that every assessment reports its whole cost.
+  const auto elapsed = [&] {
+    return fitted.seconds + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  };
+  const std::size_t bootstrap = fitted.bootstrap;
+  const std::vector<RegimeModels::OfRoute>& models = fitted.routes;
+  Assessment out;
+  out.site = site;
+  out.atlas_source = atlas.source, out.atlas_hash = atlas.hash, out.kappa = atlas.kappa;
+  out.atlas_runs = atlas.runs.size();
+  out.bootstrap = bootstrap;
+  out.model_seconds = fitted.seconds;
+  for (const AtlasRun& r : atlas.runs) {
+    out.atlas_features.push_back(features_of(Route::similarity, r));
+    out.atlas_regimes.push_back(r.regime);
+    if (std::isfinite(r.collapse_width) || std::isfinite(r.trough_width)) out.atlas_sizes.push_back(r);
+  }
+  for (const RegimeModels::OfRoute& m : models) out.fits.push_back(m.fit);
   out.dropout_law = dropout_law(atlas);
   out.subsidence_law = subsidence_law(atlas);
 

@@ -126,7 +126,8 @@ struct Assessment {
   std::vector<FieldCheck> field_checks;
   std::vector<std::string> warnings;             // codes: OUT_OF_DOMAIN_PI_C, NO_DROPOUT_RUNS, ...
   std::size_t bootstrap = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;        // the assessment's wall time, the models' fits included
+  double model_seconds = 0.0;  // the regime models' fits (shared by a district's rows: counted in each)
   bool out_of_domain = false;                    // under half the samples inside the atlas (first scenario)
 };
 
@@ -142,8 +143,29 @@ struct RouteModel {
 };
 RouteModel fit_route_model(Route route, const Atlas& atlas);
 
-// Throws SceneError when the site is out of the atlas's domain and asks to refuse it.
-Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap = 200);
+// The regime models an assessment draws on, per route (in the order of `routes`): the model fitted on
+// every decided run, its bootstrap refits (GSL's mt19937 from seed + 1), the atlas's domain and the fit's
+// scores. They depend on the atlas, the refits and the seed only: the rows of a district share them.
+struct RegimeModels {
+  struct OfRoute {
+    RegimeModel full;
+    std::vector<RegimeModel> resampled;
+    Domain domain{{}};
+    ModelFit fit;
+  };
+  std::vector<OfRoute> routes;
+  std::string atlas_hash;
+  std::size_t bootstrap = 0;
+  std::uint64_t seed = 0;
+  double seconds = 0.0;  // the fits' wall time, the cross-validation's included
+};
+RegimeModels fit_regime_models(const Atlas& atlas, std::size_t bootstrap, std::uint64_t seed);
+
+// Throws SceneError when the site is out of the atlas's domain and asks to refuse it. The second form
+// takes models fitted on this atlas with the site's seed (std::invalid_argument otherwise).
+inline constexpr std::size_t default_bootstrap = 200;  // refits for the bands
+Assessment assess(const Site& site, const Atlas& atlas, std::size_t bootstrap = default_bootstrap);
+Assessment assess(const Site& site, const Atlas& atlas, const RegimeModels& models);
 
 // The field survey (data/field/*.csv): quantity, low, high, unit, source, confidence, use.
 struct SurveyRow {

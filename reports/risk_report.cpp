@@ -457,7 +457,8 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
     md << "| " << c.samples << " | " << md_number(c.collapse) << " | " << md_number(c.standard_error) << " | "
        << md_number(c.seconds) << " |\n";
   md << "\nThe error comes from the spread of 8 independent Latin hypercubes; the whole assessment took "
-     << md_number(a.seconds) << " s.\n\n";
+     << md_number(a.seconds) << " s, " << md_number(a.model_seconds)
+     << " s of it fitting the regime models (their cross-validation and bootstrap).\n\n";
 
   md << "## Limitations\n\n"
      << "- 2D against 3D: a strip's collapse against a hole's, through a shape factor that is a prior (" << a.site.shape_factor.value.describe() << ").\n"

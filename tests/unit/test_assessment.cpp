@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "hazard/assessment.hpp"
@@ -47,6 +48,15 @@ TEST_CASE("An assessment gives the same bits for the same seed", "[hazard]") {
   Site s = read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml");
   s.samples = 800;
   const Assessment a = assess(s, atlas, 30), b = assess(s, atlas, 30);
+  // Models fitted once and shared (a district's rows) give the same bits as models fitted per site.
+  const RegimeModels models = fit_regime_models(atlas, 30, std::uint64_t(s.seed));
+  const Assessment shared = assess(s, atlas, models);
+  CHECK(shared.scenarios[0].routes[1].probability == a.scenarios[0].routes[1].probability);
+  CHECK(shared.scenarios[2].routes[0].collapse_diameter.p50 == a.scenarios[2].routes[0].collapse_diameter.p50);
+  CHECK(shared.model_seconds == models.seconds);
+  Site other = s;
+  other.seed = 7;
+  CHECK_THROWS_AS(assess(other, atlas, models), std::invalid_argument);
   for (std::size_t f = 0; f < a.scenarios.size(); ++f)
     for (std::size_t r = 0; r < a.scenarios[f].routes.size(); ++r) {
       const RouteResult &x = a.scenarios[f].routes[r], &y = b.scenarios[f].routes[r];

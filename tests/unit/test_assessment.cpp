@@ -39,7 +39,10 @@ Site fixed_site() {
   return s;
 }
 
-double collapse(const Site& s, const Atlas& atlas) { return assess(s, atlas, 20).scenarios[0].routes[0].collapse; }
+// The first flood's P(collapse) on the similarity route, on models fitted once for the atlas and seed.
+double collapse(const Site& s, const Atlas& atlas, const RegimeModels& models) {
+  return assess(s, atlas, models).scenarios[0].routes[0].collapse;
+}
 
 }  // namespace
 
@@ -103,24 +106,25 @@ TEST_CASE("Scaling a site's lengths and stresses together leaves its groups, pro
 TEST_CASE("P(collapse) does not fall with the flood or the conduit, nor rise with the cohesion", "[hazard]") {
   const Atlas atlas = shipped_atlas();
   Site s = fixed_site();
+  const RegimeModels models = fit_regime_models(atlas, 20, std::uint64_t(s.seed));
   double last = -1.0;
   for (double head : {0.0, 0.5, 1.0, 2.0, 3.0, 5.0}) {
     s.floods[0].peak_head.value = Distribution::fixed(head);
-    const double p = collapse(s, atlas);
+    const double p = collapse(s, atlas, models);
     CHECK(p >= last - 1e-12);
     last = p;
   }
   s = fixed_site(), last = -1.0;
   for (double width : {0.05, 0.1, 0.3, 1.0, 2.0, 4.0}) {
     s.conduit_width.value = Distribution::fixed(width);
-    const double p = collapse(s, atlas);
+    const double p = collapse(s, atlas, models);
     CHECK(p >= last - 1e-12);
     last = p;
   }
   s = fixed_site(), last = 2.0;
   for (double c : {1e3, 3e3, 8e3, 20e3, 60e3, 150e3}) {
     s.cohesion.value = Distribution::fixed(c);
-    const double p = collapse(s, atlas);
+    const double p = collapse(s, atlas, models);
     CHECK(p <= last + 1e-12);
     last = p;
   }

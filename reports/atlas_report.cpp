@@ -263,6 +263,20 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
     }
   }
   if (!any) md << "None yet.\n";
+  // The atlas's cost per resolution: wall time per simulated second over every run (threads as each ran).
+  std::map<double, std::pair<std::size_t, double>> cost;  // nodes per diameter -> runs, sum of wall / duration
+  for (const hazard::AtlasRun& r : atlas.runs)
+    if (r.duration > 0.0 && r.wall_s > 0.0) {
+      auto& [runs, per_second] = cost[r.nodes_per_diameter];
+      ++runs, per_second += r.wall_s / r.duration;
+    }
+  md << "\nThe atlas's cost, over all its runs (on the threads each ran with: one or two here):\n\n"
+        "| nodes / d | runs | wall time per simulated second (min) | runs of 1 s per hour |\n|---|---|---|---|\n";
+  for (const auto& [nodes, c] : cost) {
+    const double per_second = c.second / double(c.first);
+    md << "| " << (nodes > 0.0 ? n(nodes) : std::string("-")) << " | " << c.first << " | " << n(per_second / 60.0)
+       << " | " << n(3600.0 / per_second) << " |\n";
+  }
 
   // The similarity route's regime model, for the frontier of its phase diagram (its third group, Pi_Delta,
   // at the runs' median).

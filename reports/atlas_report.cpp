@@ -1,6 +1,7 @@
 #include "reports/atlas_report.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -81,38 +82,52 @@ void phase_similarity(const std::string& path, const hazard::Atlas& atlas, const
   io::write_png(path, plot.finish());
 }
 
-// The paper's Fig. 11: P_inlet against the orifice at one cover and one Coh, those of the atlas's point
-// with the most distinct (orifice, P_inlet) pairs. Returns the cover and Coh drawn (0, 0: none with two
-// orifices).
-std::pair<double, double> phase_orifice(const std::string& path, const hazard::Atlas& atlas) {
-  std::map<std::pair<double, double>, std::vector<std::pair<double, double>>> pairs;  // (H, Coh) -> (Delta, P)
+// The paper's Fig. 12a: P H against the orifice for every cover at one Coh, the Coh of the atlas with the
+// most distinct (H, orifice, P_inlet) points among those run at two orifices or more; each H's runs a little
+// to the right of the last's (at one H, its Fig. 11 scaled). Returns the Coh drawn (0: none).
+double phase_orifice(const std::string& path, const hazard::Atlas& atlas) {
+  std::map<double, std::vector<std::array<double, 3>>> points;  // Coh -> (Delta, H, P)
   for (const hazard::AtlasRun& r : atlas.runs)
-    pairs[{r.cover_thickness, r.cohesion_number}].push_back({r.pi_delta * r.cover_thickness, r.inlet_pressure});
-  std::pair<double, double> best{0.0, 0.0};
+    points[r.cohesion_number].push_back({r.pi_delta * r.cover_thickness, r.cover_thickness, r.inlet_pressure});
+  double coh = 0.0;
   std::size_t most = 0;
-  for (auto& [cover, at] : pairs) {
+  for (auto& [c, at] : points) {
     std::sort(at.begin(), at.end());
     at.erase(std::unique(at.begin(), at.end()), at.end());
     std::vector<double> orifices;
-    for (const auto& [delta, p] : at) orifices.push_back(delta);
+    for (const auto& p : at) orifices.push_back(p[0]);
     orifices.erase(std::unique(orifices.begin(), orifices.end()), orifices.end());
-    if (orifices.size() >= 2 && at.size() > most) most = at.size(), best = cover;
+    if (orifices.size() >= 2 && at.size() > most) most = at.size(), coh = c;
   }
-  if (most == 0) return best;
+  if (most == 0) return 0.0;
   hazard::Atlas slice = atlas;
-  std::erase_if(slice.runs, [&](const hazard::AtlasRun& r) {
-    return r.cover_thickness != best.first || r.cohesion_number != best.second;
-  });
-  const auto x = [](const hazard::AtlasRun& r) { return r.pi_delta * r.cover_thickness; };
-  const auto y = [](const hazard::AtlasRun& r) { return std::log10(r.inlet_pressure); };
+  std::erase_if(slice.runs, [&](const hazard::AtlasRun& r) { return r.cohesion_number != coh; });
+  std::vector<double> heights;
+  for (const hazard::AtlasRun& r : slice.runs) heights.push_back(r.cover_thickness);
+  std::sort(heights.begin(), heights.end());
+  heights.erase(std::unique(heights.begin(), heights.end()), heights.end());
+  Range span;
+  for (const hazard::AtlasRun& r : slice.runs) span.add(r.pi_delta * r.cover_thickness);
+  const double side = 0.02 * (span.hi > span.lo ? span.hi - span.lo : 0.01);
+  const auto x = [&](const hazard::AtlasRun& r) {
+    const auto rank = double(std::lower_bound(heights.begin(), heights.end(), r.cover_thickness) - heights.begin());
+    return r.pi_delta * r.cover_thickness + side * (rank - 0.5 * double(heights.size() - 1));
+  };
+  const auto y = [](const hazard::AtlasRun& r) { return std::log10(r.inlet_pressure * r.cover_thickness); };
   Range xr, yr;
   for (const hazard::AtlasRun& r : slice.runs) xr.add(x(r)), yr.add(y(r));
   xr.add(0.0);
-  Plot plot(960, 700, xr.padded("ORIFICE DELTA (M)", 0.05, 0.05), yr.padded("LOG10 P_INLET (PA)", 0.1, legend_room),
-            "P_INLET AGAINST THE ORIFICE AT H = " + risk_number(best.first) + " M, COH = " + risk_number(best.second));
+  std::string label = "ORIFICE DELTA (M), THE COVERS SIDE BY SIDE: H =";
+  for (double h : heights) {
+    label += ' ';
+    label += risk_number(h);
+  }
+  label += " M";
+  Plot plot(960, 700, xr.padded(label, 0.05, 0.05), yr.padded("LOG10 P H (PA M)", 0.1, legend_room),
+            "P H AGAINST THE ORIFICE AT COH = " + risk_number(coh));
   regime_points(plot, slice, x, y, marker_step(xr));
   io::write_png(path, plot.finish());
-  return best;
+  return coh;
 }
 
 // The collapse's onset against the inlet pressure, every run with a t0, coloured by regime.
@@ -293,7 +308,7 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   const std::string d = dir + "/";
   phase_similarity(d + "phase_similarity.png", atlas, model.get(), median_pi_delta);
   phase_paper(d + "phase_paper.png", atlas);
-  const auto orifice_slice = phase_orifice(d + "phase_orifice.png", atlas);
+  const double orifice_coh = phase_orifice(d + "phase_orifice.png", atlas);
   onset_against_pressure(d + "onset_against_pressure.png", atlas);
   lambda_over_thickness(d + "lambda_over_thickness.png", atlas, s);
   sizes_against_thickness(d + "sizes_against_thickness.png", atlas, s);
@@ -303,9 +318,9 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
     md << ", with the frontier of its regime model, " << model->fit.knots << " knots per group at ridge "
        << n(model->fit.ridge) << ", at Pi_Delta = " << n(median_pi_delta) << ", the runs' median";
   md << "), `phase_paper.png` (P H against Coh: the paper's grouping, which gathers its frontiers over H at one Coh), ";
-  if (orifice_slice.first > 0.0)
-    md << "`phase_orifice.png` (P_inlet against the orifice at H = " << n(orifice_slice.first)
-       << " m and Coh = " << n(orifice_slice.second) << ", the paper's Fig. 11), ";
+  if (orifice_coh > 0.0)
+    md << "`phase_orifice.png` (P H against the orifice for every cover at Coh = " << n(orifice_coh)
+       << ", the paper's Fig. 12a; at one H, its Fig. 11), ";
   md << "`onset_against_pressure.png` (t0 against P_inlet).\n\n## Size laws (GSL least squares)\n\n";
   const hazard::LineFit& l = s.collapse_width;
   if (l.fitted)
@@ -335,7 +350,7 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
      << "\n```\n";
   io::write_file_atomic(d + "atlas.md", md.str());
   std::vector<std::string> files = {d + "atlas.md", d + "phase_similarity.png", d + "phase_paper.png"};
-  if (orifice_slice.first > 0.0) files.push_back(d + "phase_orifice.png");
+  if (orifice_coh > 0.0) files.push_back(d + "phase_orifice.png");
   for (const char* f : {"onset_against_pressure.png", "lambda_over_thickness.png", "sizes_against_thickness.png"})
     files.push_back(d + f);
   return files;

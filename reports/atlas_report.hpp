@@ -1,7 +1,7 @@
 #pragma once
 // The regime atlas's own report (`suffosion atlas`): atlas.md with its points and their regimes, the points
 // run at several resolutions, and the size laws; the phase diagrams in the similarity groups (with the
-// regime model's frontier), in the paper's P H against Coh and P_inlet against the orifice (its Fig. 11);
+// regime model's frontier), in the paper's P H against Coh and against the orifice (its Fig. 12a);
 // the collapse's onset against P_inlet; lambda / H against H with its fit and 95 % band (its Fig. 15) and the
 // widths against H, beside Sowers and the paper.
 #include <string>

@@ -15,11 +15,15 @@ points=("$@")
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 for point in "${points[@]}"; do
   IFS=@ read -r coh nodes duration <<< "$point"
+  # The DEM's sub-steps per LBM step: at 5 nodes per diameter the LBM step is longer than the lightest grain's
+  # stable DEM step allows with 3 (the program says so and names 4).
+  substeps=3
+  [ "$nodes" -gt 5 ] || substeps=4
   status=0
   "$bin" map "$here/../scenes/paper_dropout.toml" --vary sample.cohesion_number="$coh" \
     --vary lattice.nodes_per_diameter="$nodes" --set sample.height=0.135 --set fluid.inlet_pressure=1000 \
-    --set run.duration="$duration" --set dem.substeps=3 --set lattice.raise_speed=true \
+    --set run.duration="$duration" --set dem.substeps="$substeps" --set lattice.raise_speed=true \
     --set lattice.smagorinsky=0.2 --set output.vtk=false --set output.png=false --set output.interval=0.25 \
-    --seeds 2 --store "$runs/atlas.sqlite" --out "$runs/resolution_H0.135/coh${coh}_n${nodes}_t${duration}" || status=$?
+    --seeds 2 --store "$runs/atlas.sqlite" --out "$runs/resolution_H0.135/coh${coh}_n${nodes}_s${substeps}_t${duration}" || status=$?
   [ "$status" -eq 0 ] || [ "$status" -eq 4 ] || exit "$status"  # 4: runs failed, recorded; 5: interrupted
 done

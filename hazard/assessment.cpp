@@ -244,7 +244,7 @@ ModelFit held_out_fit(Route route, const Atlas& atlas, ModelFit fit) {
   std::vector<int> labels;
   std::vector<std::pair<Features, int>> test;
   for (const AtlasRun& r : atlas.runs) {
-    if (r.regime == analysis::Regime::undecided) continue;
+    if (r.regime == analysis::Regime::undecided || grain_scale_orifice(r)) continue;
     if (r.cover_thickness > tallest * (1.0 - 1e-9))
       test.emplace_back(features_of(route, r), int(r.regime));
     else
@@ -267,6 +267,8 @@ std::string percent(double x) { return std::to_string(int(std::lround(100.0 * x)
 
 }  // namespace
 
+bool grain_scale_orifice(const AtlasRun& run) { return run.orifice_grains < min_orifice_grains; }
+
 Features features_of(Route r, const AtlasRun& run) {
   if (r == Route::similarity) return {std::log10(run.pi_p), std::log10(run.pi_c), std::log10(run.pi_delta)};
   return {std::log10(run.p_h_over_c), std::log10(run.pi_delta), std::log10(run.coh)};
@@ -281,6 +283,10 @@ RouteModel fit_route_model(Route route, const Atlas& atlas) {
   for (const AtlasRun& r : atlas.runs) {
     if (r.regime == analysis::Regime::undecided) {
       ++out.fit.undecided;
+      continue;
+    }
+    if (grain_scale_orifice(r)) {
+      ++out.fit.grain_scale;
       continue;
     }
     x.push_back(features_of(route, r)), labels.push_back(int(r.regime)), decided.push_back(&r);
@@ -317,6 +323,7 @@ RegimeModels fit_regime_models(const Atlas& atlas, std::size_t bootstrap, std::u
     std::vector<Features> x, all;
     std::vector<int> labels;
     for (const AtlasRun& r : atlas.runs) {
+      if (grain_scale_orifice(r)) continue;
       all.push_back(features_of(route, r));
       if (r.regime != analysis::Regime::undecided) x.push_back(all.back()), labels.push_back(int(r.regime));
     }
@@ -360,6 +367,10 @@ Assessment assess(const Site& site, const Atlas& atlas, const RegimeModels& fitt
     out.atlas_features.push_back(features_of(Route::similarity, r));
     out.atlas_regimes.push_back(r.regime);
     if (std::isfinite(r.collapse_width) || std::isfinite(r.trough_width)) out.atlas_sizes.push_back(r);
+    if (grain_scale_orifice(r)) continue;
+    out.orifice_grains_min = std::fmin(out.orifice_grains_min, r.orifice_grains);
+    out.orifice_grains_max = std::fmax(out.orifice_grains_max, r.orifice_grains);
+    out.coh_min = std::fmin(out.coh_min, r.coh), out.coh_max = std::fmax(out.coh_max, r.coh);
   }
   for (const RegimeModels::OfRoute& m : models) out.fits.push_back(m.fit);
   out.dropout_law = dropout_law(atlas);

@@ -84,10 +84,21 @@ inline constexpr std::array<double, 9> ridge_candidates = {10.0, 3.0, 1.0, 0.3, 
 // The forms it chooses from: knots per group (0: linear in the log groups; more: a monotone linear spline).
 inline constexpr std::array<int, 4> knot_candidates = {0, 1, 2, 3};
 
+// An orifice a few grains wide can clog: an arch of a handful of grains spans it whatever the cover does
+// above (2D hoppers of disks jam with a probability that falls steeply from openings of 3 to about 5
+// disk diameters: To, Lai & Pak 2001; and it never quite vanishes: Thomas & Durian 2015). A field conduit
+// spans 10^3-10^5 grains, so runs whose orifice spans fewer than this many grain diameters test a
+// mechanism no site has: they stay in the atlas and its figures, out of the regime model
+// (docs/decisions.md, "Grain-scale orifices").
+inline constexpr double min_orifice_grains = 6.0;
+// Whether an atlas run's orifice is under min_orifice_grains (false when its width is not known).
+bool grain_scale_orifice(const AtlasRun& run);
+
 struct ModelFit {
   Route route = Route::similarity;
   std::array<std::size_t, regime_classes> runs{};  // the atlas runs of each regime the model was fitted on
   std::size_t undecided = 0;                       // left out
+  std::size_t grain_scale = 0;                     // decided, left out: grain_scale_orifice
   int iterations = 0;
   // The form and the ridge weight, chosen among knot_candidates x ridge_candidates by leave-one-point-out
   // cross-validation: each point of the atlas (its runs on every packing) predicted by the model fitted
@@ -119,6 +130,8 @@ struct Assessment {
   std::vector<Features> atlas_features;          // similarity features of the atlas runs (phase diagram)
   std::vector<analysis::Regime> atlas_regimes;
   std::vector<AtlasRun> atlas_sizes;             // the runs with a size, for the lambda / H figure
+  // The ranges of the regime model's runs in the grain-scale groups no site can match: Delta / d, Coh.
+  double orifice_grains_min = NAN, orifice_grains_max = NAN, coh_min = NAN, coh_max = NAN;
   std::vector<ModelFit> fits;
   SizeLaw dropout_law, subsidence_law;
   std::vector<ScenarioResult> scenarios;

@@ -45,7 +45,7 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
   Atlas atlas;
   atlas.source = source;
   atlas.hash = fnv1a(csv_text);
-  constexpr int columns = 18;
+  constexpr int columns = 19;
   try {
     io::CSVReader<columns, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
         source, csv_text.data(), csv_text.data() + csv_text.size());
@@ -53,19 +53,20 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
     in.read_header(io::ignore_extra_column | io::ignore_missing_column, "id", "kind", "status", "regime",
                    "scene.sample.height", "scene.sample.length", "scene.run.duration", "scene.sample.cohesion_number",
                    "scene.fluid.inlet_pressure", "group.kappa", "group.pi_p", "group.pi_delta", "group.pi_c",
-                   "group.coh", "group.p_h_over_c", "result.lambda_m", "result.trough_width_m", "wall_s");
+                   "group.coh", "group.h_over_d", "group.p_h_over_c", "result.lambda_m", "result.trough_width_m",
+                   "wall_s");
     for (const char* required :
          {"id", "kind", "status", "regime", "scene.sample.height", "scene.sample.length", "scene.run.duration",
           "scene.sample.cohesion_number", "scene.fluid.inlet_pressure", "group.kappa", "group.pi_p", "group.pi_delta",
-          "group.pi_c", "group.coh", "group.p_h_over_c", "wall_s"})
+          "group.pi_c", "group.coh", "group.h_over_d", "group.p_h_over_c", "wall_s"})
       if (!in.has_column(required))
         throw SceneError(source + ":1", std::string("not an atlas export: the column ") + required + " is missing",
                          "give the CSV `suffosion export --kappa-run ID` writes (data/atlas/export.sh); an export "
                          "without --kappa has no group.* columns");
-    std::string id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph, lambda, trough,
-        wall;
-    while (in.read_row(id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, ph,
-                       lambda, trough, wall)) {
+    std::string id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, h_over_d, ph,
+        lambda, trough, wall;
+    while (in.read_row(id, kind, status, regime, h, l, duration, coh, p, kappa, pi_p, pi_delta, pi_c, g_coh, h_over_d,
+                       ph, lambda, trough, wall)) {
       const std::string at = source + ":" + std::to_string(in.get_file_line());
       if (kind != "sinkhole" || status != "finished" || regime.empty() || pi_p.empty()) {
         ++atlas.skipped;
@@ -84,6 +85,7 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
       const double k = cell(kappa, at, "group.kappa");
       r.pi_p = cell(pi_p, at, "group.pi_p"), r.pi_delta = cell(pi_delta, at, "group.pi_delta");
       r.p_h_over_c = cell(ph, at, "group.p_h_over_c");
+      r.orifice_grains = r.pi_delta * cell(h_over_d, at, "group.h_over_d");
       r.collapse_width = cell(lambda, at, "result.lambda_m");
       r.trough_width = cell(trough, at, "result.trough_width_m");
       r.wall_s = cell(wall, at, "wall_s");
@@ -91,7 +93,7 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
       if (std::abs(k - atlas.kappa) > 1e-12 * atlas.kappa)
         throw SceneError(at + ": group.kappa", "the runs' groups use different kappa values",
                          "export the atlas again with one --kappa or --kappa-run for every run");
-      for (double v : {r.cover_thickness, r.pi_p, r.pi_delta, r.pi_c, r.coh, r.p_h_over_c})
+      for (double v : {r.cover_thickness, r.pi_p, r.pi_delta, r.pi_c, r.coh, r.p_h_over_c, r.orifice_grains})
         if (!(v > 0.0) || !std::isfinite(v))
           throw SceneError(at, "a run's thickness or group is not a positive number",
                            "export the atlas again (`data/atlas/export.sh`)");

@@ -316,7 +316,9 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   md << "\nFigures: `phase_similarity.png` (the groups the hazard module maps a site by";
   if (model)
     md << ", with the frontier of its regime model, " << model->fit.knots << " knots per group at ridge "
-       << n(model->fit.ridge) << ", at Pi_Delta = " << n(median_pi_delta) << ", the runs' median";
+       << n(model->fit.ridge) << ", at Pi_Delta = " << n(median_pi_delta) << ", the runs' median; fitted without the "
+       << model->fit.grain_scale << " decided runs whose orifice spans under " << n(hazard::min_orifice_grains)
+       << " grain diameters, which arch at the grain scale";
   md << "), `phase_paper.png` (P H against Coh: the paper's grouping, which gathers its frontiers over H at one Coh), ";
   if (orifice_coh > 0.0)
     md << "`phase_orifice.png` (P H against the orifice for every cover at Coh = " << n(orifice_coh)

@@ -429,11 +429,12 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
   }
 
   md << "## The model behind the numbers\n\n| route | runs: stable / dropout / subsidence | undecided, left out | "
+        "orifice under " << md_number(hazard::min_orifice_grains) << " grains, left out | "
         "Newton iterations | held out: the runs at H = ... | Brier score, model | Brier score, class frequencies |\n"
-        "|---|---|---|---|---|---|---|\n";
+        "|---|---|---|---|---|---|---|---|\n";
   for (const hazard::ModelFit& f : a.fits)
     md << "| " << hazard::route_name(f.route) << " | " << f.runs[0] << " / " << f.runs[1] << " / " << f.runs[2] << " | "
-       << f.undecided << " | " << f.iterations << " | " << md_number(f.held_out_thickness) << " m (" << f.held_out_runs
+       << f.undecided << " | " << f.grain_scale << " | " << f.iterations << " | " << md_number(f.held_out_thickness) << " m (" << f.held_out_runs
        << " runs) | " << md_number(f.held_out_brier) << " | " << md_number(f.baseline_brier) << " |\n";
   md << "\nThe regime model: a multinomial logistic regression on the log groups, each group linear or a monotone "
         "linear spline (knots at its runs' quantiles), ridge-penalised on standardised groups, the form and the ridge "
@@ -462,8 +463,10 @@ std::vector<std::string> write_risk_report(const std::string& dir, const Assessm
 
   md << "## Limitations\n\n"
      << "- 2D against 3D: a strip's collapse against a hole's, through a shape factor that is a prior (" << a.site.shape_factor.value.describe() << ").\n"
-     << "- Grain-scale groups cannot be matched: the runs' conduits are 15 grains wide, a site's 10^3-10^5; the runs' "
-        "Coh is 10-95, a field cover's about 10^4.\n"
+     << "- Grain-scale groups cannot be matched: the regime model's runs have orifices " << md_number(a.orifice_grains_min)
+     << "-" << md_number(a.orifice_grains_max) << " grains wide (narrower ones arch at the grain scale and are left out), "
+        "a site's conduit 10^3-10^5; their Coh is " << md_number(a.coh_min) << "-" << md_number(a.coh_max)
+     << ", a field cover's about 10^4.\n"
      << "- kappa, which turns a bond strength into a cohesion, was measured on one traction sample and falls with the "
         "sample's size (data/atlas/README.md).\n"
      << "- The regime's time is not predicted; the runs last 1-2 s of model time, and undecided runs are left out.\n"

@@ -261,6 +261,52 @@ TEST_CASE("Cross-validation chooses the spline form for a bent frontier and the 
   CHECK(plane.knots == 0);
 }
 
+TEST_CASE("Runs whose orifice spans under min_orifice_grains stay out of the regime model, wider ones count",
+          "[hazard]") {
+  // A plane frontier (collapse where log Pi_P > log Pi_c), then runs that contradict it, stable where it says
+  // collapse: at an orifice of 4.5 grains (arched at the grain scale) they must change nothing; at 7 grains
+  // they are runs like any other and must move the model.
+  Atlas atlas;
+  atlas.kappa = 0.3;
+  const auto run = [](double v, double u, double grains, analysis::Regime regime) {
+    AtlasRun r;
+    r.cover_thickness = 0.135, r.sample_length = 0.4;
+    r.cohesion_number = 95.0 * std::pow(10.0, u), r.inlet_pressure = 1000.0 * std::pow(10.0, v);
+    r.pi_p = std::pow(10.0, v), r.pi_c = std::pow(10.0, u), r.pi_delta = 0.33, r.orifice_grains = grains;
+    r.coh = r.cohesion_number, r.p_h_over_c = r.pi_p / r.pi_c;
+    r.regime = regime;
+    return r;
+  };
+  for (double v = -1.0; v <= 1.0; v += 0.25)
+    for (double u = -1.0; u <= 1.0; u += 0.5)
+      atlas.runs.push_back(run(v, u, 15.0, v > u ? analysis::Regime::subsidence : analysis::Regime::stable_cavity));
+  const auto contradicted = [&](double grains) {
+    Atlas a = atlas;
+    for (double v : {0.5, 0.75, 1.0}) a.runs.push_back(run(v, -0.5, grains, analysis::Regime::stable_cavity));
+    a.hash = "grains " + std::to_string(grains);
+    return a;
+  };
+  const Assessment plain = assess(fixed_site(), atlas, 2);
+  const Assessment arched = assess(fixed_site(), contradicted(4.5), 2);
+  const Assessment wider = assess(fixed_site(), contradicted(7.0), 2);
+  for (std::size_t route = 0; route < plain.fits.size(); ++route) {
+    CHECK(plain.fits[route].grain_scale == 0);
+    CHECK(arched.fits[route].grain_scale == 3);
+    CHECK(arched.fits[route].runs == plain.fits[route].runs);
+    CHECK(arched.fits[route].cross_validated_brier == plain.fits[route].cross_validated_brier);
+    CHECK(arched.scenarios.front().routes[route].probability == plain.scenarios.front().routes[route].probability);
+    CHECK(wider.fits[route].grain_scale == 0);
+    CHECK(wider.fits[route].runs[0] == plain.fits[route].runs[0] + 3);
+    CHECK(wider.fits[route].cross_validated_brier != plain.fits[route].cross_validated_brier);
+  }
+  // The report's grain-scale ranges are the model's runs': 15 grains, not the arched 4.5.
+  CHECK(arched.orifice_grains_min == 15.0);
+  CHECK(wider.orifice_grains_min == 7.0);
+  // Read from an export: Delta / d = Pi_Delta x H / d, the shipped runs' disks 3 mm across on average.
+  for (const AtlasRun& r : shipped_atlas().runs)
+    CHECK(r.orifice_grains == Approx(r.pi_delta * r.cover_thickness / 0.003).epsilon(1e-9));
+}
+
 TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made from", "[hazard]") {
   Atlas atlas;
   for (double h : {0.085, 0.135, 0.185}) {

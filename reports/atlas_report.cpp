@@ -46,15 +46,17 @@ void regime_points(Plot& plot, const hazard::Atlas& atlas, X x, Y y, double step
 // The markers' step apart: about 1.2 markers of this plot's x span.
 double marker_step(const Range& xr) { return 0.012 * (xr.hi > xr.lo ? xr.hi - xr.lo : 1.0); }
 
-// The regime model's frontiers in the plane of two features, the third held at `third`: the cells of a
-// 400 x 300 grid over the axes whose most likely regime differs from their right or upper neighbour's.
-void model_frontier(Plot& plot, const Axis& x, const Axis& y, const hazard::RegimeModel& model, double third) {
+// The regime model's frontiers in the plane of the plot's axes (features(a, b): the model's features at the
+// point a, b of the axes, the third held): the cells of a 400 x 300 grid over the axes whose most likely
+// regime differs from their right or upper neighbour's.
+template <class FeaturesAt>
+void model_frontier(Plot& plot, const Axis& x, const Axis& y, const hazard::RegimeModel& model, FeaturesAt features) {
   constexpr int nx = 400, ny = 300;
   std::vector<int> most(nx * ny);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const hazard::Features f{x.min + (i + 0.5) * (x.max - x.min) / nx, y.min + (j + 0.5) * (y.max - y.min) / ny, third};
-      const hazard::RegimeProbabilities p = model.probabilities(f);
+      const hazard::RegimeProbabilities p =
+          model.probabilities(features(x.min + (i + 0.5) * (x.max - x.min) / nx, y.min + (j + 0.5) * (y.max - y.min) / ny));
       most[std::size_t(j * nx + i)] = int(std::max_element(p.begin(), p.end()) - p.begin());
     }
   std::vector<double> fx, fy;
@@ -76,9 +78,28 @@ void phase_similarity(const std::string& path, const hazard::Atlas& atlas, const
   Plot plot(960, 700, x, y,
             model ? "THE ATLAS IN THE SIMILARITY GROUPS, THE MODEL AT PI_DELTA = " + risk_number(median_pi_delta)
                   : std::string("THE ATLAS IN THE SIMILARITY GROUPS"));
-  if (model) model_frontier(plot, x, y, model->model, std::log10(median_pi_delta));
+  const double third = std::log10(median_pi_delta);
+  if (model) model_frontier(plot, x, y, model->model, [&](double a, double b) { return hazard::Features{a, b, third}; });
   regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
                 [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); }, marker_step(xr));
+  io::write_png(path, plot.finish());
+}
+
+// Pi_P against Pi_Delta (the paper's Fig. 11 in the similarity groups, every cover and Coh at once), the
+// model's frontier at the runs' median Pi_c.
+void phase_pi_delta(const std::string& path, const hazard::Atlas& atlas, const hazard::RouteModel* model,
+                    double median_pi_c) {
+  Range xr, yr;
+  for (const hazard::AtlasRun& r : atlas.runs) xr.add(std::log10(r.pi_delta)), yr.add(std::log10(r.pi_p));
+  const Axis x = xr.padded("LOG10 PI_DELTA: ORIFICE OVER COVER THICKNESS", 0.05, 0.05);
+  const Axis y = yr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, legend_room);
+  Plot plot(960, 700, x, y,
+            model ? "PI_P AGAINST PI_DELTA, THE MODEL AT PI_C = " + risk_number(median_pi_c)
+                  : std::string("PI_P AGAINST PI_DELTA"));
+  const double third = std::log10(median_pi_c);
+  if (model) model_frontier(plot, x, y, model->model, [&](double a, double b) { return hazard::Features{b, third, a}; });
+  regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_delta); },
+                [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); }, marker_step(xr));
   io::write_png(path, plot.finish());
 }
 
@@ -296,10 +317,11 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   // The similarity route's regime model, for the frontier of its phase diagram (its third group, Pi_Delta,
   // at the runs' median).
   std::unique_ptr<hazard::RouteModel> model;
-  std::vector<double> deltas;
-  for (const hazard::AtlasRun& r : atlas.runs) deltas.push_back(r.pi_delta);
+  std::vector<double> deltas, cohesions;
+  for (const hazard::AtlasRun& r : atlas.runs) deltas.push_back(r.pi_delta), cohesions.push_back(r.pi_c);
   std::sort(deltas.begin(), deltas.end());
-  const double median_pi_delta = deltas[deltas.size() / 2];
+  std::sort(cohesions.begin(), cohesions.end());
+  const double median_pi_delta = deltas[deltas.size() / 2], median_pi_c = cohesions[cohesions.size() / 2];
   try {
     model = std::make_unique<hazard::RouteModel>(hazard::fit_route_model(hazard::Route::similarity, atlas));
   } catch (const SceneError&) {
@@ -307,6 +329,7 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   }
   const std::string d = dir + "/";
   phase_similarity(d + "phase_similarity.png", atlas, model.get(), median_pi_delta);
+  phase_pi_delta(d + "phase_pi_delta.png", atlas, model.get(), median_pi_c);
   phase_paper(d + "phase_paper.png", atlas);
   const double orifice_coh = phase_orifice(d + "phase_orifice.png", atlas);
   onset_against_pressure(d + "onset_against_pressure.png", atlas);
@@ -319,6 +342,8 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
        << n(model->fit.ridge) << ", at Pi_Delta = " << n(median_pi_delta) << ", the runs' median; fitted without the "
        << model->fit.grain_scale << " decided runs whose orifice spans under " << n(hazard::min_orifice_grains)
        << " grain diameters, which arch at the grain scale";
+  md << "), `phase_pi_delta.png` (Pi_P against Pi_Delta, the paper's Fig. 11 in the similarity groups";
+  if (model) md << ", the model's frontier at Pi_c = " << n(median_pi_c) << ", the runs' median";
   md << "), `phase_paper.png` (P H against Coh: the paper's grouping, which gathers its frontiers over H at one Coh), ";
   if (orifice_coh > 0.0)
     md << "`phase_orifice.png` (P H against the orifice for every cover at Coh = " << n(orifice_coh)
@@ -351,7 +376,8 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   md << "\nFigures: `lambda_over_thickness.png`, `sizes_against_thickness.png`.\n\n## Made by\n\n```sh\n" << command
      << "\n```\n";
   io::write_file_atomic(d + "atlas.md", md.str());
-  std::vector<std::string> files = {d + "atlas.md", d + "phase_similarity.png", d + "phase_paper.png"};
+  std::vector<std::string> files = {d + "atlas.md", d + "phase_similarity.png", d + "phase_pi_delta.png",
+                                    d + "phase_paper.png"};
   if (orifice_coh > 0.0) files.push_back(d + "phase_orifice.png");
   for (const char* f : {"onset_against_pressure.png", "lambda_over_thickness.png", "sizes_against_thickness.png"})
     files.push_back(d + f);

@@ -230,8 +230,8 @@ TEST_CASE("atlas: the shipped atlas's report, its points, fits and figures", "[h
     INFO(png);
     CHECK(width >= 800);
   }
-  // The phase diagrams (the groups, P H, the orifice's), the onsets, lambda / H and the widths.
-  CHECK(testing::png_widths(dir).size() == 6);
+  // The phase diagrams (the groups, two; P H; the orifice's), the onsets, lambda / H and the widths.
+  CHECK(testing::png_widths(dir).size() == 7);
   CHECK(md.find("## Resolution") != std::string::npos);
   CHECK(md.find("- Dropouts: lambda / H = ") != std::string::npos);
   CHECK(md.find("with the frontier of its regime model") != std::string::npos);

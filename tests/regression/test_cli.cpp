@@ -735,7 +735,7 @@ TEST_CASE("suffosion map runs an ensemble per point and checks every point befor
     CHECK(std::string((std::istreambuf_iterator<char>(a)), {}) == std::string((std::istreambuf_iterator<char>(b)), {}));
     ++figures;
   }
-  CHECK(figures == 5);  // the phase diagrams in the groups and in P H, the onsets, lambda / H, the widths: one orifice
+  CHECK(figures == 6);  // the phase diagrams in the groups (two) and in P H, the onsets, lambda / H, the widths: one orifice
   // A run stored without its files (as versions before the store kept them did) says how to store them.
   REQUIRE(run_shell("sqlite3 " + store + " 'DELETE FROM run_files WHERE run_id = 1;'").code == 0);
   const Outcome bare = run("report 1 --store " + store);

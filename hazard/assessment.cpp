@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "hazard/rules.hpp"
 #include "hazard/sampling.hpp"
 #include "solver/analysis/groups.hpp"
+#include "solver/core/concurrent.hpp"
 #include "solver/core/error.hpp"
 
 namespace suffosion::hazard {
@@ -213,27 +215,43 @@ void choose_ridge(Route route, const std::vector<const AtlasRun*>& decided, Mode
     if (point[i] == points) ++points;
   }
   fit.points = points;
-  fit.cross_validated_brier.clear();
-  double best = INFINITY;
-  for (int knots : knot_candidates) {
-    fit.cross_validated_brier.emplace_back();
-    for (double ridge : ridge_candidates) {
-      double score = 0.0;
-      for (std::size_t held = 0; held < points; ++held) {
-        std::vector<Features> x;
-        std::vector<int> labels;
-        for (std::size_t i = 0; i < decided.size(); ++i)
-          if (point[i] != held) x.push_back(features_of(route, *decided[i])), labels.push_back(int(decided[i]->regime));
-        if (x.size() < 2) continue;
-        const RegimeModel model = RegimeModel::fit(x, labels, signs_of(route), ridge, knots);
-        for (std::size_t i = 0; i < decided.size(); ++i)
-          if (point[i] == held)
-            score += brier(model.probabilities(features_of(route, *decided[i])), int(decided[i]->regime));
-      }
-      score /= double(decided.size());
-      fit.cross_validated_brier.back().push_back(score);
-      if (score < best - 1e-12) best = score, fit.knots = knots, fit.ridge = ridge;
+  // Each point's fold, gathered once for every candidate: the runs of the other points, and its own.
+  struct Fold {
+    std::vector<Features> x, held;
+    std::vector<int> labels, held_labels;
+  };
+  std::vector<Fold> folds(points);
+  for (std::size_t held = 0; held < points; ++held)
+    for (std::size_t i = 0; i < decided.size(); ++i) {
+      Fold& f = folds[held];
+      const Features x = features_of(route, *decided[i]);
+      const int label = int(decided[i]->regime);
+      if (point[i] != held) f.x.push_back(x), f.labels.push_back(label);
+      else f.held.push_back(x), f.held_labels.push_back(label);
     }
+  // The candidates' scores are independent: one job each, on the threads; each sums its folds in the
+  // points' order, so the scores and the choice are the same bits at every thread count.
+  const std::size_t ridges = ridge_candidates.size();
+  std::vector<double> scores(knot_candidates.size() * ridges, 0.0);
+  std::vector<std::function<void()>> jobs;
+  for (std::size_t c = 0; c < scores.size(); ++c)
+    jobs.emplace_back([&, c] {
+      const int knots = knot_candidates[c / ridges];
+      const double ridge = ridge_candidates[c % ridges];
+      double score = 0.0;
+      for (const Fold& f : folds) {
+        if (f.x.size() < 2) continue;
+        const RegimeModel model = RegimeModel::fit(f.x, f.labels, signs_of(route), ridge, knots);
+        for (std::size_t i = 0; i < f.held.size(); ++i) score += brier(model.probabilities(f.held[i]), f.held_labels[i]);
+      }
+      scores[c] = score / double(decided.size());
+    });
+  run_concurrently(jobs);
+  fit.cross_validated_brier.assign(knot_candidates.size(), {});
+  double best = INFINITY;
+  for (std::size_t c = 0; c < scores.size(); ++c) {
+    fit.cross_validated_brier[c / ridges].push_back(scores[c]);
+    if (scores[c] < best - 1e-12) best = scores[c], fit.knots = knot_candidates[c / ridges], fit.ridge = ridge_candidates[c % ridges];
   }
 }
 
@@ -329,12 +347,18 @@ RegimeModels fit_regime_models(const Atlas& atlas, std::size_t bootstrap, std::u
     }
     RegimeModels::OfRoute m;
     m.full = std::move(fitted.model);
-    for (const auto& resample : bootstrap_resamples(x.size(), bootstrap, seed + 1)) {
-      std::vector<Features> bx;
-      std::vector<int> bl;
-      for (std::size_t i : resample) bx.push_back(x[i]), bl.push_back(labels[i]);
-      m.resampled.push_back(RegimeModel::fit(bx, bl, signs_of(route), fitted.fit.ridge, fitted.fit.knots));
-    }
+    // The refits are independent: one job each, on the threads, each into its own place.
+    const auto resamples = bootstrap_resamples(x.size(), bootstrap, seed + 1);
+    m.resampled.resize(resamples.size());
+    std::vector<std::function<void()>> jobs;
+    for (std::size_t b = 0; b < resamples.size(); ++b)
+      jobs.emplace_back([&, b] {
+        std::vector<Features> bx;
+        std::vector<int> bl;
+        for (std::size_t i : resamples[b]) bx.push_back(x[i]), bl.push_back(labels[i]);
+        m.resampled[b] = RegimeModel::fit(bx, bl, signs_of(route), fitted.fit.ridge, fitted.fit.knots);
+      });
+    run_concurrently(jobs);
     m.domain = Domain(all);
     m.fit = held_out_fit(route, atlas, fitted.fit);
     out.routes.push_back(std::move(m));

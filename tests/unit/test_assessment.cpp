@@ -2,6 +2,7 @@
 // change of scale, monotone in the loads and the strength, out-of-domain sites flagged or refused, and the
 // regime model ahead of the class frequencies on a held-out cover thickness.
 #include <catch2/catch.hpp>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -46,11 +47,18 @@ double collapse(const Site& s, const Atlas& atlas, const RegimeModels& models) {
 
 }  // namespace
 
-TEST_CASE("An assessment gives the same bits for the same seed", "[hazard]") {
+TEST_CASE("An assessment gives the same bits for the same seed, at any thread count", "[hazard]") {
   const Atlas atlas = shipped_atlas();
   Site s = read_site_file(std::string(SUFFOSION_SOURCE_DIR) + "/data/sites/checy_2016.toml");
   s.samples = 800;
-  const Assessment a = assess(s, atlas, 30), b = assess(s, atlas, 30);
+  const Assessment a = assess(s, atlas, 30);
+  // The models' fits run one per thread: one thread gives the same bits.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Assessment b = assess(s, atlas, 30);
+  omp_set_num_threads(threads);
+  for (std::size_t route = 0; route < a.fits.size(); ++route)
+    CHECK(a.fits[route].cross_validated_brier == b.fits[route].cross_validated_brier);
   // Models fitted once and shared (a district's rows) give the same bits as models fitted per site.
   const RegimeModels models = fit_regime_models(atlas, 30, std::uint64_t(s.seed));
   const Assessment shared = assess(s, atlas, models);

@@ -105,24 +105,26 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
                      "without --kappa has no group.* columns");
   }
   // The lower bounds: a size the walls cut short is exported as <name>_lower_bound, the size itself empty;
-  // the collapse's onset and the lattice's resolution, for the atlas's report.
+  // the collapse's onset and the lattice's resolution and storage, for the atlas's report (an export made
+  // before text values were exported has no precision: double, as every run then).
   // And the runs continued to a longer duration: their continuation (result.continues_run) is the same
   // packing run longer, so the shorter run is left out.
   std::vector<std::int64_t> continued;
   {
-    io::CSVReader<6, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
+    io::CSVReader<7, io::trim_chars<>, io::double_quote_escape<',', '"'>, io::throw_on_overflow> in(
         source, csv_text.data(), csv_text.data() + csv_text.size());
     in.read_header(io::ignore_extra_column | io::ignore_missing_column, "id", "result.lambda_m_lower_bound",
                    "result.trough_width_m_lower_bound", "result.continues_run", "result.t0_s",
-                   "scene.lattice.nodes_per_diameter");
-    std::string id, lambda_lb, trough_lb, continues, t0, nodes;
-    while (in.read_row(id, lambda_lb, trough_lb, continues, t0, nodes)) {
+                   "scene.lattice.nodes_per_diameter", "scene.lattice.precision");
+    std::string id, lambda_lb, trough_lb, continues, t0, nodes, precision;
+    while (in.read_row(id, lambda_lb, trough_lb, continues, t0, nodes, precision)) {
       const std::string at = source + ":" + std::to_string(in.get_file_line());
       if (!continues.empty()) continued.push_back(std::int64_t(cell(continues, at, "result.continues_run")));
       for (AtlasRun& r : atlas.runs)
         if (std::to_string(r.id) == id) {
           r.t0 = cell(t0, at, "result.t0_s");
           if (!nodes.empty()) r.nodes_per_diameter = cell(nodes, at, "scene.lattice.nodes_per_diameter");
+          r.float_storage = precision == "float";
           if (!lambda_lb.empty() && std::isnan(r.collapse_width))
             r.collapse_width = cell(lambda_lb, at, "result.lambda_m_lower_bound"), r.collapse_width_lower_bound = true;
           if (!trough_lb.empty() && std::isnan(r.trough_width))

@@ -28,6 +28,7 @@ struct AtlasRun {
   double wall_s = 0.0;           // the run's wall time, s (this leg's, for a continued run)
   double t0 = NAN;               // s, the collapse's onset (result.t0_s; NaN when none)
   double nodes_per_diameter = 0.0;  // the lattice's resolution (scene.lattice.nodes_per_diameter; 0: not exported)
+  bool float_storage = false;       // populations stored in float (scene.lattice.precision = "float")
   double orifice_grains = NAN;   // Delta / d, the orifice in grain diameters: group.pi_delta x group.h_over_d
 };
 

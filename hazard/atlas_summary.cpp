@@ -52,7 +52,7 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
   AtlasSummary s;
   const auto key = [](const AtlasRun& r) {
     return std::make_tuple(r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
-                           r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter);
+                           r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, r.float_storage);
   };
   std::vector<AtlasRun> runs = atlas.runs;
   std::sort(runs.begin(), runs.end(), [&](const AtlasRun& a, const AtlasRun& b) { return key(a) < key(b); });
@@ -61,12 +61,12 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
     const auto last = [&] {
       const AtlasPoint& p = s.points.back();
       return std::make_tuple(p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.orifice,
-                             p.duration, p.nodes_per_diameter);
+                             p.duration, p.nodes_per_diameter, p.float_storage);
     };
     // The orifice from Pi_Delta: the same product for the runs of one point, bit for bit.
     if (s.points.empty() || last() != key(r))
       s.points.push_back({r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
-                          r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, {}, 0.0});
+                          r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, r.float_storage, {}, 0.0});
     ++s.points.back().regimes[std::size_t(r.regime)];
     s.points.back().wall_s += r.wall_s;
     ++s.regimes[std::size_t(r.regime)];

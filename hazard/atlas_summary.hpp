@@ -1,6 +1,6 @@
 #pragma once
 // What the regime atlas holds, as its own report needs it (reports/atlas_report.hpp): its runs grouped by
-// point (H, L, Coh, P_inlet, orifice, run.duration, resolution) with the regimes of their packings, and the
+// point (H, L, Coh, P_inlet, orifice, run.duration, resolution, storage) with the regimes of their packings, and the
 // size laws fitted with GSL: a dropout's collapse width through the origin, lambda = s H (gsl_fit_mul),
 // against the paper's s = 1 and Sowers' 2/3, and lambda / H = a + b H (gsl_fit_linear: does the ratio
 // move with the cover?, the paper's Fig. 15); a subsidence's trough width, W = a + b H, which tells whether
@@ -16,6 +16,7 @@ namespace suffosion::hazard {
 struct AtlasPoint {
   double cover_thickness = 0.0, sample_length = 0.0, cohesion_number = 0.0, inlet_pressure = 0.0, orifice = 0.0;
   double duration = 0.0, nodes_per_diameter = 0.0;  // resolution 0: not exported
+  bool float_storage = false;                       // the populations in float
   std::array<std::size_t, 4> regimes{};  // stable cavity, dropout, subsidence, undecided (analysis::Regime)
   double wall_s = 0.0;                   // the runs' wall time, summed
 };

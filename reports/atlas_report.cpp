@@ -268,24 +268,28 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
      << " subsidences, " << s.regimes[3] << " undecided.\n\n"
      << "## Points\n\n| H (m) | L (m) | Coh | P_inlet (Pa) | orifice (m) | run (s) | nodes / d | stable | dropout | "
         "subsidence | undecided |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  // A lattice as the tables name it: its nodes per grain diameter, " float" when its populations are.
+  const auto lattice = [&](double nodes, bool float_storage) {
+    return (nodes > 0.0 ? n(nodes) : std::string("-")) + (float_storage ? " float" : "");
+  };
   for (const hazard::AtlasPoint& p : s.points)
     md << "| " << n(p.cover_thickness) << " | " << n(p.sample_length) << " | " << n(p.cohesion_number) << " | "
        << n(p.inlet_pressure) << " | " << n(p.orifice) << " | " << n(p.duration) << " | "
-       << (p.nodes_per_diameter > 0.0 ? n(p.nodes_per_diameter) : std::string("-")) << " | " << p.regimes[0] << " | "
+       << lattice(p.nodes_per_diameter, p.float_storage) << " | " << p.regimes[0] << " | "
        << p.regimes[1] << " | " << p.regimes[2] << " | " << p.regimes[3] << " |\n";
 
-  // Error against run time over the resolution: the points run at more than one lattice resolution.
+  // Error against run time over the lattice: the points run at more than one resolution or storage.
   std::map<std::tuple<double, double, double, double, double>, std::vector<const hazard::AtlasPoint*>> scenes;
   for (const hazard::AtlasPoint& p : s.points)
     scenes[{p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.orifice}].push_back(&p);
-  md << "\n## Resolution\n\nThe points run at more than one lattice resolution (nodes per grain diameter), "
-        "their regimes and the mean wall time of a run at each:\n\n";
+  md << "\n## Resolution\n\nThe points run on more than one lattice (nodes per grain diameter; \"float\": the "
+        "populations stored in float, else double), their regimes and the mean wall time of a run on each:\n\n";
   bool any = false;
   for (const auto& [scene, points] : scenes) {
-    std::vector<double> resolutions;
-    for (const hazard::AtlasPoint* p : points) resolutions.push_back(p->nodes_per_diameter);
-    std::sort(resolutions.begin(), resolutions.end());
-    if (std::unique(resolutions.begin(), resolutions.end()) - resolutions.begin() < 2) continue;
+    std::vector<std::pair<double, bool>> lattices;
+    for (const hazard::AtlasPoint* p : points) lattices.emplace_back(p->nodes_per_diameter, p->float_storage);
+    std::sort(lattices.begin(), lattices.end());
+    if (std::unique(lattices.begin(), lattices.end()) - lattices.begin() < 2) continue;
     if (!any) md << "| H (m) | Coh | P_inlet (Pa) | orifice (m) | nodes / d | run (s) | stable / dropout / subsidence / "
                     "undecided | wall per run (min) |\n|---|---|---|---|---|---|---|---|\n";
     any = true;
@@ -293,24 +297,25 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
       std::size_t count = 0;
       for (std::size_t k : p->regimes) count += k;
       md << "| " << n(p->cover_thickness) << " | " << n(p->cohesion_number) << " | " << n(p->inlet_pressure) << " | "
-         << n(p->orifice) << " | " << n(p->nodes_per_diameter) << " | " << n(p->duration) << " | " << p->regimes[0]
+         << n(p->orifice) << " | " << lattice(p->nodes_per_diameter, p->float_storage) << " | " << n(p->duration)
+         << " | " << p->regimes[0]
          << " / " << p->regimes[1] << " / " << p->regimes[2] << " / " << p->regimes[3] << " | "
          << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
     }
   }
   if (!any) md << "None yet.\n";
-  // The atlas's cost per resolution: wall time per simulated second over every run (threads as each ran).
-  std::map<double, std::pair<std::size_t, double>> cost;  // nodes per diameter -> runs, sum of wall / duration
+  // The atlas's cost per lattice: wall time per simulated second over every run (threads as each ran).
+  std::map<std::pair<double, bool>, std::pair<std::size_t, double>> cost;  // lattice -> runs, sum of wall / duration
   for (const hazard::AtlasRun& r : atlas.runs)
     if (r.duration > 0.0 && r.wall_s > 0.0) {
-      auto& [runs, per_second] = cost[r.nodes_per_diameter];
+      auto& [runs, per_second] = cost[{r.nodes_per_diameter, r.float_storage}];
       ++runs, per_second += r.wall_s / r.duration;
     }
   md << "\nThe atlas's cost, over all its runs (on the threads each ran with: one or two here):\n\n"
         "| nodes / d | runs | wall time per simulated second (min) | runs of 1 s per hour |\n|---|---|---|---|\n";
-  for (const auto& [nodes, c] : cost) {
+  for (const auto& [at, c] : cost) {
     const double per_second = c.second / double(c.first);
-    md << "| " << (nodes > 0.0 ? n(nodes) : std::string("-")) << " | " << c.first << " | " << n(per_second / 60.0)
+    md << "| " << lattice(at.first, at.second) << " | " << c.first << " | " << n(per_second / 60.0)
        << " | " << n(3600.0 / per_second) << " |\n";
   }
 

@@ -307,6 +307,23 @@ std::map<std::string, double> numeric_parameters(const std::string& resolved_sce
   return out;
 }
 
+std::map<std::string, std::string> text_parameters(const std::string& resolved_scene) {
+  std::map<std::string, std::string> out;
+  toml::table root;
+  try {
+    root = toml::parse(resolved_scene);
+  } catch (const toml::parse_error&) {
+    return out;
+  }
+  for (const auto& [table, node] : root) {
+    const auto* t = node.as_table();
+    if (!t || table.str() == "scene") continue;
+    for (const auto& [key, value] : *t)
+      if (const auto* text = value.as_string()) out[std::string(table.str()) + "." + std::string(key.str())] = text->get();
+  }
+  return out;
+}
+
 void ResultsStore::put_parameters(std::int64_t id, const std::string& resolved_scene, const ParameterUnits& units) {
   Statement p(db_, "INSERT OR REPLACE INTO run_params (run_id, key, value, unit) VALUES (?, ?, ?, ?)", path_);
   for (const auto& [k, v] : numeric_parameters(resolved_scene)) {
@@ -668,16 +685,20 @@ bool run_groups(const std::map<std::string, double>& p, const std::map<std::stri
 std::string export_runs_csv(const ResultsStore& store, const ExportGroups* groups) {
   const std::vector<RunRow> rows = store.runs();
   std::vector<std::map<std::string, double>> params, results;
-  std::set<std::string> param_keys, result_keys;  // ordered, every key any run has
+  std::vector<std::map<std::string, std::string>> texts;  // the scenes' text values, from the resolved scene
+  std::set<std::string> param_keys, text_keys, result_keys;  // ordered, every key any run has
   for (const RunRow& r : rows) {
     params.push_back(store.parameters(r.id));
+    texts.push_back(text_parameters(store.scene(r.id)));
     results.push_back(store.results(r.id));
     for (const auto& kv : params.back()) param_keys.insert(kv.first);
+    for (const auto& kv : texts.back()) text_keys.insert(kv.first);
     for (const auto& kv : results.back()) result_keys.insert(kv.first);
   }
   std::ostringstream out;
   out << "id,name,kind,status,seed,point,folder,wall_s,code_version,scene_hash,regime,confidence,decided_by";
   for (const std::string& key : param_keys) out << "," << csv_field("scene." + key);
+  for (const std::string& key : text_keys) out << "," << csv_field("scene." + key);
   for (const std::string& key : result_keys) out << "," << csv_field("result." + key);
   if (groups)
     out << ",group.kappa,group.kappa_run,group.buoyant_unit_weight_n_m3,group.macro_cohesion_pa,group.pi_p,"
@@ -693,6 +714,10 @@ std::string export_runs_csv(const ResultsStore& store, const ExportGroups* group
     for (const std::string& key : param_keys) {
       const auto it = params[k].find(key);
       out << "," << (it == params[k].end() ? "" : csv_number(it->second));
+    }
+    for (const std::string& key : text_keys) {
+      const auto it = texts[k].find(key);
+      out << "," << (it == texts[k].end() ? "" : csv_field(it->second));
     }
     for (const std::string& key : result_keys) {
       const auto it = results[k].find(key);

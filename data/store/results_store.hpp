@@ -37,6 +37,9 @@ using ParameterUnits = std::map<std::string, std::string>;
 // The numeric values of a resolved scene (TOML), one per key "table.key" ("table.key[i]" for the items of
 // an array, "obstacle[k].key" for arrays of tables); booleans as 0 and 1; text is left out.
 std::map<std::string, double> numeric_parameters(const std::string& resolved_scene);
+// Its text values (a choice such as lattice.precision), one per key "table.key", but for the [scene] table's
+// kind and name, which are the run's own.
+std::map<std::string, std::string> text_parameters(const std::string& resolved_scene);
 
 // A run's stored analysis; regime "" when it was not analysed.
 struct AnalysisRow {
@@ -155,8 +158,8 @@ ExportGroups kappa_of_run(const ResultsStore& store, std::int64_t id);
 
 // Every run with its parameters and results as CSV, one row per run: the run's columns (id, name, kind,
 // status, seed, point, folder, wall_s, code_version, scene_hash, regime, confidence, decided_by), then
-// `scene.<table.key>` for every parameter and `result.<key>` for every result any run has (empty where a
-// run has none). With `groups`: then `group.*`, the dimensionless groups of every sinkhole run whose
+// `scene.<table.key>` for every numeric parameter, then for every text one (lattice.precision, ...), and
+// `result.<key>` for every result any run has (empty where a run has none). With `groups`: then `group.*`, the dimensionless groups of every sinkhole run whose
 // analysis measured the cover's porosity (empty for the others), with kappa and the run it came from. For
 // the atlas and the hazard module's data; read back with fast-cpp-csv-parser.
 std::string export_runs_csv(const ResultsStore& store, const ExportGroups* groups = nullptr);

@@ -348,6 +348,24 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   CHECK(s.lambda_over_h.band95(0.135) == Approx(0.0).margin(1e-9));
 }
 
+TEST_CASE("The atlas's points tell a lattice's resolution and its storage apart", "[hazard]") {
+  Atlas atlas;
+  AtlasRun r;
+  r.regime = analysis::Regime::dropout, r.cover_thickness = 0.135, r.nodes_per_diameter = 7;
+  atlas.runs = {r, r};
+  r.float_storage = true;  // the same point with float populations
+  atlas.runs.push_back(r);
+  r.nodes_per_diameter = 10;
+  atlas.runs.push_back(r);
+  const AtlasSummary s = summarise_atlas(atlas);
+  REQUIRE(s.points.size() == 3);
+  CHECK(s.points[0].regimes[1] == 2);
+  CHECK_FALSE(s.points[0].float_storage);
+  CHECK(s.points[1].float_storage);
+  CHECK(s.points[1].nodes_per_diameter == 7);
+  CHECK(s.points[2].nodes_per_diameter == 10);
+}
+
 TEST_CASE("The lambda / H line's 95 % band, against a hand computation", "[hazard]") {
   // lambda / H = 1, 3, 2 at H = 1, 2, 3: a = 1, b = 0.5, residuals -0.5, 1, -0.5, s^2 = 1.5 / (3 - 2); at the
   // mean H = 2 the line's standard error is sqrt(s^2 / 3) = 0.7071 and Student's t(0.975, 1 dof) = 12.706;

@@ -306,22 +306,23 @@ TEST_CASE("the export of the runs reads back with fast-cpp-csv-parser, parameter
   data::ResultsStore store(db.string());
   const fs::path csv = fs::temp_directory_path() / "suffosion_test_export.csv";
   std::ofstream(csv) << data::export_runs_csv(store);
-  io::CSVReader<6, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(csv.string());
+  io::CSVReader<7, io::trim_chars<' '>, io::double_quote_escape<',', '"'>> in(csv.string());
   in.read_header(io::ignore_extra_column, "id", "kind", "regime", "scene.run.duration", "result.grains_initial",
-                 "scene.sample.seed");
+                 "scene.sample.seed", "scene.lattice.precision");
   std::int64_t id = 0;
-  std::string kind, regime, duration, grains, seed;
-  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed));
+  std::string kind, regime, duration, grains, seed, precision;
+  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed, precision));
   CHECK(id == 1);
   CHECK(kind == "sinkhole");
   CHECK(regime == "stable cavity");
   CHECK(std::stod(duration) == 0.01);
   CHECK(std::stod(grains) == 205);
-  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed));
+  CHECK(precision == "double");  // a text value of the resolved scene
+  REQUIRE(in.read_row(id, kind, regime, duration, grains, seed, precision));
   CHECK(kind == "traction");
   CHECK(regime.empty());  // not analysed
   CHECK(grains.empty());  // a result the lab test does not have
-  CHECK_FALSE(in.read_row(id, kind, regime, duration, grains, seed));
+  CHECK_FALSE(in.read_row(id, kind, regime, duration, grains, seed, precision));
 }
 
 TEST_CASE("the export's groups are those of analysis::groups, with the kappa a traction run measured",

@@ -18,7 +18,7 @@ for point in "${points[@]}"; do
   IFS=@ read -r coh pressure duration <<< "$point"
   status=0
   "$bin" map "$here/../scenes/paper_dropout.toml" --vary sample.cohesion_number="$coh" \
-    --set lattice.precision=float --set sample.height=0.135 --set fluid.inlet_pressure="$pressure" \
+    --set 'lattice.precision="float"' --set sample.height=0.135 --set fluid.inlet_pressure="$pressure" \
     --set run.duration="$duration" --set lattice.nodes_per_diameter=7 --set dem.substeps=3 \
     --set lattice.raise_speed=true --set lattice.smagorinsky=0.2 --set output.vtk=false --set output.png=false \
     --set output.interval=0.25 --seeds 2 --store "$runs/atlas.sqlite" \

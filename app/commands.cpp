@@ -321,6 +321,10 @@ int analyse_run(const std::string& run, const std::string& store_path) {
       throw SceneError(
           "RUN", "run " + std::to_string(row->id) + " is a " + row->kind + " run; only sinkhole runs are analysed",
           "give the id of a sinkhole run (suffosion runs lists them)");
+    if (!row->imported_from.empty())
+      throw SceneError("RUN", "run " + std::to_string(row->id) + " was imported from " + row->imported_from +
+                                  ": its folder " + row->out_dir + " was another store's",
+                       "its stored analysis is the export's; analyse it in the store it was run in");
     // The folder's files are its last run's: a run continued by another keeps its own stored analysis.
     const data::RunRow* holder = data::last_run_in(store, rows, row->out_dir);
     if (holder && holder->id != row->id && data::is_failed_continuation_of(store, rows, *row, *holder)) {
@@ -450,6 +454,15 @@ int export_runs(const std::string& store_path, const std::string& out_file, doub
   }
   io::write_file_atomic(out_file, csv);
   std::fprintf(stderr, "%zu runs of %s -> %s\n", store.runs().size(), store.path().c_str(), out_file.c_str());
+  return 0;
+}
+
+int import_runs(const std::string& csv_path, const std::string& store_path) {
+  const std::string text = scene::read_text_file(csv_path, "export", "give the CSV `suffosion export` wrote");
+  data::ResultsStore store(store_path.empty() ? default_store("out/import") : store_path);
+  const data::ResultsStore::ImportCount n = data::import_export_csv(store, text, csv_path);
+  std::printf("%zu runs of %s imported into %s; %zu it already held\n", n.imported, csv_path.c_str(),
+              store.path().c_str(), n.already_held);
   return 0;
 }
 

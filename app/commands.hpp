@@ -27,6 +27,8 @@ int list_runs(const std::string& store_path);
 // kappa > 0 or kappa_run >= 0: with the dimensionless groups (data::ExportGroups).
 int export_runs(const std::string& store_path, const std::string& out_file, double kappa = 0.0,
                 std::int64_t kappa_run = -1);
+// Adds the runs of an export (data::import_export_csv) to the store `store_path` (default as for `run`).
+int import_runs(const std::string& csv_path, const std::string& store_path);
 // RUN: a run id of the store, or a run folder.
 int analyse_run(const std::string& run, const std::string& store_path);
 // Reads and checks a scene (units, limits, DEM step) and prints what a run would allocate, without running.

@@ -57,6 +57,12 @@ int main(int argc, char** argv) {
                          "add the groups with the kappa a traction test or calibration run of the store measured")
       ->excludes(kappa_opt);
 
+  std::string import_file, import_store;
+  auto* import_cmd = app.add_subcommand(
+      "import", "Add the runs of an export (`suffosion export`) to a results store: a store made again on another machine");
+  import_cmd->add_option("csv", import_file, "The export's CSV file")->required()->check(CLI::ExistingFile);
+  import_cmd->add_option("--store", import_store, "Results store (default: $SUFFOSION_STORE, else out/suffosion.sqlite)");
+
   std::string analyse_target, analyse_store;
   auto* analyse = app.add_subcommand("analyse", "Erosion analysis of a sinkhole run: regime, t0, collapse width");
   analyse->add_option("run", analyse_target, "Run id in the store, or a run folder")->required();
@@ -208,6 +214,7 @@ int main(int argc, char** argv) {
     if (*run) return suffosion::app::run_scene(scene_path, run_out, store_path, resume, force, settings);
     if (*runs) return suffosion::app::list_runs(runs_store);
     if (*export_cmd) return suffosion::app::export_runs(export_store, export_file, export_kappa, export_kappa_run);
+    if (*import_cmd) return suffosion::app::import_runs(import_file, import_store);
     if (*analyse) return suffosion::app::analyse_run(analyse_target, analyse_store);
     if (*validate) return suffosion::app::validate_scene(scene_path, settings, validate_store);
     if (*keys) {

@@ -10,8 +10,11 @@ kappa_run=${3:?the run id of the traction test whose kappa the groups use}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 store="$runs/atlas.sqlite"
 # The last finished run of each folder: a run continued to a longer duration is analysed by its continuation.
-for id in $(sqlite3 "$store" "SELECT id FROM runs r WHERE kind = 'sinkhole' AND status = 'finished' AND id = (SELECT
-              MAX(id) FROM runs s WHERE s.out_dir = r.out_dir AND s.status = 'finished') ORDER BY id"); do
+# A run imported from an earlier export (`suffosion import`) keeps the analysis it came with: its folder
+# was another machine's.
+for id in $(sqlite3 "$store" "SELECT id FROM runs r WHERE kind = 'sinkhole' AND status = 'finished' AND imported_from
+              IS NULL AND id = (SELECT MAX(id) FROM runs s WHERE s.out_dir = r.out_dir AND s.status = 'finished')
+              ORDER BY id"); do
   "$bin" analyse "$id" --store "$store" > /dev/null
 done
 "$bin" export --store "$store" --kappa-run "$kappa_run" --out "$here/atlas_runs.csv"

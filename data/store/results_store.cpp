@@ -7,6 +7,7 @@
 #include <sqlite3.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -165,7 +166,8 @@ constexpr const char* runs_columns = R"sql(
         scene TEXT NOT NULL, scene_hash TEXT NOT NULL, code_version TEXT NOT NULL, seed INTEGER,
         started TEXT NOT NULL, ended TEXT,
         status TEXT NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'interrupted')),
-        reason TEXT, wall_s REAL, out_dir TEXT)sql";
+        reason TEXT, wall_s REAL, out_dir TEXT,
+        imported_from TEXT, imported_point TEXT)sql";
 }  // namespace
 
 void ResultsStore::create_schema() {
@@ -277,6 +279,13 @@ void ResultsStore::create_schema() {
         DROP TABLE sweeps;
         ALTER TABLE sweeps_with_atlas RENAME TO sweeps;
       )sql");
+    // Versions 0-5 had no imported runs: their two columns (NULL for a run of the store itself).
+    bool has_imported = false;
+    {
+      Statement columns(db_, "PRAGMA table_info(runs)", path_);
+      while (columns.step() == SQLITE_ROW) has_imported = has_imported || columns.column_text(1) == "imported_from";
+    }
+    if (!has_imported) exec("ALTER TABLE runs ADD COLUMN imported_from TEXT; ALTER TABLE runs ADD COLUMN imported_point TEXT;");
     exec("PRAGMA user_version = " + std::to_string(schema_version) + ";");
   });
   exec("PRAGMA foreign_keys=ON;");
@@ -463,6 +472,59 @@ void ResultsStore::set_analysis(std::int64_t id, const std::string& regime, doub
   });
 }
 
+ResultsStore::ImportCount ResultsStore::import_runs(const std::vector<ImportedRun>& runs) {
+  ImportCount count;
+  transaction([&] {
+    std::map<std::int64_t, std::int64_t> id_here;  // the export's id -> this store's
+    const std::vector<RunRow> held = this->runs();
+    for (const ImportedRun& in : runs) {
+      const RunRow& r = in.row;
+      const auto same = std::find_if(held.begin(), held.end(), [&](const RunRow& h) {
+        return h.out_dir == r.out_dir && h.scene_hash == r.scene_hash && h.seed == r.seed && h.status == r.status;
+      });
+      if (same != held.end()) {
+        id_here[r.id] = same->id;
+        ++count.already_held;
+        continue;
+      }
+      Statement s(db_,
+                  "INSERT INTO runs (name, kind, scene, scene_hash, code_version, seed, started, status, wall_s, out_dir, "
+                  "imported_from, imported_point) VALUES (?, ?, ?, ?, ?, ?, '', ?, ?, ?, ?, ?)",
+                  path_);
+      s.text(1, r.name).text(2, r.kind).text(3, in.scene).text(4, r.scene_hash).text(5, r.code_version);
+      s.integer(6, r.seed).text(7, r.status).real(8, r.wall_s).text(9, r.out_dir).text(10, r.imported_from);
+      s.text(11, r.point);
+      if (s.step() != SQLITE_DONE)
+        throw IoError(path_, std::string("cannot import run ") + std::to_string(r.id) + ": " + sqlite3_errmsg(db_),
+                      "free disk space");
+      const std::int64_t id = sqlite3_last_insert_rowid(db_);
+      id_here[r.id] = id;
+      put_parameters(id, in.scene, r.kind == "sinkhole" ? scene::sinkhole_key_units() : ParameterUnits{});
+      std::map<std::string, double> results = in.results;
+      if (const auto from = results.find("continues_run"); from != results.end()) {
+        const auto it = id_here.find(std::llround(from->second));
+        if (it == id_here.end())
+          throw SceneError(r.imported_from, "the run continues run " + std::to_string(std::llround(from->second)) +
+                                                ", which comes after it or is not in the export",
+                           "import the whole export, as `suffosion export` wrote it");
+        from->second = double(it->second);
+      }
+      put_results(id, results);
+      if (!in.analysis.regime.empty()) {
+        Statement a(db_,
+                    "INSERT INTO analyses (run_id, regime, confidence, evidence, analysed, decided_by) VALUES (?, ?, ?, "
+                    "?, '', ?)",
+                    path_);
+        a.integer(1, id).text(2, in.analysis.regime).real(3, in.analysis.confidence);
+        a.text(4, "imported from " + r.imported_from).text(5, in.analysis.decided_by);
+        if (a.step() != SQLITE_DONE) throw IoError(path_, sqlite3_errmsg(db_), "free disk space");
+      }
+      ++count.imported;
+    }
+  });
+  return count;
+}
+
 void ResultsStore::note_continuation(std::int64_t id, std::int64_t from) {
   transaction([&] { put_results(id, {{"continues_run", double(from)}}); });
 }
@@ -488,8 +550,8 @@ std::vector<RunRow> ResultsStore::runs() const {
   Statement s(db_,
               "SELECT id, name, kind, status, started, COALESCE(ended, ''), COALESCE(reason, ''), "
               "COALESCE(out_dir, ''), scene_hash, code_version, COALESCE(seed, 0), COALESCE(wall_s, 0), "
-              "COALESCE((SELECT point FROM sweep_runs WHERE run_id = runs.id ORDER BY sweep_id DESC LIMIT 1), '') "
-              "FROM runs ORDER BY id",
+              "COALESCE((SELECT point FROM sweep_runs WHERE run_id = runs.id ORDER BY sweep_id DESC LIMIT 1), "
+              "imported_point, ''), COALESCE(imported_from, '') FROM runs ORDER BY id",
               path_);
   std::vector<RunRow> out;
   while (s.step() == SQLITE_ROW) {
@@ -501,6 +563,7 @@ std::vector<RunRow> ResultsStore::runs() const {
     r.seed = s.column_int(10);
     r.wall_s = s.column_real(11);
     r.point = s.column_text(12);
+    r.imported_from = s.column_text(13);
     out.push_back(r);
   }
   return out;
@@ -735,6 +798,138 @@ std::string export_runs_csv(const ResultsStore& store, const ExportGroups* group
     out << "\n";
   }
   return out.str();
+}
+
+namespace {
+
+// The records of a CSV text (RFC 4180 as csv_field writes it: a field with a comma, a quote or a line break
+// is quoted, a quote in it doubled), each with the line it starts on. fast-cpp-csv-parser reads a fixed
+// number of columns, known when compiled; an export's columns are the store's keys.
+struct CsvRecord {
+  std::size_t line = 0;
+  std::vector<std::string> fields;
+};
+std::vector<CsvRecord> csv_records(const std::string& text, const std::string& source) {
+  std::vector<CsvRecord> out;
+  std::size_t line = 1, i = 0;
+  while (i < text.size()) {
+    CsvRecord rec{line, {""}};
+    bool quoted = false, at_field_start = true;
+    for (; i < text.size(); ++i) {
+      const char c = text[i];
+      if (quoted) {
+        if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') rec.fields.back() += '"', ++i;
+        else if (c == '"') quoted = false;
+        else rec.fields.back() += c, line += c == '\n';
+      } else if (c == '"' && at_field_start) {
+        quoted = true;
+      } else if (c == ',') {
+        rec.fields.emplace_back();
+        at_field_start = true;
+        continue;
+      } else if (c == '\n' || c == '\r') {
+        if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') ++i;
+        ++i, ++line;
+        break;
+      } else {
+        rec.fields.back() += c;
+      }
+      at_field_start = false;
+    }
+    if (quoted)
+      throw SceneError(source + ":" + std::to_string(rec.line), "a quoted field is not closed",
+                       "give the CSV `suffosion export` wrote, whole");
+    if (!(rec.fields.size() == 1 && rec.fields[0].empty())) out.push_back(std::move(rec));  // a blank line
+  }
+  return out;
+}
+
+}  // namespace
+
+ResultsStore::ImportCount import_export_csv(ResultsStore& store, const std::string& csv_text, const std::string& source) {
+  const std::string fix = "give the CSV `suffosion export` wrote, unchanged";
+  const std::vector<CsvRecord> records = csv_records(csv_text, source);
+  if (records.empty()) throw SceneError(source, "the file is empty", fix);
+  const std::vector<std::string>& header = records[0].fields;
+  const std::vector<std::string> run_columns = {"id", "name", "kind", "status", "seed", "point", "folder", "wall_s",
+                                                "code_version", "scene_hash", "regime", "confidence", "decided_by"};
+  std::map<std::string, std::size_t> column;
+  for (std::size_t c = 0; c < header.size(); ++c) {
+    const std::string& name = header[c];
+    const bool known = std::find(run_columns.begin(), run_columns.end(), name) != run_columns.end() ||
+                       name.rfind("scene.", 0) == 0 || name.rfind("result.", 0) == 0 || name.rfind("group.", 0) == 0;
+    if (!known)
+      throw SceneError(source + ":1", "column " + std::to_string(c + 1) + " \"" + name + "\" is not one an export has",
+                       fix + " (columns: the run's, then scene.*, result.*, group.*)");
+    if (!column.emplace(name, c).second)
+      throw SceneError(source + ":1", "column \"" + name + "\" appears twice", fix);
+  }
+  for (const std::string& name : run_columns)
+    if (!column.count(name)) throw SceneError(source + ":1", "the column " + name + " is missing", fix);
+  const auto number = [&](const std::string& cell, const std::string& at, const std::string& name) {
+    std::size_t used = 0;
+    double v = NAN;
+    try {
+      v = std::stod(cell, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != cell.size() || !std::isfinite(v))
+      throw SceneError(at + ": " + name, "\"" + cell + "\" is not a number", fix);
+    return v;
+  };
+  std::vector<ResultsStore::ImportedRun> runs;
+  for (std::size_t k = 1; k < records.size(); ++k) {
+    const CsvRecord& rec = records[k];
+    const std::string at = source + ":" + std::to_string(rec.line);
+    if (rec.fields.size() != header.size())
+      throw SceneError(at, "the row has " + std::to_string(rec.fields.size()) + " fields, the header " +
+                               std::to_string(header.size()),
+                       fix);
+    const auto cell = [&](const std::string& name) -> const std::string& { return rec.fields[column.at(name)]; };
+    ResultsStore::ImportedRun in;
+    RunRow& r = in.row;
+    r.id = std::llround(number(cell("id"), at, "id"));
+    r.name = cell("name"), r.kind = cell("kind"), r.status = cell("status"), r.point = cell("point");
+    r.out_dir = cell("folder"), r.code_version = cell("code_version"), r.scene_hash = cell("scene_hash");
+    r.seed = std::llround(number(cell("seed"), at, "seed"));
+    r.wall_s = cell("wall_s").empty() ? 0.0 : number(cell("wall_s"), at, "wall_s");
+    if (r.status != "running" && r.status != "finished" && r.status != "failed" && r.status != "interrupted")
+      throw SceneError(at + ": status", "\"" + r.status + "\" is not a run's status", fix);
+    r.imported_from = source + ", run " + std::to_string(r.id);
+    if (r.name.empty() || r.kind.empty() || r.scene_hash.empty())
+      throw SceneError(at, "the run has no name, kind or scene hash", fix);
+    in.analysis.regime = cell("regime");
+    in.analysis.decided_by = cell("decided_by");
+    if (!in.analysis.regime.empty()) in.analysis.confidence = number(cell("confidence"), at, "confidence");
+    // The scene's values as TOML ([table] key = value): a cell that reads as a number is one (a scene's
+    // text values are choices such as "double"), the others text.
+    toml::table scene;
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      const std::string& name = header[c];
+      const std::string& v = rec.fields[c];
+      if (v.empty()) continue;
+      if (name.rfind("result.", 0) == 0) {
+        in.results[name.substr(7)] = number(v, at, name);
+      } else if (name.rfind("scene.", 0) == 0) {
+        const std::string key = name.substr(6);
+        const std::size_t dot = key.find('.');
+        if (dot == std::string::npos || key.find_first_of("[]") != std::string::npos)
+          throw SceneError(at + ": " + name, "not a scene key of the form table.key", fix);
+        if (!scene.contains(key.substr(0, dot))) scene.insert(key.substr(0, dot), toml::table{});
+        toml::table& table = *scene[key.substr(0, dot)].as_table();
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end == v.c_str() + v.size() && std::isfinite(x)) table.insert_or_assign(key.substr(dot + 1), x);
+        else table.insert_or_assign(key.substr(dot + 1), v);
+      }
+    }
+    std::ostringstream toml_text;
+    toml_text << "# The scene values " << r.imported_from << " carried (not the run's own scene text)\n" << scene << "\n";
+    in.scene = toml_text.str();
+    runs.push_back(std::move(in));
+  }
+  return store.import_runs(runs);
 }
 
 const std::vector<std::string>& sinkhole_series_columns() {

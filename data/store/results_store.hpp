@@ -25,10 +25,13 @@ struct RunRow {
   std::int64_t seed = 0;
   double wall_s = 0.0;
   std::string point;  // the varied values of the map point the run belongs to ("" outside a map)
+  // For a run imported from an export (`suffosion import`): the file and the run's id there; "" for a run
+  // of this store. An imported run has its results and analysis, not its folder's files.
+  std::string imported_from;
 };
 
 // The schema this code writes; a store of version 0 (made before the version was kept) is migrated.
-constexpr int schema_version = 5;
+constexpr int schema_version = 6;
 
 // The unit of each scene key of a kind ("sample.height" -> "m", "1" for a dimensionless one), from the
 // kind's key list (scene::sinkhole_key_units, calibration::lab_key_units); run_params keeps it per row.
@@ -65,6 +68,21 @@ class ResultsStore {
   ~ResultsStore();
   ResultsStore(const ResultsStore&) = delete;
   ResultsStore& operator=(const ResultsStore&) = delete;
+
+  // Runs of another store, as its export gave them (`import_export_csv`), added in one transaction: each
+  // with its own scene hash, status and wall time, its results and analysis and `row.imported_from`; ids
+  // of this store (a continuation's continues_run, an id of the export, follows its run). A run the store
+  // already holds (the same folder, scene hash, seed and status) is left as it is.
+  struct ImportedRun {
+    RunRow row;             // row.id: its id in the export
+    std::string scene;      // the TOML its exported scene values make
+    std::map<std::string, double> results;
+    AnalysisRow analysis;
+  };
+  struct ImportCount {
+    std::size_t imported = 0, already_held = 0;
+  };
+  ImportCount import_runs(const std::vector<ImportedRun>& runs);
 
   // A new run in status 'running'; returns its id.
   // `units`: of the scene's keys (run_params.unit; NULL for a key it does not name).
@@ -163,6 +181,13 @@ ExportGroups kappa_of_run(const ResultsStore& store, std::int64_t id);
 // analysis measured the cover's porosity (empty for the others), with kappa and the run it came from. For
 // the atlas and the hazard module's data; read back with fast-cpp-csv-parser.
 std::string export_runs_csv(const ResultsStore& store, const ExportGroups* groups = nullptr);
+
+// Adds to `store` every run of an export (`export_runs_csv`'s CSV, `source` its name for the messages): a
+// store made again from its export on another machine, or two stores joined. The runs get ids of this
+// store (a continuation's continues_run follows its run); their groups are computed again at the next
+// export. A malformed export (a missing column, a ragged row, text in a number) is refused with its line
+// and column before anything is written.
+ResultsStore::ImportCount import_export_csv(ResultsStore& store, const std::string& csv_text, const std::string& source);
 
 // The columns of a sinkhole run's timeseries.csv (the first is the time).
 const std::vector<std::string>& sinkhole_series_columns();

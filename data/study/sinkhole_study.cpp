@@ -287,8 +287,9 @@ std::map<std::string, std::string> report_inputs(const std::string& dir, bool fa
 const RunRow* last_run_in(const ResultsStore& store, const std::vector<RunRow>& rows, const std::string& dir) {
   std::error_code ec;  // a stored folder that is gone is simply not this one
   const RunRow* last = nullptr;
-  for (const auto& row : rows)
-    if (fs::equivalent(row.out_dir, dir, ec) && !(row.status == "failed" && store.results(row.id).count("continues_run")))
+  for (const auto& row : rows)  // an imported run's folder was on another machine
+    if (row.imported_from.empty() && fs::equivalent(row.out_dir, dir, ec) &&
+        !(row.status == "failed" && store.results(row.id).count("continues_run")))
       last = &row;
   return last;
 }

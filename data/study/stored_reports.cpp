@@ -141,6 +141,9 @@ StoredFolder::~StoredFolder() {
 
 SinkholeAnalysis analyse_stored_run(const ResultsStore& store, const RunRow& row, const std::string& folder) {
   const std::string where = store.path() + ": run " + std::to_string(row.id);
+  if (!row.imported_from.empty())
+    throw IoError(where, "the run was imported from " + row.imported_from + ": the store holds its results and analysis, not its files",
+                  "analyse it in the store it was run in, or run its scene again");
   const std::map<std::string, std::string> files = store.files(row.id);
   if (files.empty())
     throw IoError(where, "the run was stored without the files its report is made from (by a version before the store kept them)",

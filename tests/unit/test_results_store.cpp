@@ -10,10 +10,13 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <thread>
 #include <vector>
 
 #include "data/store/results_store.hpp"
+#include "data/study/sinkhole_study.hpp"
+#include "data/study/stored_reports.hpp"
 #include "solver/analysis/groups.hpp"
 #include "solver/core/error.hpp"
 
@@ -472,4 +475,114 @@ TEST_CASE("a store of schema version 4 takes the atlas's sweeps and keeps its en
   CHECK(round != kept.id);
   CHECK(store.sweeps().size() == 2);
   CHECK(store.sweep("atlas", "a", "", "/tmp/a#round0") == round);  // found again, not added twice
+}
+
+TEST_CASE("a store of schema version 5 gains the imported runs' columns and keeps its traction test", "[unit][store]") {
+  const fs::path db = store_from_dump("store_schema5.sql", "suffosion_test_store_v5.sqlite");
+  REQUIRE(user_version(db) == 5);
+  data::ResultsStore store(db.string());
+  CHECK(user_version(db) == data::schema_version);
+  REQUIRE(store.runs().size() == 1);
+  CHECK(store.runs()[0].imported_from.empty());  // a run of this store
+  CHECK(store.results(1).at("kappa") == Approx(0.5387).epsilon(1e-3));
+}
+
+namespace {
+
+// The export's rows without the columns that name a store's ids (id, the kappa run, a continuation's run).
+std::vector<std::string> rows_without_ids(const std::string& csv) {
+  std::vector<std::string> lines;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::vector<std::string> columns;
+  {
+    std::istringstream h(lines.at(0));
+    for (std::string cell; std::getline(h, cell, ',');) columns.push_back(cell);
+  }
+  std::vector<std::string> out;
+  for (const std::string& line : lines) {  // no quoted commas in these rows
+    std::istringstream l(line);
+    std::string kept;
+    std::size_t c = 0;
+    for (std::string cell; std::getline(l, cell, ','); ++c)
+      if (c < columns.size() && columns[c] != "id" && columns[c] != "group.kappa_run" && columns[c] != "result.continues_run")
+        kept += cell + ",";
+    out.push_back(kept);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("an export imported into another store exports the same runs again, with that store's ids",
+          "[unit][store]") {
+  const fs::path first_db = store_from_dump("store_schema0.sql", "suffosion_test_import_from.sqlite");
+  data::ResultsStore first(first_db.string());
+  first.set_analysis(1, "stable cavity", 1.0, "test", "the cavity's rule", {{"porosity", 0.2}});
+  // A continuation of run 1 in its folder, run 3.
+  const std::int64_t continued = first.begin_run("c", "sinkhole", first.scene(1), 1, "test", first.runs()[0].out_dir);
+  first.end_run(continued, "finished", "", 2.0, {{"bond_strength_n_m", first.results(1).at("bond_strength_n_m")}});
+  first.note_continuation(continued, 1);
+  const data::ExportGroups groups = data::kappa_of_run(first, 2);
+  const std::string exported = data::export_runs_csv(first, &groups);
+
+  // The other store already holds a run of its own: the imported runs take ids 2, 3 and 4.
+  const fs::path db = fresh("suffosion_test_import_to.sqlite");
+  data::ResultsStore store(db.string());
+  store.begin_run("own", "sinkhole", "[fluid]\ninlet_pressure = 1.0\n", 7, "test", "/tmp/own");
+  const auto n = data::import_export_csv(store, exported, "first.csv");
+  CHECK(n.imported == 3);
+  CHECK(n.already_held == 0);
+  const std::vector<data::RunRow> runs = store.runs();
+  REQUIRE(runs.size() == 4);
+  CHECK(runs[0].imported_from.empty());
+  CHECK(runs[1].imported_from == "first.csv, run 1");
+  CHECK(runs[1].scene_hash == first.runs()[0].scene_hash);  // the run's own hash, not its rebuilt text's
+  CHECK(runs[3].wall_s == 2.0);
+  CHECK(store.results(4).at("continues_run") == 2.0);  // run 1 of the export is run 2 here
+  CHECK(store.analysis(2).decided_by == "the cavity's rule");
+  CHECK(store.parameters(2) == first.parameters(1));
+  // The same rows again, kappa from the traction test (run 2 there, run 3 here), the own run first.
+  const data::ExportGroups here = data::kappa_of_run(store, 3);
+  std::vector<std::string> again = rows_without_ids(data::export_runs_csv(store, &here));
+  const std::vector<std::string> before = rows_without_ids(exported);
+  REQUIRE(again.size() == before.size() + 1);
+  again.erase(again.begin() + 1);  // the own run's row
+  CHECK(again == before);
+  CHECK_THROWS_WITH(data::analyse_stored_run(store, runs[1], runs[1].out_dir), Catch::Contains("was imported from first.csv"));
+  CHECK(data::last_run_in(store, runs, runs[1].out_dir) == nullptr);  // its folder was another store's
+
+  // Imported again: nothing added.
+  const auto twice = data::import_export_csv(store, exported, "first.csv");
+  CHECK(twice.imported == 0);
+  CHECK(twice.already_held == 3);
+  CHECK(store.runs().size() == 4);
+}
+
+TEST_CASE("a malformed export is refused with its line and column, and nothing is imported", "[unit][store]") {
+  const fs::path first_db = store_from_dump("store_schema0.sql", "suffosion_test_import_bad.sqlite");
+  const std::string good = data::export_runs_csv(data::ResultsStore(first_db.string()));
+  const std::size_t header_end = good.find('\n');
+  const std::string header = good.substr(0, header_end), rows = good.substr(header_end + 1);
+  const auto replaced = [](std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    return text.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"", "the file is empty"},
+      {replaced(header, "scene_hash,", "") + "\n" + rows, "the column scene_hash is missing"},
+      {replaced(header, ",name,", ",nom,") + "\n" + rows, "\"nom\" is not one an export has"},
+      {header + ",scene.run.duration\n" + rows, "appears twice"},
+      {header + "\n" + rows.substr(0, rows.find('\n')) + ",1\n", "fields, the header"},
+      {header + "\n" + replaced(rows, ",finished,", ",done,"), "\"done\" is not a run's status"},
+      {header + "\n" + replaced(rows, ",205,", ",many,"), "\"many\" is not a number"},
+      {header + "\n" + replaced(rows, ",sinkhole,", ",\"sinkhole,"), "a quoted field is not closed"},
+  };
+  for (const auto& [csv, problem] : cases) {
+    const fs::path db = fresh("suffosion_test_import_bad_to.sqlite");
+    data::ResultsStore store(db.string());
+    CHECK_THROWS_WITH(data::import_export_csv(store, csv, "bad.csv"), Catch::Contains(problem) && Catch::Contains("bad.csv"));
+    CHECK(store.runs().empty());
+  }
 }

@@ -15,12 +15,13 @@ mkdir -p "$corpus"/{scene,site,tables,checkpoint}
 cp "$data"/scenes/*.toml "$corpus/scene/"
 cp "$data"/sites/*.toml "$corpus/site/"
 # The table readers take their kind from the first byte (fuzz_tables.cpp): 0 atlas, 1 lab, 2 heads,
-# 3 district, 4 survey.
+# 3 district, 4 survey, 5 an export to import.
 { printf '\x00'; head -c 20000 "$data/atlas/atlas_runs.csv"; } > "$corpus/tables/atlas"
 for lab in "$data"/lab/*.csv; do { printf '\x01'; cat "$lab"; } > "$corpus/tables/lab_$(basename "$lab")"; done
 printf '\x02# a flood\ntime_s,surface_head_m\n0,0\n86400,1.5\n172800,2.0\n259200,0\n' > "$corpus/tables/heads"
 { printf '\x03'; cat "$data/sites/checy_streets.csv"; } > "$corpus/tables/district"
 { printf '\x04'; cat "$data/field/checy_2016.csv"; } > "$corpus/tables/survey"
+{ printf '\x05'; head -n 12 "$data/atlas/atlas_runs.csv"; } > "$corpus/tables/export"
 # Checkpoints: an envelope to take apart, and a payload of a few plain numbers to wrap.
 printf '\x00SUFFCKPT\x09\x00\x00\x00\x08\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00\x00' > "$corpus/checkpoint/envelope"
 printf '\x01\x00\x00\x00\x00\x00\x00\x00\x00' > "$corpus/checkpoint/empty_system"

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "data/study/folder_lock.hpp"
@@ -137,6 +138,23 @@ sim::SinkholeRunResult simulate_seed(const scene::SinkholeScene& s, const std::s
   return sim::run_sinkhole_scene(s, opt, log);
 }
 
+namespace {
+
+// A finished run imported from an export (`suffosion import`) that was this seed in this folder, on
+// another machine: the same folder, seed and scene, to the byte; none when there is none.
+std::optional<RunRow> imported_run_of(const ResultsStore& store, const scene::SinkholeScene& s, const std::string& dir) {
+  const std::string hash = ResultsStore::hash(s.resolved_toml());
+  std::error_code ec;
+  std::optional<RunRow> found;
+  for (const RunRow& r : store.runs())
+    if (!r.imported_from.empty() && r.kind == "sinkhole" && r.status == "finished" && r.seed == std::int64_t(s.seed) &&
+        r.scene_hash == hash && (r.out_dir == dir || fs::equivalent(r.out_dir, dir, ec)))
+      found = r;
+  return found;
+}
+
+}  // namespace
+
 SeedTask begin_seed(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
   ResultsStore& store = study.store;
   fs::create_directories(dir);
@@ -145,6 +163,15 @@ SeedTask begin_seed(const Study& study, const scene::SinkholeScene& s, const std
   t.dir = dir;
   t.lock = std::make_unique<FolderLock>(dir);  // before the decision: two studies in one folder would both begin
   t.last = folder_run(store, s, dir);
+  if (!t.last.exists)
+    if (const std::optional<RunRow> imported = imported_run_of(store, s, dir)) {
+      t.keep = t.imported = true;
+      t.id = imported->id;
+      t.last.wall_s = imported->wall_s;
+      study.log << "seed " << s.seed << ": run " << t.id << " (" << imported->imported_from << ") finished before in "
+                << dir << "; kept" << std::endl;
+      return t;
+    }
   const RunDecision decision = decide_run(t.last, RunRequest::sweep, s.duration, dir);
   if (decision.action == RunAction::refuse) throw SceneError(dir, decision.problem, decision.fix);
   if (decision.action == RunAction::keep) {
@@ -203,7 +230,19 @@ Seeded end_seed(const Study& study, SeedTask& t, const sim::SinkholeRunResult* r
   m.seed = s.seed;
   m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
   m.eroded_mass = result("eroded_mass_kg_m");
-  if (out.status == "finished") set_call(m, analyse_and_store(study, id, t.dir));
+  if (t.imported) {  // its folder was another machine's: the call its export carried
+    const AnalysisRow a = store.analysis(id);
+    const double code = result("regime_code");
+    m.regime = std::isnan(code) ? analysis::Regime::undecided : analysis::Regime(int(std::lround(code)));
+    m.confidence = a.confidence;
+    m.decided_by = a.decided_by;
+    m.t0 = result("t0_s");
+    m.lambda = std::isnan(m.t0) ? NAN : result("lambda_m");
+    m.variants = std::isnan(result("rule_variants")) ? 0 : std::size_t(result("rule_variants"));
+    m.variants_agreeing = std::isnan(result("rule_variants_agreeing")) ? 0 : std::size_t(result("rule_variants_agreeing"));
+  } else if (out.status == "finished") {
+    set_call(m, analyse_and_store(study, id, t.dir));
+  }
   study.log.flush();
   t.lock.reset();  // the folder is free again
   return out;

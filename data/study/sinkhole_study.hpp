@@ -96,6 +96,7 @@ struct SeedTask {
   std::string dir;
   std::int64_t id = -1;     // the run recorded for the seed
   bool keep = false;        // finished before: nothing to simulate
+  bool imported = false;    // kept: a run imported from an export (`suffosion import`), its analysis the store's
   bool resume = false;      // from the folder's checkpoint: a resumed or a continued run
   bool continues = false;   // continues the finished run the folder holds (last)
   FolderRun last;           // what the folder held

@@ -645,6 +645,33 @@ TEST_CASE("suffosion ensemble runs a scene on several packings, keeps finished s
   CHECK(rows() == three);
 }
 
+TEST_CASE("a store made again from its export on a new machine keeps an ensemble's finished seeds", "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_import_ensemble";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  const std::string args = "ensemble " + scene + " --set run.duration=0.01 --seeds 2 --out " + (dir / "e").string();
+  REQUIRE(run(args).code == 0);
+  const std::vector<std::string> before = lines_of(dir / "e" / "ensemble.csv");
+  const fs::path csv = fs::temp_directory_path() / "suffosion_test_import_ensemble.csv";
+  REQUIRE(run("export --store " + (dir / "suffosion.sqlite").string() + " --out " + csv.string()).code == 0);
+  fs::remove_all(dir);  // the machine and its folders are gone; the export lasted
+  const std::string store = " --store " + (dir / "new.sqlite").string();
+  fs::create_directories(dir);
+  const Outcome imported = run("import " + csv.string() + store);
+  REQUIRE(imported.code == 0);
+  CHECK_THAT(imported.output, Catch::Contains("2 runs of " + csv.string() + " imported"));
+  const Outcome again = run(args + store);
+  REQUIRE(again.code == 0);
+  CHECK_THAT(again.output, Catch::Contains("seed 1: run 1 (" + csv.string() + ", run 1) finished before") &&
+                               Catch::Contains("seed 2: run 2 (" + csv.string() + ", run 2) finished before") &&
+                               !Catch::Contains("run 3"));  // nothing run again
+  CHECK(lines_of(dir / "e" / "ensemble.csv") == before);  // the same seeds, calls and wall times
+  const Outcome analysed = run("analyse 1" + store);
+  CHECK(analysed.code == 2);
+  CHECK_THAT(analysed.output, Catch::Contains("was imported from") && Catch::Contains("another store's"));
+  CHECK(run("import " + csv.string() + store).output.find("0 runs of") != std::string::npos);  // twice: nothing added
+}
+
 TEST_CASE("suffosion map runs an ensemble per point and checks every point before the first run", "[regression][cli]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_map";
   fs::remove_all(dir);

@@ -15,11 +15,11 @@
 #include <Eigen/Dense>
 #include <gsl/gsl_cdf.h>
 
-#include "hazard/csv_number.hpp"
 #include "hazard/rules.hpp"
 #include "hazard/sampling.hpp"
 #include "solver/analysis/groups.hpp"
 #include "solver/core/concurrent.hpp"
+#include "solver/core/csv_number.hpp"
 #include "solver/core/error.hpp"
 
 namespace suffosion::hazard {

@@ -9,8 +9,8 @@
 #include <sstream>
 
 
-#include "hazard/csv_number.hpp"
 #include "hazard/shipped_atlas.hpp"
+#include "solver/core/csv_number.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/toml_reader.hpp"
 

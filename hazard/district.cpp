@@ -5,7 +5,7 @@
 
 #include <set>
 
-#include "hazard/csv_number.hpp"
+#include "solver/core/csv_number.hpp"
 #include "solver/core/error.hpp"
 
 namespace suffosion::hazard {

@@ -69,38 +69,46 @@ void model_frontier(Plot& plot, const Axis& x, const Axis& y, const hazard::Regi
   if (!fx.empty()) plot.points(fx, fy, io::Rgb{40, 40, 40}, "MODEL FRONTIER", 1);
 }
 
+// A phase diagram in two of the log groups, every run a marker coloured by its regime, the model's frontier
+// with the third group held at `third` (log10); `features(x, y)` orders the three as the model's features.
+template <class X, class Y, class Features>
+void phase_in_groups(const std::string& path, const hazard::Atlas& atlas, const hazard::RouteModel* model,
+                     const std::string& x_label, X x_of, const std::string& y_label, Y y_of, const std::string& title,
+                     Features features) {
+  Range xr, yr;
+  for (const hazard::AtlasRun& r : atlas.runs) xr.add(x_of(r)), yr.add(y_of(r));
+  const Axis x = xr.padded(x_label, 0.05, 0.05);
+  const Axis y = yr.padded(y_label, 0.05, legend_room);
+  Plot plot(960, 700, x, y, title);
+  if (model) model_frontier(plot, x, y, model->model, features);
+  regime_points(plot, atlas, x_of, y_of, marker_step(xr));
+  io::write_png(path, plot.finish());
+}
+
+const char* const log_pi_p = "LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT";
+
 void phase_similarity(const std::string& path, const hazard::Atlas& atlas, const hazard::RouteModel* model,
                       double median_pi_delta) {
-  Range xr, yr;
-  for (const hazard::AtlasRun& r : atlas.runs) xr.add(std::log10(r.pi_p)), yr.add(std::log10(r.pi_c));
-  const Axis x = xr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, 0.05);
-  const Axis y = yr.padded("LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", 0.05, legend_room);
-  Plot plot(960, 700, x, y,
-            model ? "THE ATLAS IN THE SIMILARITY GROUPS, THE MODEL AT PI_DELTA = " + risk_number(median_pi_delta)
-                  : std::string("THE ATLAS IN THE SIMILARITY GROUPS"));
   const double third = std::log10(median_pi_delta);
-  if (model) model_frontier(plot, x, y, model->model, [&](double a, double b) { return hazard::Features{a, b, third}; });
-  regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
-                [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); }, marker_step(xr));
-  io::write_png(path, plot.finish());
+  phase_in_groups(
+      path, atlas, model, log_pi_p, [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
+      "LOG10 PI_C: COHESION OVER BUOYANT COVER WEIGHT", [](const hazard::AtlasRun& r) { return std::log10(r.pi_c); },
+      model ? "THE ATLAS IN THE SIMILARITY GROUPS, THE MODEL AT PI_DELTA = " + risk_number(median_pi_delta)
+            : std::string("THE ATLAS IN THE SIMILARITY GROUPS"),
+      [&](double a, double b) { return hazard::Features{a, b, third}; });
 }
 
 // Pi_P against Pi_Delta (the paper's Fig. 11 in the similarity groups, every cover and Coh at once), the
 // model's frontier at the runs' median Pi_c.
 void phase_pi_delta(const std::string& path, const hazard::Atlas& atlas, const hazard::RouteModel* model,
                     double median_pi_c) {
-  Range xr, yr;
-  for (const hazard::AtlasRun& r : atlas.runs) xr.add(std::log10(r.pi_delta)), yr.add(std::log10(r.pi_p));
-  const Axis x = xr.padded("LOG10 PI_DELTA: ORIFICE OVER COVER THICKNESS", 0.05, 0.05);
-  const Axis y = yr.padded("LOG10 PI_P: PRESSURE DROP OVER BUOYANT COVER WEIGHT", 0.05, legend_room);
-  Plot plot(960, 700, x, y,
-            model ? "PI_P AGAINST PI_DELTA, THE MODEL AT PI_C = " + risk_number(median_pi_c)
-                  : std::string("PI_P AGAINST PI_DELTA"));
   const double third = std::log10(median_pi_c);
-  if (model) model_frontier(plot, x, y, model->model, [&](double a, double b) { return hazard::Features{b, third, a}; });
-  regime_points(plot, atlas, [](const hazard::AtlasRun& r) { return std::log10(r.pi_delta); },
-                [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); }, marker_step(xr));
-  io::write_png(path, plot.finish());
+  phase_in_groups(
+      path, atlas, model, "LOG10 PI_DELTA: ORIFICE OVER COVER THICKNESS",
+      [](const hazard::AtlasRun& r) { return std::log10(r.pi_delta); }, log_pi_p,
+      [](const hazard::AtlasRun& r) { return std::log10(r.pi_p); },
+      model ? "PI_P AGAINST PI_DELTA, THE MODEL AT PI_C = " + risk_number(median_pi_c) : std::string("PI_P AGAINST PI_DELTA"),
+      [&](double a, double b) { return hazard::Features{b, third, a}; });
 }
 
 // The paper's Fig. 12a: P H against the orifice for every cover at one Coh, the Coh of the atlas with the

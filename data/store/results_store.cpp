@@ -20,6 +20,7 @@
 #include <toml++/toml.h>
 
 #include "solver/analysis/groups.hpp"
+#include "solver/core/csv_number.hpp"
 #include "solver/core/error.hpp"
 #include "solver/scene/sinkhole_scene.hpp"
 
@@ -867,15 +868,8 @@ ResultsStore::ImportCount import_export_csv(ResultsStore& store, const std::stri
   for (const std::string& name : run_columns)
     if (!column.count(name)) throw SceneError(source + ":1", "the column " + name + " is missing", fix);
   const auto number = [&](const std::string& cell, const std::string& at, const std::string& name) {
-    std::size_t used = 0;
-    double v = NAN;
-    try {
-      v = std::stod(cell, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != cell.size() || !std::isfinite(v))
-      throw SceneError(at + ": " + name, "\"" + cell + "\" is not a number", fix);
+    const double v = suffosion::csv_number(cell, at + ": " + name, fix);
+    if (!std::isfinite(v)) throw SceneError(at + ": " + name, "\"" + cell + "\" is not a number", fix);
     return v;
   };
   std::vector<ResultsStore::ImportedRun> runs;

@@ -1,13 +1,13 @@
 #pragma once
-// A CSV cell as a number, for the hazard module's CSV inputs: NaN for an empty cell, SceneError naming the
-// place and the fix for text that is not a number.
+// A CSV cell as a number, for the CSV inputs (an atlas export read or imported, a site's tables): NaN for an
+// empty cell, SceneError naming the place and the fix for text that is not a number.
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 #include "solver/core/error.hpp"
 
-namespace suffosion::hazard {
+namespace suffosion {
 
 inline double csv_number(const std::string& text, const std::string& where, const std::string& fix) {
   if (text.empty()) return NAN;
@@ -22,4 +22,4 @@ inline double csv_number(const std::string& text, const std::string& where, cons
   return v;
 }
 
-}  // namespace suffosion::hazard
+}  // namespace suffosion

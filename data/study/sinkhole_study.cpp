@@ -231,15 +231,7 @@ Seeded end_seed(const Study& study, SeedTask& t, const sim::SinkholeRunResult* r
   m.grains = std::size_t(std::isnan(result("grains_initial")) ? 0.0 : result("grains_initial"));
   m.eroded_mass = result("eroded_mass_kg_m");
   if (t.imported) {  // its folder was another machine's: the call its export carried
-    const AnalysisRow a = store.analysis(id);
-    const double code = result("regime_code");
-    m.regime = std::isnan(code) ? analysis::Regime::undecided : analysis::Regime(int(std::lround(code)));
-    m.confidence = a.confidence;
-    m.decided_by = a.decided_by;
-    m.t0 = result("t0_s");
-    m.lambda = std::isnan(m.t0) ? NAN : result("lambda_m");
-    m.variants = std::isnan(result("rule_variants")) ? 0 : std::size_t(result("rule_variants"));
-    m.variants_agreeing = std::isnan(result("rule_variants_agreeing")) ? 0 : std::size_t(result("rule_variants_agreeing"));
+    set_stored_call(m, store, id);
   } else if (out.status == "finished") {
     set_call(m, analyse_and_store(study, id, t.dir));
   }
@@ -260,6 +252,23 @@ void set_call(EnsembleMember& m, const SinkholeAnalysis& a) {
   m.lambda = a.lambda_width();
   m.variants_agreeing = a.variants_agreeing();
   m.variants = a.rule_sensitivity.size();
+}
+
+void set_stored_call(EnsembleMember& m, const ResultsStore& store, std::int64_t id) {
+  const std::map<std::string, double> results = store.results(id);
+  const auto result = [&](const char* key) {
+    const auto it = results.find(key);
+    return it == results.end() ? NAN : it->second;
+  };
+  const AnalysisRow a = store.analysis(id);
+  const double code = result("regime_code");
+  m.regime = std::isnan(code) ? analysis::Regime::undecided : analysis::Regime(int(std::lround(code)));
+  m.confidence = a.confidence;
+  m.decided_by = a.decided_by;
+  m.t0 = result("t0_s");
+  m.lambda = std::isnan(m.t0) ? NAN : result("lambda_m");
+  m.variants = std::isnan(result("rule_variants")) ? 0 : std::size_t(result("rule_variants"));
+  m.variants_agreeing = std::isnan(result("rule_variants_agreeing")) ? 0 : std::size_t(result("rule_variants_agreeing"));
 }
 
 std::string shorter_run_note(double duration, std::int64_t run, double asked, std::int64_t continuation,

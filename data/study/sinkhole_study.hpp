@@ -45,6 +45,9 @@ struct Study {
 
 // A member's call (regime, confidence, the rule's line, t0, lambda, the rule variants) from its run's analysis.
 void set_call(EnsembleMember& m, const SinkholeAnalysis& a);
+// The same from what the store holds of run `id`, its analysis and results: for a run imported from an
+// export (`suffosion import`), whose folder's files are another machine's.
+void set_stored_call(EnsembleMember& m, const ResultsStore& store, std::int64_t id);
 
 // The note of a member counted from a shorter run: run `run` to `duration` s counts because its continuation
 // to `asked` s (run `continuation`) failed at `failed_at` s for `reason` (its first line); `partial` is what

@@ -66,6 +66,11 @@ SeedRun seed_run(const ResultsStore& store, const std::vector<RunRow>& rows, con
                    " (" + row.out_dir + "): left out";
     return out;
   }
+  if (!row.imported_from.empty()) {  // its files are another machine's: the call its export carried
+    set_stored_call(m, store, row.id);
+    out.counts = true;
+    return out;
+  }
   set_call(m, analyse_stored_run(store, row, row.out_dir));
   // A continuation of this run that failed and gave the folder back to it (the folder's latest run).
   const RunRow* continuation = nullptr;
@@ -99,7 +104,13 @@ PointRuns point_runs(const ResultsStore& store, const std::vector<RunRow>& rows,
   for (const auto& [dir, r] : latest) order.push_back(r);
   std::stable_sort(order.begin(), order.end(), [](const RunRow* a, const RunRow* b) { return a->seed < b->seed; });
   PointRuns out;
-  out.scene = stored_scene_of(store, *order.front());
+  // The point's scene from a run of this store: an imported run keeps its values, not its scene's text.
+  const auto own = std::find_if(order.begin(), order.end(), [](const RunRow* r) { return r->imported_from.empty(); });
+  if (own == order.end())
+    throw SceneError(store.path() + ": run " + std::to_string(order.front()->id),
+                     "every run of the point was imported (" + order.front()->imported_from + "): the store holds their calls, not their scene",
+                     "make the report in the store they were run in, or run one seed of the point here");
+  out.scene = stored_scene_of(store, **own);
   for (const RunRow* r : order) {
     SeedRun s = seed_run(store, rows, *r);
     if (s.counts) out.members.push_back(std::move(s.member));

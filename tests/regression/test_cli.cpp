@@ -666,6 +666,16 @@ TEST_CASE("a store made again from its export on a new machine keeps an ensemble
                                Catch::Contains("seed 2: run 2 (" + csv.string() + ", run 2) finished before") &&
                                !Catch::Contains("run 3"));  // nothing run again
   CHECK(lines_of(dir / "e" / "ensemble.csv") == before);  // the same seeds, calls and wall times
+  // Made again from the store: refused while every seed is imported, then with a third seed run here.
+  const std::string report = "report --sweep 1 --out " + (dir / "r").string() + store;
+  const Outcome refused = run(report);
+  CHECK(refused.code == 2);
+  CHECK_THAT(refused.output, Catch::Contains("every run of the point was imported"));
+  REQUIRE(run("ensemble " + scene + " --set run.duration=0.01 --seeds 3 --out " + (dir / "e").string() + store).code == 0);
+  REQUIRE(run(report).code == 0);
+  const std::vector<std::string> rebuilt = lines_of(dir / "r" / "ensemble.csv");
+  REQUIRE(rebuilt.size() == 4);
+  CHECK(rebuilt[1] == before[1]);  // an imported seed's row, from the call its export carried
   const Outcome analysed = run("analyse 1" + store);
   CHECK(analysed.code == 2);
   CHECK_THAT(analysed.output, Catch::Contains("was imported from") && Catch::Contains("another store's"));

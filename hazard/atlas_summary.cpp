@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <tuple>
 
 #include <gsl/gsl_cdf.h>
@@ -79,6 +80,32 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
       th.push_back(r.cover_thickness), tw.push_back(r.trough_width);
       if (r.trough_width_lower_bound) ++s.trough_width_lower_bounds;
     }
+  }
+  // The same point on two sample lengths or more: the troughs on the shortest and on the longest.
+  std::map<std::tuple<double, double, double, double, double, double, bool>, std::map<double, std::vector<double>>> by_length;
+  for (const AtlasRun& r : runs)
+    if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width) && !r.trough_width_lower_bound)
+      by_length[{r.cover_thickness, r.cohesion_number, r.inlet_pressure, r.pi_delta * r.cover_thickness, r.duration,
+                 r.nodes_per_diameter, r.float_storage}][r.sample_length]
+          .push_back(r.trough_width);
+  SampleLengthCheck& c = s.trough_sample_length;
+  double narrow_l = 0, wide_l = 0, narrow_w = 0, wide_w = 0;
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return sum / double(v.size());
+  };
+  for (const auto& [point, lengths] : by_length) {
+    if (lengths.size() < 2) continue;
+    ++c.points;
+    const auto& [short_l, short_w] = *lengths.begin();
+    const auto& [long_l, long_w] = *lengths.rbegin();
+    narrow_l += short_l, wide_l += long_l, narrow_w += mean(short_w), wide_w += mean(long_w);
+    c.narrow_runs += short_w.size(), c.wide_runs += long_w.size();
+  }
+  if (c.points > 0) {
+    const double k = double(c.points);
+    c.narrow_length = narrow_l / k, c.wide_length = wide_l / k, c.narrow_width = narrow_w / k, c.wide_width = wide_w / k;
   }
   s.collapse_width = fit_line(lh, lw, true);
   s.lambda_over_h = fit_line(lh, lr, false);

@@ -4,7 +4,8 @@
 // size laws fitted with GSL: a dropout's collapse width through the origin, lambda = s H (gsl_fit_mul),
 // against the paper's s = 1 and Sowers' 2/3, and lambda / H = a + b H (gsl_fit_linear: does the ratio
 // move with the cover?, the paper's Fig. 15); a subsidence's trough width, W = a + b H, which tells whether
-// the trough follows the cover or the sample.
+// the trough follows the cover, and the troughs of the points run on two sample lengths, which tell whether
+// it follows the sample.
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -35,6 +36,15 @@ struct LineFit {
   double band95(double x) const;
 };
 
+// The subsidence troughs of the points run on more than one sample length (the same H, Coh, P_inlet,
+// orifice, duration and lattice): the mean measured width on the shortest and on the longest sample of each
+// such point, averaged over the points (the widths the side walls cut short left out).
+struct SampleLengthCheck {
+  std::size_t points = 0, narrow_runs = 0, wide_runs = 0;
+  double narrow_length = NAN, wide_length = NAN;  // m, the mean over the points
+  double narrow_width = NAN, wide_width = NAN;    // m, the mean trough width on each
+};
+
 struct AtlasSummary {
   std::vector<AtlasPoint> points;            // sorted by H, L, Coh, P, duration
   std::array<std::size_t, 4> regimes{};      // over every run
@@ -43,6 +53,7 @@ struct AtlasSummary {
   std::size_t collapse_width_lower_bounds = 0;
   LineFit trough_width;                      // W = a + b H, subsidences with a trough
   std::size_t trough_width_lower_bounds = 0;
+  SampleLengthCheck trough_sample_length;
 };
 
 AtlasSummary summarise_atlas(const Atlas& atlas);

@@ -382,8 +382,14 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   if (t.fitted)
     md << "- Subsidence troughs: W = " << n(t.intercept) << " m + " << n(t.slope) << " H (slope +- " << n(t.slope_error)
        << "; " << t.runs << " runs, residual sd " << n(t.residual_sd) << " m, " << s.trough_width_lower_bounds
-       << " of them lower bounds at the walls). A slope near 0 and an intercept near the sample's width say the trough "
-          "follows the sample, not the cover.\n";
+       << " of them lower bounds at the walls). A slope near 0 says the trough does not follow the cover.\n";
+  const hazard::SampleLengthCheck& w = s.trough_sample_length;
+  if (w.points > 0)
+    md << "- The same points on two sample lengths (" << w.points << " points): troughs of " << n(w.narrow_width)
+       << " m on " << n(w.narrow_length) << " m (" << w.narrow_runs << " runs) and " << n(w.wide_width) << " m on "
+       << n(w.wide_length) << " m (" << w.wide_runs << " runs): a ratio of " << n(w.wide_width / w.narrow_width)
+       << " where the sample's is " << n(w.wide_length / w.narrow_length)
+       << ". A ratio near the sample's says the walls set the trough; near 1, the cover does.\n";
   else
     md << "- Subsidence troughs: " << t.runs << " runs, too few thicknesses for a line.\n";
   md << "\nFigures: `lambda_over_thickness.png`, `sizes_against_thickness.png`.\n\n## Made by\n\n```sh\n" << command

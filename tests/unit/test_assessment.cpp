@@ -348,6 +348,29 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   CHECK(s.lambda_over_h.band95(0.135) == Approx(0.0).margin(1e-9));
 }
 
+TEST_CASE("The atlas's troughs on two sample lengths: the mean widths of the points run on both", "[hazard]") {
+  Atlas atlas;
+  AtlasRun r;
+  r.regime = analysis::Regime::subsidence, r.cover_thickness = 0.135, r.cohesion_number = 10, r.pi_delta = 1.0 / 3;
+  for (const auto& [length, width] : {std::pair{0.4, 0.30}, std::pair{0.4, 0.32}, std::pair{0.6, 0.36}}) {
+    r.sample_length = length, r.trough_width = width;
+    atlas.runs.push_back(r);
+  }
+  r.sample_length = 0.6, r.trough_width = 0.59, r.trough_width_lower_bound = true;  // cut short: left out
+  atlas.runs.push_back(r);
+  r.trough_width_lower_bound = false, r.cohesion_number = 30, r.sample_length = 0.4, r.trough_width = 0.2;
+  atlas.runs.push_back(r);  // a point on one length only: left out
+  const SampleLengthCheck c = summarise_atlas(atlas).trough_sample_length;
+  REQUIRE(c.points == 1);
+  CHECK(c.narrow_runs == 2);
+  CHECK(c.wide_runs == 1);
+  CHECK(c.narrow_length == 0.4);
+  CHECK(c.wide_length == 0.6);
+  CHECK(c.narrow_width == Approx(0.31).epsilon(1e-12));
+  CHECK(c.wide_width == Approx(0.36).epsilon(1e-12));
+  CHECK(summarise_atlas(Atlas{}).trough_sample_length.points == 0);
+}
+
 TEST_CASE("The atlas's points tell a lattice's resolution and its storage apart", "[hazard]") {
   Atlas atlas;
   AtlasRun r;

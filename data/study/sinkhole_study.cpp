@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "data/study/folder_lock.hpp"
+#include "solver/core/csv_number.hpp"
 #include "solver/core/error.hpp"
 #include "solver/sim/sinkhole_model.hpp"
 
@@ -471,16 +472,10 @@ std::vector<VariedKey> parse_varied_keys(const std::vector<std::string>& vary, c
         throw SceneError("--vary " + v.key, "the key is also given by --set " + set, "drop one of the two");
     std::stringstream list(spec.substr(eq + 1));
     for (std::string text; std::getline(list, text, ',');) {
-      std::size_t used = 0;
-      double x = NAN;
-      try {
-        x = std::stod(text, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (text.empty() || used != text.size() || !std::isfinite(x))
-        throw SceneError("--vary " + v.key, "the value \"" + text + "\" is not a number",
-                         "give numbers: " + v.key + "=500,1000");
+      const std::string fix = "give numbers: " + v.key + "=500,1000";
+      const double x = csv_number(text, "--vary " + v.key, fix);
+      if (!std::isfinite(x))
+        throw SceneError("--vary " + v.key, "the value \"" + text + "\" is not a number", fix);
       v.texts.push_back(text);
       v.values.push_back(x);
     }

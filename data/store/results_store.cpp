@@ -382,6 +382,17 @@ void ResultsStore::reopen_run(std::int64_t id) {
   if (s.step() != SQLITE_DONE) throw IoError(path_, std::string("cannot reopen the run: ") + sqlite3_errmsg(db_), "free disk space");
 }
 
+std::size_t ResultsStore::retire_killed_runs(const std::string& out_dir, std::int64_t begun) {
+  Statement s(db_,
+              "UPDATE runs SET status = 'interrupted', ended = ?, reason = 'killed while running (no process held its "
+              "folder); begun again as run ' || ? WHERE out_dir = ? AND status = 'running' AND id <> ?",
+              path_);
+  s.text(1, now_utc()).integer(2, begun).text(3, out_dir).integer(4, begun);
+  if (s.step() != SQLITE_DONE)
+    throw IoError(path_, std::string("cannot mark the killed runs: ") + sqlite3_errmsg(db_), "free disk space");
+  return std::size_t(sqlite3_changes(db_));
+}
+
 template <class Fn>
 void ResultsStore::transaction(Fn&& body) {
   exec("BEGIN IMMEDIATE;");

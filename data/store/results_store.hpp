@@ -94,6 +94,10 @@ class ResultsStore {
                const std::map<std::string, double>& results);
   // A resumed run: back to 'running' (its row, scene and start are kept).
   void reopen_run(std::int64_t id);
+  // The runs of folder `out_dir` other than `begun` still marked 'running': killed (the caller holds the
+  // folder's lock, so no live process runs them) and begun again as run `begun`. They become 'interrupted',
+  // with that reason, instead of staying 'running' for ever. Returns how many.
+  std::size_t retire_killed_runs(const std::string& out_dir, std::int64_t begun);
   // Time series rows: one (time, quantity, value) per entry, in one transaction; they replace any the
   // run had (an interrupted run stored what it had done).
   void add_series(std::int64_t id, const std::vector<std::string>& quantities,

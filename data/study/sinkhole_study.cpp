@@ -25,9 +25,13 @@ namespace {
 std::atomic<bool> stop_requested{false};
 extern "C" void request_stop(int) { stop_requested.store(true); }
 
+// A new run in `dir` (its lock held): a run there that a kill left 'running' is marked interrupted.
 std::int64_t begin_sinkhole_run(const Study& study, const scene::SinkholeScene& s, const std::string& dir) {
-  return study.store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed), study.code_version, dir,
-                               scene::sinkhole_key_units());
+  const std::int64_t id = study.store.begin_run(s.name, "sinkhole", s.resolved_toml(), std::int64_t(s.seed),
+                                                study.code_version, dir, scene::sinkhole_key_units());
+  if (const std::size_t killed = study.store.retire_killed_runs(dir, id))
+    study.log << killed << " run(s) killed while running in " << dir << " marked interrupted\n";
+  return id;
 }
 
 // The first line where two texts differ, quoted from both, for a message; empty when they are equal.

@@ -246,6 +246,28 @@ TEST_CASE("suffosion run records a sinkhole run in the store, and suffosion runs
   CHECK_THAT(list2.output, Catch::Contains("failed") && Catch::Contains("2 runs"));
 }
 
+TEST_CASE("a run killed by SIGKILL stays visible, and is marked interrupted when its folder is run again",
+          "[regression][cli]") {
+  const fs::path dir = fs::temp_directory_path() / "suffosion_test_killed_cli";
+  fs::remove_all(dir);
+  const std::string scene = std::string(SUFFOSION_SOURCE_DIR) + "/data/scenes/demo_sinkhole.toml";
+  const std::string store = " --store " + (dir / "suffosion.sqlite").string();
+  const std::string into = " --out " + (dir / "demo").string() + store;
+  // Killed 3 s into a 1-s demo (about 30 s of work), before its first checkpoint: nothing could mark it.
+  const Outcome killed =
+      run("run " + scene + " --set run.duration=1.0" + into + " & pid=$!; sleep 3; kill -KILL $pid; wait $pid");
+  REQUIRE(killed.code != 0);
+  CHECK_THAT(run("runs" + store).output, Catch::Contains("running"));
+  const Outcome again = run("run " + scene + " --set run.duration=0.01" + into);
+  INFO(again.output);
+  REQUIRE(again.code == 0);
+  CHECK_THAT(again.output, Catch::Contains("1 run(s) killed while running"));
+  const Outcome listed = run("runs" + store);
+  INFO(listed.output);
+  CHECK_THAT(listed.output, Catch::Contains("sinkhole  interrupted") && Catch::Contains("begun aga") &&
+                              Catch::Contains("sinkhole  finished") && !Catch::Contains("sinkhole  running"));
+}
+
 TEST_CASE("suffosion run --resume takes a finished run on to a longer duration as a new run and so does an ensemble",
           "[regression][cli]") {
   const fs::path dir = fs::temp_directory_path() / "suffosion_test_continue_cli";

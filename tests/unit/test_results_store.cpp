@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -59,6 +60,27 @@ TEST_CASE("a run goes from running to finished with its results and series, and 
   const std::int64_t failed = again.begin_run("bad", "sinkhole", "x", 1, "test", "/tmp/y");
   again.end_run(failed, "failed", "step 12: NaN", 0.1, {});
   CHECK(again.runs()[1].reason == "step 12: NaN");
+}
+
+TEST_CASE("a run killed while running is marked interrupted when its folder's run is begun again",
+          "[unit][store]") {
+  const fs::path db = fresh("suffosion_test_store_killed.sqlite");
+  data::ResultsStore store(db.string());
+  const std::int64_t killed = store.begin_run("demo", "sinkhole", "x", 1, "test", "/tmp/run_a");
+  const std::int64_t finished = store.begin_run("demo", "sinkhole", "x", 1, "test", "/tmp/run_a");
+  store.end_run(finished, "finished", "", 1.0, {});
+  const std::int64_t elsewhere = store.begin_run("demo", "sinkhole", "x", 1, "test", "/tmp/run_b");
+  const std::int64_t again = store.begin_run("demo", "sinkhole", "x", 1, "test", "/tmp/run_a");
+  CHECK(store.retire_killed_runs("/tmp/run_a", again) == 1);
+  std::map<std::int64_t, data::RunRow> rows;
+  for (const data::RunRow& r : store.runs()) rows[r.id] = r;
+  CHECK(rows.at(killed).status == "interrupted");
+  CHECK(rows.at(killed).reason.find("begun again as run " + std::to_string(again)) != std::string::npos);
+  CHECK(!rows.at(killed).ended.empty());
+  CHECK(rows.at(finished).status == "finished");
+  CHECK(rows.at(elsewhere).status == "running");  // another folder: maybe a live run
+  CHECK(rows.at(again).status == "running");
+  CHECK(store.retire_killed_runs("/tmp/run_a", again) == 0);
 }
 
 TEST_CASE("malformed time series are errors with the file and the line", "[unit][store]") {

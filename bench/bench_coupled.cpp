@@ -11,6 +11,9 @@
 //   --scene FILE [--checkpoint FILE]: the run's own model instead of the built-in replica: the scene as
 //     `suffosion run` makes it (its pressure ramp, erosion, precision and link scheme), from its start or from
 //     a checkpoint a run of that scene wrote (out_dir/checkpoint.bin): the state of an eroding cover.
+//   --set KEY=VALUE (with --scene, repeatable): a scene key set as `suffosion run --set` sets it, e.g. the
+//     atlas's screening lattice (lattice.nodes_per_diameter=7 dem.substeps=3 ...) on the paper's scene.
+//   --threads N: OpenMP threads (default: OMP_NUM_THREADS, else every core); the atlas runs one a run.
 //   --steps N: the number of timed steps (default 100; more for a profile of the coupled step).
 #include <omp.h>
 
@@ -37,8 +40,10 @@ namespace {
 
 struct Options {
   std::string json_path = "bench_coupled.json", scene, checkpoint;
+  scene::Settings settings;  // --set KEY=VALUE over the --scene file
   bool interpolated = false, single = false;
   int steps = 100;
+  int threads = 0;  // 0: OpenMP's default
 };
 
 // Times `step` (one coupled step of `coupler` on `lattice`) over opt.steps steps after 20 of warm-up, then the
@@ -114,7 +119,12 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
               per_second * coupled);
   std::ofstream js(opt.json_path);
-  js << "{\n  \"scene\": \"" << what << "\", \"precision\": \"" << precision
+  std::string quoted;  // the scene as a JSON string: its --set values may hold quotes
+  for (const char* c = what; *c; ++c) {
+    if (*c == '"' || *c == '\\') quoted += '\\';
+    quoted += *c;
+  }
+  js << "{\n  \"scene\": \"" << quoted << "\", \"precision\": \"" << precision
      << "\", \"interpolated\": " << (interpolated ? "true" : "false") << ", \"grains\": " << grains
      << ", \"bonds\": " << bonds << ", \"threads\": " << threads << ",\n  \"coupled_step_s\": " << coupled
      << ", \"fluid_only_step_s\": " << fluid_only << ", \"fixed_mask_step_s\": " << fixed_mask
@@ -197,11 +207,14 @@ void bench_scene(const scene::SinkholeScene& scene, const Options& opt) {
                              : sim::model_from_checkpoint<T>(scene, opt.checkpoint, log);
   if (!model->coupler())
     throw SceneError(opt.scene, "a dry scene has no fluid to couple", "give a scene with physics.fluid = true");
-  char what[512];
-  std::snprintf(what, sizeof what, "%s at t = %.4f s (step %lld)%s", opt.scene.c_str(), model->time(),
+  std::string sets;
+  for (const std::string& kv : opt.settings) sets += " " + kv;
+  char when[128];
+  std::snprintf(when, sizeof when, " at t = %.4f s (step %lld)%s", model->time(),
                 static_cast<long long>(model->steps()), opt.checkpoint.empty() ? ", fresh" : ", from its checkpoint");
+  const std::string what = opt.scene + (sets.empty() ? "" : " with" + sets) + when;
   measure(
-      what, [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem(), model->dt(),
+      what.c_str(), [&] { model->step(); }, *model->coupler(), *model->mutable_lattice(), model->dem(), model->dt(),
       model->scene().interpolated_bounce_back, opt);
 }
 
@@ -217,7 +230,7 @@ void run(const Options& opt) {
   if (!file) throw IoError(opt.scene, "cannot read the scene file", "give the path of a sinkhole scene (.toml)");
   std::stringstream text;
   text << file.rdbuf();
-  const scene::SinkholeScene scene = scene::read_sinkhole_scene(text.str(), opt.scene);
+  const scene::SinkholeScene scene = scene::read_sinkhole_scene(text.str(), opt.scene, opt.settings);
   if (scene.precision == "float")
     bench_scene<float>(scene, opt);
   else
@@ -226,6 +239,13 @@ void run(const Options& opt) {
 
 }  // namespace
 
+// A whole number above 0 written as such ("12"), else -1.
+int whole_number(const char* text) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  return end != text && *end == '\0' && v > 0 && v < 1000000000 ? int(v) : -1;
+}
+
 int main(int argc, char** argv) {
   Options opt;
   for (int i = 1; i < argc; ++i) {
@@ -233,20 +253,31 @@ int main(int argc, char** argv) {
     if (std::strcmp(argv[i], "--json") == 0 && has_value) opt.json_path = argv[++i];
     else if (std::strcmp(argv[i], "--scene") == 0 && has_value) opt.scene = argv[++i];
     else if (std::strcmp(argv[i], "--checkpoint") == 0 && has_value) opt.checkpoint = argv[++i];
+    else if (std::strcmp(argv[i], "--set") == 0 && has_value) opt.settings.push_back(argv[++i]);
+    else if (std::strcmp(argv[i], "--threads") == 0 && has_value) opt.threads = whole_number(argv[++i]);
     else if (std::strcmp(argv[i], "--steps") == 0 && has_value)
-      opt.steps = std::atoi(argv[++i]);
+      opt.steps = whole_number(argv[++i]);
     else if (std::strcmp(argv[i], "--interpolated") == 0) opt.interpolated = true;
     else if (std::strcmp(argv[i], "--float") == 0) opt.single = true;
     else {
       std::fprintf(stderr,
                    "bench_coupled: unknown option %s (options: --json FILE, --interpolated, --float, "
-                   "--scene FILE, --checkpoint FILE, --steps N)\n",
+                   "--scene FILE, --set KEY=VALUE, --checkpoint FILE, --threads N, --steps N)\n",
                    argv[i]);
       return 2;
     }
   }
   if (opt.steps <= 0) {
     std::fprintf(stderr, "bench_coupled: --steps needs a whole number above 0\n");
+    return 2;
+  }
+  if (opt.threads < 0) {
+    std::fprintf(stderr, "bench_coupled: --threads needs a whole number above 0\n");
+    return 2;
+  }
+  if (opt.threads > 0) omp_set_num_threads(opt.threads);
+  if (!opt.settings.empty() && opt.scene.empty()) {
+    std::fprintf(stderr, "bench_coupled: --set needs --scene, the scene file whose keys it sets\n");
     return 2;
   }
   if (!opt.checkpoint.empty() && opt.scene.empty()) {

@@ -67,9 +67,15 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
     // The orifice from Pi_Delta: the same product for the runs of one point, bit for bit.
     if (s.points.empty() || last() != key(r))
       s.points.push_back({r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
-                          r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, r.float_storage, {}, 0.0});
-    ++s.points.back().regimes[std::size_t(r.regime)];
-    s.points.back().wall_s += r.wall_s;
+                          r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, r.float_storage, {}, 0.0, {}, {}});
+    AtlasPoint& point = s.points.back();
+    ++point.regimes[std::size_t(r.regime)];
+    point.wall_s += r.wall_s;
+    if (std::isfinite(r.t0)) point.onsets.push_back(r.t0);
+    if (r.regime == analysis::Regime::dropout && std::isfinite(r.collapse_width))
+      point.sizes.push_back({r.collapse_width, true, r.collapse_width_lower_bound});
+    if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width))
+      point.sizes.push_back({r.trough_width, false, r.trough_width_lower_bound});
     ++s.regimes[std::size_t(r.regime)];
     if (r.regime == analysis::Regime::dropout && std::isfinite(r.collapse_width)) {
       if (r.collapse_width_lower_bound) ++s.collapse_width_lower_bounds;

@@ -20,6 +20,14 @@ struct AtlasPoint {
   bool float_storage = false;                       // the populations in float
   std::array<std::size_t, 4> regimes{};  // stable cavity, dropout, subsidence, undecided (analysis::Regime)
   double wall_s = 0.0;                   // the runs' wall time, summed
+  // The collapses' numbers, run by run in the atlas's order, to set lattices side by side: t0 of every run
+  // with an onset; lambda of every dropout and the trough's width of every subsidence, where measured.
+  std::vector<double> onsets;  // s
+  struct Size {
+    double width = 0.0;  // m
+    bool dropout = false, lower_bound = false;
+  };
+  std::vector<Size> sizes;
 };
 
 struct LineFit {

@@ -291,7 +291,16 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   for (const hazard::AtlasPoint& p : s.points)
     scenes[{p.cover_thickness, p.sample_length, p.cohesion_number, p.inlet_pressure, p.orifice}].push_back(&p);
   md << "\n## Resolution\n\nThe points run on more than one lattice (nodes per grain diameter; \"float\": the "
-        "populations stored in float, else double), their regimes and the mean wall time of a run on each:\n\n";
+        "populations stored in float, else double), their regimes, the collapses' onsets t0 and sizes (lambda of a "
+        "dropout, D; the trough of a subsidence, S; >= where the side walls bound it), run by run, and the mean "
+        "wall time of a run on each:\n\n";
+  const auto listed = [&](const hazard::AtlasPoint& p) {
+    std::string onsets, sizes;
+    for (double t : p.onsets) onsets += (onsets.empty() ? "" : ", ") + n(t);
+    for (const hazard::AtlasPoint::Size& z : p.sizes)
+      sizes += std::string(sizes.empty() ? "" : ", ") + (z.dropout ? "D " : "S ") + (z.lower_bound ? ">= " : "") + n(z.width);
+    return std::make_pair(onsets.empty() ? "-" : onsets, sizes.empty() ? "-" : sizes);
+  };
   bool any = false;
   for (const auto& [scene, points] : scenes) {
     std::vector<std::pair<double, bool>> lattices;
@@ -299,7 +308,7 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
     std::sort(lattices.begin(), lattices.end());
     if (std::unique(lattices.begin(), lattices.end()) - lattices.begin() < 2) continue;
     if (!any) md << "| H (m) | Coh | P_inlet (Pa) | orifice (m) | nodes / d | run (s) | stable / dropout / subsidence / "
-                    "undecided | wall per run (min) |\n|---|---|---|---|---|---|---|---|\n";
+                    "undecided | t0 (s) | size (m) | wall per run (min) |\n|---|---|---|---|---|---|---|---|---|---|\n";
     any = true;
     for (const hazard::AtlasPoint* p : points) {
       std::size_t count = 0;
@@ -308,7 +317,7 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
          << n(p->orifice) << " | " << lattice(p->nodes_per_diameter, p->float_storage) << " | " << n(p->duration)
          << " | " << p->regimes[0]
          << " / " << p->regimes[1] << " / " << p->regimes[2] << " / " << p->regimes[3] << " | "
-         << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
+         << listed(*p).first << " | " << listed(*p).second << " | " << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
     }
   }
   if (!any) md << "None yet.\n";

@@ -327,7 +327,7 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   }
   AtlasRun walls;  // a collapse the side walls cut short: a lower bound, left out of the fit
   walls.regime = analysis::Regime::dropout, walls.cover_thickness = 0.1, walls.collapse_width = 0.4;
-  walls.collapse_width_lower_bound = true;
+  walls.collapse_width_lower_bound = true, walls.t0 = 0.25;
   atlas.runs.push_back(walls);
   const AtlasSummary s = summarise_atlas(atlas);
   REQUIRE(s.collapse_width.fitted);
@@ -339,6 +339,17 @@ TEST_CASE("The atlas's size laws: GSL's fits recover the widths they were made f
   CHECK(s.trough_width.intercept == Approx(0.3).epsilon(1e-12));
   CHECK(s.trough_width.slope == Approx(0.5).epsilon(1e-12));
   CHECK(s.points.size() == 4);  // three thicknesses, and the lower bound's own
+  // Each point keeps its collapses' sizes run by run, dropouts and subsidences told apart.
+  const AtlasPoint& first = s.points.front();
+  REQUIRE(first.sizes.size() == 2);
+  CHECK(first.sizes[0].width + first.sizes[1].width == Approx(1.2 * 0.085 + 0.3 + 0.5 * 0.085).epsilon(1e-12));
+  CHECK(first.sizes[0].dropout != first.sizes[1].dropout);
+  CHECK(first.onsets.empty());  // no run here has an onset
+  const AtlasPoint& bounded = s.points[1];
+  REQUIRE(bounded.sizes.size() == 1);
+  CHECK(bounded.sizes[0].lower_bound);
+  CHECK(bounded.sizes[0].width == 0.4);
+  CHECK(bounded.onsets == std::vector<double>{0.25});
   CHECK(s.regimes[1] == 4);
   CHECK(s.regimes[2] == 3);
   // lambda / H = 1.2 at every H: a flat line, known exactly.

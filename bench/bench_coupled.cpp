@@ -105,7 +105,7 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
     std::printf("the grains' neighbour lists rebuilt every %.1f DEM steps\n", dem_steps_per_rebuild);
   else
     std::printf("the grains' neighbour lists were not rebuilt during the timed steps\n");
-  std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.5)\n", 1e3 * fluid_only,
+  std::printf("pure-fluid step with the same mask %.3f ms: ratio %.2f (target <= 1.25)\n", 1e3 * fluid_only,
               coupled / fluid_only);
   std::printf("the same mask as fixed solids %.3f ms (%zu boundary links)\n", 1e3 * fixed_mask, links);
   std::printf("this machine now: in-place bandwidth %.1f GB/s (triad %.1f) at %d threads: the pure-fluid step's "
@@ -116,8 +116,9 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
       "and its memory latency %.0f ns a dependent load (%.0f ns with %d threads each on its own chain): what "
       "bounds the mapping's and the topology's cold loads\n",
       lat.one_thread_ns, lat.loaded_ns, threads);
-  std::printf("one simulated second = %.0f steps: %.0f s of wall time (target <= 180 s)\n", per_second,
-              per_second * coupled);
+  std::printf("one simulated second = %.0f steps: %.0f s of wall time (the paper's dropout scene's target at 2 "
+              "threads: <= 100 s in double, <= 65 s in float)\n",
+              per_second, per_second * coupled);
   std::ofstream js(opt.json_path);
   std::string quoted;  // the scene as a JSON string: its --set values may hold quotes
   for (const char* c = what; *c; ++c) {
@@ -237,14 +238,14 @@ void run(const Options& opt) {
     bench_scene<double>(scene, opt);
 }
 
-}  // namespace
-
 // A whole number above 0 written as such ("12"), else -1.
 int whole_number(const char* text) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   return end != text && *end == '\0' && v > 0 && v < 1000000000 ? int(v) : -1;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   Options opt;

@@ -250,9 +250,10 @@ int atlas_report(const AtlasReportOptions& o) {
   const hazard::AtlasSummary summary = hazard::summarise_atlas(atlas);
   command += " --out " + out_dir;
   const auto files = reports::write_atlas_report(out_dir, atlas, summary, command);
-  std::printf("%zu runs: %zu stable cavities, %zu dropouts, %zu subsidences, %zu undecided, at %zu points\n",
+  std::printf("%zu runs: %zu stable cavities, %zu dropouts, %zu subsidences, %zu undecided, at %zu points; %zu more "
+              "on a coarser lattice, for the resolution check\n",
               atlas.runs.size(), summary.regimes[0], summary.regimes[1], summary.regimes[2], summary.regimes[3],
-              summary.points.size());
+              summary.points.size(), atlas.coarse_runs.size());
   if (summary.collapse_width.fitted)
     std::printf("lambda = %.3g H (+- %.2g, %zu dropouts)\n", summary.collapse_width.slope,
                 summary.collapse_width.slope_error, summary.collapse_width.runs);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 
@@ -137,6 +138,8 @@ Atlas read_atlas(const std::string& csv_text, const std::string& source) {
     return std::find(continued.begin(), continued.end(), r.id) != continued.end();
   });
   atlas.skipped += before - atlas.runs.size();
+  std::copy_if(atlas.runs.begin(), atlas.runs.end(), std::back_inserter(atlas.coarse_runs), coarse_lattice);
+  std::erase_if(atlas.runs, coarse_lattice);
   if (atlas.runs.empty())
     throw SceneError(source, "the atlas holds no finished sinkhole run with groups",
                      "export a store whose sinkhole runs have finished, with --kappa-run ID");

@@ -32,11 +32,23 @@ struct AtlasRun {
   double orifice_grains = NAN;   // Delta / d, the orifice in grain diameters: group.pi_delta x group.h_over_d
 };
 
+// The coarsest lattice whose runs the regime model and the size laws read: 7 nodes per grain diameter, the
+// coarsest rung of the resolution ladder that gives the paper's dropout (docs/validation.md; at 5 the pore
+// throats are under a node, and the paper's scene failed there or read as a subsidence).
+inline constexpr double min_nodes_per_diameter = 7.0;
+inline bool coarse_lattice(const AtlasRun& r) {
+  return r.nodes_per_diameter > 0.0 && r.nodes_per_diameter < min_nodes_per_diameter;
+}
+
 struct Atlas {
   std::string source;  // the file, or "the shipped atlas (data/atlas/atlas_runs.csv, built in)"
   std::string hash;    // FNV-1a 64 of the CSV text
   double kappa = 0.0;  // the kappa every run's groups used (group.kappa)
-  std::vector<AtlasRun> runs;  // finished runs with a regime call (undecided ones included)
+  // Finished runs with a regime call (undecided ones included), at min_nodes_per_diameter or finer (or of
+  // an export without the resolution): what the hazard module fits.
+  std::vector<AtlasRun> runs;
+  // Finished runs on a coarser lattice: for the atlas report's resolution check only.
+  std::vector<AtlasRun> coarse_runs;
   std::size_t skipped = 0;     // rows left out: not finished sinkhole runs, with no groups, or continued
 };
 

@@ -55,7 +55,9 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
     return std::make_tuple(r.cover_thickness, r.sample_length, r.cohesion_number, r.inlet_pressure,
                            r.pi_delta * r.cover_thickness, r.duration, r.nodes_per_diameter, r.float_storage);
   };
+  // The points hold the coarse runs too (the resolution check); the totals and the fits do not.
   std::vector<AtlasRun> runs = atlas.runs;
+  runs.insert(runs.end(), atlas.coarse_runs.begin(), atlas.coarse_runs.end());
   std::sort(runs.begin(), runs.end(), [&](const AtlasRun& a, const AtlasRun& b) { return key(a) < key(b); });
   std::vector<double> lh, lw, lr, th, tw;
   for (const AtlasRun& r : runs) {
@@ -76,6 +78,7 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
       point.sizes.push_back({r.collapse_width, true, r.collapse_width_lower_bound});
     if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width))
       point.sizes.push_back({r.trough_width, false, r.trough_width_lower_bound});
+    if (coarse_lattice(r)) continue;
     ++s.regimes[std::size_t(r.regime)];
     if (r.regime == analysis::Regime::dropout && std::isfinite(r.collapse_width)) {
       if (r.collapse_width_lower_bound) ++s.collapse_width_lower_bounds;
@@ -90,7 +93,8 @@ AtlasSummary summarise_atlas(const Atlas& atlas) {
   // The same point on two sample lengths or more: the troughs on the shortest and on the longest.
   std::map<std::tuple<double, double, double, double, double, double, bool>, std::map<double, std::vector<double>>> by_length;
   for (const AtlasRun& r : runs)
-    if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width) && !r.trough_width_lower_bound)
+    if (r.regime == analysis::Regime::subsidence && std::isfinite(r.trough_width) && !r.trough_width_lower_bound &&
+        !coarse_lattice(r))
       by_length[{r.cover_thickness, r.cohesion_number, r.inlet_pressure, r.pi_delta * r.cover_thickness, r.duration,
                  r.nodes_per_diameter, r.float_storage}][r.sample_length]
           .push_back(r.trough_width);

@@ -273,7 +273,10 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   md << "# The regime atlas\n\n" << atlas.runs.size() << " finished sinkhole runs of " << atlas.source << " (hash "
      << atlas.hash << "; " << atlas.skipped << " rows left out: failed, running or without groups), kappa = "
      << n(atlas.kappa) << ": " << s.regimes[0] << " stable cavities, " << s.regimes[1] << " dropouts, " << s.regimes[2]
-     << " subsidences, " << s.regimes[3] << " undecided.\n\n"
+     << " subsidences, " << s.regimes[3] << " undecided. The regime model and the size laws read these; "
+     << atlas.coarse_runs.size() << " more, on a lattice coarser than " << n(hazard::min_nodes_per_diameter)
+     << " nodes per grain diameter (the coarsest rung of the resolution ladder that gives the paper's dropout, "
+        "docs/validation.md), are in the points' tables and the resolution check only.\n\n"
      << "## Points\n\n| H (m) | L (m) | Coh | P_inlet (Pa) | orifice (m) | run (s) | nodes / d | stable | dropout | "
         "subsidence | undecided |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   // A lattice as the tables name it: its nodes per grain diameter, " float" when its populations are.
@@ -323,7 +326,9 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
   if (!any) md << "None yet.\n";
   // The atlas's cost per lattice: wall time per simulated second over every run (threads as each ran).
   std::map<std::pair<double, bool>, std::pair<std::size_t, double>> cost;  // lattice -> runs, sum of wall / duration
-  for (const hazard::AtlasRun& r : atlas.runs)
+  std::vector<hazard::AtlasRun> every_run = atlas.runs;
+  every_run.insert(every_run.end(), atlas.coarse_runs.begin(), atlas.coarse_runs.end());
+  for (const hazard::AtlasRun& r : every_run)
     if (r.duration > 0.0 && r.wall_s > 0.0) {
       auto& [runs, per_second] = cost[{r.nodes_per_diameter, r.float_storage}];
       ++runs, per_second += r.wall_s / r.duration;

@@ -400,6 +400,34 @@ TEST_CASE("The atlas's points tell a lattice's resolution and its storage apart"
   CHECK(s.points[2].nodes_per_diameter == 10);
 }
 
+TEST_CASE("Runs coarser than the screening lattice are kept apart: points, not fits", "[hazard]") {
+  // In an export: a 5-node run goes to coarse_runs, a 7-node one and one without the column to runs.
+  const std::string header = "id,kind,status,regime,scene.sample.height,scene.sample.length,scene.run.duration,"
+                             "scene.sample.cohesion_number,scene.fluid.inlet_pressure,group.kappa,group.pi_p,"
+                             "group.pi_delta,group.pi_c,group.coh,group.h_over_d,group.p_h_over_c,wall_s,"
+                             "scene.lattice.nodes_per_diameter\n";
+  const std::string row = ",sinkhole,finished,dropout,0.135,0.4,1,95,1000,0.3,1,0.3,0.4,95,45,10,60,";
+  const Atlas read = read_atlas(header + "1" + row + "5\n2" + row + "7\n3" + row + "\n", "coarse.csv");
+  REQUIRE(read.runs.size() == 2);
+  REQUIRE(read.coarse_runs.size() == 1);
+  CHECK(read.coarse_runs[0].id == 1);
+  CHECK(read.coarse_runs[0].nodes_per_diameter == 5);
+  // In the summary: a point of its own, out of the totals and the size laws.
+  Atlas atlas;
+  AtlasRun r;
+  r.regime = analysis::Regime::dropout, r.cover_thickness = 0.135, r.collapse_width = 0.18, r.nodes_per_diameter = 7;
+  atlas.runs = {r, r};
+  r.nodes_per_diameter = 5, r.collapse_width = 0.5;
+  atlas.coarse_runs = {r};
+  const AtlasSummary s = summarise_atlas(atlas);
+  REQUIRE(s.points.size() == 2);
+  CHECK(s.points[0].nodes_per_diameter == 5);
+  CHECK(s.points[0].regimes[1] == 1);
+  CHECK(s.regimes[1] == 2);
+  CHECK(s.collapse_width.runs == 2);
+  CHECK(s.collapse_width.slope == Approx(0.18 / 0.135).epsilon(1e-12));
+}
+
 TEST_CASE("The lambda / H line's 95 % band, against a hand computation", "[hazard]") {
   // lambda / H = 1, 3, 2 at H = 1, 2, 3: a = 1, b = 0.5, residuals -0.5, 1, -0.5, s^2 = 1.5 / (3 - 2); at the
   // mean H = 2 the line's standard error is sqrt(s^2 / 3) = 0.7071 and Student's t(0.975, 1 dof) = 12.706;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Chécy assessment on the atlas exported with the kappa of each traction run given (the store's runs),
 # so that its dependence on kappa shows: Pi_c = kappa C / (d gamma' H) moves every run's similarity groups
-# by the same factor; the paper's P H grouping has no kappa.
+# by the same factor. The paper's P H grouping has no kappa in its runs' groups, but a site's bond strength
+# is c d / kappa, so its P H / C and Coh move with kappa too.
 #   data/atlas/kappa_sensitivity.sh BINARY STORE RUN...      e.g. build/app/suffosion /work/atlas_runs/atlas.sqlite 1 141
 set -euo pipefail
 bin=$(realpath "${1:?the suffosion binary}")

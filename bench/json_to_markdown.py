@@ -8,6 +8,8 @@ import sys
 
 
 def number(x):
+    if x is None:  # a figure the case has not (a run without a collapse has no collapse rate)
+        return "-"
     if isinstance(x, bool):
         return "true" if x else "false"
     if isinstance(x, int):
@@ -29,7 +31,7 @@ def markdown(name, data):
     for k, rows in lists.items():
         if not rows or not isinstance(rows[0], dict):
             continue
-        columns = list(rows[0].keys())
+        columns = list(dict.fromkeys(c for r in rows for c in r))  # every key of any record, in first order
         lines += ["", f"{k}:", "", "| " + " | ".join(columns) + " |", "|" + "---|" * len(columns)]
         lines += ["| " + " | ".join(number(r.get(c, "")) for c in columns) + " |" for r in rows]
     return "\n".join(lines)

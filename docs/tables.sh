@@ -5,7 +5,10 @@
 # folder (the tables of docs/validation.md are `verify … --markdown`); a block opened by
 #   <!-- table: bench NAME ARGS -->
 # runs the bench NAME beside the binary (BINARY/../../bench/NAME ARGS --json FILE) and pastes its JSON as
-# Markdown (bench/json_to_markdown.py: docs/performance.md). Only the blocks whose ARGS contain every
+# Markdown (bench/json_to_markdown.py: docs/performance.md); a block opened by
+#   <!-- table: script PATH ARGS -->
+# runs the project's script PATH ARGS --json FILE (bench/headline.sh) and pastes its JSON the same way.
+# Only the blocks whose ARGS contain every
 # FILTER word run (the long forms take hours):
 #   docs/tables.sh build/app/suffosion docs/validation.md [FILTER ...]
 #   docs/tables.sh build/app/suffosion docs/validation.md verify lbm      # the fluid's tables only
@@ -20,7 +23,7 @@ binary, page, root, filters = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:
 lines = open(page, encoding="utf-8").read().split("\n")
 out, k, written = [], 0, 0
 while k < len(lines):
-    m = re.fullmatch(r"<!-- table: (suffosion|bench) (.*) -->", lines[k])
+    m = re.fullmatch(r"<!-- table: (suffosion|bench|script) (.*) -->", lines[k])
     out.append(lines[k])
     k += 1
     if not m:
@@ -36,13 +39,15 @@ while k < len(lines):
         if kind == "suffosion":
             command = [binary] + args
         else:
-            json_file = os.path.join(tempfile.mkdtemp(), args[0] + ".json")
-            command = [os.path.join(os.path.dirname(binary), "..", "bench", args[0])] + args[1:] + ["--json", json_file]
+            json_file = os.path.join(tempfile.mkdtemp(), os.path.basename(args[0]) + ".json")
+            program = (os.path.join(root, args[0]) if kind == "script"
+                       else os.path.join(os.path.dirname(binary), "..", "bench", args[0]))
+            command = [program] + args[1:] + ["--json", json_file]
         run = subprocess.run(command, cwd=root, capture_output=True, text=True)
         if run.returncode != 0:
             sys.exit(f"{kind} {m.group(2)} exited {run.returncode}:\n{run.stdout}{run.stderr}")
         text = run.stdout
-        if kind == "bench":
+        if kind != "suffosion":
             text = subprocess.run([sys.executable, os.path.join(root, "bench", "json_to_markdown.py"), json_file],
                                   capture_output=True, text=True, check=True).stdout
         out.extend(text.rstrip("\n").split("\n"))

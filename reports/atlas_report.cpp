@@ -316,11 +316,12 @@ std::vector<std::string> write_atlas_report(const std::string& dir, const hazard
     for (const hazard::AtlasPoint* p : points) {
       std::size_t count = 0;
       for (std::size_t k : p->regimes) count += k;
+      const auto [onsets, sizes] = listed(*p);
       md << "| " << n(p->cover_thickness) << " | " << n(p->cohesion_number) << " | " << n(p->inlet_pressure) << " | "
          << n(p->orifice) << " | " << lattice(p->nodes_per_diameter, p->float_storage) << " | " << n(p->duration)
          << " | " << p->regimes[0]
          << " / " << p->regimes[1] << " / " << p->regimes[2] << " / " << p->regimes[3] << " | "
-         << listed(*p).first << " | " << listed(*p).second << " | " << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
+         << onsets << " | " << sizes << " | " << n(p->wall_s / 60.0 / double(std::max<std::size_t>(count, 1))) << " |\n";
     }
   }
   if (!any) md << "None yet.\n";

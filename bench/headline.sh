@@ -6,7 +6,7 @@
 # at its end (its checkpoint at 1 s: in the collapse when t0 came before) timed by bench_coupled, with the pure-fluid step
 # with the same mask, this machine's in-place bandwidth and memory latency measured in the same run. Last,
 # the atlas's screening run (7 nodes per diameter, 3 DEM steps, data/atlas/coarse.sh) to 1 s on one thread,
-# and the atlas's runs per hour on this machine's cores, one run per core.
+# one run per core at once, as the atlas's lanes run: the atlas's runs per hour on this machine.
 #   bench/headline.sh OUT_DIR BUILD_DIR [BUILD_DIR ...] [--json FILE]    e.g. bench/headline.sh /tmp/headline build
 # With several builds (an old and a new one), each case runs on every build in turn before the next case,
 # so that a slow spell of the shared machine falls on all of them. About 15 min a build on 2 cores; nothing
@@ -33,7 +33,7 @@ builds=()
 for b in "$@"; do
   b=$(realpath "$b")
   for program in app/suffosion bench/bench_coupled; do
-    [ -x "$b/$program" ] || { echo "headline.sh: $b/$program is missing; build with SUFFOSION_BENCH=ON" >&2; exit 2; }
+    [ -x "$b/$program" ] || { echo "headline.sh: $b/$program is missing: build it first (./setup.sh build makes both)" >&2; exit 2; }
   done
   for seen in "${builds[@]}"; do
     [ "$(basename "$seen")" != "$(basename "$b")" ] || { echo "headline.sh: two builds named $(basename "$b"): their runs would share a folder" >&2; exit 2; }
@@ -63,9 +63,9 @@ run() {
   OMP_NUM_THREADS=$threads "$build/app/suffosion" run "$scene" --set run.duration=1.0 "$@" --out "$dir" \
     > "$dir.log" 2>&1 || { echo "headline.sh: the run $label of $build failed: see $dir.log" >&2; exit 1; }
   ended=$(date +%s.%N)
-  python3 - "$dir" "$label" "$build" "$threads" "$started" "$ended" "$cores" >> "$records" <<'PY'
+  python3 - "$dir" "$label" "$build" "$threads" "$started" "$ended" >> "$records" <<'PY'
 import csv, json, sys
-d, label, build, threads, started, ended, cores = sys.argv[1:]
+d, label, build, threads, started, ended = sys.argv[1:]
 rows = list(csv.DictReader(open(f"{d}/timeseries.csv")))
 analysis = {r["key"]: r["value"] for r in csv.DictReader(open(f"{d}/analysis.csv"))}
 t0 = float(analysis.get("t0_s", "nan") or "nan")
@@ -82,8 +82,6 @@ record = {"kind": "run", "case": label, "build": build, "threads": int(threads),
           "standing_s_per_simulated_s": rate(0.0, t0) if t0 == t0 and t0 > 0.05 else None,
           "collapse_s_per_simulated_s": rate(t0, end) if t0 == t0 and end - t0 > 0.05 else None,
           "grains_end": int(rows[-1]["grains"])}
-if label == "screening":  # one run per core, as the atlas's lanes run (they share the memory bandwidth)
-    record["atlas_runs_per_hour"] = int(cores) * 3600.0 / command_s
 print(json.dumps(record))
 PY
 }
@@ -117,13 +115,18 @@ for precision in double float; do
   done
 done
 for b in "${builds[@]}"; do
-  echo "headline: the atlas's screening run to 1 s, double, 1 thread, $(basename "$b")" >&2
-  run screening "$b" 1 "${screening[@]}"
+  echo "headline: the atlas's screening run to 1 s, double, 1 thread, $cores at once, $(basename "$b")" >&2
+  lanes=()
+  for lane in $(seq 1 "$cores"); do
+    run "screening_$lane" "$b" 1 "${screening[@]}" &
+    lanes+=($!)
+  done
+  for pid in "${lanes[@]}"; do wait "$pid" || exit 1; done
 done
-for label in paper_double paper_float screening; do
+for label in paper_double paper_float screening_1; do
   for state in start end; do
     for threads in 1 2; do
-      [ "$label" = screening ] && [ "$threads" = 2 ] && continue  # the atlas runs one thread a run
+      [ "$label" = screening_1 ] && [ "$threads" = 2 ] && continue  # the atlas runs one thread a run
       for b in "${builds[@]}"; do
         echo "headline: bench_coupled, $label, $state, $threads threads, $(basename "$b")" >&2
         stretch "$label" "$b" "$threads" "$state" "$out/$(basename "$b")/$label/scene.resolved.toml" --steps 100
@@ -137,8 +140,14 @@ import json, sys
 records = [json.loads(line) for line in open(sys.argv[1])]
 runs = [{k: v for k, v in r.items() if k != "kind"} for r in records if r["kind"] == "run"]
 stretches = [{k: v for k, v in r.items() if k != "kind"} for r in records if r["kind"] == "stretch"]
-json.dump({"scene": "data/scenes/paper_dropout.toml", "runs": runs, "stretches": stretches}, open(sys.argv[2], "w"),
-          indent=1)
+atlas = []  # the screening runs of a build, run at once one a core: the slowest sets the atlas's rate
+for build in dict.fromkeys(r["build"] for r in runs):
+    lanes = [r for r in runs if r["build"] == build and r["case"].startswith("screening_")]
+    slowest = max(r["command_wall_s"] for r in lanes)
+    atlas.append({"build": build, "runs_at_once": len(lanes), "slowest_command_wall_s": slowest,
+                  "runs_of_1_s_per_hour": len(lanes) * 3600.0 / slowest})
+json.dump({"scene": "data/scenes/paper_dropout.toml", "runs": runs, "stretches": stretches, "atlas": atlas},
+          open(sys.argv[2], "w"), indent=1)
 print("targets at 2 threads: the whole run <= 100 s per simulated second in double, <= 65 s in float; "
       "coupled / pure-fluid step <= 1.25 standing and in the collapse")
 for r in runs:
@@ -147,9 +156,10 @@ for r in runs:
     if r["standing_s_per_simulated_s"]:
         line += f" (standing {r['standing_s_per_simulated_s']:.0f} s to t0 = {r['t0_s']:.3f} s"
         line += f", collapse {r['collapse_s_per_simulated_s']:.0f} s)" if r["collapse_s_per_simulated_s"] else ")"
-    if "atlas_runs_per_hour" in r:
-        line += f"; the atlas: {r['atlas_runs_per_hour']:.1f} runs of 1 s an hour, one a core"
     print(line)
+for a in atlas:
+    print(f"the atlas ({a['build']}): {a['runs_of_1_s_per_hour']:.1f} screening runs of 1 s an hour, "
+          f"{a['runs_at_once']} at once on one thread each (the slowest took {a['slowest_command_wall_s']:.0f} s)")
 for s in stretches:
     print(f"{s['case']:>12} {s['state']:>9} {s['threads']} threads ({s['build']}): step {1e3 * s['coupled_step_s']:.2f} ms, "
           f"ratio {s['ratio']:.2f}, pure fluid at {100 * s['fluid_only_roofline_fraction']:.0f} % of the roofline "

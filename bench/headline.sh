@@ -2,9 +2,10 @@
 # The headline figure: wall time per simulated second of the paper's dropout scene (Fig. 9: 1333 x 833 nodes,
 # 6245 grains, 1 kPa), as `suffosion run` runs it to 1 s with its outputs, at 2 threads, double and float;
 # split by the run's own series (its wall_s column) into the standing cover, from the start to the run's t0,
-# and the collapse, from t0 to the end. Beside it, at 1 and 2 threads, the coupled step at the run's start and
-# at its end (its checkpoint at 1 s: in the collapse when t0 came before) timed by bench_coupled, with the pure-fluid step
-# with the same mask, this machine's in-place bandwidth and memory latency measured in the same run. Last,
+# and the collapse, from t0 to the end. Beside it, at 1 and 2 threads, the coupled step at the run's start
+# and at its end (its checkpoint at 1 s: in the collapse when t0 came before) timed by bench_coupled, with
+# the pure-fluid step with the same mask, this machine's in-place bandwidth and memory latency measured in
+# the same run. Last,
 # the atlas's screening run (7 nodes per diameter, 3 DEM steps, data/atlas/coarse.sh) to 1 s on one thread,
 # one run per core at once, as the atlas's lanes run: the atlas's runs per hour on this machine.
 #   bench/headline.sh OUT_DIR BUILD_DIR [BUILD_DIR ...] [--json FILE]    e.g. bench/headline.sh /tmp/headline build

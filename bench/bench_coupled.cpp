@@ -4,7 +4,9 @@
 // the split between mapping, fluid, forces and grains, the ratio to the pure-fluid step with the same
 // (frozen) solid mask, and that mask's step as fixed solids (what the grains' moving links cost); beside
 // them this machine's in-place bandwidth measured in the same run and the pure-fluid step's fraction of its
-// roofline (bandwidth / bytes per swept node), so that a slow spell of the shared machine shows as such.
+// roofline (bandwidth / bytes per swept node), so that a slow spell of the shared machine shows as such;
+// last, the floor of the coupled step (the fluid at that roofline plus the grains' step as measured) with
+// this layout and with a fluid-only one, in wall seconds per simulated second: how far a target can go.
 // JSON with --json FILE (default bench_coupled.json).
 //   --interpolated: Bouzidi bounce-back on the grains' links (lbm::LatticeConfig::interpolated_bounce_back).
 //   --float: float storage of the populations (the scenes' lattice.precision = "float"; grains in double).
@@ -90,6 +92,16 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   const double bytes_per_node = 18.0 * sizeof(T);
   const double roofline_step = double(swept) * bytes_per_node / (bw.in_place_gb_s * 1e9);
   const double per_second = 1.0 / dt_si;
+  // Floors of the coupled step on this machine now: the fluid at its roofline plus the grains as measured
+  // (the DEM is bound by arithmetic, not by memory), with no mapping, topology or moving-link work. The
+  // dense layout moves 2 x 9 values per swept node; a fluid-only layout (the populations of the fluid nodes
+  // alone) would move them per fluid node, and its floor is counted without the neighbour indices it would
+  // read (AA pattern with indirect addressing: eight 4-byte indices on every other step). Both are lower
+  // bounds: no layout does its links for free.
+  const double grains_step = t.grains / steps;
+  const double dense_floor = roofline_step + grains_step;
+  const double fluid_only_floor =
+      double(lattice.fluid_nodes()) * bytes_per_node / (bw.in_place_gb_s * 1e9) + grains_step;
   std::printf("scene: %s; %d x %d nodes, %zu grains, %zu intact bonds, %zu fluid nodes (%zu swept), threads: %d, "
               "%s bounce-back, %s\n",
               what, lattice.nx(), lattice.ny(), grains, bonds, lattice.fluid_nodes(), swept, threads,
@@ -119,6 +131,9 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
   std::printf("one simulated second = %.0f steps: %.0f s of wall time (the paper's dropout scene's target at 2 "
               "threads: <= 100 s in double, <= 65 s in float)\n",
               per_second, per_second * coupled);
+  std::printf("its floor, the fluid at its roofline plus the grains as measured: %.0f s with this layout, %.0f s "
+              "with a fluid-only layout (%zu fluid nodes, its neighbour indices not counted)\n",
+              per_second * dense_floor, per_second * fluid_only_floor, lattice.fluid_nodes());
   std::ofstream js(opt.json_path);
   std::string quoted;  // the scene as a JSON string: its --set values may hold quotes
   for (const char* c = what; *c; ++c) {
@@ -139,7 +154,8 @@ void measure(const char* what, Step&& step, const coupling::Coupler<T>& coupler,
      << ", \"latency_ns\": " << lat.one_thread_ns << ", \"latency_loaded_ns\": " << lat.loaded_ns
      << ", \"swept_nodes\": " << swept << ", \"fluid_only_roofline_fraction\": " << roofline_step / fluid_only
      << ",\n  \"ratio\": " << coupled / fluid_only << ", \"wall_s_per_simulated_s\": " << per_second * coupled
-     << "\n}\n";
+     << ", \"floor_s_per_simulated_s\": " << per_second * dense_floor
+     << ", \"fluid_only_layout_floor_s_per_simulated_s\": " << per_second * fluid_only_floor << "\n}\n";
   std::printf("JSON: %s\n", opt.json_path.c_str());
 }
 

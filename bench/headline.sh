@@ -5,12 +5,13 @@
 # and the collapse, from t0 to the end. Beside it, at 1 and 2 threads, the coupled step at the run's start
 # and at its end (its checkpoint at 1 s: in the collapse when t0 came before) timed by bench_coupled, with
 # the pure-fluid step with the same mask, this machine's in-place bandwidth and memory latency measured in
-# the same run. Last,
-# the atlas's screening run (7 nodes per diameter, 3 DEM steps, data/atlas/coarse.sh) to 1 s on one thread,
+# the same run, and the step's floor (the fluid at that bandwidth's roofline plus the grains as measured,
+# for this layout and for a fluid-only one). Last, the atlas's screening run (7 nodes per diameter, 3 DEM steps, data/atlas/coarse.sh) to 1 s on one thread,
 # one run per core at once, as the atlas's lanes run: the atlas's runs per hour on this machine.
 #   bench/headline.sh OUT_DIR BUILD_DIR [BUILD_DIR ...] [--json FILE]    e.g. bench/headline.sh /tmp/headline build
-# With several builds (an old and a new one), each case runs on every build in turn before the next case,
-# so that a slow spell of the shared machine falls on all of them. About 15 min a build on 2 cores; nothing
+# OUT_DIR/NAME (NAME: a build folder's name) is emptied first. With several builds (an old and a new one),
+# each case runs on every build in turn before the next case, so that a slow spell of the shared machine
+# falls on all of them. About 15 min a build on 2 cores; nothing
 # else should run meanwhile. The JSON (OUT_DIR/headline.json, or --json FILE) holds every figure
 # (bench/json_to_markdown.py writes it as Markdown: docs/tables.sh, docs/performance.md).
 set -euo pipefail
@@ -43,6 +44,9 @@ for b in "$@"; do
 done
 mkdir -p "$out"
 out=$(realpath "$out")
+# Each build's folder of runs (and the run store in it) is the bench's own: emptied, so that a second
+# bench into the same OUT_DIR starts its runs afresh instead of meeting the first one's as finished.
+for b in "${builds[@]}"; do rm -rf "${out:?}/$(basename "$b")"; done
 [ -n "$json" ] || json="$out/headline.json"
 scene="$here/data/scenes/paper_dropout.toml"
 cores=$(nproc)
@@ -104,7 +108,8 @@ path, label, build, state = sys.argv[1:]
 j = json.load(open(path))
 keep = ["threads", "grains", "boundary_links", "coupled_step_s", "fluid_only_step_s", "ratio",
         "fluid_only_roofline_fraction", "mapping_s", "topology_s", "fluid_s", "grains_s", "in_place_gb_s",
-        "latency_ns", "wall_s_per_simulated_s"]
+        "latency_ns", "wall_s_per_simulated_s", "floor_s_per_simulated_s",
+        "fluid_only_layout_floor_s_per_simulated_s"]
 print(json.dumps({"kind": "stretch", "case": label, "build": build, "state": state, **{k: j[k] for k in keep}}))
 PY
 }
@@ -164,6 +169,7 @@ for a in atlas:
 for s in stretches:
     print(f"{s['case']:>12} {s['state']:>9} {s['threads']} threads ({s['build']}): step {1e3 * s['coupled_step_s']:.2f} ms, "
           f"ratio {s['ratio']:.2f}, pure fluid at {100 * s['fluid_only_roofline_fraction']:.0f} % of the roofline "
-          f"({s['in_place_gb_s']:.0f} GB/s, {s['latency_ns']:.0f} ns), {s['wall_s_per_simulated_s']:.0f} s per simulated second")
+          f"({s['in_place_gb_s']:.0f} GB/s, {s['latency_ns']:.0f} ns), {s['wall_s_per_simulated_s']:.0f} s per simulated second, "
+          f"floor {s['floor_s_per_simulated_s']:.0f} s (fluid-only layout {s['fluid_only_layout_floor_s_per_simulated_s']:.0f} s)")
 print(f"JSON: {sys.argv[2]}")
 PY

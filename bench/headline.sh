@@ -6,14 +6,15 @@
 # and at its end (its checkpoint at 1 s: in the collapse when t0 came before) timed by bench_coupled, with
 # the pure-fluid step with the same mask, this machine's in-place bandwidth and memory latency measured in
 # the same run, and the step's floor (the fluid at that bandwidth's roofline plus the grains as measured,
-# for this layout and for a fluid-only one). Last, the atlas's screening run (7 nodes per diameter, 3 DEM steps, data/atlas/coarse.sh) to 1 s on one thread,
-# one run per core at once, as the atlas's lanes run: the atlas's runs per hour on this machine.
+# for this layout and for a fluid-only one). Last, the atlas's screening run (7 nodes per diameter, 3 DEM
+# steps, data/atlas/coarse.sh) to 1 s on one thread, one run per core at once, as the atlas's lanes run:
+# the atlas's runs per hour on this machine.
 #   bench/headline.sh OUT_DIR BUILD_DIR [BUILD_DIR ...] [--json FILE]    e.g. bench/headline.sh /tmp/headline build
 # OUT_DIR/NAME (NAME: a build folder's name) is emptied first. With several builds (an old and a new one),
 # each case runs on every build in turn before the next case, so that a slow spell of the shared machine
-# falls on all of them. About 15 min a build on 2 cores; nothing
-# else should run meanwhile. The JSON (OUT_DIR/headline.json, or --json FILE) holds every figure
-# (bench/json_to_markdown.py writes it as Markdown: docs/tables.sh, docs/performance.md).
+# falls on all of them. About 12 min a build on 2 cores; nothing else should run meanwhile. The JSON
+# (OUT_DIR/headline.json, or --json FILE) holds every figure (bench/json_to_markdown.py writes it as
+# Markdown: docs/tables.sh, docs/performance.md).
 set -euo pipefail
 arguments=()
 json=""

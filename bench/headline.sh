@@ -46,7 +46,16 @@ done
 mkdir -p "$out"
 out=$(realpath "$out")
 # Each build's folder of runs (and the run store in it) is the bench's own: emptied, so that a second
-# bench into the same OUT_DIR starts its runs afresh instead of meeting the first one's as finished.
+# bench into the same OUT_DIR starts its runs afresh instead of meeting the first one's as finished. It must
+# not hold a build (OUT_DIR the build's parent folder would empty the build itself).
+for b in "${builds[@]}"; do
+  for kept in "${builds[@]}"; do
+    case "$kept/" in "$out/$(basename "$b")/"*)
+      echo "headline.sh: $out/$(basename "$b") would hold the runs and holds the build $kept: give another OUT_DIR" >&2
+      exit 2 ;;
+    esac
+  done
+done
 for b in "${builds[@]}"; do rm -rf "${out:?}/$(basename "$b")"; done
 [ -n "$json" ] || json="$out/headline.json"
 scene="$here/data/scenes/paper_dropout.toml"
